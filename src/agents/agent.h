@@ -1,0 +1,63 @@
+// Agents behind one small interface (SPEC §6): robots turn (v, omega) commands into servo
+// targets, humans place their kinematic body. The trial calls Control() at the agent's own
+// rate and Actuate() before every physics step.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <mujoco/mujoco.h>
+
+#include "common/config.h"
+#include "common/rng.h"
+#include "common/types.h"
+#include "world/world.h"
+
+namespace hrisim {
+
+// What an agent perceives of one agent (ground truth unless noise is configured).
+struct AgentView {
+  Pose2 pose;
+  Vec2 velocity_mps = Vec2::Zero();
+  double radius_m = 0.0;
+  bool is_human = false;
+};
+
+struct Perception {
+  double t_s = 0.0;
+  int self = -1;                 // index of the perceiving agent in `agents`
+  std::vector<AgentView> agents; // all agents, in the world's order
+};
+
+struct BaseCommand {
+  double v_mps = 0.0;
+  double omega_radps = 0.0;
+};
+
+class Agent {
+ public:
+  virtual ~Agent() = default;
+  // At trial start; draws this agent's trial-to-trial variation from the trial's generator.
+  virtual void Reset(Rng& rng) = 0;
+  virtual void Control(const Perception& perception) = 0;
+  // Before each physics step; t_s is the time at the end of that step.
+  virtual void Actuate(mjData* d, double t_s, double dt_s) = 0;
+  virtual double control_period_s() const = 0;
+  virtual bool has_goal() const = 0;
+  virtual bool done() const = 0;  // reached its last goal / finished its script
+};
+
+// What a factory needs to build an agent; goals and points already resolved from sites.
+struct AgentContext {
+  const World* world = nullptr;
+  int index = -1;                 // this agent's index in world->agents()
+  Pose2 start;
+  std::vector<Pose2> goals;
+  double control_rate_hz = 20.0;  // the scenario's default, overridable per agent
+  // Turns a scenario point ([x, y] or a site name) into world coordinates.
+  std::function<Vec2(const ConfigNode&)> resolve_point;
+};
+
+}  // namespace hrisim

@@ -1,0 +1,31 @@
+// Minimal controller that proves the loop end to end: turn towards the next goal, then drive
+// while steering on the heading error; the real planners come behind the same interface.
+#pragma once
+
+#include "agents/robot_agent.h"
+
+namespace hrisim {
+
+struct GoToGoalConfig {
+  double goal_tolerance_m = 0.05;    // SPEC §5 waypoint tolerance
+  double align_threshold_rad = 0.2;  // drive only when the heading error is below this
+  double heading_gain = 2.0;         // omega = gain * heading error [1/s]
+  double approach_gain_per_s = 1.0;  // v = gain * distance, capped by the robot's speed limit
+};
+
+class GoToGoal : public RobotController {
+ public:
+  GoToGoal(GoToGoalConfig config, std::vector<Pose2> goals);
+  BaseCommand Compute(const Perception& perception) override;
+  bool has_goal() const override { return !goals_.empty(); }
+  bool done() const override { return next_ >= goals_.size(); }
+
+ private:
+  GoToGoalConfig config_;
+  std::vector<Pose2> goals_;
+  std::size_t next_ = 0;
+};
+
+std::unique_ptr<RobotController> MakeGoToGoal(const ConfigNode& params, const AgentContext& context);
+
+}  // namespace hrisim

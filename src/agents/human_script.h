@@ -1,0 +1,46 @@
+// Scripted human (SPEC §6, Listing 4.2): a sequence of `move_to` (straight line at a speed)
+// and `wait_s` steps after an optional start delay; a pure function of time, so the human is
+// exactly where its script says, whatever the robot does.
+#pragma once
+
+#include "agents/human_agent.h"
+
+namespace hrisim {
+
+struct ScriptStep {
+  enum class Kind { kMove, kWait } kind = Kind::kWait;
+  Vec2 target_m = Vec2::Zero();  // kMove
+  double speed_mps = 1.0;        // kMove
+  double duration_s = 0.0;       // kWait
+};
+
+struct HumanScriptConfig {
+  std::vector<ScriptStep> steps;
+  double start_delay_s = 0.0;   // stand still before the first step
+  double start_jitter_s = 0.0;  // plus a uniform [0, jitter) delay drawn per trial
+};
+
+class HumanScript : public HumanBehaviour {
+ public:
+  HumanScript(Pose2 start, HumanScriptConfig config);
+  void Reset(Rng& rng) override;
+  Pose2 PoseAt(double t_s, double dt_s) override;
+  bool has_goal() const override { return !config_.steps.empty(); }
+  bool done() const override { return done_; }
+
+ private:
+  struct Segment {
+    double t_begin_s, t_end_s;
+    Vec2 from_m, to_m;
+    double yaw_rad;
+  };
+  Pose2 start_;
+  HumanScriptConfig config_;
+  std::vector<Segment> segments_;  // timed from the (jittered) start
+  std::size_t cursor_ = 0;
+  bool done_ = false;
+};
+
+std::unique_ptr<HumanBehaviour> MakeHumanScript(const ConfigNode& params, const AgentContext& context);
+
+}  // namespace hrisim

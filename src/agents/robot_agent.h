@@ -1,0 +1,47 @@
+// A robot: a controller proposes (v, omega) at the control rate; the agent enforces the speed
+// and acceleration limits every physics step and writes the servo targets.
+#pragma once
+
+#include "agents/agent.h"
+
+namespace hrisim {
+
+class RobotController {
+ public:
+  virtual ~RobotController() = default;
+  virtual void Reset(Rng& /*rng*/) {}
+  virtual BaseCommand Compute(const Perception& perception) = 0;
+  virtual bool has_goal() const = 0;
+  virtual bool done() const = 0;
+};
+
+struct RobotLimits {
+  double max_speed_mps = 0.2;         // SPEC §3: 0.2 m/s in E1/E2, 0.5 m/s in E3/E4
+  double max_accel_mps2 = 0.5;        // not in the thesis; a B21-like gentle ramp
+  double max_turn_rate_radps = 1.0;   // not in the thesis; about 57 deg/s
+  double max_turn_accel_radps2 = 2.0; // not in the thesis
+};
+
+RobotLimits ParseRobotLimits(const ConfigNode& params, RobotLimits defaults = {});
+
+class RobotAgent : public Agent {
+ public:
+  RobotAgent(const AgentHandle& handle, RobotLimits limits, double control_period_s,
+             std::unique_ptr<RobotController> controller);
+  void Reset(Rng& rng) override;
+  void Control(const Perception& perception) override;
+  void Actuate(mjData* d, double t_s, double dt_s) override;
+  double control_period_s() const override { return control_period_s_; }
+  bool has_goal() const override { return controller_->has_goal(); }
+  bool done() const override { return controller_->done(); }
+
+ private:
+  AgentHandle handle_;
+  RobotLimits limits_;
+  double control_period_s_;
+  std::unique_ptr<RobotController> controller_;
+  BaseCommand target_;
+  BaseCommand current_;
+};
+
+}  // namespace hrisim

@@ -1,0 +1,53 @@
+// Scenario files (YAML): the world, the agents with their starts, goals, controllers or
+// scripts, the items, timing and seed. Every section parses into a plain struct with
+// documented defaults; every error names file:line:column and what was expected.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "agents/agent.h"
+#include "common/config.h"
+#include "world/world.h"
+
+namespace hrisim {
+
+struct TimingConfig {
+  double physics_dt_s = 0.002;       // MuJoCo step; the wheeled B21 is stable at 2 ms (implicit)
+  double control_rate_hz = 20.0;     // default rate of every agent's Control()
+  double timeout_s = 180.0;          // trial ends with outcome "timeout"
+  double deadlock_window_s = 30.0;   // "deadlock" when no robot with an open goal moved ...
+  double deadlock_progress_m = 0.05; // ... more than this within the window (SPEC §8)
+  double stop_speed_mps = 0.02;      // v_stop: below it a robot counts as stopped (SPEC §8)
+  double record_period_s = 0.1;      // trajectory sample period when recording
+};
+
+enum class AgentKind { kRobot, kHuman };
+
+struct AgentConfig {
+  std::string name;
+  AgentKind kind = AgentKind::kRobot;
+  std::vector<Pose2> goals;
+  double control_rate_hz = 20.0;
+  ConfigNode node;  // the agent's whole map, for its factory
+};
+
+struct Scenario {
+  std::string file;
+  std::string name;
+  uint64_t seed = 1;
+  TimingConfig timing;
+  std::vector<AgentConfig> agents;  // same order as world->agents()
+  std::shared_ptr<const World> world;
+};
+
+// Parses and validates (builds the world and every agent once). Throws ConfigError.
+Scenario LoadScenario(const std::string& path);
+Scenario ParseScenario(const ConfigNode& root, const std::string& base_dir);
+
+// Fresh agents for one trial, in the world's order.
+std::vector<std::unique_ptr<Agent>> BuildAgents(const Scenario& scenario);
+
+}  // namespace hrisim

@@ -1,0 +1,214 @@
+#include "experiments/trial.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/core.h>
+
+#include "world/mujoco_errors.h"
+
+namespace hrisim {
+
+Trial::Trial(const Scenario& scenario, uint64_t seed, TrialOptions options)
+    : scenario_(scenario), m_(scenario.world->model()), seed_(seed), options_(options), rng_(seed) {
+  InstallMujocoHandlers();
+  d_ = mj_makeData(m_);
+  mj_resetData(m_, d_);
+  agents_ = BuildAgents(scenario);
+  const std::size_t n = agents_.size();
+  const auto& handles = scenario.world->agents();
+  perception_.agents.resize(n);
+  poses_.resize(n);
+  velocities_.assign(n, Vec2::Zero());
+  results_.resize(n);
+  progress_anchor_.resize(n);
+  progress_anchor_t_.assign(n, 0.0);
+  in_contact_.assign((n + 1) * (n + 1), 0);
+  touching_.assign((n + 1) * (n + 1), 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    agents_[i]->Reset(rng_);
+    const double steps = agents_[i]->control_period_s() / m_->opt.timestep;
+    control_every_steps_.push_back(std::max(1L, std::lround(steps)));
+    perception_.agents[i].radius_m = handles[i].radius_m;
+    perception_.agents[i].is_human = scenario.agents[i].kind == AgentKind::kHuman;
+    results_[i].name = handles[i].name;
+    results_[i].min_distance_m.assign(n, std::numeric_limits<double>::infinity());
+    results_[i].min_distance_m[i] = std::numeric_limits<double>::quiet_NaN();
+  }
+  // Humans take their script pose before anything is observed.
+  for (std::size_t i = 0; i < n; ++i) agents_[i]->Actuate(d_, 0.0, m_->opt.timestep);
+  mj_forward(m_, d_);
+  for (std::size_t i = 0; i < n; ++i) {
+    poses_[i] = ReadAgentPose(handles[i], d_);
+    progress_anchor_[i] = poses_[i].position();
+  }
+  UpdateMetrics();
+  if (options_.record_trajectory) Record();
+}
+
+Trial::~Trial() {
+  if (d_) mj_deleteData(d_);
+}
+
+double Trial::time_s() const { return d_->time; }
+
+void Trial::Perceive() {
+  perception_.t_s = d_->time;
+  for (std::size_t i = 0; i < agents_.size(); ++i) {
+    perception_.agents[i].pose = poses_[i];
+    perception_.agents[i].velocity_mps = velocities_[i];
+  }
+}
+
+bool Trial::Step() {
+  if (finished()) return false;
+  const double dt = m_->opt.timestep;
+  bool perceived = false;
+  for (std::size_t i = 0; i < agents_.size(); ++i) {
+    if (steps_ % control_every_steps_[i] != 0) continue;
+    if (!perceived) Perceive();
+    perceived = true;
+    perception_.self = static_cast<int>(i);
+    agents_[i]->Control(perception_);
+  }
+  // Kinematic bodies take the pose of the step's end, so a pose read after mj_step is exact.
+  for (auto& a : agents_) a->Actuate(d_, d_->time + dt, dt);
+  mj_step(m_, d_);
+  ++steps_;
+
+  const auto& handles = scenario_.world->agents();
+  for (std::size_t i = 0; i < agents_.size(); ++i) {
+    const Pose2 p = ReadAgentPose(handles[i], d_);
+    const Vec2 delta = p.position() - poses_[i].position();
+    velocities_[i] = delta / dt;
+    results_[i].path_length_m += delta.norm();
+    poses_[i] = p;
+  }
+  UpdateMetrics();
+  CountContacts();
+  if (options_.record_trajectory && d_->time + 1e-9 >= next_record_s_) Record();
+  CheckEnd();
+  return !finished();
+}
+
+void Trial::RunUntil(double t_s) {
+  while (!finished() && d_->time + 0.5 * m_->opt.timestep < t_s) Step();
+}
+
+void Trial::UpdateMetrics() {
+  const std::size_t n = agents_.size();
+  const double dt = steps_ > 0 ? m_->opt.timestep : 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    AgentResult& r = results_[i];
+    for (std::size_t j = i + 1; j < n; ++j) {
+      const double dist = (poses_[i].position() - poses_[j].position()).norm();
+      r.min_distance_m[j] = std::min(r.min_distance_m[j], dist);
+      results_[j].min_distance_m[i] = r.min_distance_m[j];
+    }
+    const bool open = agents_[i]->has_goal() && !agents_[i]->done();
+    if (open && velocities_[i].norm() < scenario_.timing.stop_speed_mps) r.stopped_time_s += dt;
+    if (agents_[i]->has_goal() && agents_[i]->done() && std::isnan(r.time_to_goal_s)) r.time_to_goal_s = d_->time;
+  }
+}
+
+void Trial::CountContacts() {
+  const std::size_t n = agents_.size();
+  const std::vector<int>& owner = scenario_.world->geom_agent();
+  std::fill(touching_.begin(), touching_.end(), 0);
+  for (int c = 0; c < d_->ncon; ++c) {
+    const mjContact& con = d_->contact[c];
+    if (con.dist > 0) continue;
+    int a = owner[con.geom1], b = owner[con.geom2];
+    if (a == -2 || b == -2) continue;  // items are handled by tasks, not collisions
+    if (a == b) continue;
+    // The floor is where robots stand, not an obstacle.
+    if ((a == -1 && m_->geom_type[con.geom1] == mjGEOM_PLANE) || (b == -1 && m_->geom_type[con.geom2] == mjGEOM_PLANE))
+      continue;
+    const std::size_t ia = a < 0 ? n : static_cast<std::size_t>(a);
+    const std::size_t ib = b < 0 ? n : static_cast<std::size_t>(b);
+    touching_[std::min(ia, ib) * (n + 1) + std::max(ia, ib)] = 1;
+  }
+  for (std::size_t ia = 0; ia < n; ++ia)
+    for (std::size_t ib = ia + 1; ib <= n; ++ib) {
+      const std::size_t k = ia * (n + 1) + ib;
+      if (touching_[k] && !in_contact_[k]) {
+        ++results_[ia].collisions;
+        if (ib < n) ++results_[ib].collisions;
+      }
+      in_contact_[k] = touching_[k];
+    }
+}
+
+void Trial::Record() {
+  TrajectorySample s;
+  s.t_s = d_->time;
+  s.poses = poses_;
+  for (const Vec2& v : velocities_) s.speeds_mps.push_back(v.norm());
+  trajectory_.push_back(std::move(s));
+  next_record_s_ += scenario_.timing.record_period_s;
+}
+
+void Trial::CheckEnd() {
+  for (int w : {mjWARN_BADQPOS, mjWARN_BADQVEL, mjWARN_BADQACC}) {
+    if (d_->warning[w].number > 0) {
+      outcome_ = "error";
+      message_ = fmt::format("physics diverged at t={:.3f} s: {}", d_->time, DescribeWarnings(d_));
+      return;
+    }
+  }
+  bool any_goal = false, all_done = true, all_stuck = true, any_open_robot = false;
+  const TimingConfig& timing = scenario_.timing;
+  for (std::size_t i = 0; i < agents_.size(); ++i) {
+    if (!agents_[i]->has_goal()) continue;
+    any_goal = true;
+    all_done = all_done && agents_[i]->done();
+    // Deadlock watches robots only: a scripted human's waiting is its script, not a deadlock.
+    if (agents_[i]->done() || scenario_.agents[i].kind != AgentKind::kRobot) continue;
+    any_open_robot = true;
+    if ((poses_[i].position() - progress_anchor_[i]).norm() > timing.deadlock_progress_m) {
+      progress_anchor_[i] = poses_[i].position();
+      progress_anchor_t_[i] = d_->time;
+    }
+    all_stuck = all_stuck && d_->time - progress_anchor_t_[i] >= timing.deadlock_window_s;
+  }
+  if (any_goal && all_done) outcome_ = "success";
+  else if (any_open_robot && all_stuck) outcome_ = "deadlock";
+  else if (d_->time >= timing.timeout_s - 0.5 * m_->opt.timestep) outcome_ = "timeout";
+}
+
+TrialResult Trial::Result() const {
+  TrialResult r;
+  r.scenario = scenario_.name;
+  r.seed = seed_;
+  r.outcome = outcome_.empty() ? "running" : outcome_;
+  r.message = message_;
+  if (r.message.empty()) r.message = DescribeWarnings(d_);
+  r.sim_time_s = d_->time;
+  r.steps = steps_;
+  r.agents = results_;
+  for (std::size_t i = 0; i < r.agents.size(); ++i) {
+    AgentResult& a = r.agents[i];
+    if (!agents_[i]->has_goal()) a.outcome = "no_goal";
+    else a.outcome = agents_[i]->done() ? "reached" : "not_reached";
+  }
+  r.trajectory = trajectory_;
+  return r;
+}
+
+TrialResult RunTrial(const Scenario& scenario, uint64_t seed, TrialOptions options) {
+  try {
+    Trial trial(scenario, seed, options);
+    while (trial.Step()) {
+    }
+    return trial.Result();
+  } catch (const std::exception& e) {
+    TrialResult r;
+    r.scenario = scenario.name;
+    r.seed = seed;
+    r.outcome = "error";
+    r.message = e.what();
+    return r;
+  }
+}
+
+}  // namespace hrisim

@@ -1,0 +1,96 @@
+// One trial: perceive → control → actuate → step → record, until every agent with a goal has
+// reached it, a timeout, or the deadlock rule (SPEC §8). The world is shared and read-only;
+// the trial owns its mjData, its agents and its random generator.
+#pragma once
+
+#include <cstdint>
+#include <limits>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "experiments/scenario.h"
+
+namespace hrisim {
+
+struct AgentResult {
+  std::string name;
+  std::string outcome;  // "reached", "not_reached", "no_goal"
+  double time_to_goal_s = std::numeric_limits<double>::quiet_NaN();
+  double path_length_m = 0.0;
+  double stopped_time_s = 0.0;   // speed below v_stop while its goal is still open
+  int collisions = 0;            // contact onsets with other agents or static obstacles
+  std::vector<double> min_distance_m;  // centre to centre, per agent in world order (NaN for self)
+};
+
+struct TrajectorySample {
+  double t_s = 0.0;
+  std::vector<Pose2> poses;
+  std::vector<double> speeds_mps;
+};
+
+struct TrialResult {
+  std::string scenario;
+  uint64_t seed = 0;
+  std::string outcome;  // "success", "timeout", "deadlock", "error"
+  std::string message;  // error text or MuJoCo warnings
+  double sim_time_s = 0.0;
+  long steps = 0;
+  std::vector<AgentResult> agents;
+  std::vector<TrajectorySample> trajectory;  // when TrialOptions::record_trajectory
+};
+
+struct TrialOptions {
+  bool record_trajectory = false;
+};
+
+class Trial {
+ public:
+  Trial(const Scenario& scenario, uint64_t seed, TrialOptions options = {});
+  ~Trial();
+  Trial(const Trial&) = delete;
+  Trial& operator=(const Trial&) = delete;
+
+  // One physics step; false once the trial has ended (then Step() does nothing).
+  bool Step();
+  // Steps until sim time reaches t_s or the trial ends.
+  void RunUntil(double t_s);
+  bool finished() const { return !outcome_.empty(); }
+  double time_s() const;
+  const mjData* data() const { return d_; }
+  TrialResult Result() const;
+
+ private:
+  void Perceive();
+  void Record();
+  void UpdateMetrics();
+  void CountContacts();
+  void CheckEnd();
+
+  const Scenario& scenario_;
+  const mjModel* m_;
+  mjData* d_ = nullptr;
+  uint64_t seed_;
+  TrialOptions options_;
+  Rng rng_;
+  std::vector<std::unique_ptr<Agent>> agents_;
+  std::vector<long> control_every_steps_;
+  Perception perception_;
+  std::vector<Pose2> poses_;
+  std::vector<Vec2> velocities_;
+  std::vector<AgentResult> results_;
+  std::vector<Vec2> progress_anchor_;
+  std::vector<double> progress_anchor_t_;
+  std::vector<uint8_t> in_contact_;  // (n+1)^2 pairs, slot n = static geometry
+  std::vector<uint8_t> touching_;
+  std::vector<TrajectorySample> trajectory_;
+  double next_record_s_ = 0.0;
+  long steps_ = 0;
+  std::string outcome_;
+  std::string message_;
+};
+
+// Runs a whole trial; exceptions and MuJoCo instabilities become outcome "error".
+TrialResult RunTrial(const Scenario& scenario, uint64_t seed, TrialOptions options = {});
+
+}  // namespace hrisim
