@@ -25,7 +25,7 @@
     </body>
   </worldbody>
   <actuator>
-    <velocity name="$NAME_wheel_left" joint="$NAME_wheel_left" kv="10" ctrllimited="true" ctrlrange="-40 40" forcelimited="true" forcerange="-5 5"/>
-    <velocity name="$NAME_wheel_right" joint="$NAME_wheel_right" kv="10" ctrllimited="true" ctrlrange="-40 40" forcelimited="true" forcerange="-5 5"/>
+    <velocity name="$NAME_wheel_left" joint="$NAME_wheel_left" kv="10" ctrllimited="true" ctrlrange="-40 40" forcelimited="true" forcerange="-10 10"/>
+    <velocity name="$NAME_wheel_right" joint="$NAME_wheel_right" kv="10" ctrllimited="true" ctrlrange="-40 40" forcelimited="true" forcerange="-10 10"/>
   </actuator>
 </mujoco>
