@@ -48,7 +48,7 @@ std::string Section(const std::string& raw, const std::string& tag, const std::s
   return xml.substr(begin, end - begin);
 }
 
-std::string Num(double v) { return fmt::format("{:.9g}", v); }
+std::string Num(double v) { return fmt::format("{:.17g}", v); }  // round-trips exactly
 
 // Fills a model template (models/agents/*.xml, models/items/*.xml): $NAME, $X, $Y, $Z, $YAW...
 std::string FillTemplate(const std::string& path, const std::string& what,

@@ -1,0 +1,25 @@
+#!/usr/bin/env bash
+# Installs what hrisim needs from Debian 12 with apt-get, non-interactively. Idempotent: when
+# everything is present it only checks (a few seconds) and installs nothing.
+set -euo pipefail
+
+packages=(
+  g++ cmake make pkg-config git
+  libmujoco-dev libqhull-dev          # MuJoCo 2.2.2; its CMake config needs qhull
+  libeigen3-dev libyaml-cpp-dev libfmt-dev libosmesa6-dev libcli11-dev liblodepng-dev
+  libgtest-dev libbenchmark-dev
+  python3 python3-matplotlib python3-numpy  # plot scripts (run with /usr/bin/python3)
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+[ ${#missing[@]} -eq 0 ] && exit 0
+
+echo "install-deps: installing ${missing[*]}" >&2
+sudo=""
+[ "$(id -u)" -eq 0 ] || sudo="sudo"
+export DEBIAN_FRONTEND=noninteractive
+$sudo apt-get update -qq
+$sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null

@@ -1,0 +1,154 @@
+// Whole trials in every world: completion, determinism, end rules, CSV and render output.
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <thread>
+#include <filesystem>
+#include <fstream>
+
+#include <lodepng.h>
+#include <gtest/gtest.h>
+
+#include "experiments/trial.h"
+#include "experiments/trials_csv.h"
+#include "fixture.h"
+
+namespace hrisim {
+namespace {
+
+std::string Scenario_(const std::string& name) { return test::SourceDir() + "/scenarios/go-to-goal/" + name + ".yaml"; }
+
+class EveryWorld : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(EveryWorld, TrialRunsToCompletion) {
+  const Scenario s = LoadScenario(Scenario_(GetParam()));
+  TrialOptions o;
+  o.record_trajectory = true;
+  const TrialResult r = RunTrial(s, s.seed, o);
+  EXPECT_EQ(r.outcome, "success") << r.message;
+  EXPECT_EQ(r.message, "");  // no MuJoCo warnings
+  for (const AgentResult& a : r.agents) {
+    if (a.outcome == "no_goal") continue;
+    EXPECT_EQ(a.outcome, "reached") << a.name;
+    EXPECT_GT(a.time_to_goal_s, 0.0) << a.name;
+    EXPECT_GT(a.path_length_m, 0.0) << a.name;
+  }
+  EXPECT_FALSE(r.trajectory.empty());
+}
+
+INSTANTIATE_TEST_SUITE_P(GoToGoal, EveryWorld,
+                         ::testing::Values("crossing", "corridor", "curved-room", "kitchen", "lab"));
+
+bool SameTrajectory(const TrialResult& a, const TrialResult& b) {
+  if (a.trajectory.size() != b.trajectory.size()) return false;
+  for (std::size_t i = 0; i < a.trajectory.size(); ++i) {
+    const auto& pa = a.trajectory[i].poses;
+    const auto& pb = b.trajectory[i].poses;
+    if (pa.size() != pb.size() || std::memcmp(pa.data(), pb.data(), pa.size() * sizeof(Pose2)) != 0) return false;
+  }
+  return true;
+}
+
+TEST(Trial, SameSeedGivesBitIdenticalTrajectories) {
+  const Scenario s = LoadScenario(Scenario_("lab"));  // has start-time jitter drawn from the seed
+  TrialOptions o;
+  o.record_trajectory = true;
+  const TrialResult a = RunTrial(s, 7, o);
+  const TrialResult b = RunTrial(s, 7, o);
+  const TrialResult c = RunTrial(s, 8, o);
+  ASSERT_EQ(a.outcome, "success");
+  EXPECT_TRUE(SameTrajectory(a, b));
+  EXPECT_FALSE(SameTrajectory(a, c));  // the seed does reach the human's start jitter
+  EXPECT_EQ(FormatTrialsCsv({"robot", "human"}, {{"x", "default", a}}),
+            FormatTrialsCsv({"robot", "human"}, {{"x", "default", b}}));
+}
+
+TEST(Trial, DeterministicAcrossThreads) {
+  const Scenario s = LoadScenario(Scenario_("crossing"));
+  TrialOptions o;
+  o.record_trajectory = true;
+  const TrialResult here = RunTrial(s, 3, o);
+  TrialResult there;
+  std::thread worker([&] { there = RunTrial(s, 3, o); });
+  worker.join();
+  EXPECT_TRUE(SameTrajectory(here, there));
+}
+
+TEST(Trial, TimeoutEndsTheTrial) {
+  const Scenario s = test::ScenarioFromYaml(R"(
+world: $WORLDS/lab.xml
+timing: {timeout_s: 3}
+agents:
+  - {name: robot, kind: robot, start: robot_north, goal: robot_south, controller: {type: go_to_goal}}
+)");
+  const TrialResult r = RunTrial(s, 1);
+  EXPECT_EQ(r.outcome, "timeout");
+  EXPECT_NEAR(r.sim_time_s, 3.0, 0.003);
+  EXPECT_EQ(r.agents[0].outcome, "not_reached");
+  EXPECT_TRUE(std::isnan(r.agents[0].time_to_goal_s));
+}
+
+TEST(Trial, StoppedTimeCountsWaiting) {
+  // The robot's goal is where it stands; a second goal is far: it turns in place first (stopped).
+  const Scenario s = test::ScenarioFromYaml(R"(
+world: $WORLDS/lab.xml
+agents:
+  - {name: robot, kind: robot, start: [6, -0.5, 0], goals: [[6, -3.5]], controller: {type: go_to_goal}}
+)");
+  const TrialResult r = RunTrial(s, 1);
+  ASSERT_EQ(r.outcome, "success");
+  EXPECT_GT(r.agents[0].stopped_time_s, 0.5);  // turning 90 deg in place
+  EXPECT_LT(r.agents[0].stopped_time_s, 5.0);
+  EXPECT_NEAR(r.agents[0].path_length_m, 3.0, 0.1);
+}
+
+TEST(TrialsCsv, HasStableColumnsAndOneRowPerTrial) {
+  const Scenario s = LoadScenario(Scenario_("crossing"));
+  const TrialResult r = RunTrial(s, 1);
+  const std::string csv = FormatTrialsCsv({"robot", "interferer"}, {{"t0", "default", r}, {"t1", "default", r}});
+  const std::string header = csv.substr(0, csv.find('\n'));
+  EXPECT_EQ(header,
+            "trial_id,scenario,variant,seed,outcome,sim_time_s,robot.outcome,robot.time_to_goal_s,"
+            "robot.path_length_m,robot.stopped_time_s,robot.collisions,robot.min_distance_interferer_m,"
+            "interferer.outcome,interferer.time_to_goal_s,interferer.path_length_m,interferer.stopped_time_s,"
+            "interferer.collisions,interferer.min_distance_robot_m,message");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 3);
+}
+
+TEST(Cli, RunWritesTrialsCsv) {
+  const std::string out = test::TempDir() + "/run";
+  const std::string cmd = std::string(HRISIM_BINARY) + " run " + Scenario_("crossing") + " --seed 5 --out " + out + " >/dev/null";
+  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  std::ifstream in(out + "/trials.csv");
+  std::string header, row;
+  std::getline(in, header);
+  std::getline(in, row);
+  EXPECT_EQ(header.rfind("trial_id,scenario,variant,seed,outcome", 0), 0u);
+  EXPECT_NE(row.find(",5,success,"), std::string::npos) << row;
+  EXPECT_FALSE(std::filesystem::exists(out + "/trials.csv.tmp"));
+}
+
+TEST(Cli, RenderWritesAPngOfTheRequestedSize) {
+  const std::string png = test::TempDir() + "/frame.png";
+  const std::string cmd = std::string(HRISIM_BINARY) + " render " + Scenario_("kitchen") + " --out " + png +
+                          " --at 3 --width 320 --height 200 --camera perspective >/dev/null";
+  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  std::vector<unsigned char> rgb;
+  unsigned w = 0, h = 0;
+  ASSERT_EQ(lodepng::decode(rgb, w, h, png, LCT_RGB, 8), 0u);
+  EXPECT_EQ(w, 320u);
+  EXPECT_EQ(h, 200u);
+  bool varied = false;
+  for (std::size_t i = 3; i < rgb.size() && !varied; ++i) varied = rgb[i] != rgb[i % 3];
+  EXPECT_TRUE(varied) << "single-colour image";
+}
+
+TEST(Cli, RenderRejectsAnUnknownCamera) {
+  const std::string cmd = std::string(HRISIM_BINARY) + " render " + Scenario_("kitchen") +
+                          " --out /tmp/x.png --camera fisheye 2>/dev/null";
+  const int status = std::system(cmd.c_str());
+  EXPECT_EQ(WEXITSTATUS(status), 2);
+}
+
+}  // namespace
+}  // namespace hrisim
