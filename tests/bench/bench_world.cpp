@@ -1,0 +1,124 @@
+// Physics floor and trial overhead (issue 2's targets): mj_step/s per world, and one trial's wall
+// time against pure mj_step for the same simulated duration (target: ≤ 1.3×).
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <string>
+#include <vector>
+
+#include <benchmark/benchmark.h>
+
+#include "experiments/trial.h"
+
+namespace hrisim {
+namespace {
+
+std::string ScenarioPath(const std::string& name) {
+  return std::string(HRISIM_SOURCE_DIR) + "/scenarios/go-to-goal/" + name + ".yaml";
+}
+
+const Scenario& Cached(const std::string& name) {
+  // One parsed scenario per name for the whole benchmark run (the world is read-only).
+  static std::map<std::string, Scenario> cache;
+  auto it = cache.find(name);
+  if (it == cache.end()) it = cache.emplace(name, LoadScenario(ScenarioPath(name))).first;
+  return it->second;
+}
+
+void BM_MjStep(benchmark::State& state, std::string name) {
+  const Scenario& s = Cached(name);
+  const mjModel* m = s.world->model();
+  mjData* d = mj_makeData(m);
+  for (auto _ : state) {
+    mj_step(m, d);
+    if (d->time > 30.0) {
+      state.PauseTiming();
+      mj_resetData(m, d);
+      state.ResumeTiming();
+    }
+  }
+  state.SetItemsProcessed(state.iterations());
+  mj_deleteData(d);
+}
+
+// Robot models alone in the lab, driving a circle: wheeled vs planar cost.
+void BM_RobotModelStep(benchmark::State& state, std::string model) {
+  static std::map<std::string, Scenario> cache;
+  if (!cache.count(model)) {
+    const std::string dir = "/tmp/hrisim-bench-" + model;
+    std::filesystem::create_directories(dir);
+    std::ofstream(dir + "/s.yaml") << "world: " << HRISIM_SOURCE_DIR << "/models/worlds/lab.xml\nagents:\n"
+                                   << "  - {name: r, kind: robot, model: " << model
+                                   << ", start: [6, -3], goal: [7, -3], controller: {type: go_to_goal}}\n";
+    cache.emplace(model, LoadScenario(dir + "/s.yaml"));
+  }
+  const Scenario& s = cache.at(model);
+  const mjModel* m = s.world->model();
+  mjData* d = mj_makeData(m);
+  for (auto _ : state) {
+    CommandBaseVelocity(s.world->agents()[0], d, 0.3, 0.2);
+    mj_step(m, d);
+  }
+  state.SetItemsProcessed(state.iterations());
+  mj_deleteData(d);
+}
+
+// The same physics inputs (servo targets, mocap poses) replayed with bare mj_step: the
+// difference to the trial's wall time is everything hrisim adds (perception, control, metrics).
+void BM_TrialVsPureStepping(benchmark::State& state, std::string name) {
+  using Clock = std::chrono::steady_clock;
+  const Scenario& s = Cached(name);
+  const mjModel* m = s.world->model();
+  std::vector<mjtNum> inputs;  // per step: ctrl then mocap_pos then mocap_quat
+  const int width = m->nu + 7 * m->nmocap;
+  {
+    Trial capture(s, 1);
+    while (!capture.finished()) {
+      capture.Step();
+      const mjData* d = capture.data();
+      inputs.insert(inputs.end(), d->ctrl, d->ctrl + m->nu);
+      inputs.insert(inputs.end(), d->mocap_pos, d->mocap_pos + 3 * m->nmocap);
+      inputs.insert(inputs.end(), d->mocap_quat, d->mocap_quat + 4 * m->nmocap);
+    }
+  }
+  const long steps = static_cast<long>(inputs.size()) / width;
+  double trial_s = 0.0, pure_s = 0.0;
+  for (auto _ : state) {
+    const auto t0 = Clock::now();
+    const TrialResult r = RunTrial(s, 1);
+    const auto t1 = Clock::now();
+    benchmark::DoNotOptimize(r.sim_time_s);
+    mjData* d = mj_makeData(m);
+    const auto t2 = Clock::now();
+    for (long i = 0; i < steps; ++i) {
+      const mjtNum* in = inputs.data() + i * width;
+      std::copy(in, in + m->nu, d->ctrl);
+      std::copy(in + m->nu, in + m->nu + 3 * m->nmocap, d->mocap_pos);
+      std::copy(in + m->nu + 3 * m->nmocap, in + width, d->mocap_quat);
+      mj_step(m, d);
+    }
+    const auto t3 = Clock::now();
+    mj_deleteData(d);
+    trial_s += std::chrono::duration<double>(t1 - t0).count();
+    pure_s += std::chrono::duration<double>(t3 - t2).count();
+  }
+  state.counters["steps"] = static_cast<double>(steps);
+  state.counters["trial_ms"] = 1e3 * trial_s / state.iterations();
+  state.counters["pure_step_ms"] = 1e3 * pure_s / state.iterations();
+  state.counters["trial_over_pure"] = trial_s / pure_s;
+}
+
+BENCHMARK_CAPTURE(BM_MjStep, crossing, "crossing");
+BENCHMARK_CAPTURE(BM_MjStep, corridor, "corridor");
+BENCHMARK_CAPTURE(BM_MjStep, curved_room, "curved-room");
+BENCHMARK_CAPTURE(BM_MjStep, kitchen, "kitchen");
+BENCHMARK_CAPTURE(BM_MjStep, lab, "lab");
+BENCHMARK_CAPTURE(BM_RobotModelStep, b21, "b21");
+BENCHMARK_CAPTURE(BM_RobotModelStep, b21_planar, "b21_planar");
+BENCHMARK_CAPTURE(BM_TrialVsPureStepping, crossing, "crossing")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_TrialVsPureStepping, kitchen, "kitchen")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_TrialVsPureStepping, lab, "lab")->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace hrisim
