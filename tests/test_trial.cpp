@@ -59,8 +59,7 @@ TEST(Trial, SameSeedGivesBitIdenticalTrajectories) {
   ASSERT_EQ(a.outcome, "success");
   EXPECT_TRUE(SameTrajectory(a, b));
   EXPECT_FALSE(SameTrajectory(a, c));  // the seed does reach the human's start jitter
-  EXPECT_EQ(FormatTrialsCsv({"robot", "human"}, {{"x", "default", a}}),
-            FormatTrialsCsv({"robot", "human"}, {{"x", "default", b}}));
+  EXPECT_EQ(FormatTrialsCsv(s, {{"x", "default", {}, a}}), FormatTrialsCsv(s, {{"x", "default", {}, b}}));
 }
 
 TEST(Trial, DeterministicAcrossThreads) {
@@ -105,7 +104,10 @@ agents:
 TEST(TrialsCsv, HasStableColumnsAndOneRowPerTrial) {
   const Scenario s = LoadScenario(Scenario_("crossing"));
   const TrialResult r = RunTrial(s, 1);
-  const std::string csv = FormatTrialsCsv({"robot", "interferer"}, {{"t0", "default", r}, {"t1", "default", r}});
+  TrialResult failed;
+  failed.outcome = "error";
+  failed.message = "boom, \"quoted\"";
+  const std::string csv = FormatTrialsCsv(s, {{"t0", "default", {}, r}, {"t1", "default", {}, failed}});
   const std::string header = csv.substr(0, csv.find('\n'));
   EXPECT_EQ(header,
             "trial_id,scenario,variant,seed,outcome,sim_time_s,robot.outcome,robot.time_to_goal_s,"
@@ -113,6 +115,10 @@ TEST(TrialsCsv, HasStableColumnsAndOneRowPerTrial) {
             "interferer.outcome,interferer.time_to_goal_s,interferer.path_length_m,interferer.stopped_time_s,"
             "interferer.collisions,interferer.min_distance_robot_m,message");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 3);
+  // An errored trial keeps every column (empty values) and its quoted message.
+  const std::string last = csv.substr(csv.rfind('\n', csv.size() - 2) + 1);
+  EXPECT_EQ(std::count(last.begin(), last.end(), ','), std::count(header.begin(), header.end(), ',') + 1) << last;
+  EXPECT_NE(last.find("\"boom, \"\"quoted\"\"\""), std::string::npos) << last;
 }
 
 TEST(Cli, RunWritesTrialsCsv) {

@@ -20,12 +20,6 @@ namespace {
 
 constexpr int kExitBadInput = 2;
 
-std::vector<std::string> AgentNames(const Scenario& s) {
-  std::vector<std::string> names;
-  for (const AgentConfig& a : s.agents) names.push_back(a.name);
-  return names;
-}
-
 void PrintSummary(const TrialResult& r) {
   fmt::print("scenario {}  seed {}  outcome {}  sim time {:.2f} s  steps {}\n", r.scenario, r.seed, r.outcome,
              r.sim_time_s, r.steps);
@@ -40,7 +34,7 @@ int Run(const std::string& file, const std::optional<uint64_t>& seed, std::strin
   if (out_dir.empty()) out_dir = "results/" + s.name;
   const TrialResult r = RunTrial(s, seed.value_or(s.seed));
   MakeDirectories(out_dir);
-  WriteFileAtomic(out_dir + "/trials.csv", FormatTrialsCsv(AgentNames(s), {{s.name + "-0", "default", r}}));
+  WriteFileAtomic(out_dir + "/trials.csv", FormatTrialsCsv(s, {{s.name + "-0", "default", {}, r}}));
   PrintSummary(r);
   fmt::print("wrote {}/trials.csv\n", out_dir);
   return r.outcome == "error" ? 1 : 0;

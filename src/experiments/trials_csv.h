@@ -1,4 +1,6 @@
-// trials.csv: one row per trial, stable column names (documented in the README).
+// trials.csv: one row per trial with stable column names (documented in the README). The
+// structured TrialResult is flattened into named columns here, in one place, so the runner,
+// merge and check never need to know which metrics exist.
 #pragma once
 
 #include <string>
@@ -8,13 +10,32 @@
 
 namespace hrisim {
 
+// One column of a trial's row: a number (NaN = not applicable, written empty) or a text.
+struct MetricValue {
+  std::string name;
+  double value = 0.0;
+  std::string text;
+  bool is_text = false;
+};
+
+// The metric columns of a trial of `scenario`, always the same names in the same order for a
+// scenario (an errored trial gets empty values), so every row of a sweep lines up.
+std::vector<MetricValue> FlattenMetrics(const Scenario& scenario, const TrialResult& result);
+
+// A trial's identity in a sweep: everything before the metrics.
 struct TrialRow {
   std::string trial_id;
   std::string variant = "default";
+  std::vector<std::pair<std::string, std::string>> parameters;  // the sweep's varying parameters
   TrialResult result;
 };
 
-// Header and rows as CSV text; per-agent columns are "<agent>.<metric>".
-std::string FormatTrialsCsv(const std::vector<std::string>& agent_names, const std::vector<TrialRow>& rows);
+std::string FormatCsvField(const std::string& s);
+std::string FormatMetricValue(const MetricValue& v);
+
+// Header line (with newline) and one line per row.
+std::string TrialsCsvHeader(const Scenario& scenario, const std::vector<std::string>& parameter_names);
+std::string TrialsCsvLine(const Scenario& scenario, const TrialRow& row);
+std::string FormatTrialsCsv(const Scenario& scenario, const std::vector<TrialRow>& rows);
 
 }  // namespace hrisim
