@@ -1,0 +1,74 @@
+// hrisim render: off-screen (OSMesa) picture of a scenario at a given simulated time, with
+// each agent's trajectory so far drawn on the floor.
+#include <algorithm>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include <fmt/core.h>
+
+#include "cli/commands.h"
+#include "common/config.h"
+#include "experiments/scenario.h"
+#include "experiments/trial.h"
+#include "render/renderer.h"
+
+namespace hrisim {
+namespace {
+
+struct RenderCommandOptions {
+  std::string file;
+  std::string out;
+  std::optional<uint64_t> seed;
+  double at_s = 0.0;
+  std::string camera = "top";
+  int width_px = 640;
+  int height_px = 480;
+};
+
+int Render(const RenderCommandOptions& o) {
+  CameraView camera;
+  if (!ParseCameraView(o.camera, &camera))
+    throw ConfigError(fmt::format("--camera: unknown view '{}'; expected top or perspective", o.camera));
+  if (o.width_px < 16 || o.height_px < 16 || o.width_px > 4096 || o.height_px > 4096)
+    throw ConfigError(fmt::format("--width/--height: {}x{} is outside 16..4096 pixels", o.width_px, o.height_px));
+  if (o.at_s < 0) throw ConfigError("--at: time must be >= 0");
+  const std::string dir = std::filesystem::path(o.out).parent_path().string();
+  if (!dir.empty() && !std::filesystem::is_directory(dir))
+    throw ConfigError(fmt::format("--out: directory '{}' does not exist", dir));
+  const Scenario s = LoadScenario(o.file);
+  TrialOptions options;
+  options.record_trajectory = true;
+  Trial trial(s, o.seed.value_or(s.seed), options);
+  trial.RunUntil(o.at_s);
+  const TrialResult r = trial.Result();
+  std::vector<Polyline2> lines(s.agents.size());
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    const bool human = s.agents[i].kind == AgentKind::kHuman;
+    const float rgba[4] = {human ? 0.1f : 0.9f, human ? 0.3f : 0.2f, human ? 0.9f : 0.1f, 1.0f};
+    std::copy(rgba, rgba + 4, lines[i].rgba);
+    for (const TrajectorySample& t : r.trajectory) lines[i].points_m.push_back(t.poses[i].position());
+  }
+  Renderer renderer(s.world->model(), o.width_px, o.height_px);
+  WritePng(o.out, renderer.Render(trial.data(), camera, lines));
+  fmt::print("wrote {} ({}x{}, t = {:.2f} s)\n", o.out, o.width_px, o.height_px, trial.time_s());
+  return 0;
+}
+
+}  // namespace
+
+CommandAction AddRenderCommand(CLI::App& app) {
+  auto o = std::make_shared<RenderCommandOptions>();
+  CLI::App* render = app.add_subcommand("render", "render a scenario off-screen (OSMesa) to a PNG");
+  render->add_option("scenario", o->file, "scenario YAML file")->required();
+  render->add_option("--out", o->out, "PNG file to write")->required();
+  render->add_option("--at", o->at_s, "simulated time to render at [s]");
+  render->add_option("--camera", o->camera, "top | perspective");
+  render->add_option("--width", o->width_px, "image width [px]");
+  render->add_option("--height", o->height_px, "image height [px]");
+  render->add_option("--seed", o->seed, "trial seed (default: the scenario's)");
+  return [o] { return Render(*o); };
+}
+
+}  // namespace hrisim
