@@ -18,7 +18,7 @@ BaseCommand GoToGoal::Compute(const Perception& p) {
   return c;
 }
 
-std::unique_ptr<RobotController> MakeGoToGoal(const ConfigNode& params, const AgentContext& context) {
+std::function<std::unique_ptr<RobotController>()> PrepareGoToGoal(const ConfigNode& params, const AgentContext& context) {
   if (context.goals.empty()) params.Fail("controller go_to_goal needs a 'goal' or 'goals'");
   params.CheckKeys({"type", "goal_tolerance_m", "align_threshold_rad", "heading_gain", "approach_gain_per_s"});
   GoToGoalConfig c;
@@ -26,7 +26,7 @@ std::unique_ptr<RobotController> MakeGoToGoal(const ConfigNode& params, const Ag
   c.align_threshold_rad = params.GetDouble("align_threshold_rad", c.align_threshold_rad);
   c.heading_gain = params.GetDouble("heading_gain", c.heading_gain);
   c.approach_gain_per_s = params.GetDouble("approach_gain_per_s", c.approach_gain_per_s);
-  return std::make_unique<GoToGoal>(c, context.goals);
+  return [c, goals = context.goals] { return std::make_unique<GoToGoal>(c, goals); };
 }
 
 }  // namespace hrisim

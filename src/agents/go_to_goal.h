@@ -2,6 +2,8 @@
 // while steering on the heading error; the real planners come behind the same interface.
 #pragma once
 
+#include <functional>
+
 #include "agents/robot_agent.h"
 
 namespace hrisim {
@@ -26,6 +28,6 @@ class GoToGoal : public RobotController {
   std::size_t next_ = 0;
 };
 
-std::unique_ptr<RobotController> MakeGoToGoal(const ConfigNode& params, const AgentContext& context);
+std::function<std::unique_ptr<RobotController>()> PrepareGoToGoal(const ConfigNode& params, const AgentContext& context);
 
 }  // namespace hrisim

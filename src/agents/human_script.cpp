@@ -39,7 +39,7 @@ Pose2 HumanScript::PoseAt(double t_s, double /*dt_s*/) {
   return {p.x(), p.y(), s.yaw_rad};
 }
 
-std::unique_ptr<HumanBehaviour> MakeHumanScript(const ConfigNode& params, const AgentContext& context) {
+std::function<std::unique_ptr<HumanBehaviour>()> PrepareHumanScript(const ConfigNode& params, const AgentContext& context) {
   params.CheckKeys({"type", "steps", "start_delay_s", "start_jitter_s"});
   HumanScriptConfig c;
   c.start_delay_s = params.GetDouble("start_delay_s", 0.0);
@@ -66,7 +66,7 @@ std::unique_ptr<HumanBehaviour> MakeHumanScript(const ConfigNode& params, const 
       c.steps.push_back(s);
     }
   }
-  return std::make_unique<HumanScript>(context.start, std::move(c));
+  return [start = context.start, c] { return std::make_unique<HumanScript>(start, c); };
 }
 
 }  // namespace hrisim

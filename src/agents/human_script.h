@@ -3,6 +3,8 @@
 // exactly where its script says, whatever the robot does.
 #pragma once
 
+#include <functional>
+
 #include "agents/human_agent.h"
 
 namespace hrisim {
@@ -41,6 +43,6 @@ class HumanScript : public HumanBehaviour {
   bool done_ = false;
 };
 
-std::unique_ptr<HumanBehaviour> MakeHumanScript(const ConfigNode& params, const AgentContext& context);
+std::function<std::unique_ptr<HumanBehaviour>()> PrepareHumanScript(const ConfigNode& params, const AgentContext& context);
 
 }  // namespace hrisim

@@ -10,19 +10,19 @@ namespace {
 
 struct RobotEntry {
   const char* name;
-  RobotControllerFactory make;
+  RobotControllerPreparer prepare;
 };
 struct HumanEntry {
   const char* name;
-  HumanBehaviourFactory make;
+  HumanBehaviourPreparer prepare;
 };
 
 constexpr RobotEntry kRobotControllers[] = {
-    {"go_to_goal", MakeGoToGoal},
+    {"go_to_goal", PrepareGoToGoal},
 };
 
 constexpr HumanEntry kHumanBehaviours[] = {
-    {"script", MakeHumanScript},
+    {"script", PrepareHumanScript},
 };
 
 template <typename Table>
@@ -36,20 +36,18 @@ template <typename Table, typename Result>
 Result Make(const Table& table, const char* what, const ConfigNode& params, const AgentContext& context) {
   const std::string type = params["type"].AsString();
   for (const auto& e : table)
-    if (type == e.name) return e.make(params, context);
+    if (type == e.name) return e.prepare(params, context);
   params["type"].Fail(fmt::format("unknown {} '{}'; known: {}", what, type, Known(table)));
 }
 
 }  // namespace
 
-std::unique_ptr<RobotController> MakeRobotController(const ConfigNode& params, const AgentContext& context) {
-  return Make<decltype(kRobotControllers), std::unique_ptr<RobotController>>(kRobotControllers, "controller", params,
-                                                                             context);
+RobotControllerMaker PrepareRobotController(const ConfigNode& params, const AgentContext& context) {
+  return Make<decltype(kRobotControllers), RobotControllerMaker>(kRobotControllers, "controller", params, context);
 }
 
-std::unique_ptr<HumanBehaviour> MakeHumanBehaviour(const ConfigNode& params, const AgentContext& context) {
-  return Make<decltype(kHumanBehaviours), std::unique_ptr<HumanBehaviour>>(kHumanBehaviours, "behaviour", params,
-                                                                           context);
+HumanBehaviourMaker PrepareHumanBehaviour(const ConfigNode& params, const AgentContext& context) {
+  return Make<decltype(kHumanBehaviours), HumanBehaviourMaker>(kHumanBehaviours, "behaviour", params, context);
 }
 
 std::vector<std::string> RobotControllerNames() {

@@ -83,6 +83,26 @@ AgentContext MakeContext(const Scenario& s, std::size_t i) {
   return c;
 }
 
+std::function<std::unique_ptr<Agent>()> PrepareAgent(const Scenario& s, std::size_t i) {
+  const AgentConfig& ac = s.agents[i];
+  const AgentHandle handle = s.world->agents()[i];
+  const AgentContext context = MakeContext(s, i);
+  const double period_s = 1.0 / ac.control_rate_hz;
+  if (ac.kind == AgentKind::kRobot) {
+    const RobotLimits limits = ac.node.Has("limits") ? ParseRobotLimits(ac.node["limits"]) : RobotLimits{};
+    RobotControllerMaker controller = PrepareRobotController(ac.node["controller"], context);
+    return [handle, limits, period_s, controller]() -> std::unique_ptr<Agent> {
+      return std::make_unique<RobotAgent>(handle, limits, period_s, controller());
+    };
+  }
+  if (handle.kind != BodyKind::kKinematic)
+    ac.node.Fail(fmt::format("human '{}' needs a kinematic (mocap) model such as 'human'", ac.name));
+  HumanBehaviourMaker behaviour = PrepareHumanBehaviour(ac.node["behaviour"], context);
+  return [handle, period_s, behaviour]() -> std::unique_ptr<Agent> {
+    return std::make_unique<HumanAgent>(handle, period_s, behaviour());
+  };
+}
+
 }  // namespace
 
 Scenario ParseScenario(const ConfigNode& root, const std::string& base_dir) {
@@ -191,7 +211,8 @@ Scenario ParseScenario(const ConfigNode& root, const std::string& base_dir) {
       }
     }
   }
-  BuildAgents(s);  // surfaces every controller/behaviour parameter error now, before anything runs
+  // Every controller/behaviour parameter error surfaces now, before anything runs.
+  for (std::size_t i = 0; i < s.agents.size(); ++i) s.agents[i].make = PrepareAgent(s, i);
   return s;
 }
 
@@ -203,21 +224,7 @@ Scenario LoadScenario(const std::string& path) {
 
 std::vector<std::unique_ptr<Agent>> BuildAgents(const Scenario& s) {
   std::vector<std::unique_ptr<Agent>> out;
-  for (std::size_t i = 0; i < s.agents.size(); ++i) {
-    const AgentConfig& ac = s.agents[i];
-    const AgentHandle& handle = s.world->agents()[i];
-    const AgentContext context = MakeContext(s, i);
-    const double period_s = 1.0 / ac.control_rate_hz;
-    if (ac.kind == AgentKind::kRobot) {
-      const RobotLimits limits = ac.node.Has("limits") ? ParseRobotLimits(ac.node["limits"]) : RobotLimits{};
-      out.push_back(std::make_unique<RobotAgent>(handle, limits, period_s,
-                                                 MakeRobotController(ac.node["controller"], context)));
-    } else {
-      if (handle.kind != BodyKind::kKinematic)
-        ac.node.Fail(fmt::format("human '{}' needs a kinematic (mocap) model such as 'human'", ac.name));
-      out.push_back(std::make_unique<HumanAgent>(handle, period_s, MakeHumanBehaviour(ac.node["behaviour"], context)));
-    }
-  }
+  for (const AgentConfig& a : s.agents) out.push_back(a.make());
   return out;
 }
 

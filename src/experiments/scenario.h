@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -31,7 +32,8 @@ struct AgentConfig {
   AgentKind kind = AgentKind::kRobot;
   std::vector<Pose2> goals;
   double control_rate_hz = 20.0;
-  ConfigNode node;  // the agent's whole map, for its factory
+  ConfigNode node;  // the agent's whole map
+  std::function<std::unique_ptr<Agent>()> make;  // prepared once at load, called per trial
 };
 
 struct Scenario {
@@ -47,7 +49,7 @@ struct Scenario {
 Scenario LoadScenario(const std::string& path);
 Scenario ParseScenario(const ConfigNode& root, const std::string& base_dir);
 
-// Fresh agents for one trial, in the world's order.
+// Fresh agents for one trial, in the world's order. Thread-safe.
 std::vector<std::unique_ptr<Agent>> BuildAgents(const Scenario& scenario);
 
 }  // namespace hrisim
