@@ -1,0 +1,83 @@
+// Cost models of the global planner (SPEC §4): how humans turn into blocked cells and social
+// cost σ per cell. Chosen by name; each plan first evaluates the model once into a CostLayer,
+// which the search then only reads.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "nav/grid.h"
+#include "nav/human_estimate.h"
+#include "nav/social_costs.h"
+
+namespace hrisim {
+
+// The per-plan cost field, sized like the grid. Plain data so the search reads it without
+// virtual calls, and so callers can keep one and reuse its storage across plans.
+struct CostLayer {
+  int width = 0;
+  int height = 0;
+  // σ depends on the direction a cell is entered from (ContextCost): `social` holds
+  // kNumDirections values per cell, indexed cell * kNumDirections + direction.
+  bool directional = false;
+  std::vector<uint8_t>
+      blocked;                // 1: a human's collision disc (safe planning); static obstacles are in the grid
+  std::vector<float> social;  // σ(ℋ, w) ∈ [0, scale], Eq. 2.2 (max over humans)
+  float scale = 1.0f;         // σ's upper bound (CostModelParams::social_scale); pictures normalise by it
+
+  float Social(int cell, int direction) const {
+    return directional ? social[cell * kNumDirections + direction] : social[cell];
+  }
+  // Over entering directions; what a picture shows for a directional layer.
+  float MaxSocial(int cell) const;
+  // Zero-cost, unblocked layer for `grid`, keeping the storage.
+  void Reset(const OccupancyGrid& grid, bool directional_layer, float social_scale = 1.0f);
+};
+
+struct CostModelParams {
+  // σ = social_scale · max_j f_j with f_j ∈ [0, 1]. The thesis' ω_δ/ω_σ = 10 (kept in
+  // PlannerConfig) was tuned to HANP's cost ranges, which it does not state ("the value of ω_δ
+  // and ω_σ depends on the ranges of the functions f_j and δ", §2.5). With δ in metres and a range
+  // of 1, a person standing on the direct line costs less to walk through than a 35 cm detour, so
+  // optimistic planning would not go around a human "if the detour is not too big" (§3.2.4.1).
+  // With 3 it passes a standing person in open space at ≈ 1.1 m centre to centre (Hall's personal
+  // zone ends at 1.2 m), and Static swerves ≈ 0.6 m in front of E1's interferer (Fig 3.18a).
+  double social_scale = 3.0;
+  // A human blocks (safe) or costs human_cell_cost (optimistic) where the robot's centre would be
+  // within human.radius_m + robot_radius_m of the human's centre.
+  double robot_radius_m = 0.26;
+  double human_cell_cost =
+      1.0;  // optimistic: f inside that disc, the maximum ("high social costs", §3.2.4.1)
+  StaticCostParams static_costs;  // ζ_Static: safety, visibility, hidden zones (Eq. 2.1)
+  PredictiveParams predictive;    // §3.2.4.2
+  ContextParams context;          // §3.3.3
+};
+
+class CostModel {
+ public:
+  virtual ~CostModel() = default;
+  virtual std::string_view name() const = 0;
+  // The neighbourhood the model is meant to be searched with: ContextCost uses the forward-
+  // restricted 16 (§3.3.3), the others the 16 of Fig 2.10a.
+  virtual Neighborhood neighborhood() const { return Neighborhood::kSixteen; }
+  // Fills *out for `humans` on `grid` (reusing its storage). Cells occupied in the grid are left
+  // at cost 0: the search never enters them.
+  virtual void Evaluate(const OccupancyGrid& grid, std::span<const HumanEstimate> humans,
+                        CostLayer* out) const = 0;
+};
+
+// Registry (cost_model.cpp holds the models and the one table listing them):
+//   none                   humans ignored (baseline)
+//   static                 HANP, safe: human collision discs blocked, σ = ζ_Static
+//   optimistic             σ = ζ_Static, collision discs allowed at human_cell_cost (§3.2.4.1)
+//   optimistic_predictive  optimistic, σ = max(predictive, hidden zones) (§3.2.4.2, Fig 3.7)
+//   context                ContextCost: σ' = ζ_Static · φ, optimistic, directional (§3.3.3)
+// Throws std::invalid_argument listing the known names if `name` is unknown.
+std::unique_ptr<CostModel> MakeCostModel(const std::string& name, const CostModelParams& params = {});
+std::vector<std::string> CostModelNames();
+
+}  // namespace hrisim

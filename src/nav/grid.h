@@ -1,0 +1,119 @@
+// The planning grid over the floor (SPEC §4, thesis §2.5): cells of size ε marked blocked where the
+// robot base cannot be, built from the world's static MJCF geometry.
+#pragma once
+
+#include <mujoco/mujoco.h>
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "common/types.h"
+
+namespace hrisim {
+
+// Integer cell coordinates; (0, 0) is the cell whose lower-left corner is the grid origin.
+struct Cell {
+  int x = 0;
+  int y = 0;
+  bool operator==(const Cell&) const = default;
+};
+
+// Row-major grid, index = y * width + x. Three layers of the same size:
+struct OccupancyGrid {
+  Vec2 origin_m = Vec2::Zero();  // world position of the lower-left corner of cell (0, 0)
+  double cell_size_m = 0.15;     // ε
+  int width = 0;                 // cells along x
+  int height = 0;                // cells along y
+  // 1 where the robot's centre may not be: within inflation_m of a base-blocking footprint.
+  std::vector<uint8_t> occupied;
+  // 1 where base-blocking geometry touches the cell (no inflation): for pictures.
+  std::vector<uint8_t> obstacle;
+  // 1 where geometry tall enough to hide the robot from a person touches the cell: hidden zones
+  // test line of sight against this layer, not against the inflated one, or walls would hide
+  // the strip of floor in front of them.
+  std::vector<uint8_t> occluding;
+
+  int num_cells() const { return width * height; }
+  int Index(Cell c) const { return c.y * width + c.x; }
+  Cell CellOf(int index) const { return {index % width, index / width}; }
+  bool Contains(Cell c) const { return c.x >= 0 && c.y >= 0 && c.x < width && c.y < height; }
+};
+
+// World → cell. Returns false (and leaves *out untouched) when p is off the map: callers must
+// say "off the map" instead of silently planning from the border cell (nav2's worldToMap).
+bool WorldToCell(const OccupancyGrid& grid, Vec2 p_m, Cell* out);
+Vec2 CellCenter(const OccupancyGrid& grid, Cell c);
+
+// True unless an `occluding` cell lies strictly between the cells of from_m and to_m (exact
+// traversal of the segment, Amanatides & Woo). Cells off the map do not occlude.
+bool LineOfSight(const OccupancyGrid& grid, Vec2 from_m, Vec2 to_m);
+
+// An empty (all free) grid covering [min_m, max_m]; for tests and synthetic worlds.
+OccupancyGrid MakeEmptyGrid(Vec2 min_m, Vec2 max_m, double cell_size_m);
+
+struct Bounds2 {
+  Vec2 min_m = Vec2::Zero();
+  Vec2 max_m = Vec2::Zero();
+};
+
+struct GridConfig {
+  double cell_size_m = 0.15;  // ε; E1 uses 15 cm (SPEC §4)
+  double inflation_m = 0.26;  // robot radius: B21 base diameter 0.52 m (SPEC §3)
+  // Geometry blocks the base when its vertical extent overlaps [min, max]: floor decals below
+  // 1 cm and lamps above 2 m do not; a table top at 0.75 m does (the B21 is ≈ 1.2 m tall).
+  double min_blocking_height_m = 0.01;
+  double max_blocking_height_m = 2.0;
+  // Base-blocking geometry whose top is at least this high hides the robot from a person
+  // (hidden zones, Fig 2.11c). A counter at 0.9 m leaves a B21's upper body visible.
+  double min_occluding_height_m = 1.0;
+  // Geoms with contype = conaffinity = 0 are visual only (markers); the robot drives through them.
+  bool include_visual_only = false;
+  // Default: the bounding box of the rasterized geometry's footprints.
+  std::optional<Bounds2> bounds;
+};
+
+// Rasterizes the static geometry analytically: geoms of bodies welded to the world (body 0 and
+// jointless, non-mocap descendants, which is how furniture is usually written), except planes
+// and height fields. Every geom becomes an exact floor footprint "convex polygon ⊕ disc":
+// box / mesh → convex hull of its projected vertices; sphere → disc; capsule → projected
+// segment ⊕ disc; upright cylinder → disc; tilted cylinder → hull of circumscribed rim
+// polygons; ellipsoid → its oriented bounding box (both conservative). A cell is occupied if
+// its centre is within inflation_m of a footprint. Measured ≈ 10× faster than downward ray
+// casting, and exact. Throws std::invalid_argument if there is nothing to bound the map.
+OccupancyGrid RasterizeStatic(const mjModel* m, const GridConfig& cfg = {});
+
+// The 16-neighbourhood of Fig 2.10a (8 neighbours + 8 knight moves), ordered counter-clockwise
+// by angle starting at +x. The angles are not uniform, but the order is: a turn from k to j is
+// ≤ 90° exactly when their circular index distance is ≤ 4. The even indices form the
+// 8-neighbourhood.
+inline constexpr int kNumDirections = 16;
+inline constexpr std::array<std::array<int, 2>, kNumDirections> kNeighborOffsets = {{
+    {1, 0},
+    {2, 1},
+    {1, 1},
+    {1, 2},
+    {0, 1},
+    {-1, 2},
+    {-1, 1},
+    {-2, 1},
+    {-1, 0},
+    {-2, -1},
+    {-1, -1},
+    {-1, -2},
+    {0, -1},
+    {1, -2},
+    {1, -1},
+    {2, -1},
+}};
+// Which of those the search may use (Fig 2.10): 8; all 16; or, except when leaving the start
+// cell, only the 9 whose turn from the incoming edge is ≤ 90° (Fig 2.10b, ContextCost §3.3.3).
+// The thesis counts "10 of 16"; the ≤ 90° rule it states admits 9 for every incoming direction
+// (straight, ±26.6°, ±45°, ±63.4°, ±90°), and we follow the rule.
+enum class Neighborhood { kEight, kSixteen, kForwardSixteen };
+inline bool IsKnightMove(int direction) { return direction % 2 == 1; }
+// Unit vector of direction k.
+Vec2 DirectionVector(int direction);
+
+}  // namespace hrisim

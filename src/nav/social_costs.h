@@ -1,0 +1,87 @@
+// Social cost functions f_j(H, w) of HANP (thesis §2.5, Fig 2.11; Sisbot et al. 2007) and of
+// this thesis' extensions (§3.2.4.2 predictive, §3.3.3 ContextCost). Each is a pure function of
+// one human and one floor point, normalised to [0, 1] (peak 1) and exactly 0 beyond its range;
+// the cost models scale them (CostModelParams::social_scale). The thesis gives no shapes or
+// widths (they come from Sisbot et al. 2007); the defaults below are ours, chosen from proxemics
+// (Hall's personal zone ends at 1.2 m) and stated next to each parameter.
+#pragma once
+
+#include "common/types.h"
+#include "nav/grid.h"
+#include "nav/human_estimate.h"
+
+namespace hrisim {
+
+// Gaussian of the distance d, shifted and rescaled so it is 1 at d = 0 and reaches exactly 0 at
+// cutoff_m (no cliff at the cutoff, and "zero far away" is exact).
+double TruncatedGaussian(double d_m, double sigma_m, double cutoff_m);
+
+// Safety (Fig 2.11a): a Gaussian of the distance to the human.
+struct SafetyParams {
+  double sigma_m = 0.6;   // at Hall's personal-zone edge (1.2 m) the cost is ≈ 0.12
+  double cutoff_m = 2.0;  // zero beyond
+};
+double SafetyCost(const HumanEstimate& h, Vec2 p_m, const SafetyParams& params = {});
+
+// Visibility (Fig 2.11b): the effort of the person to keep the robot in sight. Zero inside the
+// central field of view, rising linearly with the angle off the facing direction to 1 straight
+// behind, times a decay with distance.
+struct VisibilityParams {
+  double fov_half_angle_rad = kPi / 3.0;  // 60°: where a person follows the robot without turning
+  double sigma_m = 1.0;                   // distance decay (truncated Gaussian)
+  double cutoff_m = 2.5;                  // zero beyond
+};
+double VisibilityCost(const HumanEstimate& h, Vec2 p_m, const VisibilityParams& params = {});
+
+// Hidden zones (Fig 2.11c): points near the human that static obstacles hide from it, where a
+// robot would appear by surprise. Line of sight on the grid's `occluding` layer; the cost falls
+// linearly from 1 at the human to 0 at range_m.
+struct HiddenZoneParams {
+  double range_m = 2.5;
+};
+double HiddenZoneCost(const HumanEstimate& h, Vec2 p_m, const OccupancyGrid& grid,
+                      const HiddenZoneParams& params = {});
+
+// Predictive "space ahead" (§3.2.4.2, Fig 3.7): an anisotropic Gaussian around the human whose
+// long half lies ahead of a moving human (stretched with speed: the space it is about to walk
+// into) and behind a standing one (HANP's "higher behind than in front").
+struct PredictiveParams {
+  double sigma_m = 0.45;               // lateral, and the short half along the axis
+  double lookahead_s = 2.0;            // moving: long half σ = sigma_m + speed · lookahead_s ...
+  double max_sigma_m = 2.0;            // ... capped here (E5's 1.5 m/s walker would reach 3.5 m)
+  double standing_back_sigma_m = 0.9;  // standing: the long half behind
+  double cutoff_sigmas = 3.0;          // zero beyond this Mahalanobis distance
+};
+double PredictiveCost(const HumanEstimate& h, Vec2 p_m, const PredictiveParams& params = {});
+
+// ContextCost's incompatibility φ(H, w_i, w_{i−1}) ∈ [0, 1] (§3.3.3, Fig 3.21, SPEC §4).
+// robot_heading = unit vector w_{i−1} → w_i.
+struct ContextParams {
+  double d_low_m = 1.0;                       // d_p ≤ d_low: spatially incompatible (thesis value)
+  double d_high_m = 2.0;                      // d_p ≥ d_high: compatible (thesis value)
+  double alpha_max_rad = 80.0 * kPi / 180.0;  // α ≥ α_max: compatible (thesis value)
+};
+// d_p: distance from p to the human's projected path, the ray from its position along its velocity.
+double ProjectedPathDistance(const HumanEstimate& h, Vec2 p_m);
+// α (Eq. 3.4): angle between the robot heading and the human's inverted heading; 0 = head-on.
+double ContextAngle(const HumanEstimate& h, Vec2 robot_heading);
+// φ = s(d_p) · a(α) for a moving human, 1 for a standing one. The factors are separate so a
+// cost layer computes s once per cell and a once per direction.
+double ContextFactor(const HumanEstimate& h, Vec2 p_m, Vec2 robot_heading, const ContextParams& params = {});
+double ContextDistanceFactor(const HumanEstimate& h, Vec2 p_m, const ContextParams& params = {});         // s
+double ContextAngleFactor(const HumanEstimate& h, Vec2 robot_heading, const ContextParams& params = {});  // a
+
+// ζ_Static (Eq. 2.1): max over safety, visibility and hidden zones.
+struct StaticCostParams {
+  SafetyParams safety;
+  VisibilityParams visibility;
+  HiddenZoneParams hidden;
+};
+double StaticSocialCost(const HumanEstimate& h, Vec2 p_m, const OccupancyGrid& grid,
+                        const StaticCostParams& params = {});
+// Distance from the human beyond which StaticSocialCost is 0.
+double StaticCostRange(const StaticCostParams& params);
+// Distance from the human beyond which PredictiveCost is 0 for this human.
+double PredictiveCostRange(const HumanEstimate& h, const PredictiveParams& params);
+
+}  // namespace hrisim

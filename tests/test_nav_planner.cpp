@@ -1,0 +1,198 @@
+// Cost models and the planner on E1's crossing geometry (SPEC §2, §4; thesis §3.3.1, §3.3.3).
+#include <gtest/gtest.h>
+#include <mujoco/mujoco.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "nav/astar.h"
+#include "nav/cost_model.h"
+
+namespace hrisim {
+namespace {
+
+void ThrowMujocoError(const char* msg) { throw std::runtime_error(std::string("MuJoCo: ") + msg); }
+const bool kMujocoErrorHandlerInstalled = [] {
+  if (mju_user_error == nullptr) mju_user_error = ThrowMujocoError;
+  return true;
+}();
+
+// E1's open room: walls on x = −1 and 4.5, y = −0.5 and 5.0 (SPEC §2), 1.5 m tall.
+constexpr const char* kE1Xml = R"(<mujoco><worldbody>
+    <geom type="plane" size="4 4 0.1"/>
+    <geom type="box" pos="1.75 -0.5 0.75" size="2.8 0.05 0.75"/>
+    <geom type="box" pos="1.75 5.0 0.75" size="2.8 0.05 0.75"/>
+    <geom type="box" pos="-1 2.25 0.75" size="0.05 2.8 0.75"/>
+    <geom type="box" pos="4.5 2.25 0.75" size="0.05 2.8 0.75"/>
+  </worldbody></mujoco>)";
+
+OccupancyGrid E1Grid() {
+  const std::string path =
+      (std::filesystem::temp_directory_path() / ("hrisim_nav_e1_" + std::to_string(::getpid()) + ".xml"))
+          .string();
+  std::ofstream(path) << kE1Xml;
+  char error[1000] = "";
+  mjModel* m = mj_loadXML(path.c_str(), nullptr, error, sizeof(error));
+  std::filesystem::remove(path);
+  if (m == nullptr) throw std::runtime_error(error);
+  const OccupancyGrid grid = RasterizeStatic(m, GridConfig{});  // 15 cm, 0.26 m inflation
+  mj_deleteModel(m);
+  return grid;
+}
+
+constexpr double kCell = 0.15;
+const Vec2 kRobotStart(0.6, 2.4);
+const Vec2 kRobotGoal(3.5, 2.4);
+
+HumanEstimate Human(Vec2 p, Vec2 v) {
+  HumanEstimate h;
+  h.position_m = p;
+  h.velocity_mps = v;
+  h.yaw_rad = std::atan2(v.y(), v.x());
+  h.radius_m = 0.25;
+  return h;
+}
+// The interferer of E1 walks (1.5, 4.0) → (1.5, 0.3) at 0.2 m/s; at the conflict it is at
+// about (1.5, 3.0), 0.6 m above the robot's line.
+const HumanEstimate kInterferer = Human({1.5, 3.0}, {0.0, -0.2});
+// A head-on walker on the robot's line, coming towards it.
+const HumanEstimate kHeadOn = Human({2.4, 2.4}, {-0.2, 0.0});
+
+double MaxLateralDeviation(const PlanResult& r) {
+  double dev = 0.0;
+  for (const Vec2& p : r.path_m) dev = std::max(dev, std::abs(p.y() - kRobotStart.y()));
+  return dev;
+}
+
+PlanResult PlanE1(const std::string& model, const HumanEstimate& human, GlobalPlanner** keep = nullptr) {
+  static const OccupancyGrid grid = E1Grid();
+  static std::vector<std::unique_ptr<GlobalPlanner>> planners;
+  planners.push_back(std::make_unique<GlobalPlanner>(MakeCostModel(model)));
+  if (keep != nullptr) *keep = planners.back().get();
+  const HumanEstimate humans[] = {human};
+  return planners.back()->Plan(grid, humans, kRobotStart, kRobotGoal);
+}
+
+TEST(NavPlanner, RegistryListsTheModelsAndRejectsUnknownNames) {
+  ASSERT_TRUE(kMujocoErrorHandlerInstalled);
+  EXPECT_EQ(CostModelNames(),
+            (std::vector<std::string>{"none", "static", "optimistic", "optimistic_predictive", "context"}));
+  for (const std::string& name : CostModelNames()) EXPECT_EQ(MakeCostModel(name)->name(), name);
+  EXPECT_EQ(MakeCostModel("context")->neighborhood(), Neighborhood::kForwardSixteen);
+  EXPECT_EQ(MakeCostModel("static")->neighborhood(), Neighborhood::kSixteen);
+  try {
+    MakeCostModel("contxt");
+    FAIL() << "expected std::invalid_argument";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(
+        e.what(),
+        "unknown cost model 'contxt'; known: none, static, optimistic, optimistic_predictive, context");
+  }
+}
+
+TEST(NavPlanner, E1GridMatchesTheRoom) {
+  const OccupancyGrid grid = E1Grid();
+  EXPECT_NEAR(grid.origin_m.x(), -1.05, 1e-9);
+  EXPECT_NEAR(grid.origin_m.y(), -0.55, 1e-9);
+  EXPECT_EQ(grid.width, 38);
+  EXPECT_EQ(grid.height, 38);
+  Cell c;
+  ASSERT_TRUE(WorldToCell(grid, {-0.8, 2.4}, &c));  // centre −0.825: 0.125 m from the wall face
+  EXPECT_TRUE(grid.occupied[grid.Index(c)]);
+  ASSERT_TRUE(WorldToCell(grid, {-0.7, 2.4}, &c));  // centre −0.675: 0.275 m > 0.26 m
+  EXPECT_FALSE(grid.occupied[grid.Index(c)]);
+  ASSERT_TRUE(WorldToCell(grid, kRobotStart, &c));
+  EXPECT_FALSE(grid.occupied[grid.Index(c)]);
+}
+
+TEST(NavPlanner, CostModelsBlockOrChargeTheHumansDisc) {
+  const OccupancyGrid grid = E1Grid();
+  const HumanEstimate humans[] = {kInterferer};
+  Cell at_human, near_line;
+  ASSERT_TRUE(WorldToCell(grid, kInterferer.position_m, &at_human));
+  ASSERT_TRUE(WorldToCell(grid, {1.5, 2.4}, &near_line));
+  const int i = grid.Index(at_human), j = grid.Index(near_line);
+  CostLayer layer;
+  MakeCostModel("none")->Evaluate(grid, humans, &layer);
+  EXPECT_EQ(layer.blocked[i], 0);
+  EXPECT_EQ(layer.Social(i, 0), 0.0f);
+  MakeCostModel("static")->Evaluate(grid, humans, &layer);
+  EXPECT_EQ(layer.blocked[i], 1);
+  EXPECT_EQ(layer.blocked[j], 0) << "0.6 m away is outside the 0.51 m collision radius";
+  EXPECT_GT(layer.Social(j, 0), 0.3f);
+  MakeCostModel("optimistic")->Evaluate(grid, humans, &layer);
+  EXPECT_EQ(layer.blocked[i], 0);
+  EXPECT_EQ(layer.Social(i, 0), layer.scale) << "the maximum inside the disc";
+  EXPECT_EQ(layer.scale, static_cast<float>(CostModelParams{}.social_scale));
+  MakeCostModel("optimistic_predictive")->Evaluate(grid, humans, &layer);
+  EXPECT_EQ(layer.blocked[i], 0);
+  Cell ahead, behind;
+  ASSERT_TRUE(WorldToCell(grid, {1.5, 2.2}, &ahead));
+  ASSERT_TRUE(WorldToCell(grid, {1.5, 3.8}, &behind));
+  EXPECT_GT(layer.Social(grid.Index(ahead), 0), 2 * layer.Social(grid.Index(behind), 0));
+  MakeCostModel("context")->Evaluate(grid, humans, &layer);
+  ASSERT_TRUE(layer.directional);
+  EXPECT_EQ(layer.blocked[i], 0);
+  // Crossing at 90° is compatible (φ = 0); entering the same cell against the walker is not.
+  EXPECT_EQ(layer.Social(j, 0), 0.0f);   // heading +x
+  EXPECT_GT(layer.Social(j, 4), 0.3f);   // heading +y, head-on to a walker going −y
+  EXPECT_EQ(layer.Social(j, 12), 0.0f);  // heading −y, walking along with it
+  EXPECT_GT(layer.MaxSocial(j), 0.3f);
+}
+
+TEST(NavPlanner, E1ContextPlansTheStraightLineStaticDetours) {
+  const PlanResult context = PlanE1("context", kInterferer);
+  ASSERT_TRUE(context.found) << context.failure;
+  EXPECT_LT(MaxLateralDeviation(context), kCell);
+  EXPECT_NEAR(context.length_m, 2.9, 0.01);
+
+  const PlanResult none = PlanE1("none", kInterferer);
+  ASSERT_TRUE(none.found);
+  EXPECT_NEAR(none.length_m, 2.9, 0.01);
+
+  const PlanResult safe = PlanE1("static", kInterferer);
+  ASSERT_TRUE(safe.found) << safe.failure;
+  EXPECT_GT(MaxLateralDeviation(safe), 2 * kCell) << "Static swerves away from the interferer (Fig 3.18)";
+  EXPECT_GT(safe.length_m, 2.9 + 0.05);
+  EXPECT_GT(safe.cost, context.cost);
+}
+
+TEST(NavPlanner, E1HeadOnMakesContextDeviateWithoutZigZag) {
+  const PlanResult context = PlanE1("context", kHeadOn);
+  ASSERT_TRUE(context.found) << context.failure;
+  EXPECT_GT(MaxLateralDeviation(context), 2 * kCell) << "a walker coming head-on is incompatible";
+  // Forward restriction (Fig 2.10b): no heading change above 90° anywhere after the start.
+  for (size_t i = 2; i < context.path_m.size(); ++i) {
+    const Vec2 a = context.path_m[i - 1] - context.path_m[i - 2];
+    const Vec2 b = context.path_m[i] - context.path_m[i - 1];
+    if (a.norm() < 1e-9 || b.norm() < 1e-9) continue;
+    EXPECT_GE(a.normalized().dot(b.normalized()), -1e-9) << "turn > 90° at waypoint " << i - 1;
+  }
+  // And it never heads back towards the start along the way.
+  for (size_t i = 1; i < context.path_m.size(); ++i) {
+    EXPECT_GE(context.path_m[i].x() - context.path_m[i - 1].x(), -1e-9) << "reversal at " << i;
+  }
+  // The same walker seen as standing still is an obstacle to go around as well.
+  HumanEstimate standing = kHeadOn;
+  standing.velocity_mps = Vec2::Zero();
+  const PlanResult stand = PlanE1("context", standing);
+  ASSERT_TRUE(stand.found);
+  EXPECT_GT(MaxLateralDeviation(stand), kCell);
+}
+
+TEST(NavPlanner, SafePlanningFailsWhenTheHumanStandsOnTheGoal) {
+  const PlanResult r = PlanE1("static", Human(kRobotGoal + Vec2(0.1, 0.0), Vec2::Zero()));
+  EXPECT_FALSE(r.found);
+  EXPECT_NE(r.failure.find("collision disc"), std::string::npos) << r.failure;
+  const PlanResult optimistic = PlanE1("optimistic", Human(kRobotGoal + Vec2(0.1, 0.0), Vec2::Zero()));
+  EXPECT_TRUE(optimistic.found) << "optimistic planning goes to the goal and waits there (§3.2.4.1)";
+}
+
+}  // namespace
+}  // namespace hrisim
