@@ -109,11 +109,16 @@ TEST(TrialsCsv, HasStableColumnsAndOneRowPerTrial) {
   failed.message = "boom, \"quoted\"";
   const std::string csv = FormatTrialsCsv(s, {{"t0", "default", {}, r}, {"t1", "default", {}, failed}});
   const std::string header = csv.substr(0, csv.find('\n'));
-  EXPECT_EQ(header,
-            "trial_id,scenario,variant,seed,outcome,sim_time_s,robot.outcome,robot.time_to_goal_s,"
-            "robot.path_length_m,robot.stopped_time_s,robot.collisions,robot.min_distance_interferer_m,"
-            "interferer.outcome,interferer.time_to_goal_s,interferer.path_length_m,interferer.stopped_time_s,"
-            "interferer.collisions,interferer.min_distance_robot_m,message");
+  EXPECT_EQ(header.rfind(
+                "trial_id,scenario,variant,seed,outcome,sim_time_s,robot.outcome,robot.time_to_goal_s,"
+                "robot.path_length_m,robot.stopped_time_s,robot.collisions,robot.min_distance_interferer_m,"
+                "robot.total_rotation_rad,robot.heading_reversals,robot.alpha_mean_deg",
+                0),
+            0u)
+      << header;
+  for (const char* column : {",interferer.outcome,", ",robot.passed_first_interferer,", ",robot.reaccelerations,"})
+    EXPECT_NE(header.find(column), std::string::npos) << column;
+  EXPECT_EQ(header.substr(header.size() - 8), ",message");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 3);
   // An errored trial keeps every column (empty values) and its quoted message.
   const std::string last = csv.substr(csv.rfind('\n', csv.size() - 2) + 1);

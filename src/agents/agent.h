@@ -5,6 +5,7 @@
 
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -47,6 +48,13 @@ class Agent {
   virtual double control_period_s() const = 0;
   virtual bool has_goal() const = 0;
   virtual bool done() const = 0;  // reached its last goal / finished its script
+  // Behaviour-specific metrics (replans, plan changes, ...): the same names in every trial.
+  virtual void AppendMetrics(std::vector<std::pair<std::string, double>>* /*out*/) const {}
+  // The plan being followed, if any (renders, time series), its id and a state name.
+  virtual const std::vector<Vec2>* plan() const { return nullptr; }
+  virtual int plan_id() const { return -1; }
+  virtual const char* state() const { return ""; }
+  virtual std::optional<Vec2> destination() const { return std::nullopt; }
 };
 
 // What a factory needs to build an agent; goals and points already resolved from sites.
@@ -56,6 +64,9 @@ struct AgentContext {
   Pose2 start;
   std::vector<Pose2> goals;
   double control_rate_hz = 20.0;  // the scenario's default, overridable per agent
+  double radius_m = 0.26;         // the agent's footprint
+  double max_speed_mps = 0.2;     // robots: from their limits
+  double max_accel_mps2 = 0.5;
   // Turns a scenario point ([x, y] or a site name) into world coordinates.
   std::function<Vec2(const ConfigNode&)> resolve_point;
 };

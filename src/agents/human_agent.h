@@ -2,6 +2,8 @@
 // scripted human follows its script exactly and the robot cannot push it off (SPEC §3).
 #pragma once
 
+#include <optional>
+
 #include "agents/agent.h"
 
 namespace hrisim {
@@ -16,6 +18,10 @@ class HumanBehaviour {
   virtual Pose2 PoseAt(double t_s, double dt_s) = 0;
   virtual bool has_goal() const = 0;
   virtual bool done() const = 0;
+  virtual void AppendMetrics(std::vector<std::pair<std::string, double>>* /*out*/) const {}
+  virtual const char* state() const { return ""; }
+  // Where the behaviour ends up, when known (crossing metrics).
+  virtual std::optional<Vec2> destination() const { return std::nullopt; }
 };
 
 class HumanAgent : public Agent {
@@ -27,6 +33,11 @@ class HumanAgent : public Agent {
   double control_period_s() const override { return control_period_s_; }
   bool has_goal() const override { return behaviour_->has_goal(); }
   bool done() const override { return behaviour_->done(); }
+  void AppendMetrics(std::vector<std::pair<std::string, double>>* out) const override {
+    behaviour_->AppendMetrics(out);
+  }
+  const char* state() const override { return behaviour_->state(); }
+  std::optional<Vec2> destination() const override { return behaviour_->destination(); }
 
  private:
   AgentHandle handle_;

@@ -29,6 +29,12 @@ void HumanScript::Reset(Rng& rng) {
   done_ = false;
 }
 
+std::optional<Vec2> HumanScript::destination() const {
+  for (auto it = config_.steps.rbegin(); it != config_.steps.rend(); ++it)
+    if (it->kind == ScriptStep::Kind::kMove) return it->target_m;
+  return std::nullopt;
+}
+
 Pose2 HumanScript::PoseAt(double t_s, double /*dt_s*/) {
   while (cursor_ + 1 < segments_.size() && t_s >= segments_[cursor_].t_end_s) ++cursor_;
   const Segment& s = segments_[cursor_];

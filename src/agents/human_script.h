@@ -29,6 +29,7 @@ class HumanScript : public HumanBehaviour {
   Pose2 PoseAt(double t_s, double dt_s) override;
   bool has_goal() const override { return !config_.steps.empty(); }
   bool done() const override { return done_; }
+  std::optional<Vec2> destination() const override;
 
  private:
   struct Segment {

@@ -3,6 +3,7 @@
 #include <fmt/core.h>
 
 #include "agents/go_to_goal.h"
+#include "agents/hanp_controller.h"
 #include "agents/human_script.h"
 
 namespace hrisim {
@@ -19,6 +20,7 @@ struct HumanEntry {
 
 constexpr RobotEntry kRobotControllers[] = {
     {"go_to_goal", PrepareGoToGoal},
+    {"hanp", PrepareHanp},
 };
 
 constexpr HumanEntry kHumanBehaviours[] = {

@@ -13,6 +13,12 @@ class RobotController {
   virtual BaseCommand Compute(const Perception& perception) = 0;
   virtual bool has_goal() const = 0;
   virtual bool done() const = 0;
+  // Controller-specific metrics (replans, plan changes, ...): the same names in every trial.
+  virtual void AppendMetrics(std::vector<std::pair<std::string, double>>* /*out*/) const {}
+  // The plan being followed, if the controller plans (renders, time series).
+  virtual const std::vector<Vec2>* plan() const { return nullptr; }
+  virtual int plan_id() const { return -1; }
+  virtual const char* state() const { return ""; }
 };
 
 struct RobotLimits {
@@ -34,6 +40,12 @@ class RobotAgent : public Agent {
   double control_period_s() const override { return control_period_s_; }
   bool has_goal() const override { return controller_->has_goal(); }
   bool done() const override { return controller_->done(); }
+  void AppendMetrics(std::vector<std::pair<std::string, double>>* out) const override {
+    controller_->AppendMetrics(out);
+  }
+  const std::vector<Vec2>* plan() const override { return controller_->plan(); }
+  int plan_id() const override { return controller_->plan_id(); }
+  const char* state() const override { return controller_->state(); }
 
  private:
   AgentHandle handle_;

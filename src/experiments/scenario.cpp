@@ -86,10 +86,13 @@ AgentContext MakeContext(const Scenario& s, std::size_t i) {
 std::function<std::unique_ptr<Agent>()> PrepareAgent(const Scenario& s, std::size_t i) {
   const AgentConfig& ac = s.agents[i];
   const AgentHandle handle = s.world->agents()[i];
-  const AgentContext context = MakeContext(s, i);
+  AgentContext context = MakeContext(s, i);
+  context.radius_m = handle.radius_m;
   const double period_s = 1.0 / ac.control_rate_hz;
   if (ac.kind == AgentKind::kRobot) {
     const RobotLimits limits = ac.node.Has("limits") ? ParseRobotLimits(ac.node["limits"]) : RobotLimits{};
+    context.max_speed_mps = limits.max_speed_mps;
+    context.max_accel_mps2 = limits.max_accel_mps2;
     RobotControllerMaker controller = PrepareRobotController(ac.node["controller"], context);
     return [handle, limits, period_s, controller]() -> std::unique_ptr<Agent> {
       return std::make_unique<RobotAgent>(handle, limits, period_s, controller());

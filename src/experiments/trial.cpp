@@ -9,12 +9,36 @@
 
 namespace hrisim {
 
+namespace {
+
+MotionMetrics MakeMotionMetrics(const Scenario& s, const std::vector<std::unique_ptr<Agent>>& agents) {
+  MotionMetricsConfig c;
+  c.stop_speed_mps = s.timing.stop_speed_mps;
+  std::vector<Vec2> starts, goals;
+  const Vec2 none(std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN());
+  for (std::size_t i = 0; i < agents.size(); ++i) {
+    starts.push_back(s.world->config().agents[i].start.position());
+    if (!s.agents[i].goals.empty()) goals.push_back(s.agents[i].goals.back().position());
+    else goals.push_back(agents[i]->destination().value_or(none));
+  }
+  return MotionMetrics(c, starts, goals);
+}
+
+}  // namespace
+
 Trial::Trial(const Scenario& scenario, uint64_t seed, TrialOptions options)
-    : scenario_(scenario), m_(scenario.world->model()), seed_(seed), options_(options), rng_(seed) {
+    : scenario_(scenario),
+      m_(scenario.world->model()),
+      seed_(seed),
+      options_(options),
+      rng_(seed),
+      agents_(BuildAgents(scenario)),
+      motion_(MakeMotionMetrics(scenario, agents_)) {
   InstallMujocoHandlers();
   d_ = mj_makeData(m_);
   mj_resetData(m_, d_);
-  agents_ = BuildAgents(scenario);
+  motion_every_steps_ = std::max(1L, std::lround(motion_.period_s() / m_->opt.timestep));
+  motion_sample_.resize(agents_.size());
   const std::size_t n = agents_.size();
   const auto& handles = scenario.world->agents();
   perception_.agents.resize(n);
@@ -43,7 +67,17 @@ Trial::Trial(const Scenario& scenario, uint64_t seed, TrialOptions options)
     progress_anchor_[i] = poses_[i].position();
   }
   UpdateMetrics();
+  SampleMotion();
   if (options_.record_trajectory) Record();
+}
+
+void Trial::SampleMotion() {
+  for (std::size_t i = 0; i < agents_.size(); ++i) {
+    motion_sample_[i].pose = poses_[i];
+    motion_sample_[i].is_human = scenario_.agents[i].kind == AgentKind::kHuman;
+    motion_sample_[i].goal_open = agents_[i]->has_goal() && !agents_[i]->done();
+  }
+  motion_.Sample(d_->time, motion_sample_);
 }
 
 Trial::~Trial() {
@@ -86,6 +120,7 @@ bool Trial::Step() {
   }
   UpdateMetrics();
   CountContacts();
+  if (steps_ % motion_every_steps_ == 0) SampleMotion();
   if (options_.record_trajectory && d_->time + 1e-9 >= next_record_s_) Record();
   CheckEnd();
   return !finished();
@@ -144,6 +179,10 @@ void Trial::Record() {
   s.t_s = d_->time;
   s.poses = poses_;
   for (const Vec2& v : velocities_) s.speeds_mps.push_back(v.norm());
+  for (const auto& a : agents_) {
+    s.plan_ids.push_back(a->plan_id());
+    s.states.push_back(a->state());
+  }
   trajectory_.push_back(std::move(s));
   next_record_s_ += scenario_.timing.record_period_s;
 }
@@ -186,8 +225,13 @@ TrialResult Trial::Result() const {
   r.sim_time_s = d_->time;
   r.steps = steps_;
   r.agents = results_;
+  const std::vector<MotionSummary> motion = motion_.Summaries();
   for (std::size_t i = 0; i < r.agents.size(); ++i) {
     AgentResult& a = r.agents[i];
+    a.motion = motion[i];
+    agents_[i]->AppendMetrics(&a.extra);
+    const std::vector<Vec2>* plan = agents_[i]->plan();
+    r.final_plans.push_back(plan ? *plan : std::vector<Vec2>{});
     if (!agents_[i]->has_goal()) a.outcome = "no_goal";
     else a.outcome = agents_[i]->done() ? "reached" : "not_reached";
   }

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "experiments/motion_metrics.h"
 #include "experiments/scenario.h"
 
 namespace hrisim {
@@ -21,12 +22,16 @@ struct AgentResult {
   double stopped_time_s = 0.0;   // speed below v_stop while its goal is still open
   int collisions = 0;            // contact onsets with other agents or static obstacles
   std::vector<double> min_distance_m;  // centre to centre, per agent in world order (NaN for self)
+  MotionSummary motion;
+  std::vector<std::pair<std::string, double>> extra;  // the controller's or behaviour's own metrics
 };
 
 struct TrajectorySample {
   double t_s = 0.0;
   std::vector<Pose2> poses;
   std::vector<double> speeds_mps;
+  std::vector<int> plan_ids;            // -1 for agents without a plan
+  std::vector<const char*> states;      // the agents' execution states (static strings)
 };
 
 struct TrialResult {
@@ -38,6 +43,7 @@ struct TrialResult {
   long steps = 0;
   std::vector<AgentResult> agents;
   std::vector<TrajectorySample> trajectory;  // when TrialOptions::record_trajectory
+  std::vector<std::vector<Vec2>> final_plans;  // per agent, the plan it followed last (may be empty)
 };
 
 struct TrialOptions {
@@ -58,10 +64,16 @@ class Trial {
   bool finished() const { return !outcome_.empty(); }
   double time_s() const;
   const mjData* data() const { return d_; }
+  // What the agents perceive now: every agent's pose, velocity and radius (ground truth).
+  const Perception& perception() {
+    Perceive();
+    return perception_;
+  }
   TrialResult Result() const;
 
  private:
   void Perceive();
+  void SampleMotion();
   void Record();
   void UpdateMetrics();
   void CountContacts();
@@ -84,6 +96,9 @@ class Trial {
   std::vector<uint8_t> in_contact_;  // (n+1)^2 pairs, slot n = static geometry
   std::vector<uint8_t> touching_;
   std::vector<TrajectorySample> trajectory_;
+  MotionMetrics motion_;
+  std::vector<AgentMotion> motion_sample_;
+  long motion_every_steps_ = 1;
   double next_record_s_ = 0.0;
   long steps_ = 0;
   std::string outcome_;

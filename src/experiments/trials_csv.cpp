@@ -19,19 +19,42 @@ std::vector<MetricValue> FlattenMetrics(const Scenario& s, const TrialResult& r)
   std::vector<MetricValue> out;
   out.push_back(Num("sim_time_s", r.sim_time_s));
   const std::size_t n = s.agents.size();
+  // The names of the controllers' own metrics come from fresh agents, so that a trial that
+  // errored before producing any result still gets every column.
+  std::vector<std::vector<std::pair<std::string, double>>> extra_names(n);
+  if (r.agents.size() != n) {
+    const auto fresh = BuildAgents(s);
+    for (std::size_t i = 0; i < n; ++i) fresh[i]->AppendMetrics(&extra_names[i]);
+  }
   for (std::size_t i = 0; i < n; ++i) {
     const std::string& name = s.agents[i].name;
     const bool have = i < r.agents.size();
     const AgentResult a = have ? r.agents[i] : AgentResult{};
+    const MotionSummary& m = a.motion;
+    auto num = [&](const std::string& metric, double v) { out.push_back(Num(name + "." + metric, have ? v : kNaN)); };
     out.push_back(Text(name + ".outcome", have ? a.outcome : ""));
-    out.push_back(Num(name + ".time_to_goal_s", have ? a.time_to_goal_s : kNaN));
-    out.push_back(Num(name + ".path_length_m", have ? a.path_length_m : kNaN));
-    out.push_back(Num(name + ".stopped_time_s", have ? a.stopped_time_s : kNaN));
-    out.push_back(Num(name + ".collisions", have ? a.collisions : kNaN));
+    num("time_to_goal_s", a.time_to_goal_s);
+    num("path_length_m", a.path_length_m);
+    num("stopped_time_s", a.stopped_time_s);
+    num("collisions", a.collisions);
     for (std::size_t j = 0; j < n; ++j)
-      if (j != i)
-        out.push_back(Num(fmt::format("{}.min_distance_{}_m", name, s.agents[j].name),
-                          have ? a.min_distance_m[j] : kNaN));
+      if (j != i) num(fmt::format("min_distance_{}_m", s.agents[j].name), have ? a.min_distance_m[j] : kNaN);
+    num("total_rotation_rad", m.total_rotation_rad);
+    num("heading_reversals", m.heading_reversals);
+    num("alpha_mean_deg", m.alpha_mean_deg);
+    num("alpha_min_deg", m.alpha_min_deg);
+    num("alpha_max_deg", m.alpha_max_deg);
+    num("max_lateral_deviation_m", m.max_lateral_deviation_m);
+    num("time_intimate_s", m.time_intimate_s);
+    num("time_personal_s", m.time_personal_s);
+    num("time_social_s", m.time_social_s);
+    num("brake_phases", m.brake_phases);
+    num("wait_phases", m.wait_phases);
+    num("restart_phases", m.restart_phases);
+    num("reaccelerations", m.reaccelerations);
+    for (std::size_t j = 0; j < n; ++j)
+      if (j != i) num(fmt::format("passed_first_{}", s.agents[j].name), have ? m.passed_first[j] : kNaN);
+    for (const auto& [metric, value] : have ? a.extra : extra_names[i]) num(metric, value);
   }
   return out;
 }

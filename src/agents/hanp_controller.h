@@ -1,0 +1,68 @@
+// The thesis' navigation stack as a robot controller: perception → human tracking → HANP
+// global planner (cost model by name) → dynamic plan execution (Fig 3.9) → velocity adaptation
+// (mode by name) → waypoint follower. Goals are visited in order.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <vector>
+
+#include "agents/robot_agent.h"
+#include "nav/human_tracker.h"
+#include "nav/plan_execution.h"
+
+namespace hrisim {
+
+struct HanpConfig {
+  ExecutionConfig execution;
+  double perception_noise_m = 0.0;  // sd of Gaussian noise on observed positions (SPEC §6)
+  double speed_jitter = 0.0;        // per-trial max speed factor uniform in [1 - j, 1 + j] (SPEC §6)
+  double robot_radius_m = 0.26;
+  double max_speed_mps = 0.2;       // from the agent's limits
+  double max_accel_mps2 = 0.5;
+  HumanTrackerConfig tracker;
+};
+
+// Builds what one trial's controller needs; shared read-only parts are captured once.
+struct HanpShared {
+  HanpConfig config;
+  std::shared_ptr<const OccupancyGrid> grid;
+  std::function<std::unique_ptr<CostModel>()> make_optimistic;
+  std::function<std::unique_ptr<CostModel>()> make_safe;
+  PlannerConfig planner;
+  VelocityModeMaker make_velocity;
+};
+
+class HanpController : public RobotController {
+ public:
+  HanpController(std::shared_ptr<const HanpShared> shared, int self, std::vector<Pose2> goals);
+  void Reset(Rng& rng) override;
+  BaseCommand Compute(const Perception& perception) override;
+  bool has_goal() const override { return !goals_.empty(); }
+  bool done() const override { return next_goal_ >= goals_.size(); }
+  void AppendMetrics(std::vector<std::pair<std::string, double>>* out) const override;
+  const std::vector<Vec2>* plan() const override { return &executor_.path(); }
+  int plan_id() const override { return plan_id_offset_ + executor_.plan_id(); }
+  const char* state() const override { return ExecutionStateName(executor_.state()); }
+  const PlanExecutor& executor() const { return executor_; }
+
+ private:
+  std::shared_ptr<const HanpShared> shared_;
+  int self_;
+  std::vector<Pose2> goals_;
+  std::size_t next_goal_ = 0;
+  PlanExecutor executor_;
+  Rng rng_{0};
+  std::vector<HumanTracker> trackers_;
+  std::vector<HumanEstimate> others_;
+  double max_speed_mps_ = 0.0;
+  double last_v_mps_ = 0.0;
+  double last_t_s_ = -1.0;
+  ExecutionStats total_;  // over finished goals
+  int plan_id_offset_ = 0;
+  bool failed_ = false;
+};
+
+std::function<std::unique_ptr<RobotController>()> PrepareHanp(const ConfigNode& params, const AgentContext& context);
+
+}  // namespace hrisim

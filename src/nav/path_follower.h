@@ -1,0 +1,52 @@
+// Waypoint follower (SPEC §5, thesis §3.2.4): turn towards the next waypoint, then drive
+// forward; no sideways or backward motion. A PD law on the heading error steers while driving.
+#pragma once
+
+#include <vector>
+
+#include "common/types.h"
+
+namespace hrisim {
+
+struct PathFollowerConfig {
+  double waypoint_tolerance_m = 0.05;  // SPEC §5
+  // The "next waypoint" is the point this far ahead along the path from the robot's projection
+  // (grid paths have a waypoint every cell; aiming at each cell centre makes a 15-cm zig-zag).
+  double lookahead_m = 0.3;
+  double turn_in_place_rad = 0.5;  // heading error above which the robot stops and turns
+  double heading_kp = 2.5;         // [1/s]
+  double heading_kd = 0.2;         // [s·(1/s)]: damps the turn-rate servo's lag
+  double approach_gain_per_s = 1.0;  // v ≤ gain · remaining distance, to stop at the goal
+};
+
+struct FollowCommand {
+  double v_mps = 0.0;
+  double omega_radps = 0.0;
+  bool goal_reached = false;
+};
+
+class PathFollower {
+ public:
+  explicit PathFollower(PathFollowerConfig config = {}) : config_(config) {}
+  // A new path restarts the progress along it (replanning).
+  void SetPath(std::vector<Vec2> path_m);
+  void Clear() { path_.clear(); }
+  bool has_path() const { return path_.size() >= 2; }
+  const std::vector<Vec2>& path() const { return path_; }
+  // Arc length already covered on the current path.
+  double progress_m() const { return progress_s_m_; }
+  // speed_limit_mps comes from velocity adaptation; dt_s is the control period.
+  FollowCommand Compute(const Pose2& pose, double speed_limit_mps, double dt_s);
+  // The path ahead of the robot: its projection onto the path, then the rest.
+  std::vector<Vec2> Remaining(const Pose2& pose) const;
+
+ private:
+  PathFollowerConfig config_;
+  std::vector<Vec2> path_;
+  std::size_t segment_ = 0;
+  double progress_s_m_ = 0.0;
+  double last_error_rad_ = 0.0;
+  bool have_last_error_ = false;
+};
+
+}  // namespace hrisim

@@ -1,0 +1,61 @@
+// Velocity adaptation of the local planner (SPEC §5, thesis §3.3.1, §3.4, §3.4.1): the robot
+// stays on its path and only chooses how fast to move along it. Modes are chosen by name:
+//   none            always the maximum speed
+//   projection      E1: project robot (along its path) and humans (linearly) 5 s ahead, take the
+//                   highest speed that predicts no collision
+//   stop_in_front   E5 Static: full speed, except no forward motion while a human is within 1 m in
+//                   front (centre to centre)
+//   keep_distance   E5 ContextCost: keep the predicted robot–human distance ≥ 1.3 m, with growing
+//                   uncertainty on the human's prediction and a full-speed projection before
+//                   restarting: brake → wait → restart, never re-accelerating while braking or
+//                   waiting (Fig 3.26)
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "common/config.h"
+#include "common/types.h"
+#include "nav/human_estimate.h"
+
+namespace hrisim {
+
+struct VelocityInput {
+  Pose2 pose;
+  double speed_mps = 0.0;      // current forward speed
+  double command_mps = 0.0;    // the speed limit this mode returned last time
+  double max_speed_mps = 0.2;
+  double max_accel_mps2 = 0.5;
+  double robot_radius_m = 0.26;
+  const std::vector<Vec2>* remaining_m = nullptr;  // path ahead, starting at the robot
+  std::span<const HumanEstimate> humans;           // every other agent
+};
+
+// Velocity-profile phase (Fig 3.26), reported for the brake/wait/restart metrics.
+enum class VelocityPhase { kCruise, kBrake, kWait, kRestart };
+const char* VelocityPhaseName(VelocityPhase phase);
+
+class VelocityMode {
+ public:
+  virtual ~VelocityMode() = default;
+  virtual void Reset() {}
+  // The speed limit along the path for the next control period [m/s], in [0, max_speed_mps].
+  virtual double SpeedLimit(const VelocityInput& in) = 0;
+  virtual VelocityPhase phase() const { return VelocityPhase::kCruise; }
+};
+
+// Robot position after t_s moving along `path` from its start, starting at v0 and changing speed
+// towards v_target at most by accel (a constant-acceleration profile; stops at the path's end).
+Vec2 ProjectAlongPath(const std::vector<Vec2>& path_m, double v0_mps, double v_target_mps, double accel_mps2,
+                      double t_s);
+
+// Parses `{type: NAME, ...parameters}`; unknown names fail listing the known ones. The returned
+// function makes a fresh mode per trial (modes keep phase state).
+using VelocityModeMaker = std::function<std::unique_ptr<VelocityMode>()>;
+VelocityModeMaker PrepareVelocityMode(const ConfigNode& params);
+std::vector<std::string> VelocityModeNames();
+
+}  // namespace hrisim
