@@ -53,6 +53,11 @@ add_dependencies(hrisim_tests hrisim)
 include(GoogleTest)
 gtest_discover_tests(hrisim_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
+# A private single-node Slurm runs a 4-shard job array and its merge (skipped, exit 77, when
+# Slurm is not installed and CI is not set).
+add_test(NAME slurm_job_array COMMAND bash ${CMAKE_SOURCE_DIR}/tests/test_slurm.sh $<TARGET_FILE:hrisim>)
+set_tests_properties(slurm_job_array PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180 RUN_SERIAL TRUE)
+
 find_package(benchmark REQUIRED)
 file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/bench/*.cpp)
 add_executable(hrisim_bench ${BENCH_SOURCES})

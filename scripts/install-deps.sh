@@ -8,6 +8,7 @@ packages=(
   libmujoco-dev libqhull-dev          # MuJoCo 2.2.2; its CMake config needs qhull
   libeigen3-dev libyaml-cpp-dev libfmt-dev libosmesa6-dev libcli11-dev liblodepng-dev
   libgtest-dev libbenchmark-dev
+  slurm-wlm munge                     # the Slurm job-array test starts a private single-node Slurm
   python3 python3-matplotlib python3-numpy  # plot scripts (run with /usr/bin/python3)
 )
 

@@ -50,6 +50,8 @@ class Agent {
   virtual bool done() const = 0;  // reached its last goal / finished its script
   // Behaviour-specific metrics (replans, plan changes, ...): the same names in every trial.
   virtual void AppendMetrics(std::vector<std::pair<std::string, double>>* /*out*/) const {}
+  // Text metrics (a task's sequence of locations, its class): the same names in every trial.
+  virtual void AppendTextMetrics(std::vector<std::pair<std::string, std::string>>* /*out*/) const {}
   // The plan being followed, if any (renders, time series), its id and a state name.
   virtual const std::vector<Vec2>* plan() const { return nullptr; }
   virtual int plan_id() const { return -1; }

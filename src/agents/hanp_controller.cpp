@@ -96,10 +96,12 @@ std::function<std::unique_ptr<CostModel>()> PrepareCostModel(const ConfigNode& n
   if (n.IsScalar()) {
     name = n.AsString();
   } else {
-    n.CheckKeys({"type", "social_scale", "human_cell_cost"});
+    n.CheckKeys({"type", "social_scale", "human_cell_cost", "predictive_lookahead_s", "predictive_sigma_m"});
     name = n["type"].AsString();
     params.social_scale = n.GetDouble("social_scale", params.social_scale);
     params.human_cell_cost = n.GetDouble("human_cell_cost", params.human_cell_cost);
+    params.predictive.lookahead_s = n.GetDouble("predictive_lookahead_s", params.predictive.lookahead_s);
+    params.predictive.sigma_m = n.GetDouble("predictive_sigma_m", params.predictive.sigma_m);
   }
   try {
     MakeCostModel(name, params);  // fails now, at load, for an unknown name
@@ -111,13 +113,12 @@ std::function<std::unique_ptr<CostModel>()> PrepareCostModel(const ConfigNode& n
 
 }  // namespace
 
-std::function<std::unique_ptr<RobotController>()> PrepareHanp(const ConfigNode& params, const AgentContext& context) {
+std::shared_ptr<const HanpShared> PrepareHanpShared(const ConfigNode& params, const AgentContext& context) {
   params.CheckKeys({"type", "cost_model", "safe_cost_model", "cell_size_m", "replan_rate_hz", "latency_s",
                     "latency_jitter_s", "wait_timeout_s", "safe_hold_s", "fail_timeout_s", "wait_on_potential_conflict",
                     "occupancy_length_m", "conflict_horizon_s", "velocity_mode", "perception_noise_m", "speed_jitter",
                     "waypoint_tolerance_m", "lookahead_m", "turn_in_place_deg", "heading_kp", "tracker_window_s",
                     "plan_change_m"});
-  if (context.goals.empty()) params.Fail("controller hanp needs a 'goal' or 'goals'");
   auto shared = std::make_shared<HanpShared>();
   HanpConfig& c = shared->config;
   ExecutionConfig& e = c.execution;
@@ -153,6 +154,15 @@ std::function<std::unique_ptr<RobotController>()> PrepareHanp(const ConfigNode& 
   if (grid.cell_size_m < 0.01 || grid.cell_size_m > 1.0) params["cell_size_m"].Fail("cell_size_m must be in [0.01, 1]");
   grid.inflation_m = context.radius_m;
   shared->grid = std::make_shared<const OccupancyGrid>(RasterizeStatic(context.world->model(), grid));
+  shared->make_optimistic = PrepareCostModel(params.Has("cost_model") ? params["cost_model"] : ConfigNode{YAML::Node("optimistic"), params.file, params.path + ".cost_model"}, context.radius_m);
+  shared->make_safe = PrepareCostModel(params.Has("safe_cost_model") ? params["safe_cost_model"] : ConfigNode{YAML::Node("static"), params.file, params.path + ".safe_cost_model"}, context.radius_m);
+  shared->make_velocity = PrepareVelocityMode(params.Has("velocity_mode") ? params["velocity_mode"] : ParseYamlString("{type: projection}", *params.file));
+  return shared;
+}
+
+std::function<std::unique_ptr<RobotController>()> PrepareHanp(const ConfigNode& params, const AgentContext& context) {
+  if (context.goals.empty()) params.Fail("controller hanp needs a 'goal' or 'goals'");
+  std::shared_ptr<const HanpShared> shared = PrepareHanpShared(params, context);
   // Goals on occupied cells can never be reached: say so now, not after a timeout.
   for (std::size_t k = 0; k < context.goals.size(); ++k) {
     Cell cell;
@@ -160,12 +170,9 @@ std::function<std::unique_ptr<RobotController>()> PrepareHanp(const ConfigNode& 
     if (!WorldToCell(*shared->grid, g, &cell) || shared->grid->occupied[shared->grid->Index(cell)])
       params.Fail(fmt::format("goal {} ({:.2f}, {:.2f}) is off the map or inside an inflated obstacle", k, g.x(), g.y()));
   }
-  shared->make_optimistic = PrepareCostModel(params.Has("cost_model") ? params["cost_model"] : ConfigNode{YAML::Node("optimistic"), params.file, params.path + ".cost_model"}, context.radius_m);
-  shared->make_safe = PrepareCostModel(params.Has("safe_cost_model") ? params["safe_cost_model"] : ConfigNode{YAML::Node("static"), params.file, params.path + ".safe_cost_model"}, context.radius_m);
-  shared->make_velocity = PrepareVelocityMode(params.Has("velocity_mode") ? params["velocity_mode"] : ParseYamlString("{type: projection}", *params.file));
   const int self = context.index;
   std::vector<Pose2> goals = context.goals;
-  return [shared = std::shared_ptr<const HanpShared>(shared), self, goals] {
+  return [shared, self, goals] {
     return std::make_unique<HanpController>(shared, self, goals);
   };
 }

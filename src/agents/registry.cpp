@@ -5,6 +5,8 @@
 #include "agents/go_to_goal.h"
 #include "agents/hanp_controller.h"
 #include "agents/human_script.h"
+#include "agents/task_robot.h"
+#include "agents/walking_human.h"
 
 namespace hrisim {
 namespace {
@@ -21,10 +23,12 @@ struct HumanEntry {
 constexpr RobotEntry kRobotControllers[] = {
     {"go_to_goal", PrepareGoToGoal},
     {"hanp", PrepareHanp},
+    {"task", PrepareTaskRobot},
 };
 
 constexpr HumanEntry kHumanBehaviours[] = {
     {"script", PrepareHumanScript},
+    {"walking", PrepareWalkingHuman},
 };
 
 template <typename Table>

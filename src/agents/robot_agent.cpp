@@ -39,10 +39,11 @@ void RobotAgent::Control(const Perception& perception) {
   target_.omega_radps = std::clamp(c.omega_radps, -limits_.max_turn_rate_radps, limits_.max_turn_rate_radps);
 }
 
-void RobotAgent::Actuate(mjData* d, double /*t_s*/, double dt_s) {
+void RobotAgent::Actuate(mjData* d, double t_s, double dt_s) {
   current_.v_mps = Toward(current_.v_mps, target_.v_mps, limits_.max_accel_mps2 * dt_s);
   current_.omega_radps = Toward(current_.omega_radps, target_.omega_radps, limits_.max_turn_accel_radps2 * dt_s);
   CommandBaseVelocity(handle_, d, current_.v_mps, current_.omega_radps);
+  controller_->Actuate(d, t_s, dt_s);
 }
 
 }  // namespace hrisim

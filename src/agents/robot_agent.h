@@ -11,10 +11,14 @@ class RobotController {
   virtual ~RobotController() = default;
   virtual void Reset(Rng& /*rng*/) {}
   virtual BaseCommand Compute(const Perception& perception) = 0;
+  // Before each physics step, after the base command is written: controllers that move things
+  // in the world (grippers holding items, src/tasks/grippers.h) write them here.
+  virtual void Actuate(mjData* /*d*/, double /*t_s*/, double /*dt_s*/) {}
   virtual bool has_goal() const = 0;
   virtual bool done() const = 0;
   // Controller-specific metrics (replans, plan changes, ...): the same names in every trial.
   virtual void AppendMetrics(std::vector<std::pair<std::string, double>>* /*out*/) const {}
+  virtual void AppendTextMetrics(std::vector<std::pair<std::string, std::string>>* /*out*/) const {}
   // The plan being followed, if the controller plans (renders, time series).
   virtual const std::vector<Vec2>* plan() const { return nullptr; }
   virtual int plan_id() const { return -1; }
@@ -42,6 +46,9 @@ class RobotAgent : public Agent {
   bool done() const override { return controller_->done(); }
   void AppendMetrics(std::vector<std::pair<std::string, double>>* out) const override {
     controller_->AppendMetrics(out);
+  }
+  void AppendTextMetrics(std::vector<std::pair<std::string, std::string>>* out) const override {
+    controller_->AppendTextMetrics(out);
   }
   const std::vector<Vec2>* plan() const override { return controller_->plan(); }
   int plan_id() const override { return controller_->plan_id(); }

@@ -1,53 +1,214 @@
-// hrisim run: one trial of a scenario → DIR/trials.csv and a summary on stdout.
+// hrisim run: every trial of a scenario or sweep (variants × sweep points × repetitions), or one
+// shard of them, on worker threads → DIR/trials.csv, summary.csv, manifest.yaml, and on
+// request timeseries/ and renders/.
+#include <signal.h>
+#include <stdlib.h>
+
+#include <algorithm>
+#include <atomic>
+#include <condition_variable>
+#include <deque>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
+#include <thread>
+#include <vector>
 
 #include <fmt/core.h>
 
 #include "cli/commands.h"
+#include "common/config.h"
 #include "common/io.h"
-#include "experiments/scenario.h"
-#include "experiments/trial.h"
-#include "experiments/trials_csv.h"
+#include "experiments/runner.h"
+#include "experiments/sweep.h"
+#include "render/renderer.h"
 
 namespace hrisim {
 namespace {
 
-struct RunOptions {
+constexpr int kExitInterrupted = 130;  // the shell's convention for SIGINT
+
+struct RunCommandOptions {
   std::string file;
+  std::vector<std::string> sets;
+  std::optional<int> trials;
   std::optional<uint64_t> seed;
+  std::optional<int> jobs;
   std::string out_dir;
+  std::string shard = "0/1";
+  bool resume = false;
+  bool timeseries = false;
+  bool render = false;
+  bool quiet = false;
 };
 
-void PrintSummary(const TrialResult& r) {
-  fmt::print("scenario {}  seed {}  outcome {}  sim time {:.2f} s  steps {}\n", r.scenario, r.seed, r.outcome,
-             r.sim_time_s, r.steps);
-  for (const AgentResult& a : r.agents)
-    fmt::print("  {:<12} {:<11} time to goal {:>7.2f} s  path {:>6.2f} m  stopped {:>6.2f} s  collisions {}\n", a.name,
-               a.outcome, a.time_to_goal_s, a.path_length_m, a.stopped_time_s, a.collisions);
-  if (!r.message.empty()) fmt::print("  message: {}\n", r.message);
+// A signal handler can only reach static storage: the one flag hrisim keeps outside main.
+std::atomic<bool> g_interrupted{false};
+void OnInterrupt(int) { g_interrupted.store(true); }
+
+void InstallInterruptHandlers() {
+  struct sigaction sa{};
+  sa.sa_handler = OnInterrupt;
+  sa.sa_flags = SA_RESETHAND;  // a second Ctrl-C ends the process at once
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);  // Slurm's scancel and time limits send SIGTERM first
 }
 
-int Run(const RunOptions& o) {
-  const Scenario s = LoadScenario(o.file);
-  const std::string out_dir = o.out_dir.empty() ? "results/" + s.name : o.out_dir;
-  const TrialResult r = RunTrial(s, o.seed.value_or(s.seed));
-  MakeDirectories(out_dir);
-  WriteFileAtomic(out_dir + "/trials.csv", FormatTrialsCsv(s, {{s.name + "-0", "default", {}, r}}));
-  PrintSummary(r);
-  fmt::print("wrote {}/trials.csv\n", out_dir);
-  return r.outcome == "error" ? 1 : 0;
+// PNG encoding costs more than rendering a frame here, so the workers hand their images to one
+// encoder thread. The queue is bounded: a slow disk slows the workers instead of filling memory.
+class PngEncoder {
+ public:
+  explicit PngEncoder(std::size_t max_queued) : max_queued_(max_queued), thread_([this] { Loop(); }) {}
+  ~PngEncoder() { Finish(); }
+  PngEncoder(const PngEncoder&) = delete;
+  PngEncoder& operator=(const PngEncoder&) = delete;
+
+  void Write(std::string path, Image image) {
+    std::unique_lock<std::mutex> lock(mu_);
+    space_.wait(lock, [&] { return queue_.size() < max_queued_; });
+    queue_.emplace_back(std::move(path), std::move(image));
+    ready_.notify_one();
+  }
+
+  // Writes what is queued and stops; returns the number of files that could not be written.
+  std::size_t Finish() {
+    {
+      std::lock_guard<std::mutex> lock(mu_);
+      closing_ = true;
+      ready_.notify_one();
+    }
+    if (thread_.joinable()) thread_.join();
+    return failures_;
+  }
+
+ private:
+  void Loop() {
+    std::unique_lock<std::mutex> lock(mu_);
+    while (true) {
+      ready_.wait(lock, [&] { return closing_ || !queue_.empty(); });
+      if (queue_.empty()) return;
+      auto [path, image] = std::move(queue_.front());
+      queue_.pop_front();
+      space_.notify_one();
+      lock.unlock();
+      try {
+        WritePng(path, image);
+      } catch (const std::exception& e) {
+        if (failures_ == 0) std::fprintf(stderr, "warning: %s\n", e.what());
+        ++failures_;
+      }
+      lock.lock();
+    }
+  }
+
+  const std::size_t max_queued_;
+  std::mutex mu_;
+  std::condition_variable ready_, space_;
+  std::deque<std::pair<std::string, Image>> queue_;
+  bool closing_ = false;
+  std::size_t failures_ = 0;  // only the encoder thread writes it before Finish() joins
+  std::thread thread_;
+};
+
+// Top-down picture of each trial's end with every agent's trajectory (colours as `hrisim
+// render`). One Renderer per worker thread (OSMesa contexts are per thread), remade when the
+// model changes. Creating and destroying OSMesa contexts from several threads at once races
+// inside Mesa and LLVM (ThreadSanitizer), so that is serialized by `gl_mutex`; rendering is not.
+TrialObserver MakeRenderObserver(const std::string& dir, PngEncoder* encoder, std::shared_ptr<std::mutex> gl_mutex) {
+  struct State {
+    std::shared_ptr<std::mutex> gl_mutex;
+    std::unique_ptr<Renderer> renderer;
+    const mjModel* model = nullptr;
+    ~State() {
+      std::lock_guard<std::mutex> lock(*gl_mutex);
+      renderer.reset();
+    }
+  };
+  auto state = std::make_shared<State>();
+  state->gl_mutex = std::move(gl_mutex);
+  return [state, dir, encoder](const SweepConfiguration& c, const TrialSpec& t, const Trial& trial, const TrialResult& r) {
+    const Scenario& s = c.scenario;
+    if (!state->renderer || state->model != s.world->model()) {
+      std::lock_guard<std::mutex> lock(*state->gl_mutex);
+      state->renderer.reset();
+      state->renderer = std::make_unique<Renderer>(s.world->model(), 640, 480);
+      state->model = s.world->model();
+    }
+    std::vector<Polyline2> lines(s.agents.size());
+    for (std::size_t i = 0; i < lines.size(); ++i) {
+      const bool human = s.agents[i].kind == AgentKind::kHuman;
+      const float rgba[4] = {human ? 0.1f : 0.9f, human ? 0.3f : 0.2f, human ? 0.9f : 0.1f, 1.0f};
+      std::copy(rgba, rgba + 4, lines[i].rgba);
+      for (const TrajectorySample& p : r.trajectory) lines[i].points_m.push_back(p.poses[i].position());
+    }
+    encoder->Write(fmt::format("{}/{}.png", dir, TrialFileStem(t.id)),
+                   state->renderer->Render(trial.data(), CameraView::kTop, lines));
+  };
+}
+
+int Run(const RunCommandOptions& o) {
+  // Every check before anything is written.
+  const ShardSpec shard = ParseShard(o.shard);
+  if (o.jobs && *o.jobs < 1) throw ConfigError(fmt::format("--jobs: must be >= 1, got {}", *o.jobs));
+  const Sweep sweep = LoadSweep(o.file, {o.sets, o.trials, o.seed});
+
+  RunnerOptions ro;
+  ro.out_dir = o.out_dir.empty() ? "results/" + sweep.configurations.front().scenario.name : o.out_dir;
+  ro.jobs = o.jobs.value_or(static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
+  ro.shard = shard;
+  ro.resume = o.resume;
+  ro.timeseries = o.timeseries;
+  ro.progress = !o.quiet;
+  ro.stop = &g_interrupted;
+  std::unique_ptr<PngEncoder> encoder;
+  if (o.render) {
+    // llvmpipe starts a thread per core for every context: with one context per worker that
+    // oversubscribes the cores the trials run on. Set before any thread exists.
+    setenv("LP_NUM_THREADS", "1", /*overwrite=*/0);
+    encoder = std::make_unique<PngEncoder>(2 * static_cast<std::size_t>(ro.jobs));
+    const std::string dir = ro.out_dir + "/renders";
+    ro.record_trajectory = true;
+    ro.make_observer = [dir, png = encoder.get(), gl_mutex = std::make_shared<std::mutex>()] {
+      MakeDirectories(dir);
+      return MakeRenderObserver(dir, png, gl_mutex);
+    };
+  }
+  InstallInterruptHandlers();
+  const RunnerReport r = RunSweep(sweep, ro);
+  const std::size_t png_failures = encoder ? encoder->Finish() : 0;
+
+  std::string counts;
+  for (const auto& [outcome, n] : r.outcomes) counts += fmt::format("{}{} {}", counts.empty() ? "" : ", ", n, outcome);
+  fmt::print("{}: {} of {} trials in {}{} ({} run now, {} resumed) in {:.1f} s: {}\n", sweep.file,
+             r.resumed + r.ran, r.total, ro.out_dir, shard.count > 1 ? " (shard " + shard.Text() + ")" : "", r.ran,
+             r.resumed, r.wall_s, counts.empty() ? "none" : counts);
+  fmt::print("wrote {0}/trials.csv, {0}/summary.csv, {0}/manifest.yaml\n", ro.out_dir);
+  if (!r.complete) {
+    std::fprintf(stderr, "interrupted: %zu of %zu trials are in %s/trials.csv; continue with --resume\n",
+                 r.resumed + r.ran, r.total, ro.out_dir.c_str());
+    return kExitInterrupted;
+  }
+  return r.errors > 0 || r.observer_failures > 0 || png_failures > 0 ? 1 : 0;
 }
 
 }  // namespace
 
 CommandAction AddRunCommand(CLI::App& app) {
-  auto o = std::make_shared<RunOptions>();
-  CLI::App* run = app.add_subcommand("run", "run one trial of a scenario and write trials.csv");
-  run->add_option("scenario", o->file, "scenario YAML file")->required();
-  run->add_option("--seed", o->seed, "trial seed (default: the scenario's)");
+  auto o = std::make_shared<RunCommandOptions>();
+  CLI::App* run = app.add_subcommand("run", "run the trials of a scenario or sweep; write trials.csv, summary.csv, manifest.yaml");
+  run->add_option("scenario", o->file, "scenario or sweep YAML file")->required();
+  run->add_option("--set", o->sets, "override PATH=VALUE (dotted path, YAML value); repeatable")->allow_extra_args(false);
+  run->add_option("--trials", o->trials, "repetitions per configuration (default: the file's `trials`, else 1)");
+  run->add_option("--seed", o->seed, "the scenario's seed (same as --set seed=N)");
+  run->add_option("--jobs,-j", o->jobs, "worker threads (default: the number of cores)");
   run->add_option("--out", o->out_dir, "output directory (default: results/<scenario name>)");
+  run->add_option("--shard", o->shard, "run shard I of N (0-based: 0/4 ... 3/4): trials whose index % N == I");
+  run->add_flag("--resume", o->resume, "keep the trials already in DIR/trials.csv (same configuration hash)");
+  run->add_flag("--timeseries", o->timeseries, "write timeseries/<trial>.csv (poses and speeds)");
+  run->add_flag("--render", o->render, "write renders/<trial>.png (top-down, trajectories)");
+  run->add_flag("--quiet,-q", o->quiet, "no progress on stderr");
   return [o] { return Run(*o); };
 }
 

@@ -15,5 +15,9 @@ constexpr int kExitBadInput = 2;
 CommandAction AddRunCommand(CLI::App& app);
 CommandAction AddRenderCommand(CLI::App& app);
 CommandAction AddValidateCommand(CLI::App& app);
+CommandAction AddMergeCommand(CLI::App& app);
+CommandAction AddCostmapCommand(CLI::App& app);
+CommandAction AddReproduceCommand(CLI::App& app);
+CommandAction AddCheckCommand(CLI::App& app);
 
 }  // namespace hrisim

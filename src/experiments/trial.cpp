@@ -230,6 +230,7 @@ TrialResult Trial::Result() const {
     AgentResult& a = r.agents[i];
     a.motion = motion[i];
     agents_[i]->AppendMetrics(&a.extra);
+    agents_[i]->AppendTextMetrics(&a.extra_text);
     const std::vector<Vec2>* plan = agents_[i]->plan();
     r.final_plans.push_back(plan ? *plan : std::vector<Vec2>{});
     if (!agents_[i]->has_goal()) a.outcome = "no_goal";

@@ -24,6 +24,7 @@ struct AgentResult {
   std::vector<double> min_distance_m;  // centre to centre, per agent in world order (NaN for self)
   MotionSummary motion;
   std::vector<std::pair<std::string, double>> extra;  // the controller's or behaviour's own metrics
+  std::vector<std::pair<std::string, std::string>> extra_text;  // ... and its text ones
 };
 
 struct TrajectorySample {

@@ -22,9 +22,13 @@ std::vector<MetricValue> FlattenMetrics(const Scenario& s, const TrialResult& r)
   // The names of the controllers' own metrics come from fresh agents, so that a trial that
   // errored before producing any result still gets every column.
   std::vector<std::vector<std::pair<std::string, double>>> extra_names(n);
+  std::vector<std::vector<std::pair<std::string, std::string>>> text_names(n);
   if (r.agents.size() != n) {
     const auto fresh = BuildAgents(s);
-    for (std::size_t i = 0; i < n; ++i) fresh[i]->AppendMetrics(&extra_names[i]);
+    for (std::size_t i = 0; i < n; ++i) {
+      fresh[i]->AppendMetrics(&extra_names[i]);
+      fresh[i]->AppendTextMetrics(&text_names[i]);
+    }
   }
   for (std::size_t i = 0; i < n; ++i) {
     const std::string& name = s.agents[i].name;
@@ -55,6 +59,8 @@ std::vector<MetricValue> FlattenMetrics(const Scenario& s, const TrialResult& r)
     for (std::size_t j = 0; j < n; ++j)
       if (j != i) num(fmt::format("passed_first_{}", s.agents[j].name), have ? m.passed_first[j] : kNaN);
     for (const auto& [metric, value] : have ? a.extra : extra_names[i]) num(metric, value);
+    for (const auto& [metric, text] : have ? a.extra_text : text_names[i])
+      out.push_back(Text(name + "." + metric, have ? text : ""));
   }
   return out;
 }

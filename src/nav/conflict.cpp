@@ -26,10 +26,13 @@ Conflict ClassifyConflict(const std::vector<Vec2>& remaining_m, Vec2 goal_m, dou
     return 0;
   };
   const std::vector<Vec2> t_l = ImmediateOccupancyPath(remaining_m, config.occupancy_length_m);
+  // An occupied goal only blocks once it lies on the immediate occupancy path: far away, the
+  // occupant may well leave before the robot arrives (E2's robots start on each other's goals).
+  const bool goal_near = PathLength(remaining_m) <= config.occupancy_length_m;
   for (std::size_t i = 0; i < agents.size(); ++i) {
     const HumanEstimate& a = agents[i];
     ConflictKind kind = ConflictKind::kNone;
-    if ((a.position_m - goal_m).norm() < robot_radius_m + a.radius_m) {
+    if (goal_near && (a.position_m - goal_m).norm() < robot_radius_m + a.radius_m) {
       kind = ConflictKind::kGoal;
     } else if (InConflict(t_l, robot_radius_m, a.position_m, a.radius_m)) {
       kind = ConflictKind::kPath;

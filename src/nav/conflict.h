@@ -20,7 +20,7 @@ bool InConflict(const std::vector<Vec2>& occupancy_path_m, double robot_radius_m
 
 enum class ConflictKind {
   kNone,
-  kGoal,             // Fig 3.8a: the agent occupies the goal
+  kGoal,             // Fig 3.8a: the agent occupies the goal, which lies on the occupancy path
   kPath,             // Fig 3.8b: the agent's disc lies on the immediate occupancy path
   kPotentialFuture,  // Fig 3.8c: projected linearly, the agent enters A_c within the horizon
 };

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <mutex>
 #include <stdexcept>
 #include <utility>
 
@@ -188,16 +189,34 @@ constexpr RegistryEntry kRegistry[] = {
     {"context", Make<ContextModel>},
 };
 
+// Models added by RegisterCostModel, after the table's.
+struct RuntimeRegistry {
+  std::mutex mu;
+  std::vector<std::pair<std::string, CostModelFactory>> entries;
+};
+RuntimeRegistry& Runtime() {
+  static RuntimeRegistry registry;
+  return registry;
+}
+
 }  // namespace
 
 std::unique_ptr<CostModel> MakeCostModel(const std::string& name, const CostModelParams& params) {
   for (const RegistryEntry& e : kRegistry) {
     if (name == e.name) return e.make(params);
   }
+  CostModelFactory make;
+  {
+    RuntimeRegistry& r = Runtime();
+    std::lock_guard<std::mutex> lock(r.mu);
+    for (const auto& [n, f] : r.entries)
+      if (n == name) make = f;
+  }
+  if (make) return make(params);
   std::string known;
-  for (const RegistryEntry& e : kRegistry) {
+  for (const std::string& n : CostModelNames()) {
     if (!known.empty()) known += ", ";
-    known += e.name;
+    known += n;
   }
   throw std::invalid_argument("unknown cost model '" + name + "'; known: " + known);
 }
@@ -205,7 +224,22 @@ std::unique_ptr<CostModel> MakeCostModel(const std::string& name, const CostMode
 std::vector<std::string> CostModelNames() {
   std::vector<std::string> names;
   for (const RegistryEntry& e : kRegistry) names.emplace_back(e.name);
+  RuntimeRegistry& r = Runtime();
+  std::lock_guard<std::mutex> lock(r.mu);
+  for (const auto& [n, f] : r.entries) names.push_back(n);
   return names;
+}
+
+void RegisterCostModel(const std::string& name, CostModelFactory make) {
+  if (!make) throw std::invalid_argument("cost model '" + name + "': no factory");
+  const std::string taken = "cost model '" + name + "' is already registered";
+  for (const RegistryEntry& e : kRegistry)
+    if (name == e.name) throw std::invalid_argument(taken);
+  RuntimeRegistry& r = Runtime();
+  std::lock_guard<std::mutex> lock(r.mu);
+  for (const auto& [n, f] : r.entries)
+    if (n == name) throw std::invalid_argument(taken);
+  r.entries.emplace_back(name, std::move(make));
 }
 
 }  // namespace hrisim

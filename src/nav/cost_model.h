@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <span>
 #include <string>
@@ -79,5 +80,11 @@ class CostModel {
 // Throws std::invalid_argument listing the known names if `name` is unknown.
 std::unique_ptr<CostModel> MakeCostModel(const std::string& name, const CostModelParams& params = {});
 std::vector<std::string> CostModelNames();
+
+// Adds a model at run time, for code that cannot edit the table (a test, a program linking
+// hrisim_core); models of hrisim itself get a line in the table instead. Call it before any
+// scenario naming the model is loaded. Throws std::invalid_argument if the name is taken.
+using CostModelFactory = std::function<std::unique_ptr<CostModel>(const CostModelParams&)>;
+void RegisterCostModel(const std::string& name, CostModelFactory make);
 
 }  // namespace hrisim

@@ -11,7 +11,6 @@ void PathFollower::SetPath(std::vector<Vec2> path_m) {
   path_ = std::move(path_m);
   segment_ = 0;
   progress_s_m_ = 0.0;
-  have_last_error_ = false;
 }
 
 std::vector<Vec2> PathFollower::Remaining(const Pose2& pose) const {
@@ -38,19 +37,24 @@ FollowCommand PathFollower::Compute(const Pose2& pose, double speed_limit_mps, d
   progress_s_m_ = pr.s_m;
   const double total = PathLength(path_);
   // Aim at the look-ahead point, but never past the goal; near the goal aim at the goal itself.
-  Vec2 target = PointAtArcLength(path_, std::min(total, pr.s_m + config_.lookahead_m));
-  if (to_goal < config_.lookahead_m || (target - p).norm() < config_.waypoint_tolerance_m) target = goal;
+  const double lookahead = std::max(config_.lookahead_m, config_.lookahead_time_s * last_v_mps_);
+  Vec2 target = PointAtArcLength(path_, std::min(total, pr.s_m + lookahead));
+  if (to_goal < lookahead || (target - p).norm() < config_.waypoint_tolerance_m) target = goal;
   const Vec2 d = target - p;
   const double error = WrapAngle(std::atan2(d.y(), d.x()) - pose.yaw_rad);
-  const double derror = have_last_error_ && dt_s > 0 ? WrapAngle(error - last_error_rad_) / dt_s : 0.0;
-  last_error_rad_ = error;
-  have_last_error_ = true;
-  c.omega_radps = config_.heading_kp * error + config_.heading_kd * derror;
-  if (std::abs(error) < config_.turn_in_place_rad) {
-    // Slower while still turning, so the robot does not cut corners of the plan.
-    const double align = std::cos(error);
-    c.v_mps = std::min(speed_limit_mps * align * align, config_.approach_gain_per_s * to_goal);
+  if (std::abs(error) >= config_.turn_in_place_rad) {
+    c.omega_radps = config_.heading_kp * error;
+    last_v_mps_ = 0.0;
+    return c;
   }
+  // Slower while still turning, so the robot does not cut corners of the plan.
+  const double align = std::cos(error);
+  c.v_mps = std::min(speed_limit_mps * align * align, config_.approach_gain_per_s * to_goal);
+  // Pure pursuit: the arc through the target point, curvature 2 sin(error) / distance.
+  const double pursuit = 2.0 * c.v_mps * std::sin(error) / std::max(d.norm(), 1e-3);
+  const double low_speed = config_.heading_kp * error;  // at a standstill the arc gives no turn
+  c.omega_radps = std::abs(pursuit) > std::abs(low_speed) || c.v_mps > 0.05 ? pursuit : low_speed;
+  last_v_mps_ = c.v_mps;
   return c;
 }
 

@@ -1,5 +1,6 @@
 // Waypoint follower (SPEC §5, thesis §3.2.4): turn towards the next waypoint, then drive
-// forward; no sideways or backward motion. A PD law on the heading error steers while driving.
+// forward; no sideways or backward motion. While driving it steers by pure pursuit on a point
+// ahead on the path: a heading PD law on grid paths made the base wobble ±2° at 0.5 m/s.
 #pragma once
 
 #include <vector>
@@ -11,11 +12,12 @@ namespace hrisim {
 struct PathFollowerConfig {
   double waypoint_tolerance_m = 0.05;  // SPEC §5
   // The "next waypoint" is the point this far ahead along the path from the robot's projection
-  // (grid paths have a waypoint every cell; aiming at each cell centre makes a 15-cm zig-zag).
+  // (grid paths have a waypoint every cell; aiming at each cell centre makes a 15-cm zig-zag),
+  // or lookahead_time_s of travel at the current speed, whichever is longer.
   double lookahead_m = 0.3;
+  double lookahead_time_s = 1.2;
   double turn_in_place_rad = 0.5;  // heading error above which the robot stops and turns
-  double heading_kp = 2.5;         // [1/s]
-  double heading_kd = 0.2;         // [s·(1/s)]: damps the turn-rate servo's lag
+  double heading_kp = 2.5;         // [1/s], turning in place and at very low speed
   double approach_gain_per_s = 1.0;  // v ≤ gain · remaining distance, to stop at the goal
 };
 
@@ -45,8 +47,7 @@ class PathFollower {
   std::vector<Vec2> path_;
   std::size_t segment_ = 0;
   double progress_s_m_ = 0.0;
-  double last_error_rad_ = 0.0;
-  bool have_last_error_ = false;
+  double last_v_mps_ = 0.0;
 };
 
 }  // namespace hrisim

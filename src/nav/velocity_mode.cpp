@@ -128,6 +128,11 @@ struct KeepDistanceMode : VelocityMode {
         return std::min(v, in.command_mps);
       }
       case VelocityPhase::kBrake: {
+        // The way cleared before the robot stopped: restart (the Restart phase, at full speed).
+        if (Safe(in, in.max_speed_mps)) {
+          phase_ = VelocityPhase::kRestart;
+          return in.max_speed_mps;
+        }
         const double v = std::min(BestSafe(in), in.command_mps);  // never re-accelerate while braking
         if (v <= config.stop_speed_mps && in.speed_mps <= config.stop_speed_mps) phase_ = VelocityPhase::kWait;
         return v <= config.stop_speed_mps ? 0.0 : v;

@@ -1,0 +1,42 @@
+# E5, thesis §3.4 (Table 3.1, Fig 3.24, 3.28, 3.29): the robot crosses the path of a walking
+# person at 90° in an empty lab. Compared: Static (with the stop-in-front velocity mode) and
+# ContextCost (with keep-distance), ≥ 80 trials each. The thesis used a PR2; a B21 is used here
+# (SPEC §3 allows it), at the PR2's 0.45–0.55 m/s. The person is the walking-human model.
+name: e5-lab-crossing
+world: ../models/worlds/lab.xml
+seed: 5
+trials: 30
+timing: {physics_dt_s: 0.002, control_rate_hz: 20, timeout_s: 60, deadlock_window_s: 30}
+agents:
+  - name: robot
+    kind: robot
+    model: b21
+    start: robot_north                    # (6, -0.5); the sweep also starts it at (6, -6.5)
+    goal: robot_south
+    limits: {max_speed_mps: 0.5, max_accel_mps2: 0.5, max_turn_rate_radps: 1.0}
+    controller:
+      type: hanp
+      cost_model: static
+      cell_size_m: 0.15
+      replan_rate_hz: 10                  # 10 Hz in E5 (SPEC §4)
+      latency_s: 0.05                     # not measured in E5; a faster planner than E1's
+      latency_jitter_s: 0.02
+      speed_jitter: 0.1                   # 0.45–0.55 m/s
+      velocity_mode: {type: stop_in_front, stop_distance_m: 1.0}
+  - name: human
+    kind: human
+    start: human_start                    # (0.5, -3.5)
+    behaviour:
+      type: walking
+      goal: human_goal                    # (11.5, -3.5)
+      preferred_speed_mps: 1.5
+      speed_jitter: 0.1
+      start_delay_s: 1.0                  # they meet near the crossing point (6, -3.5)
+      start_jitter_s: 2.5
+variants:
+  static:
+    agents.robot.controller.cost_model: static
+    agents.robot.controller.velocity_mode: {type: stop_in_front, stop_distance_m: 1.0}
+  context:
+    agents.robot.controller.cost_model: context
+    agents.robot.controller.velocity_mode: {type: keep_distance, min_distance_m: 1.3}

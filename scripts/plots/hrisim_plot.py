@@ -1,0 +1,75 @@
+#!/usr/bin/python3
+"""Shared plotting helpers: a non-interactive backend, thesis-style boxplots, PNG + SVG output."""
+import os
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+from hrisim_stats import clean  # noqa: E402
+
+plt.rcParams.update({"figure.dpi": 100, "savefig.dpi": 110, "font.size": 9, "axes.titlesize": 9})
+
+ROBOT_COLOR = "#d62728"
+HUMAN_COLOR = "#1f5fbf"
+VARIANT_COLORS = ["#4c72b0", "#dd8452", "#55a868", "#c44e52", "#8172b3", "#937860", "#da8bc3", "#8c8c8c"]
+
+
+class Skip(Exception):
+    """A plot that cannot be drawn from these results (a missing column, no time series)."""
+
+
+def save(fig, plots_dir, name):
+    """Writes plots_dir/name.png and .svg; returns the PNG's file name."""
+    os.makedirs(plots_dir, exist_ok=True)
+    fig.tight_layout()
+    for ext in ("png", "svg"):
+        fig.savefig(os.path.join(plots_dir, f"{name}.{ext}"))
+    plt.close(fig)
+    return f"{name}.png"
+
+
+def boxplot(ax, groups, labels, title, ylabel, whiskers="minmax"):
+    """Thesis-style boxplot: box = quartiles, line = median; whiskers = min/max ("minmax", Fig
+    3.12, 3.13) or 1.5 IQR with outliers drawn (Fig 3.23 "except for outliers")."""
+    data = [clean(g) for g in groups]
+    keep = [i for i, d in enumerate(data) if d.size > 0]
+    if not keep:
+        ax.text(0.5, 0.5, "no values", ha="center", va="center", transform=ax.transAxes)
+    else:
+        ax.boxplot(
+            [data[i] for i in keep],
+            positions=[i + 1 for i in keep],
+            whis=(0, 100) if whiskers == "minmax" else 1.5,
+            widths=0.5,
+            medianprops={"color": "black"},
+            flierprops={"marker": "+", "markersize": 4},
+        )
+    ax.set_xticks(range(1, len(labels) + 1))
+    ax.set_xticklabels([f"{s}\nn={d.size}" for s, d in zip(labels, data)],
+                       rotation=0 if max(len(s) for s in labels) < 8 else 30)
+    ax.set_xlim(0.4, len(labels) + 0.6)
+    ax.set_title(title)
+    ax.set_ylabel(ylabel)
+    ax.grid(axis="y", alpha=0.3)
+
+
+def bars(ax, counts, labels, title, ylabel, totals=None):
+    xs = np.arange(1, len(labels) + 1)
+    ax.bar(xs, counts, width=0.5, color="0.6", edgecolor="black")
+    for x, c, i in zip(xs, counts, range(len(labels))):
+        text = f"{c}" if totals is None else f"{c}/{totals[i]}"
+        ax.annotate(text, (x, c), xytext=(0, 2), textcoords="offset points", ha="center", fontsize=7)
+    ax.set_xticks(xs)
+    ax.set_xticklabels(labels)
+    ax.set_xlim(0.4, len(labels) + 0.6)
+    ax.set_title(title)
+    ax.set_ylabel(ylabel)
+    ax.grid(axis="y", alpha=0.3)
+
+
+def figure(ncols, nrows=1, width=3.2, height=3.0):
+    fig, axes = plt.subplots(nrows, ncols, figsize=(width * ncols, height * nrows), squeeze=False)
+    return fig, axes

@@ -1,0 +1,224 @@
+#include "experiments/reproduce.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include <fmt/core.h>
+#include <mujoco/mujoco.h>
+
+#include "common/config.h"
+#include "common/io.h"
+#include "experiments/csv_table.h"
+#include "experiments/manifest.h"
+#include "experiments/runner.h"
+#include "experiments/sweep.h"
+
+namespace fs = std::filesystem;
+
+namespace hrisim {
+namespace {
+
+std::string ReadFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+std::string JsonString(const std::string& s) {
+  std::string out = "\"";
+  for (const char c : s) {
+    switch (c) {
+      case '"': out += "\\\""; break;
+      case '\\': out += "\\\\"; break;
+      case '\n': out += "\\n"; break;
+      case '\t': out += "\\t"; break;
+      default:
+        if (static_cast<unsigned char>(c) < 0x20) out += fmt::format("\\u{:04x}", static_cast<int>(c));
+        else out += c;
+    }
+  }
+  return out + "\"";
+}
+
+// The rows two runs of the same sweep share must be the same trials: a cheap guard that the
+// time series shown belong to the trials in trials.csv.
+std::size_t CountDifferingRows(const std::string& main_csv, const std::string& small_csv) {
+  const CsvTable a = ParseCsv(ReadFile(main_csv), main_csv);
+  const CsvTable b = ParseCsv(ReadFile(small_csv), small_csv);
+  std::map<std::string, std::string> rows;
+  for (const CsvRecord& r : a.rows) rows[r.fields[0]] = r.text;
+  std::size_t differing = 0;
+  for (const CsvRecord& r : b.rows) {
+    auto it = rows.find(r.fields[0]);
+    differing += it == rows.end() || it->second != r.text;
+  }
+  return differing;
+}
+
+}  // namespace
+
+const char* ModeName(ReproductionMode mode) {
+  switch (mode) {
+    case ReproductionMode::kCi: return "ci";
+    case ReproductionMode::kQuick: return "quick";
+    case ReproductionMode::kFull: return "full";
+  }
+  return "?";
+}
+
+const ModeCounts& ExperimentPlan::For(ReproductionMode mode) const {
+  return mode == ReproductionMode::kFull ? full : mode == ReproductionMode::kQuick ? quick : ci;
+}
+
+// Full: the thesis' counts (SPEC §2). Quick: the README's default, a few minutes on 2 cores.
+// CI: the smallest runs whose medians and orderings still hold on noise (baselines/ci.yaml).
+const std::vector<ExperimentPlan>& ThesisExperiments() {
+  static const std::vector<ExperimentPlan> plans = {
+      {"e1-crossing", "§3.3.1, §3.3.3, Fig 3.17, 3.22, 3.23", {100, -1}, {30, 10}, {12, 3}},
+      {"e2a-corridor", "§3.2.5, Fig 3.10a, 3.11, 3.12", {100, 0}, {20, 0}, {8, 0}},
+      {"e2b-curved-room", "§3.2.5, Fig 3.10b, 3.13, 3.14", {300, 0}, {20, 0}, {8, 0}},
+      {"e3-kitchen", "§3.2.6, Fig 3.15", {30, 0}, {10, 0}, {4, 0}},
+      {"e4-opportunism", "§4.2, Fig 4.7, 4.8, 4.9", {50, 0}, {8, 0}, {3, 0}},
+      {"e5-lab-crossing", "§3.4, Table 3.1, Fig 3.24, 3.28, 3.29", {80, -1}, {30, 10}, {12, 3}},
+  };
+  return plans;
+}
+
+ReproductionReport RunReproduction(const ReproduceOptions& o) {
+  const auto& plans = ThesisExperiments();
+  for (const std::string& id : o.only) {
+    const bool known = std::any_of(plans.begin(), plans.end(), [&](const ExperimentPlan& p) { return p.id == id; });
+    if (!known) {
+      std::string ids;
+      for (const ExperimentPlan& p : plans) ids += (ids.empty() ? "" : ", ") + p.id;
+      throw ConfigError(fmt::format("--only: unknown experiment '{}'; known: {}", id, ids));
+    }
+  }
+  if (o.trials && *o.trials < 1) throw ConfigError(fmt::format("--trials: must be >= 1, got {}", *o.trials));
+  if (o.jobs < 1) throw ConfigError(fmt::format("--jobs: must be >= 1, got {}", o.jobs));
+
+  const auto t0 = std::chrono::steady_clock::now();
+  ReproductionReport report;
+  MakeDirectories(o.out_dir);
+  for (const ExperimentPlan& plan : plans) {
+    if (!o.only.empty() && std::find(o.only.begin(), o.only.end(), plan.id) == o.only.end()) continue;
+    if (o.stop && o.stop->load()) {
+      report.interrupted = true;
+      break;
+    }
+    ExperimentRun run;
+    run.id = plan.id;
+    run.file = (fs::path(o.scenarios_dir) / (plan.id + ".yaml")).string();
+    const ModeCounts counts = plan.For(o.mode);
+    run.trials_per_configuration = o.trials.value_or(counts.trials);
+    run.timeseries_trials = counts.timeseries_trials < 0 ? run.trials_per_configuration
+                                                         : std::min(counts.timeseries_trials, run.trials_per_configuration);
+    if (!fs::exists(run.file)) {
+      run.status = "skipped";
+      run.note = fmt::format("{} not found", run.file);
+      fmt::print("{}: skipped ({})\n", plan.id, run.note);
+      report.experiments.push_back(std::move(run));
+      continue;
+    }
+    const auto e0 = std::chrono::steady_clock::now();
+    try {
+      SweepOverrides overrides;
+      overrides.trials = run.trials_per_configuration;
+      const Sweep sweep = LoadSweep(run.file, overrides);
+      run.configurations = static_cast<int>(sweep.configurations.size());
+      const std::string dir = (fs::path(o.out_dir) / plan.id).string();
+      RunnerOptions ro;
+      ro.out_dir = dir;
+      ro.jobs = o.jobs;
+      ro.resume = o.resume && fs::exists(fs::path(dir) / "manifest.yaml");
+      ro.timeseries = run.timeseries_trials >= run.trials_per_configuration && run.timeseries_trials > 0;
+      ro.progress = o.progress;
+      ro.stop = o.stop;
+      fmt::print("{}: {} configuration(s) x {} trials ({})\n", plan.id, run.configurations,
+                 run.trials_per_configuration, run.file);
+      std::fflush(stdout);
+      const RunnerReport r = RunSweep(sweep, ro);
+      run.trials = r.resumed + r.ran;
+      for (const auto& [outcome, n] : r.outcomes) run.outcomes.emplace_back(outcome, n);
+      run.status = r.errors > 0 ? "failed" : "ran";
+      if (r.errors > 0) run.note = fmt::format("{} trial(s) ended in error (see the message column)", r.errors);
+      if (!r.complete) {
+        run.status = "interrupted";
+        report.interrupted = true;
+      } else if (run.timeseries_trials > 0 && !ro.timeseries) {
+        // Time series for the first repetitions only: the same trials again, recorded.
+        overrides.trials = run.timeseries_trials;
+        const Sweep small = LoadSweep(run.file, overrides);
+        const fs::path tmp = fs::path(dir) / ".timeseries-run";
+        fs::remove_all(tmp);
+        RunnerOptions so = ro;
+        so.out_dir = tmp.string();
+        so.resume = false;
+        so.timeseries = true;
+        so.progress = false;
+        const RunnerReport sr = RunSweep(small, so);
+        if (!sr.complete) {
+          run.status = "interrupted";
+          report.interrupted = true;
+        } else {
+          const std::size_t differing =
+              CountDifferingRows((fs::path(dir) / "trials.csv").string(), (tmp / "trials.csv").string());
+          if (differing > 0)
+            run.note = fmt::format("warning: {} recorded trial(s) differ from trials.csv (non-deterministic?)", differing);
+          fs::remove_all(fs::path(dir) / "timeseries");
+          fs::rename(tmp / "timeseries", fs::path(dir) / "timeseries");
+        }
+        fs::remove_all(tmp);
+      }
+    } catch (const ConfigError& e) {
+      run.status = "failed";
+      run.note = e.what();
+      fmt::print(stderr, "{}: failed: {}\n", plan.id, e.what());
+    }
+    run.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - e0).count();
+    std::string counts_text;
+    for (const auto& [outcome, n] : run.outcomes) counts_text += fmt::format("{}{} {}", counts_text.empty() ? "" : ", ", n, outcome);
+    if (run.status != "failed" || !run.outcomes.empty())
+      fmt::print("{}: {} trials in {:.1f} s: {}\n", plan.id, run.trials, run.wall_s, counts_text.empty() ? "none" : counts_text);
+    std::fflush(stdout);
+    report.experiments.push_back(std::move(run));
+    if (report.interrupted) break;
+  }
+  report.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  WriteFileAtomic((fs::path(o.out_dir) / "reproduction.json").string(), FormatReproductionJson(o, report));
+  return report;
+}
+
+std::string FormatReproductionJson(const ReproduceOptions& o, const ReproductionReport& report) {
+  std::string s = "{\n";
+  s += fmt::format("  \"mode\": {},\n", JsonString(ModeName(o.mode)));
+  s += fmt::format("  \"jobs\": {},\n", o.jobs);
+  s += fmt::format("  \"hrisim_version\": {},\n", JsonString(HRISIM_VERSION));
+  s += fmt::format("  \"mujoco_version\": {},\n", JsonString(mj_versionString()));
+  s += fmt::format("  \"git_revision\": {},\n", JsonString(GitRevision()));
+  s += fmt::format("  \"host\": {},\n", JsonString(HostName()));
+  s += fmt::format("  \"end_utc\": {},\n", JsonString(UtcNow()));
+  s += fmt::format("  \"wall_s\": {:.1f},\n", report.wall_s);
+  s += fmt::format("  \"interrupted\": {},\n", report.interrupted ? "true" : "false");
+  s += "  \"experiments\": [";
+  for (std::size_t i = 0; i < report.experiments.size(); ++i) {
+    const ExperimentRun& e = report.experiments[i];
+    std::string outcomes;
+    for (const auto& [k, n] : e.outcomes) outcomes += fmt::format("{}{}: {}", outcomes.empty() ? "" : ", ", JsonString(k), n);
+    s += fmt::format(
+        "{}\n    {{\"id\": {}, \"file\": {}, \"status\": {}, \"note\": {}, \"trials_per_configuration\": {}, "
+        "\"configurations\": {}, \"trials\": {}, \"timeseries_trials\": {}, \"wall_s\": {:.1f}, \"outcomes\": {{{}}}}}",
+        i ? "," : "", JsonString(e.id), JsonString(e.file), JsonString(e.status), JsonString(e.note),
+        e.trials_per_configuration, e.configurations, e.trials, e.timeseries_trials, e.wall_s, outcomes);
+  }
+  s += "\n  ]\n}\n";
+  return s;
+}
+
+}  // namespace hrisim

@@ -1,0 +1,74 @@
+// hrisim reproduce: the thesis' experiments E1–E5 (SPEC §2) with the batch runner, each into
+// DIR/<experiment>/ like `hrisim run --out DIR/<experiment>`, at trial counts for one of three
+// modes, and DIR/reproduction.json saying what ran (the report script reads it). The plots and
+// REPORT.md come from scripts/plots/report.py, started by the command afterwards.
+#pragma once
+
+#include <atomic>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace hrisim {
+
+enum class ReproductionMode { kCi, kQuick, kFull };
+const char* ModeName(ReproductionMode mode);
+
+// Repetitions per configuration (variant × sweep point) of one experiment, and how many of the
+// first repetitions also get time series (-1: all). Trials are seeded by their identity, so the
+// first k repetitions of a run with N ≥ k are the trials of a run with k: time series for a few
+// trials come from a second, small run of the same sweep.
+struct ModeCounts {
+  int trials = 1;
+  int timeseries_trials = 0;
+};
+
+struct ExperimentPlan {
+  std::string id;      // the scenario file's stem (scenarios/<id>.yaml) and the results folder
+  std::string thesis;  // where the thesis reports it
+  ModeCounts full, quick, ci;
+  const ModeCounts& For(ReproductionMode mode) const;
+};
+
+// E1 (e1-crossing), E2a, E2b, E3, E4, E5 in that order, with the thesis' trial counts for full.
+const std::vector<ExperimentPlan>& ThesisExperiments();
+
+struct ReproduceOptions {
+  ReproductionMode mode = ReproductionMode::kQuick;
+  std::string out_dir = "results";
+  std::string scenarios_dir = "scenarios";
+  int jobs = 1;
+  std::vector<std::string> only;  // experiment ids to run (empty: all)
+  std::optional<int> trials;      // replaces every experiment's count (tests, smoke runs)
+  bool resume = false;            // keep finished trials of an earlier identical reproduction
+  bool progress = true;
+  const std::atomic<bool>* stop = nullptr;
+};
+
+struct ExperimentRun {
+  std::string id;
+  std::string file;
+  std::string status;  // ran, skipped (no scenario file), failed (bad file or trial errors), interrupted
+  std::string note;
+  int trials_per_configuration = 0;
+  int configurations = 0;
+  std::size_t trials = 0;
+  int timeseries_trials = 0;  // per configuration; -1 all
+  double wall_s = 0.0;
+  std::vector<std::pair<std::string, std::size_t>> outcomes;
+};
+
+struct ReproductionReport {
+  std::vector<ExperimentRun> experiments;
+  bool interrupted = false;
+  double wall_s = 0.0;
+};
+
+// Throws ConfigError for bad options (an unknown --only id) before running anything. A scenario
+// file that does not parse is reported as that experiment's failure; the others still run.
+ReproductionReport RunReproduction(const ReproduceOptions& options);
+
+// DIR/reproduction.json: mode, jobs, versions and one entry per experiment.
+std::string FormatReproductionJson(const ReproduceOptions& options, const ReproductionReport& report);
+
+}  // namespace hrisim

@@ -1,0 +1,320 @@
+#include "experiments/runner.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <condition_variable>
+#include <cstdio>
+#include <exception>
+#include <filesystem>
+#include <fstream>
+#include <mutex>
+#include <sstream>
+#include <thread>
+#include <unordered_map>
+#include <vector>
+
+#include <fmt/core.h>
+
+#include "common/config.h"
+#include "common/io.h"
+#include "experiments/csv_table.h"
+#include "experiments/manifest.h"
+#include "experiments/summary.h"
+#include "experiments/timeseries.h"
+#include "experiments/trials_csv.h"
+
+namespace hrisim {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+double Seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
+
+std::string ReadText(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+std::string FormatDuration(double s) {
+  if (!std::isfinite(s)) return "?";
+  const long t = std::lround(s);
+  if (t >= 3600) return fmt::format("{}:{:02}:{:02}", t / 3600, t / 60 % 60, t % 60);
+  return fmt::format("{}:{:02}", t / 60, t % 60);
+}
+
+// Progress on stderr: a bar redrawn in place on a terminal, plain lines otherwise (logs, Slurm).
+class Progress {
+ public:
+  Progress(bool enabled, std::size_t total)
+      : enabled_(enabled && total > 0), tty_(isatty(2) == 1), total_(total),
+        every_(std::max<std::size_t>(1, total / 20)), start_(Clock::now()) {}
+
+  void Update(std::size_t done, std::size_t failures, bool final_update) {
+    if (!enabled_ || (done == last_done_ && !final_update)) return;
+    const auto now = Clock::now();
+    if (tty_) {
+      if (!final_update && now - last_draw_ < std::chrono::milliseconds(100)) return;
+      last_draw_ = now;
+      constexpr int kWidth = 24;
+      const int filled = static_cast<int>(kWidth * done / total_);
+      std::fprintf(stderr, "\r[%s%s] %s   ", std::string(filled, '#').c_str(), std::string(kWidth - filled, '-').c_str(),
+                   Status(done, failures, now).c_str());
+      if (final_update) std::fputc('\n', stderr);
+    } else {
+      const bool step = done / every_ != last_done_ / every_;
+      if (!step && !(final_update && done != last_done_)) return;
+      std::fprintf(stderr, "hrisim: %s\n", Status(done, failures, now).c_str());
+    }
+    std::fflush(stderr);
+    last_done_ = done;
+  }
+
+ private:
+  std::string Status(std::size_t done, std::size_t failures, Clock::time_point now) const {
+    const double elapsed = Seconds(now - start_);
+    const double rate = elapsed > 0 ? done / elapsed : 0.0;
+    const double eta = rate > 0 ? (total_ - done) / rate : std::nan("");
+    return fmt::format("{}/{} trials  {:.2f} trials/s  ETA {}  {} failed", done, total_, rate,
+                       done == total_ ? "0:00" : FormatDuration(eta), failures);
+  }
+
+  bool enabled_, tty_;
+  std::size_t total_, every_;
+  Clock::time_point start_, last_draw_{};
+  std::size_t last_done_ = 0;
+};
+
+TrialResult ErrorResult(const Scenario& s, uint64_t seed, const std::string& message) {
+  TrialResult r;  // as RunTrial reports an exception
+  r.scenario = s.name;
+  r.seed = seed;
+  r.outcome = "error";
+  r.message = message;
+  return r;
+}
+
+}  // namespace
+
+std::string ShardSpec::Text() const { return fmt::format("{}/{}", index, count); }
+
+ShardSpec ParseShard(const std::string& text) {
+  const std::size_t slash = text.find('/');
+  auto number = [&](const std::string& s, long* out) {
+    if (s.empty() || s.size() > 9 || s.find_first_not_of("0123456789") != std::string::npos) return false;
+    *out = std::stol(s);
+    return true;
+  };
+  long i = -1, n = -1;
+  if (slash == std::string::npos || !number(text.substr(0, slash), &i) || !number(text.substr(slash + 1), &n))
+    throw ConfigError(fmt::format("--shard: expected I/N (0-based, e.g. 0/4 … 3/4), got '{}'", text));
+  if (n < 1 || i >= n)
+    throw ConfigError(fmt::format("--shard: '{}' is out of range; I/N needs N >= 1 and 0 <= I < N (0-based)", text));
+  return {static_cast<int>(i), static_cast<int>(n)};
+}
+
+RunnerReport RunSweep(const Sweep& sweep, const RunnerOptions& o) {
+  const auto t_start = Clock::now();
+  RunnerReport report;
+  const std::vector<TrialSpec> all = ListTrials(sweep);
+  std::vector<TrialSpec> shard;
+  for (const TrialSpec& t : all)
+    if (t.index % static_cast<std::size_t>(o.shard.count) == static_cast<std::size_t>(o.shard.index)) shard.push_back(t);
+  report.total = shard.size();
+
+  const Scenario& first = sweep.configurations.front().scenario;
+  const std::string header = TrialsCsvHeader(first, sweep.parameter_names);
+  const std::size_t outcome_col = 4 + sweep.parameter_names.size();
+  const std::string trials_path = o.out_dir + "/trials.csv";
+  const std::string manifest_path = o.out_dir + "/manifest.yaml";
+
+  // Rows by position in the shard; resumed ones are kept verbatim (trials are deterministic, so
+  // the file ends up byte-identical to an uninterrupted run's).
+  std::vector<std::string> lines(shard.size());
+  std::vector<char> have(shard.size(), 0);
+  std::vector<std::string> outcome(shard.size());
+  Manifest manifest = MakeManifest(sweep);
+  if (o.resume) {
+    if (!fs::exists(manifest_path))
+      throw ConfigError(fmt::format("--resume: {} not found; there is no run to resume in {}", manifest_path, o.out_dir));
+    const Manifest old = ReadManifest(manifest_path);
+    if (old.configuration_hash != sweep.configuration_hash)
+      throw ConfigError(fmt::format(
+          "--resume: configuration hash {} of this run differs from {} in {}: the scenario, its overrides or the "
+          "number of trials changed; run into a new --out instead",
+          sweep.configuration_hash, old.configuration_hash, manifest_path));
+    if (old.shard != o.shard.Text())
+      throw ConfigError(fmt::format("--resume: {} was shard {}, this run is shard {}", manifest_path, old.shard,
+                                    o.shard.Text()));
+    if (fs::exists(trials_path)) {
+      const CsvTable table = ParseCsv(ReadText(trials_path), trials_path);
+      if (table.header != ParseCsv(header, "header").header)
+        throw ConfigError(fmt::format("--resume: {} has other columns than this run writes", trials_path));
+      std::unordered_map<std::string, std::size_t> position;
+      for (std::size_t k = 0; k < shard.size(); ++k) position.emplace(shard[k].id, k);
+      for (const CsvRecord& r : table.rows) {
+        auto it = position.find(r.fields[0]);
+        if (it == position.end() || have[it->second]) continue;
+        have[it->second] = 1;
+        lines[it->second] = r.text;
+        outcome[it->second] = r.fields[outcome_col];
+        ++report.resumed;
+      }
+    }
+    manifest.start_utc = old.start_utc;
+  } else {
+    manifest.start_utc = UtcNow();
+  }
+
+  std::vector<std::size_t> todo;
+  for (std::size_t k = 0; k < shard.size(); ++k)
+    if (!have[k]) todo.push_back(k);
+  const int jobs = static_cast<int>(std::clamp<std::size_t>(static_cast<std::size_t>(std::max(1, o.jobs)), 1,
+                                                            std::max<std::size_t>(1, todo.size())));
+  manifest.shard = o.shard.Text();
+  manifest.jobs = jobs;
+  manifest.trials_total = shard.size();
+  manifest.trials_resumed = report.resumed;
+
+  // Everything was validated: from here on, files are written.
+  MakeDirectories(o.out_dir);
+  if (o.timeseries) MakeDirectories(o.out_dir + "/timeseries");
+
+  std::mutex mu;
+  std::condition_variable cv;
+  std::size_t done = 0, failures = 0;
+  int active = jobs;
+  std::exception_ptr fatal;
+  std::atomic<bool> abort{false};
+  std::atomic<std::size_t> next{0};
+
+  auto file_content = [&] {  // caller holds mu
+    std::string out = header;
+    for (std::size_t k = 0; k < shard.size(); ++k)
+      if (have[k]) out += lines[k];
+    return out;
+  };
+  auto write_manifest = [&](bool complete) {
+    manifest.complete = complete;
+    manifest.end_utc = complete ? UtcNow() : "";
+    std::size_t errors = 0;
+    for (std::size_t k = 0; k < shard.size(); ++k) errors += have[k] && outcome[k] == "error";
+    manifest.errors = errors;
+    WriteFileAtomic(manifest_path, FormatManifest(manifest));
+  };
+  write_manifest(false);
+  WriteFileAtomic(trials_path, file_content());
+
+  TrialOptions trial_options;
+  trial_options.record_trajectory = o.timeseries || o.record_trajectory;
+  auto stopping = [&] { return abort.load(std::memory_order_relaxed) || (o.stop && o.stop->load(std::memory_order_relaxed)); };
+
+  auto worker = [&] {
+    try {
+      TrialObserver observer = o.make_observer ? o.make_observer() : TrialObserver{};
+      while (!stopping()) {
+        const std::size_t j = next.fetch_add(1);
+        if (j >= todo.size()) break;
+        const std::size_t k = todo[j];
+        const TrialSpec& spec = shard[k];
+        const SweepConfiguration& conf = sweep.configurations[spec.configuration];
+        const auto t0 = Clock::now();
+        TrialResult r;
+        bool abandoned = false;
+        std::string observer_error;
+        try {
+          Trial trial(conf.scenario, spec.seed, trial_options);
+          while (trial.Step())
+            if (stopping()) {
+              abandoned = true;
+              break;
+            }
+          if (abandoned) break;
+          r = trial.Result();
+          if (observer) try {
+              observer(conf, spec, trial, r);
+            } catch (const std::exception& e) {
+              observer_error = e.what();
+            }
+        } catch (const std::exception& e) {
+          r = ErrorResult(conf.scenario, spec.seed, e.what());
+        }
+        const double trial_s = Seconds(Clock::now() - t0);
+        if (o.timeseries)
+          WriteFileAtomic(fmt::format("{}/timeseries/{}.csv", o.out_dir, TrialFileStem(spec.id)),
+                          FormatTimeseriesCsv(conf.scenario, r));
+        r.trajectory.clear();
+        const std::string result_outcome = r.outcome;
+        std::string line = TrialsCsvLine(conf.scenario, TrialRow{spec.id, conf.variant, conf.parameters, std::move(r)});
+        std::lock_guard<std::mutex> lock(mu);
+        lines[k] = std::move(line);
+        have[k] = 1;
+        outcome[k] = result_outcome;
+        ++done;
+        failures += result_outcome == "error";
+        report.trial_wall_s += trial_s;
+        if (!observer_error.empty()) {
+          if (report.observer_failures++ == 0) std::fprintf(stderr, "warning: trial %s: %s\n", spec.id.c_str(), observer_error.c_str());
+        }
+        cv.notify_one();
+      }
+    } catch (...) {
+      std::lock_guard<std::mutex> lock(mu);
+      if (!fatal) fatal = std::current_exception();
+      abort = true;
+    }
+    std::lock_guard<std::mutex> lock(mu);
+    --active;
+    cv.notify_one();
+  };
+
+  Progress progress(o.progress, todo.size());
+  std::vector<std::thread> threads;
+  if (!todo.empty())
+    for (int w = 0; w < jobs; ++w) threads.emplace_back(worker);
+  else
+    active = 0;
+  {
+    std::unique_lock<std::mutex> lock(mu);
+    auto last_flush = Clock::now();
+    std::size_t flushed = done;
+    const std::size_t flush_every = std::max<std::size_t>(1, todo.size() / 20);
+    while (active > 0) {
+      cv.wait_for(lock, std::chrono::milliseconds(100));
+      progress.Update(done, failures, false);
+      const bool due = done != flushed && (done - flushed >= flush_every ||
+                                           Seconds(Clock::now() - last_flush) >= o.flush_period_s);
+      if (!due) continue;
+      const std::string content = file_content();
+      flushed = done;
+      lock.unlock();
+      WriteFileAtomic(trials_path, content);
+      last_flush = Clock::now();
+      lock.lock();
+    }
+  }
+  for (std::thread& t : threads) t.join();
+  progress.Update(done, failures, true);
+
+  report.ran = done;
+  report.complete = std::all_of(have.begin(), have.end(), [](char h) { return h != 0; });
+  for (std::size_t k = 0; k < shard.size(); ++k)
+    if (have[k]) ++report.outcomes[outcome[k]];
+  report.errors = report.outcomes.count("error") ? report.outcomes["error"] : 0;
+  const std::string content = file_content();
+  WriteFileAtomic(trials_path, content);
+  WriteFileAtomic(o.out_dir + "/summary.csv",
+                  FormatSummaryCsv(ParseCsv(content, trials_path), sweep.parameter_names.size()));
+  manifest.trials_run = report.ran;
+  write_manifest(report.complete);
+  if (fatal) std::rethrow_exception(fatal);
+  report.wall_s = Seconds(Clock::now() - t_start);
+  return report;
+}
+
+}  // namespace hrisim

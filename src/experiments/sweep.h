@@ -1,0 +1,78 @@
+// Sweep files: a scenario plus `trials` (repetitions), `variants` (named overrides) and `sweep`
+// (a cartesian product of parameter lists), expanded into one parsed Scenario per
+// (variant, sweep point), and the trials of a sweep with seeds derived from their identity only.
+//
+// Overrides address the YAML tree with dotted paths: `timing.timeout_s`,
+// `agents.robot.limits.max_speed_mps` (a list element by its `name`), or list indices
+// `agents.interferer.behaviour.steps.0.speed_mps`. Every segment must exist, except that the
+// last one may add a key to an existing map (so defaults can be overridden); an unknown key is
+// then reported by the scenario parser. Order: file < variant < sweep point < --set (the command
+// line wins over variants; a --set that overlaps a sweep parameter is an error).
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "experiments/scenario.h"
+
+namespace hrisim {
+
+// Stable across platforms and library versions (std::hash is neither): seeds and hashes of
+// configurations are written to files and compared across machines.
+uint64_t Fnv1a64(std::string_view text);
+
+// The seed of one trial: the scenario's seed for the first repetition of an unvaried run (so
+// `hrisim run` and `hrisim render` show the same trial), otherwise MixSeed over the seed, the
+// variant name, the sweep point's canonical text and the repetition; components that are
+// trivial (variant "default", no sweep, repetition 0) are skipped.
+uint64_t TrialSeed(uint64_t scenario_seed, const std::string& variant, const std::string& point_text,
+                   int repetition);
+
+// One resolved configuration: a variant at one sweep point.
+struct SweepConfiguration {
+  std::string variant = "default";
+  int point = 0;  // index in the sweep's cartesian product (first parameter varies slowest)
+  std::vector<std::pair<std::string, std::string>> parameters;  // sweep path → canonical value
+  std::string point_text;     // "path=value;path=value" ("" without a sweep)
+  std::string resolved_yaml;  // the scenario after every override, without trials/variants/sweep
+  Scenario scenario;          // parsed; its world is compiled and shared read-only by the trials
+};
+
+struct Sweep {
+  std::string file;
+  int trials = 1;  // repetitions per configuration
+  std::vector<std::string> parameter_names;       // the sweep's paths, in file order
+  std::vector<SweepConfiguration> configurations;  // variants in file order, then sweep points
+  std::string configuration_hash;  // 16 hex digits over trials and every resolved configuration
+};
+
+// Command-line overrides, applied on top of the file.
+struct SweepOverrides {
+  std::vector<std::string> sets;  // "path=value", value parsed as YAML (--set, repeatable)
+  std::optional<int> trials;      // --trials: replaces the file's `trials`
+  std::optional<uint64_t> seed;   // --seed: the same as --set seed=N
+};
+
+// Parses the file, expands and parses every configuration. Throws ConfigError naming
+// file:line:col (or the option) and, when there are several configurations, which one.
+Sweep LoadSweep(const std::string& path, const SweepOverrides& overrides = {});
+
+// One trial of a sweep, in the deterministic order (configuration, then repetition).
+struct TrialSpec {
+  std::size_t index = 0;          // position in that order; shards take index % N == I
+  std::size_t configuration = 0;  // into Sweep::configurations
+  int repetition = 0;
+  std::string id;                 // "<variant>/<point>/<repetition>"
+  uint64_t seed = 0;
+};
+
+std::vector<TrialSpec> ListTrials(const Sweep& sweep);
+
+// "a/0/3" → "a_0_3": trial ids as file names (unique: the last two parts are numbers).
+std::string TrialFileStem(const std::string& trial_id);
+
+}  // namespace hrisim

@@ -1,0 +1,40 @@
+#include "tasks/action_cost.h"
+
+#include <limits>
+#include <stdexcept>
+
+namespace hrisim {
+namespace {
+
+PlannerConfig WithModelNeighborhood(PlannerConfig c, const CostModel* model) {
+  if (!model) throw std::invalid_argument("PathCostEstimator: cost model is null");
+  if (!c.neighborhood) c.neighborhood = model->neighborhood();
+  return c;
+}
+
+}  // namespace
+
+PathCostEstimator::PathCostEstimator(std::shared_ptr<const OccupancyGrid> grid, std::unique_ptr<CostModel> model,
+                                     PlannerConfig planner)
+    : grid_(std::move(grid)), model_(std::move(model)), search_(WithModelNeighborhood(planner, model_.get())) {}
+
+void PathCostEstimator::Begin(Vec2 from_m, std::span<const HumanEstimate> humans) {
+  model_->Evaluate(*grid_, humans, &layer_);
+  from_m_ = from_m;
+  round_.clear();
+}
+
+double PathCostEstimator::Cost(Vec2 to_m) {
+  for (const auto& [p, c] : round_)
+    if ((p - to_m).norm() < 1e-9) return c;
+  double c = 0.0;
+  if ((to_m - from_m_).norm() > at_goal_m_) {
+    const PlanResult r = search_.Plan(*grid_, layer_, from_m_, to_m);
+    ++plans_;
+    c = r.found ? r.cost : std::numeric_limits<double>::infinity();
+  }
+  round_.emplace_back(to_m, c);
+  return c;
+}
+
+}  // namespace hrisim

@@ -1,0 +1,73 @@
+// Which action next (thesis §4.1.6): the human-aware, cost-based selector of Listing 4.1, and
+// the baseline of §4.2 that keeps the plan's fixed order. Chosen by name from the scenario.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <optional>
+#include <span>
+#include <string>
+
+#include "tasks/task_types.h"
+
+namespace hrisim {
+
+// Expected cost of doing `action` now (Listing 4.1 line 17); +inf when it cannot be done now
+// (no path to its pose). The controller supplies it (path cost γ, tasks/action_cost.h).
+using ActionCostFn = std::function<double(const TaskAction&)>;
+
+struct ActionChoice {
+  TaskAction action;
+  // As rated, hysteresis included; NaN when the selector does not rate; +inf when no candidate
+  // is reachable now (then the choice is the one to wait for: the running action if it is
+  // still a candidate, else the first).
+  double cost = 0.0;
+};
+
+class ActionSelector {
+ public:
+  virtual ~ActionSelector() = default;
+  virtual const char* name() const = 0;
+  // `candidates` come from GenerateActions (goal order). nullopt when there are none.
+  virtual std::optional<ActionChoice> Select(std::span<const TaskAction> candidates,
+                                             const std::optional<TaskAction>& current, const Hands& hands,
+                                             const ActionCostFn& cost) = 0;
+};
+
+struct CostSelectorConfig {
+  // Listing 4.1 line 20: added to every action other than the current one so that two nearly
+  // equal actions do not make the robot oscillate. "Adjusted manually for each experiment"
+  // (§4.1.6); in γ units (ω_δ = 10 per metre, PlannerConfig), 5 = half a metre of path.
+  double hysteresis = 5.0;
+  // Not in Listing 4.1: added to a place action while a hand is still free and a pick is among
+  // the candidates, i.e. the extra trip that leaving the spare hand empty costs ("where possible
+  // the robot should avoid unnecessary travel distances by using both its arms", §4.2). Listing
+  // 4.1 rates only the path to the next pose, so without it B-A-G (Fig 4.8, A-30) arises only if
+  // A happens to be nearer than G. 0 = Listing 4.1 verbatim.
+  double spare_hand_place_cost = 0.0;
+};
+
+// Listing 4.1 lines 12–25: the cheapest candidate, ties to the earlier goal. Unlike the listing
+// (which would return nil), an all-unreachable set still yields the action to wait for.
+class CostActionSelector : public ActionSelector {
+ public:
+  explicit CostActionSelector(CostSelectorConfig config = {}) : config_(config) {}
+  const char* name() const override { return "opportunistic"; }
+  std::optional<ActionChoice> Select(std::span<const TaskAction> candidates, const std::optional<TaskAction>& current,
+                                     const Hands& hands, const ActionCostFn& cost) override;
+  const CostSelectorConfig& config() const { return config_; }
+
+ private:
+  CostSelectorConfig config_;
+};
+
+// §4.2's baseline: the action of the first open goal in the plan's order, unrated ("as if the
+// robot had selected this order based on the reasoning that item B is more available").
+class FixedOrderSelector : public ActionSelector {
+ public:
+  const char* name() const override { return "fixed_order"; }
+  std::optional<ActionChoice> Select(std::span<const TaskAction> candidates, const std::optional<TaskAction>& current,
+                                     const Hands& hands, const ActionCostFn& cost) override;
+};
+
+}  // namespace hrisim
