@@ -36,16 +36,7 @@ int Costmap(const CostmapOptions& o) {
   if (o.at_s < 0) throw ConfigError("--at: time must be >= 0");
   if (o.pixels_per_cell < 1 || o.pixels_per_cell > 32) throw ConfigError("--pixels-per-cell: expected 1..32");
   const Sweep sweep = LoadSweep(o.file);
-  const SweepConfiguration* config = &sweep.configurations.front();
-  if (!o.variant.empty()) {
-    config = nullptr;
-    std::string known;
-    for (const SweepConfiguration& c : sweep.configurations) {
-      if (c.variant == o.variant && !config) config = &c;
-      known += (known.empty() ? "" : ", ") + c.variant;
-    }
-    if (!config) throw ConfigError(fmt::format("--variant: no variant '{}' in {}; variants: {}", o.variant, o.file, known));
-  }
+  const SweepConfiguration* config = &FindConfiguration(sweep, o.variant);
   const Scenario& s = config->scenario;
   int self = -1;
   std::string names;

@@ -9,8 +9,9 @@
 #include <fmt/core.h>
 
 #include "cli/commands.h"
+#include "cli/overlays.h"
 #include "common/config.h"
-#include "experiments/scenario.h"
+#include "experiments/sweep.h"
 #include "experiments/trial.h"
 #include "render/renderer.h"
 
@@ -21,6 +22,7 @@ struct RenderCommandOptions {
   std::string file;
   std::string out;
   std::optional<uint64_t> seed;
+  std::string variant;
   double at_s = 0.0;
   std::string camera = "top";
   int width_px = 640;
@@ -37,21 +39,15 @@ int Render(const RenderCommandOptions& o) {
   const std::string dir = std::filesystem::path(o.out).parent_path().string();
   if (!dir.empty() && !std::filesystem::is_directory(dir))
     throw ConfigError(fmt::format("--out: directory '{}' does not exist", dir));
-  const Scenario s = LoadScenario(o.file);
+  const Sweep sweep = LoadSweep(o.file);
+  const SweepConfiguration& config = FindConfiguration(sweep, o.variant);
+  const Scenario& s = config.scenario;
   TrialOptions options;
   options.record_trajectory = true;
-  Trial trial(s, o.seed.value_or(s.seed), options);
+  Trial trial(s, o.seed.value_or(TrialSeed(s.seed, config.variant, config.point_text, 0)), options);
   trial.RunUntil(o.at_s);
-  const TrialResult r = trial.Result();
-  std::vector<Polyline2> lines(s.agents.size());
-  for (std::size_t i = 0; i < lines.size(); ++i) {
-    const bool human = s.agents[i].kind == AgentKind::kHuman;
-    const float rgba[4] = {human ? 0.1f : 0.9f, human ? 0.3f : 0.2f, human ? 0.9f : 0.1f, 1.0f};
-    std::copy(rgba, rgba + 4, lines[i].rgba);
-    for (const TrajectorySample& t : r.trajectory) lines[i].points_m.push_back(t.poses[i].position());
-  }
   Renderer renderer(s.world->model(), o.width_px, o.height_px);
-  WritePng(o.out, renderer.Render(trial.data(), camera, lines));
+  WritePng(o.out, renderer.Render(trial.data(), camera, TrialOverlays(s, trial.Result())));
   fmt::print("wrote {} ({}x{}, t = {:.2f} s)\n", o.out, o.width_px, o.height_px, trial.time_s());
   return 0;
 }
@@ -67,7 +63,8 @@ CommandAction AddRenderCommand(CLI::App& app) {
   render->add_option("--camera", o->camera, "top | perspective");
   render->add_option("--width", o->width_px, "image width [px]");
   render->add_option("--height", o->height_px, "image height [px]");
-  render->add_option("--seed", o->seed, "trial seed (default: the scenario's)");
+  render->add_option("--seed", o->seed, "trial seed (default: the variant's first trial)");
+  render->add_option("--variant", o->variant, "variant of the scenario (default: the first)");
   return [o] { return Render(*o); };
 }
 

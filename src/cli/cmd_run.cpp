@@ -18,6 +18,7 @@
 #include <fmt/core.h>
 
 #include "cli/commands.h"
+#include "cli/overlays.h"
 #include "common/config.h"
 #include "common/io.h"
 #include "experiments/runner.h"
@@ -136,15 +137,8 @@ TrialObserver MakeRenderObserver(const std::string& dir, PngEncoder* encoder, st
       state->renderer = std::make_unique<Renderer>(s.world->model(), 640, 480);
       state->model = s.world->model();
     }
-    std::vector<Polyline2> lines(s.agents.size());
-    for (std::size_t i = 0; i < lines.size(); ++i) {
-      const bool human = s.agents[i].kind == AgentKind::kHuman;
-      const float rgba[4] = {human ? 0.1f : 0.9f, human ? 0.3f : 0.2f, human ? 0.9f : 0.1f, 1.0f};
-      std::copy(rgba, rgba + 4, lines[i].rgba);
-      for (const TrajectorySample& p : r.trajectory) lines[i].points_m.push_back(p.poses[i].position());
-    }
     encoder->Write(fmt::format("{}/{}.png", dir, TrialFileStem(t.id)),
-                   state->renderer->Render(trial.data(), CameraView::kTop, lines));
+                   state->renderer->Render(trial.data(), CameraView::kTop, TrialOverlays(s, r)));
   };
 }
 

@@ -389,4 +389,14 @@ std::string TrialFileStem(const std::string& trial_id) {
   return out;
 }
 
+const SweepConfiguration& FindConfiguration(const Sweep& sweep, const std::string& variant) {
+  if (variant.empty()) return sweep.configurations.front();
+  std::string known;
+  for (const SweepConfiguration& c : sweep.configurations) {
+    if (c.variant == variant) return c;
+    if (known.find(c.variant) == std::string::npos) known += (known.empty() ? "" : ", ") + c.variant;
+  }
+  throw ConfigError(fmt::format("--variant: no variant '{}' in {}; variants: {}", variant, sweep.file, known));
+}
+
 }  // namespace hrisim

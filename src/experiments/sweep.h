@@ -72,6 +72,10 @@ struct TrialSpec {
 
 std::vector<TrialSpec> ListTrials(const Sweep& sweep);
 
+// The first configuration of `variant` ("" = the sweep's first); ConfigError listing the
+// variants when there is none (for commands that look at one trial: render, costmap).
+const SweepConfiguration& FindConfiguration(const Sweep& sweep, const std::string& variant);
+
 // "a/0/3" → "a_0_3": trial ids as file names (unique: the last two parts are numbers).
 std::string TrialFileStem(const std::string& trial_id);
 
