@@ -9,6 +9,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include "experiments/sweep.h"
 #include "experiments/trial.h"
 
 namespace hrisim {
@@ -18,12 +19,20 @@ std::string ScenarioPath(const std::string& name) {
   return std::string(HRISIM_SOURCE_DIR) + "/scenarios/go-to-goal/" + name + ".yaml";
 }
 
+// "crossing" → scenarios/go-to-goal/crossing.yaml; "e1-crossing:context" → that variant of
+// scenarios/e1-crossing.yaml (the real planners).
 const Scenario& Cached(const std::string& name) {
   // One parsed scenario per name for the whole benchmark run (the world is read-only).
-  static std::map<std::string, Scenario> cache;
+  static std::map<std::string, Sweep> cache;
   auto it = cache.find(name);
-  if (it == cache.end()) it = cache.emplace(name, LoadScenario(ScenarioPath(name))).first;
-  return it->second;
+  const std::size_t colon = name.find(':');
+  if (it == cache.end()) {
+    const std::string path = colon == std::string::npos
+                                 ? ScenarioPath(name)
+                                 : std::string(HRISIM_SOURCE_DIR) + "/scenarios/" + name.substr(0, colon) + ".yaml";
+    it = cache.emplace(name, LoadSweep(path)).first;
+  }
+  return FindConfiguration(it->second, colon == std::string::npos ? "" : name.substr(colon + 1)).scenario;
 }
 
 void BM_MjStep(benchmark::State& state, std::string name) {
@@ -119,6 +128,9 @@ BENCHMARK_CAPTURE(BM_RobotModelStep, b21_planar, "b21_planar");
 BENCHMARK_CAPTURE(BM_TrialVsPureStepping, crossing, "crossing")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_TrialVsPureStepping, kitchen, "kitchen")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_TrialVsPureStepping, lab, "lab")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_TrialVsPureStepping, e1_static, "e1-crossing:static")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_TrialVsPureStepping, e1_context, "e1-crossing:context")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_TrialVsPureStepping, e5_context, "e5-lab-crossing:context")->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace hrisim
