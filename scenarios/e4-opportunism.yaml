@@ -14,8 +14,8 @@ agents:
     kind: robot
     model: b21
     # The far corner from B, facing north. The thesis' R took longer to reach B (it was still
-    # picking there at 30 s); from robot_start (2, 1) R is already nearer B than A when H
-    # leaves A at 5 s, and Listing 4.1's greedy costs then never prefer A (see the report).
+    # picking there at 30 s). From robot_start (2, 1) R is already about as near B as A when H
+    # has cleared A (≈ 6 s) and Listing 4.1's greedy costs never prefer A: A-5 gives B-A-G.
     start: [0.6, 0.6, 90]
     limits: {max_speed_mps: 0.5, max_accel_mps2: 0.5}   # SPEC §3: 0.5 m/s in E3/E4
     controller:
@@ -25,6 +25,13 @@ agents:
       goals:                            # the plan's order (§4.2): B first, "more available"
         - {item: knife_B, from: B, to: G, place_offset_m: [-0.07, 0]}
         - {item: knife_A, from: A, to: G, place_offset_m: [0.07, 0]}
+      # Boundaries measured with 10 trials per value (A-5: hysteresis; A-30 and A-80: pick time):
+      #   A-5 gives A-B-G with hysteresis <= 3 (10/10), 3/10 at 5, none at 7: when A frees, it
+      #     is only ≈ 0.5 m (≈ 5 γ units) nearer than B before R has driven past that point;
+      #   A-30 gives B-A-G when the pick at B ends after H has left (pick_duration_s >= 15;
+      #     1/10 at 10, none at 5) and only with spare_hand_place_cost > 0 (from B, G is 5 cm
+      #     nearer than A, so without it R always places first: B-G-A-G);
+      #   A-80 stays B-G-A-G up to pick_duration_s 50 and turns B-A-G at 70 (R still at B at 80 s).
       hysteresis: 3                     # γ units (≈ 10 per metre): 0.3 m of path (§4.1.6: tuned by hand)
       spare_hand_place_cost: 10         # a metre of path: fill the free hand first (§4.2)
       selection_rate_hz: 1              # Listing 5.2 "wait-time 1"

@@ -70,7 +70,7 @@ scenarios:
     - {order: static.robot.min_distance_interferer_m < context.robot.min_distance_interferer_m, by: mean}
     - {median: robot.time_to_goal_s, variant: static, where: {outcome: success}, within: [42, 42]}
   e2a-corridor:
-    - {median: A.a.time_to_goal_s + b.time_to_goal_s, within: [37.5, 37.5]}
+    - {median: A.a.time_to_goal_s + b.time_to_goal_s, within: [35, 35]}
     - {median: A.a.time_to_goal_s + b.time_to_goal_s, where: {timing.timeout_s: 90}, within: [40, 40]}
     - {rate: A.outcome = deadlock, within: [0.33, 0.34]}
     - {order: C.a.time_to_goal_s + b.time_to_goal_s < A.a.time_to_goal_s + b.time_to_goal_s}
@@ -81,7 +81,7 @@ scenarios:
   EXPECT_EQ(r[3].measured, "0.25 (1/4)");
   EXPECT_EQ(r[4].measured, "0.1429 (1/7)");
   EXPECT_EQ(r[7].measured, "26 < 42 (n 3, 3)");
-  EXPECT_EQ(r[10].measured, "37.5 (n 2)");        // sums only where both robots have a value
+  EXPECT_EQ(r[10].measured, "35 (n 2)");        // sums only where both robots have a value
   EXPECT_EQ(r[0].check->Text(), "median static.robot.time_to_goal_s");
   EXPECT_EQ(r[10].check->Text(), "median A.a.time_to_goal_s + b.time_to_goal_s");
   const std::string table = FormatCheckReport(r);
@@ -141,7 +141,7 @@ TEST(Check, BadBaselinesAreLocatedConfigErrors) {
   ExpectError("scenarios: [a, b]\n", R"(^b\.yaml:1:12: `scenarios` maps a results folder)");
   ExpectError("scenarios:\n  e1: {median: x.y}\n", R"(^b\.yaml:2:7: 'e1': expected a list of checks)");
   ExpectError("scenarios:\n  e1:\n    - {median: static.t, within: [3, 1]}\n",
-              R"(^b\.yaml:3:32: `within` is \[low, high\] with low <= high)");
+              R"(^b\.yaml:3:34: `within` is \[low, high\] with low <= high)");
   ExpectError("scenarios:\n  e1:\n    - {median: static.t}\n",
               R"(^b\.yaml:3:7: a `median` check needs `within: \[a, b\]`, `at_least` or `at_most`)");
   ExpectError("scenarios:\n  e1:\n    - {mediam: static.t, at_most: 1}\n",
@@ -149,21 +149,21 @@ TEST(Check, BadBaselinesAreLocatedConfigErrors) {
   ExpectError("scenarios:\n  e1:\n    - {median: static.t, mean: static.t, at_most: 1}\n",
               R"(^b\.yaml:3:7: a check is one statistic, rate or order; found both 'median' and 'mean')");
   ExpectError("scenarios:\n  e1:\n    - {median: time_to_goal_s, at_most: 1}\n",
-              R"(^b\.yaml:3:15: 'time_to_goal_s': expected VARIANT\.COLUMN)");
+              R"(^b\.yaml:3:16: 'time_to_goal_s': expected VARIANT\.COLUMN)");
   ExpectError("scenarios:\n  e1:\n    - {rate: static.outcome deadlock, at_most: 1}\n",
-              R"(^b\.yaml:3:13: 'static\.outcome deadlock': expected a comparison)");
+              R"(^b\.yaml:3:14: 'static\.outcome deadlock': expected a comparison)");
   ExpectError("scenarios:\n  e1:\n    - {rate: static.outcome < deadlock, at_most: 1}\n",
-              R"(^b\.yaml:3:13: .*< compares numbers; 'deadlock' is not one)");
+              R"(^b\.yaml:3:14: .*< compares numbers; 'deadlock' is not one)");
   ExpectError("scenarios:\n  e1:\n    - {rate: static.outcome = deadlock, at_most: 5}\n",
               R"(^b\.yaml:3:7: a rate's bounds are fractions in \[0, 1\])");
-  ExpectError("scenarios:\n  e1:\n    - {order: a.t = b.t}\n", R"(^b\.yaml:3:14: 'a\.t = b\.t': an order is one of)");
+  ExpectError("scenarios:\n  e1:\n    - {order: a.t = b.t}\n", R"(^b\.yaml:3:15: 'a\.t = b\.t': an order is one of)");
   ExpectError("scenarios:\n  e1:\n    - {order: a.t < b.t, at_most: 3}\n",
               R"(^b\.yaml:3:7: an `order` has no bounds)");
   ExpectError("scenarios:\n  e1:\n    - {order: a.t < b.t, by: mode}\n", R"(^b\.yaml:3:30: `by` is one of median)");
-  ExpectError("scenarios:\n  e1:\n    - {median: s.t, at_most: lots}\n", R"(^b\.yaml:3:32: expected a number, found 'lots')");
-  ExpectError("scenarios:\n  e1:\n    - {median: s.t +, at_most: 1}\n", R"(^b\.yaml:3:15: 's\.t \+': empty term)");
+  ExpectError("scenarios:\n  e1:\n    - {median: s.t, at_most: lots}\n", R"(^b\.yaml:3:30: expected a number, found 'lots')");
+  ExpectError("scenarios:\n  e1:\n    - {median: s.t +, at_most: 1}\n", R"(^b\.yaml:3:16: 's\.t \+': empty term)");
   ExpectError("scenarios:\n  e1:\n    - {median: s.t, where: [outcome], at_most: 1}\n",
-              R"(^b\.yaml:3:29: `where` is a map of column: value)");
+              R"(^b\.yaml:3:28: `where` is a map of column: value)");
 }
 
 int RunCli(const std::string& args, std::string* output) {
@@ -183,7 +183,7 @@ TEST(Check, CommandExitsOneOnFailureAndTwoOnABadBaseline) {
       bdir, "good.yaml", "scenarios:\n  e1-crossing:\n    - {order: context.robot.time_to_goal_s < static.robot.time_to_goal_s}\n");
   const std::string bad = test::WriteFile(
       bdir, "bad.yaml", "scenarios:\n  e1-crossing:\n    - {median: context.robot.time_to_goal_s, at_most: 20}\n");
-  const std::string broken = test::WriteFile(bdir, "broken.yaml", "scenarios:\n  e1-crossing:\n    - {median: x}\n");
+  const std::string broken = test::WriteFile(bdir, "broken.yaml", "scenarios:\n  e1-crossing:\n    - {median: x, at_most: 1}\n");
   std::string out;
   EXPECT_EQ(RunCli("check " + dir + " --baseline " + good, &out), 0) << out;
   EXPECT_NE(out.find("1 checks: 1 passed, 0 failed"), std::string::npos) << out;
@@ -193,7 +193,7 @@ TEST(Check, CommandExitsOneOnFailureAndTwoOnABadBaseline) {
             std::string::npos)
       << out;
   EXPECT_EQ(RunCli("check " + dir + " --baseline " + broken, &out), 2) << out;
-  EXPECT_NE(out.find("error: " + broken + ":3:15: 'x': expected VARIANT.COLUMN"), std::string::npos) << out;
+  EXPECT_NE(out.find("error: " + broken + ":3:16: 'x': expected VARIANT.COLUMN"), std::string::npos) << out;
 }
 
 // The project's baselines parse (their checks are exercised by .ci/run on a real reproduction).

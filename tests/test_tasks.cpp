@@ -316,6 +316,18 @@ TEST(TaskTrial, OpportunisticRobotSwitchesToAWhenTheHumanLeavesEarly) {
   EXPECT_GE(Metric(s, r, "R.intention_switches"), 1);  // it first headed for B
 }
 
+TEST(TaskTrial, FailedGraspsAreRetriedAfterRecovery) {
+  std::string yaml = KitchenTask("fixed_order", 0);
+  yaml.replace(yaml.find("      pick_duration_s: 1"), 0, "      grasp_failure_probability: 0.5\n      failure_recovery_s: 0.5\n");
+  const Scenario s = test::ScenarioFromYaml(yaml);
+  const TrialResult r = RunTrial(s, 3);
+  ASSERT_EQ(r.outcome, "success") << r.message;
+  EXPECT_GT(Metric(s, r, "R.grasp_failures"), 0);  // seed 3 slips at least once
+  EXPECT_EQ(Metric(s, r, "R.action_failures"), Metric(s, r, "R.grasp_failures"));
+  EXPECT_EQ(Metric(s, r, "R.picks"), 2);
+  EXPECT_EQ(TextMetric(s, r, "R.task_sequence"), "B-G-A-G");
+}
+
 TEST(TaskTrial, ConfigErrorsNameTheirPlace) {
   std::string yaml = KitchenTask("opportunistic", 5);
   yaml.replace(yaml.find("item: knife_A"), 13, "item: spoon_Z");

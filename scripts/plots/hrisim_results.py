@@ -123,11 +123,17 @@ def load_timeseries(results_dir, experiment, trial_id):
     with open(path, newline="") as f:
         reader = csv.reader(f)
         header = next(reader)
-        data = [[float(v) if v != "" else math.nan for v in r] for r in reader if r]
-    if not data:
+        rows = [r for r in reader if r]
+    if not rows:
         return None
-    a = np.array(data, dtype=float)
-    return {name: a[:, i] for i, name in enumerate(header)}
+    out = {}
+    for i, name in enumerate(header):
+        column = [r[i] for r in rows]
+        try:
+            out[name] = np.array([float(v) if v != "" else math.nan for v in column], dtype=float)
+        except ValueError:  # a text column (an agent's state)
+            out[name] = np.array(column, dtype=object)
+    return out
 
 
 def recorded_trials(results_dir, experiment, trials, rows):

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include <fmt/core.h>
@@ -167,6 +168,10 @@ BaseCommand TaskRobotController::Compute(const Perception& p) {
       const TaskGoal* goal = nullptr;
       for (const TaskGoal& g : shared_->goals)
         if (g.id == action_->goal) goal = &g;
+      if (!goal) {
+        Fail("the action's goal is gone", t);
+        return {};
+      }
       if (action_->kind == ActionKind::kPick) {
         if (c.grasp_failure_probability > 0 && rng_.Uniform(0.0, 1.0) < c.grasp_failure_probability) {
           ++grasp_failures_;
@@ -338,6 +343,8 @@ std::function<std::unique_ptr<RobotController>()> PrepareTaskRobot(const ConfigN
   c.opportunistic = sequencer == "opportunistic";
   c.selector.hysteresis = params.GetDouble("hysteresis", c.selector.hysteresis);
   c.selector.spare_hand_place_cost = params.GetDouble("spare_hand_place_cost", c.selector.spare_hand_place_cost);
+  if (c.selector.hysteresis < 0 || c.selector.spare_hand_place_cost < 0)
+    params.Fail("hysteresis and spare_hand_place_cost must be >= 0");
   const double rate = params.GetDouble("selection_rate_hz", 1.0 / c.selection_period_s);
   if (rate <= 0) params["selection_rate_hz"].Fail("selection_rate_hz must be positive");
   c.selection_period_s = 1.0 / rate;

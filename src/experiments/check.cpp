@@ -45,9 +45,12 @@ bool IsStatistic(const std::string& s) {
 // "variant.col + col": the variant is the text before the first dot unless given explicitly.
 MetricSelector ParseSelector(const ConfigNode& at, const std::string& text, const std::optional<std::string>& variant) {
   MetricSelector s;
-  std::stringstream terms(text);
-  std::string term;
-  while (std::getline(terms, term, '+')) {
+  std::vector<std::string> terms(1);
+  for (const char ch : text) {
+    if (ch == '+') terms.emplace_back();
+    else terms.back() += ch;
+  }
+  for (std::string term : terms) {
     term = Trim(term);
     if (term.empty()) at.Fail(fmt::format("'{}': empty term in a metric", text));
     if (s.columns.empty() && !variant) {

@@ -1,0 +1,83 @@
+# Baseline for `hrisim reproduce --ci`, what the project's CI runs (.ci/run, README "Regression
+# checks in CI"):
+#   hrisim reproduce --ci --out results-ci && hrisim check results-ci --baseline baselines/ci.yaml
+#
+# Set from a measured CI reproduction (2026-12-13, git a1c6a81 plus the working tree of that
+# day; trial counts per configuration: E1 12, E2a 8, E2b 8, E3 2, E4 3, E5 12; the trials are
+# the first repetitions of the quick reproduction's, so the values are close to
+# baselines/quick.yaml's and the checks are the same, with rates allowing for fewer trials). Trials are
+# deterministic, so the same code reproduces these values exactly; the bands are for changes
+# that should not change behaviour (refactoring, floating-point order, trial counts):
+#   - a median band is the measured median ± max(3 IQR, 10 % of the median), rounded outwards;
+#   - near-constant metrics get a one-sided bound from the thesis instead (ContextCost: no
+#     swerve, α ≈ 90°, no rotation), so they catch a regression to Static-like behaviour;
+#   - rates have at least 0.1 slack (or the thesis' "never" where it holds exactly);
+#   - orderings are the thesis' effects that hold here, on medians.
+# A change meant to alter behaviour (tuning a scenario, a planner fix) re-measures and updates
+# this file in the same commit; `hrisim check` prints the measured values next to each band.
+scenarios:
+  e1-crossing:                        # thesis §3.3, Fig 3.17, 3.22, 3.23
+    - {rate: "*.outcome = success", at_least: 0.95}
+    - {median: static.robot.time_to_goal_s, within: [24, 30]}        # measured 27.0 (quick; CI's are within 0.1 of quick's unless noted)
+    - {median: context.robot.time_to_goal_s, within: [23, 28.5]}     # 25.75
+    - {order: context.robot.time_to_goal_s < static.robot.time_to_goal_s}
+    - {median: static.robot.min_distance_interferer_m, within: [0.5, 0.7]}     # 0.59
+    - {median: context.robot.min_distance_interferer_m, within: [0.75, 1.0]}   # 0.87
+    - {median: static.robot.max_lateral_deviation_m, within: [0.25, 0.65]}     # 0.45: swerves
+    - {median: context.robot.max_lateral_deviation_m, at_most: 0.15}           # 0.078: straight line
+    - {median: context.robot.alpha_min_deg, at_least: 75}                      # 86.8: α ≈ 90° throughout
+    - {median: static.robot.alpha_min_deg, at_most: 50}                        # 24
+    - {median: static.robot.total_rotation_rad, within: [3.0, 6.3]}            # 4.6
+    - {median: context.robot.total_rotation_rad, at_most: 1.0}                 # 0.66
+    - {median: context.robot.plan_changes, at_most: 1}                         # 0
+    - {median: static.robot.plan_changes, at_least: 2}                         # 5
+    - {median: context.robot.stopped_time_s, within: [4.0, 6.2]}               # 5.07: slows down instead
+    - {order: static.robot.stopped_time_s < context.robot.stopped_time_s}
+  e2a-corridor:                       # thesis §3.2.5, Fig 3.12; sums over both robots, trials without deadlock
+    - {rate: A.outcome = deadlock, at_least: 0.5}                              # 1.0: frequent with A
+    - {rate: C.outcome = deadlock, at_most: 0.25}                              # CI 0.125: almost none with C
+    - {median: C.robot_west.time_to_goal_s + robot_east.time_to_goal_s, where: {outcome: success}, within: [70, 87]}     # 78.6
+    - {median: C.robot_west.path_length_m + robot_east.path_length_m, where: {outcome: success}, within: [14.2, 15.7]}   # 14.9
+  e2b-curved-room:                    # thesis §3.2.5, Fig 3.13
+    - {rate: "*.outcome = success", at_least: 0.85}                            # 0.98
+    - {rate: C.outcome = deadlock, at_most: 0.1}                               # 0
+    - {median: A.robot_sw.time_to_goal_s + robot_nw.time_to_goal_s, where: {outcome: success}, within: [65, 80]}     # 72.8
+    - {median: B.robot_sw.time_to_goal_s + robot_nw.time_to_goal_s, where: {outcome: success}, within: [63, 78]}     # 70.4
+    - {median: C.robot_sw.time_to_goal_s + robot_nw.time_to_goal_s, where: {outcome: success}, within: [62, 78]}     # CI 71.6
+    - {median: A.robot_sw.path_length_m + robot_nw.path_length_m, where: {outcome: success}, within: [12.0, 13.5]}   # 12.76
+    - {median: C.robot_sw.path_length_m + robot_nw.path_length_m, where: {outcome: success}, within: [11.6, 13.0]}   # 12.31
+    - {order: B.robot_sw.path_length_m + robot_nw.path_length_m < A.robot_sw.path_length_m + robot_nw.path_length_m}  # B shortens distance
+    - {order: C.robot_sw.time_to_goal_s + robot_nw.time_to_goal_s < A.robot_sw.time_to_goal_s + robot_nw.time_to_goal_s}   # CI 71.6 < 72.8
+  e3-kitchen:                         # thesis §3.2.6
+    - {rate: "*.outcome = success", at_least: 0.9}
+    - {median: R-static.R.wait_mean_distance_m, within: [2.6, 3.6]}                    # 3.08: waits where it was
+    - {median: R-optimistic-predictive.R.wait_mean_distance_m, within: [1.3, 2.0]}     # 1.64: near its destination
+    - {order: R-optimistic-predictive.R.wait_mean_distance_m < R-static.R.wait_mean_distance_m}
+    - {median: R-optimistic-predictive.R.conflict_waits, at_least: 2}                  # 5.5: stopped at conflicts
+    - {median: R-static.R.task_done_s, within: [110, 136]}                             # 123
+    - {median: R-optimistic-predictive.R.task_done_s, within: [107, 132]}              # 119.5
+  e4-opportunism:                     # thesis §4.2, Fig 4.8, 4.9
+    - {rate: "*.outcome = success", at_least: 0.9}
+    - {rate: S-W80.R.task_class = B-G-A-G, at_least: 0.9}
+    - {rate: S-W30.R.task_class = B-G-A-G, at_least: 0.9}
+    - {rate: S-W5.R.task_class = B-G-A-G, at_least: 0.9}
+    - {rate: A-W80.R.task_class = B-G-A-G, at_least: 0.5}                    # 1.0 (thesis 45 of 47)
+    - {rate: A-W30.R.task_class = B-A-G, at_least: 0.8}                      # 1.0
+    - {rate: A-W5.R.task_class = A-B-G, at_least: 0.8}                       # 1.0
+    - {median: S-W5.R.task_distance_m, within: [10.0, 12.3]}                 # 11.1
+    - {median: A-W30.R.task_distance_m, within: [8.3, 10.2]}                 # 9.25
+    - {median: A-W5.R.task_distance_m, within: [7.3, 9.0]}                   # 8.16
+    - {order: A-W5.R.task_distance_m < S-W5.R.task_distance_m}               # adaptive travels less
+    - {order: A-W30.R.task_distance_m < S-W30.R.task_distance_m}
+  e5-lab-crossing:                    # thesis §3.4, Fig 3.28, 3.29
+    - {rate: "*.outcome = success", at_least: 0.95}
+    - {median: context.robot.min_distance_human_m, within: [1.1, 1.7]}       # CI 1.48 (thesis 1.2–1.3)
+    - {median: static.robot.min_distance_human_m, within: [0.4, 0.8]}        # 0.52
+    - {order: context.robot.min_distance_human_m > static.robot.min_distance_human_m}
+    - {rate: context.robot.passed_first_human = 1, at_most: 0.1}             # 0: never with ContextCost
+    - {rate: static.robot.passed_first_human = 1, at_least: 0.5}             # CI 0.83 (thesis 0.25)
+    - {median: context.robot.total_rotation_rad, at_most: 0.35}              # 0.15: never rotates
+    - {median: context.robot.heading_reversals, at_most: 0}
+    - {order: context.robot.total_rotation_rad < static.robot.total_rotation_rad}
+    - {median: static.robot.time_to_goal_s, within: [12.5, 17]}              # 14.4
+    - {median: context.robot.time_to_goal_s, within: [15.5, 20]}             # 17.6

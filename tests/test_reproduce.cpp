@@ -1,0 +1,289 @@
+// hrisim reproduce and its report: the README's "Add a cost model" walkthrough step by step
+// (a model registered, used from a scenario variant, run in a sweep and compared with check),
+// a tiny end-to-end `reproduce --ci`, and the report script on synthetic results with columns
+// missing, and its statistics against SciPy's where SciPy is installed.
+#include <sys/wait.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <fmt/core.h>
+#include <gtest/gtest.h>
+
+#include "experiments/check.h"
+#include "experiments/csv_table.h"
+#include "experiments/reproduce.h"
+#include "experiments/runner.h"
+#include "experiments/sweep.h"
+#include "fixture.h"
+#include "nav/cost_model.h"
+
+namespace hrisim {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string Read(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+int Shell(const std::string& command, std::string* output) {
+  const std::string log = test::TempDir() + "/out.txt";
+  const int st = std::system((command + " >" + log + " 2>&1").c_str());
+  *output = Read(log);
+  return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+}
+
+bool PythonHas(const std::string& modules) {
+  std::string out;
+  return Shell("/usr/bin/python3 -c 'import " + modules + "'", &out) == 0;
+}
+
+// ---- README "Add a cost model", step 1: the model. A safety bubble only: humans' collision
+// discs blocked (safe planning) and σ = scale · exp(−d² / 2 w²) with a wide w, no visibility or
+// hidden-zone costs, so the robot keeps a wider berth than Static.
+class WideBerthModel final : public CostModel {
+ public:
+  explicit WideBerthModel(const CostModelParams& params) : params_(params) {}
+  std::string_view name() const override { return "wide_berth"; }
+  void Evaluate(const OccupancyGrid& grid, std::span<const HumanEstimate> humans, CostLayer* out) const override {
+    out->Reset(grid, /*directional_layer=*/false, params_.social_scale);
+    constexpr double kWidthM = 1.0;
+    for (int i = 0; i < grid.num_cells(); ++i) {
+      if (grid.occupied[i]) continue;
+      const Vec2 p = CellCenter(grid, grid.CellOf(i));
+      for (const HumanEstimate& h : humans) {
+        const double d = (p - h.position_m).norm();
+        if (d <= h.radius_m + params_.robot_radius_m) out->blocked[i] = 1;
+        out->social[i] = std::max(
+            out->social[i], static_cast<float>(params_.social_scale * std::exp(-d * d / (2 * kWidthM * kWidthM))));
+      }
+    }
+  }
+
+ private:
+  CostModelParams params_;
+};
+
+std::unique_ptr<CostModel> MakeWideBerthModel(const CostModelParams& params) {
+  return std::make_unique<WideBerthModel>(params);
+}
+
+// E1's crossing, short: the robot against the interferer, the thesis' Static and the new model.
+constexpr const char* kCrossing = R"(
+name: e1-crossing
+world: $WORLDS/crossing_room.xml
+seed: 1
+trials: 2
+timing: {timeout_s: 60, deadlock_window_s: 30}
+agents:
+  - name: robot
+    kind: robot
+    start: robot_start
+    goal: robot_goal
+    limits: {max_speed_mps: 0.2, max_accel_mps2: 0.5}
+    controller: {type: hanp, cost_model: static, cell_size_m: 0.15, replan_rate_hz: 1, latency_s: 0.3,
+                 velocity_mode: {type: projection, horizon_s: 5}}
+  - name: interferer
+    kind: human
+    start: human_start
+    behaviour: {type: script, start_jitter_s: 1.0, steps: [{move_to: human_goal, speed_mps: 0.2}]}
+variants:
+  static: {agents.robot.controller.cost_model: static}
+  wide_berth: {agents.robot.controller.cost_model: wide_berth}   # step 3: a variant using it
+)";
+
+TEST(AddCostModel, RegisteredModelRunsInASweepAndIsCompared) {
+  // Step 2: register it (a program linking hrisim_core; in-tree models add a line to the table
+  // in src/nav/cost_model.cpp instead).
+  static const bool registered = (RegisterCostModel("wide_berth", MakeWideBerthModel), true);  // once per process
+  ASSERT_TRUE(registered);
+  const std::vector<std::string> names = CostModelNames();
+  EXPECT_NE(std::find(names.begin(), names.end(), "wide_berth"), names.end());
+  EXPECT_EQ(MakeCostModel("wide_berth")->name(), "wide_berth");
+  try {
+    RegisterCostModel("static", MakeWideBerthModel);
+    ADD_FAILURE() << "registering a taken name must throw";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "cost model 'static' is already registered");
+  }
+  try {
+    MakeCostModel("wide_bert");
+    ADD_FAILURE() << "an unknown name must throw";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("known: none, static, optimistic, optimistic_predictive, context"),
+              std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("wide_berth"), std::string::npos) << e.what();
+  }
+
+  // Step 4: run the sweep into DIR/<scenario>/ as `hrisim reproduce` and `hrisim run` do.
+  std::string yaml = kCrossing;
+  const std::string token = "$WORLDS";
+  for (std::size_t p = yaml.find(token); p != std::string::npos; p = yaml.find(token))
+    yaml.replace(p, token.size(), test::SourceDir() + "/models/worlds");
+  const std::string dir = test::TempDir();
+  const std::string file = test::WriteFile(dir, "e1-crossing.yaml", yaml);
+  const Sweep sweep = LoadSweep(file);
+  ASSERT_EQ(sweep.configurations.size(), 2u);
+  RunnerOptions ro;
+  ro.out_dir = dir + "/results/e1-crossing";
+  ro.jobs = 2;
+  ro.progress = false;
+  const RunnerReport r = RunSweep(sweep, ro);
+  ASSERT_TRUE(r.complete);
+  EXPECT_EQ(r.errors, 0u);
+  const CsvTable t = ParseCsv(Read(ro.out_dir + "/trials.csv"), "trials.csv");
+  ASSERT_EQ(t.rows.size(), 4u);
+  const int outcome = ColumnIndex(t, "outcome");
+  for (const CsvRecord& row : t.rows) EXPECT_EQ(row.fields[outcome], "success") << row.text;
+
+  // Step 5: compare it with a baseline, as in CI.
+  const Baseline b = ParseBaseline(ParseYamlString(R"(scenarios:
+  e1-crossing:
+    - {rate: wide_berth.outcome = success, at_least: 1}
+    - {order: wide_berth.robot.min_distance_interferer_m > static.robot.min_distance_interferer_m}
+)", "baseline.yaml"));
+  const auto results = EvaluateBaseline(b, dir + "/results");
+  for (const CheckResult& c : results) EXPECT_TRUE(c.pass) << c.check->Text() << ": " << c.measured;
+
+  // ... and in the report, next to the thesis' model.
+  if (!PythonHas("matplotlib, numpy")) GTEST_SKIP() << "/usr/bin/python3 lacks matplotlib or numpy";
+  std::string log;
+  ASSERT_EQ(Shell("/usr/bin/python3 " + test::SourceDir() + "/scripts/plots/report.py " + dir + "/results", &log), 0)
+      << log;
+  const std::string report = Read(dir + "/results/REPORT.md");
+  EXPECT_NE(report.find("| metric | static | wide_berth |"), std::string::npos) << report;
+  EXPECT_NE(report.find("| min distance to interferer [m] | F(1, 2) = "), std::string::npos) << report;
+  EXPECT_NE(report.find("static vs wide_berth"), std::string::npos) << report;
+  EXPECT_NE(report.find("![fig3_23_crossing.png](plots/fig3_23_crossing.png)"), std::string::npos) << report;
+}
+
+TEST(Reproduce, UnknownExperimentIsABadOption) {
+  ReproduceOptions o;
+  o.only = {"e9-nothing"};
+  EXPECT_EQ(test::ConfigErrorOf([&] { RunReproduction(o); }),
+            "--only: unknown experiment 'e9-nothing'; known: e1-crossing, e2a-corridor, e2b-curved-room, "
+            "e3-kitchen, e4-opportunism, e5-lab-crossing");
+}
+
+TEST(Reproduce, ModesKeepTheThesisCountsForFull) {
+  for (const ExperimentPlan& p : ThesisExperiments()) {
+    EXPECT_LE(p.ci.trials, p.quick.trials) << p.id;
+    EXPECT_LE(p.quick.trials, p.full.trials) << p.id;
+  }
+  EXPECT_EQ(ThesisExperiments()[0].full.trials, 100);  // E1: 100 per cost model
+  EXPECT_EQ(ThesisExperiments()[2].full.trials, 300);  // E2b: 300 per strategy
+  EXPECT_EQ(ThesisExperiments()[4].full.trials, 50);   // E4: 50 per cell
+  EXPECT_EQ(ThesisExperiments()[5].full.trials, 80);   // E5: ≥ 80 per model
+}
+
+// A tiny `reproduce --ci`: E1 only, 4 trials per variant of which the first 3 get time series
+// from a second, recorded run of the same trials; then the plots and REPORT.md.
+TEST(Reproduce, CiOnE1WritesResultsTimeSeriesAndReport) {
+  const bool plots = PythonHas("matplotlib, numpy");
+  const std::string out = test::TempDir() + "/results";
+  std::string log;
+  const int status = Shell(std::string(HRISIM_BINARY) + " reproduce --ci --only e1-crossing --trials 4 -j2 -q --out " +
+                               out + " --scenarios " + test::SourceDir() + "/scenarios" + (plots ? "" : " --no-plots"),
+                           &log);
+  ASSERT_EQ(status, 0) << log;
+  const CsvTable t = ParseCsv(Read(out + "/e1-crossing/trials.csv"), "trials.csv");
+  EXPECT_EQ(t.rows.size(), 8u);
+  std::size_t series = 0;
+  for (const auto& e : fs::directory_iterator(out + "/e1-crossing/timeseries")) series += e.is_regular_file();
+  EXPECT_EQ(series, 6u);
+  EXPECT_TRUE(fs::exists(out + "/e1-crossing/timeseries/static_0_2.csv"));
+  EXPECT_FALSE(fs::exists(out + "/e1-crossing/timeseries/static_0_3.csv"));
+  EXPECT_FALSE(fs::exists(out + "/e1-crossing/.timeseries-run"));
+  const std::string json = Read(out + "/reproduction.json");
+  EXPECT_NE(json.find("\"mode\": \"ci\""), std::string::npos) << json;
+  EXPECT_NE(json.find("\"id\": \"e1-crossing\""), std::string::npos) << json;
+  EXPECT_NE(json.find("\"timeseries_trials\": 3"), std::string::npos) << json;
+  EXPECT_EQ(json.find("warning"), std::string::npos) << json;  // recorded trials equal trials.csv's
+  if (!plots) GTEST_SKIP() << "/usr/bin/python3 lacks matplotlib or numpy: plots not tested";
+  const std::string report = Read(out + "/REPORT.md");
+  EXPECT_NE(report.find("## E1 crossing"), std::string::npos);
+  EXPECT_NE(report.find("| time to goal, Static [s] | ≈ 40 (Fig 3.23) |"), std::string::npos) << report;
+  EXPECT_NE(report.find("![fig3_23_crossing.png](plots/fig3_23_crossing.png)"), std::string::npos) << report;
+  EXPECT_NE(report.find("![fig3_17_e1_paths.png](plots/fig3_17_e1_paths.png)"), std::string::npos) << report;
+  for (const char* f : {"fig3_23_crossing.png", "fig3_23_crossing.svg", "fig3_17_e1_paths.png", "fig3_22_e1_alpha_speed.svg"})
+    EXPECT_TRUE(fs::exists(out + "/plots/" + f)) << f;
+}
+
+// The report builds from results whose metric columns are partly missing (scenarios others
+// write may lack them): E2-like results without stopped time, E4 with its sequence classes.
+TEST(Reproduce, ReportBuildsWithMissingColumns) {
+  if (!PythonHas("matplotlib, numpy")) GTEST_SKIP() << "/usr/bin/python3 lacks matplotlib or numpy";
+  const std::string dir = test::TempDir();
+  fs::create_directories(dir + "/e2a-corridor");
+  std::string e2 =
+      "trial_id,scenario,variant,seed,outcome,sim_time_s,w.outcome,w.time_to_goal_s,w.path_length_m,w.plans,"
+      "e.outcome,e.time_to_goal_s,e.path_length_m,e.plans,message\n";
+  for (int i = 0; i < 12; ++i) {
+    const char* v = i < 4 ? "A" : i < 8 ? "B" : "C";
+    const bool dead = i % 4 == 0 && i < 8;
+    e2 += fmt::format("{}/0/{},e2a-corridor,{},{},{},{},reached,{},{},5,reached,{},{},5,\n", v, i % 4, v, i,
+                      dead ? "deadlock" : "success", 40 + i, dead ? "" : std::to_string(30 + i), 7.5 + 0.1 * i,
+                      dead ? "" : std::to_string(31 + i), 7.4 + 0.1 * i);
+  }
+  test::WriteFile(dir + "/e2a-corridor", "trials.csv", e2);
+  fs::create_directories(dir + "/e4-opportunism");
+  std::string e4 = "trial_id,scenario,variant,seed,outcome,sim_time_s,R.outcome,R.plans,R.task_distance_m,R.task_class,"
+                   "H.outcome,message\n";
+  const char* cells[] = {"S-W80", "S-W30", "S-W5", "A-W80", "A-W30", "A-W5"};
+  const char* classes[] = {"B-G-A-G", "B-G-A-G", "B-G-A-G", "B-G-A-G", "B-A-G", "A-B-G"};
+  for (int c = 0; c < 6; ++c)
+    for (int k = 0; k < 3; ++k)
+      e4 += fmt::format("{}/0/{},e4,{},{},success,100,reached,9,{},{},no_goal,\n", cells[c], k, cells[c], k,
+                        c < 3 || c == 3 ? 9.7 + 0.01 * k : 7.8 + 0.01 * k, classes[c]);
+  test::WriteFile(dir + "/e4-opportunism", "trials.csv", e4);
+
+  std::string log;
+  ASSERT_EQ(Shell("/usr/bin/python3 " + test::SourceDir() + "/scripts/plots/report.py " + dir, &log), 0) << log;
+  const std::string report = Read(dir + "/REPORT.md");
+  EXPECT_NE(report.find("| deadlocks with A | frequent (Fig 3.12a) | 1/4 |"), std::string::npos) << report;
+  EXPECT_NE(report.find("metric 'sum stopped time [s] (no deadlock)' left out: no column <robot>.stopped_time_s"),
+            std::string::npos) << report;
+  EXPECT_NE(report.find("plot fig_3_12 skipped"), std::string::npos) << report;
+  EXPECT_NE(report.find("| A-5 | 0 (0) | 0 (0) | 3 (46) | 0 | 3 / 3 |"), std::string::npos) << report;
+  EXPECT_NE(report.find("| adaptive A-30 | 47 B-A-G (all successful) | 3/3 B-A-G | holds |"), std::string::npos) << report;
+  EXPECT_NE(report.find("![fig4_9_distance.png](plots/fig4_9_distance.png)"), std::string::npos) << report;
+  EXPECT_NE(report.find("No results: e1-crossing/trials.csv not found."), std::string::npos) << report;
+  EXPECT_TRUE(fs::exists(dir + "/plots/fig4_8_sequences.csv"));
+}
+
+TEST(Reproduce, ReportStatisticsMatchSciPy) {
+  if (!PythonHas("numpy, scipy")) GTEST_SKIP() << "SciPy not installed (the report does not need it)";
+  const std::string script = test::WriteFile(test::TempDir(), "stats.py", R"(
+import sys
+sys.path.insert(0, sys.argv[1])
+import numpy as np
+from scipy import stats
+import hrisim_stats as h
+rng = np.random.default_rng(7)
+for _ in range(20):
+    a = rng.normal(0, 1, rng.integers(3, 40)).round(1)
+    b = rng.normal(0.4, 1.3, rng.integers(3, 40)).round(1)
+    c = rng.normal(0.1, 0.8, rng.integers(3, 40))
+    A, S = h.anova([a, b, c]), stats.f_oneway(a, b, c)
+    assert abs(A["F"] - S.statistic) < 1e-9 * max(1, S.statistic) and abs(A["p"] - S.pvalue) < 1e-9, (A, S)
+    M, T = h.mann_whitney(a, b), stats.mannwhitneyu(a, b, alternative="two-sided", method="asymptotic")
+    assert M["U"] == T.statistic and abs(M["p"] - T.pvalue) < 1e-12, (M, T)
+    assert abs(h.cliffs_delta(a, b) - (2 * M["U"] / (a.size * b.size) - 1)) < 1e-12
+    d = h.describe(c)
+    assert abs(d["q1"] - np.percentile(c, 25)) < 1e-12 and abs(d["median"] - np.median(c)) < 1e-12
+print("ok")
+)");
+  std::string out;
+  EXPECT_EQ(Shell("/usr/bin/python3 " + script + " " + test::SourceDir() + "/scripts/plots", &out), 0) << out;
+}
+
+}  // namespace
+}  // namespace hrisim
