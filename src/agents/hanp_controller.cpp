@@ -9,15 +9,15 @@ HanpController::HanpController(std::shared_ptr<const HanpShared> shared, int sel
       self_(self),
       goals_(std::move(goals)),
       executor_(shared->config.execution, shared->grid, shared->make_optimistic(), shared->make_safe(),
-                shared->planner, shared->make_velocity()) {}
+                shared->planner, shared->make_velocity()),
+      tracker_(shared->config.tracker, shared->config.perception_noise_m) {}
 
 void HanpController::Reset(Rng& rng) {
   rng_ = Rng(rng.Next());  // own stream: latency, noise and speed draws never shift the others'
   const HanpConfig& c = shared_->config;
   max_speed_mps_ = c.max_speed_mps * (c.speed_jitter > 0 ? rng_.Uniform(1.0 - c.speed_jitter, 1.0 + c.speed_jitter) : 1.0);
   next_goal_ = 0;
-  trackers_.clear();
-  others_.clear();
+  tracker_.Reset();
   total_ = {};
   plan_id_offset_ = 0;
   failed_ = false;
@@ -29,22 +29,7 @@ void HanpController::Reset(Rng& rng) {
 BaseCommand HanpController::Compute(const Perception& p) {
   if (done() || failed_) return {};
   const HanpConfig& c = shared_->config;
-  if (trackers_.empty()) {
-    HumanTrackerConfig tc = c.tracker;
-    for (const AgentView& a : p.agents) {
-      tc.radius_m = a.radius_m;
-      trackers_.emplace_back(tc);
-    }
-  }
-  others_.clear();
-  for (std::size_t i = 0; i < p.agents.size(); ++i) {
-    if (static_cast<int>(i) == self_) continue;
-    Vec2 seen = p.agents[i].pose.position();
-    if (c.perception_noise_m > 0)
-      seen += Vec2(rng_.Normal(0, c.perception_noise_m), rng_.Normal(0, c.perception_noise_m));
-    trackers_[i].Observe(p.t_s, seen, p.agents[i].pose.yaw_rad);
-    others_.push_back(trackers_[i].Estimate());
-  }
+  const std::vector<HumanEstimate>& others = tracker_.Observe(p, self_, rng_);
   const AgentView& me = p.agents[self_];
   ExecutionInput in;
   in.t_s = p.t_s;
@@ -55,17 +40,12 @@ BaseCommand HanpController::Compute(const Perception& p) {
   in.max_speed_mps = max_speed_mps_;
   in.max_accel_mps2 = c.max_accel_mps2;
   in.robot_radius_m = c.robot_radius_m;
-  in.others = others_;
+  in.others = others;
   last_t_s_ = p.t_s;
   FollowCommand f = executor_.Step(in);
   if (executor_.state() == ExecutionState::kFailed) failed_ = true;
   if (executor_.state() == ExecutionState::kDone) {
-    const ExecutionStats& s = executor_.stats();
-    total_.plans += s.plans;
-    total_.plan_failures += s.plan_failures;
-    total_.plan_changes += s.plan_changes;
-    total_.waits += s.waits;
-    total_.safe_replans += s.safe_replans;
+    total_ += executor_.stats();
     plan_id_offset_ += executor_.plan_id();
     if (++next_goal_ < goals_.size()) executor_.Reset(rng_.Next(), goals_[next_goal_].position());
     f = {};
@@ -75,14 +55,9 @@ BaseCommand HanpController::Compute(const Perception& p) {
 }
 
 void HanpController::AppendMetrics(std::vector<std::pair<std::string, double>>* out) const {
-  const ExecutionStats& s = executor_.stats();
-  const bool current_counted = done();  // the executor's stats were added to total_ at its goal
-  auto sum = [&](int total, int current) { return static_cast<double>(total + (current_counted ? 0 : current)); };
-  out->emplace_back("plans", sum(total_.plans, s.plans));
-  out->emplace_back("plan_failures", sum(total_.plan_failures, s.plan_failures));
-  out->emplace_back("plan_changes", sum(total_.plan_changes, s.plan_changes));
-  out->emplace_back("conflict_waits", sum(total_.waits, s.waits));
-  out->emplace_back("safe_replans", sum(total_.safe_replans, s.safe_replans));
+  ExecutionStats all = total_;
+  if (!done()) all += executor_.stats();  // at its last goal the executor's stats went into total_
+  AppendExecutionMetrics(all, out);
   out->emplace_back("execution_failed", failed_ ? 1.0 : 0.0);
 }
 

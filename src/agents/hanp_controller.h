@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "agents/robot_agent.h"
-#include "nav/human_tracker.h"
+#include "agents/others_tracker.h"
 #include "nav/plan_execution.h"
 
 namespace hrisim {
@@ -53,8 +53,7 @@ class HanpController : public RobotController {
   std::size_t next_goal_ = 0;
   PlanExecutor executor_;
   Rng rng_{0};
-  std::vector<HumanTracker> trackers_;
-  std::vector<HumanEstimate> others_;
+  OthersTracker tracker_;
   double max_speed_mps_ = 0.0;
   double last_v_mps_ = 0.0;
   double last_t_s_ = -1.0;

@@ -34,7 +34,8 @@ TaskRobotController::TaskRobotController(std::shared_ptr<const TaskRobotShared> 
                 shared->navigation->make_safe(), shared->navigation->planner, shared->navigation->make_velocity()),
       estimator_(shared->navigation->grid, shared->make_action_cost_model(), shared->navigation->planner),
       grippers_(&shared->world->items(), shared->config.grippers),
-      log_(static_cast<int>(shared->goals.size())) {}
+      log_(static_cast<int>(shared->goals.size())),
+      tracker_(shared->navigation->config.tracker, shared->navigation->config.perception_noise_m) {}
 
 void TaskRobotController::Reset(Rng& rng) {
   rng_ = Rng(rng.Next());  // own stream: latency and manipulation draws never shift the others'
@@ -44,8 +45,7 @@ void TaskRobotController::Reset(Rng& rng) {
   sequencer_.set_monitor({[this](const TaskGoal& g) { log_.GoalDone(g.id, last_t_s_); }, nullptr});
   grippers_.Reset();
   log_.Reset(static_cast<int>(shared_->goals.size()));
-  trackers_.clear();
-  others_.clear();
+  tracker_.Reset();
   phase_ = Phase::kIdle;
   action_.reset();
   next_select_s_ = 0.0;
@@ -63,34 +63,10 @@ void TaskRobotController::Reset(Rng& rng) {
   executor_.Reset(rng_.Next(), Vec2::Zero());
 }
 
-void TaskRobotController::Observe(const Perception& p) {
-  const HanpConfig& c = shared_->navigation->config;
-  if (trackers_.empty()) {
-    HumanTrackerConfig tc = c.tracker;
-    for (const AgentView& a : p.agents) {
-      tc.radius_m = a.radius_m;
-      trackers_.emplace_back(tc);
-    }
-  }
-  // Every other agent is a "human" to the planner: E3's H is a robot standing in for one.
-  others_.clear();
-  for (std::size_t i = 0; i < p.agents.size(); ++i) {
-    if (static_cast<int>(i) == self_) continue;
-    Vec2 seen = p.agents[i].pose.position();
-    if (c.perception_noise_m > 0)
-      seen += Vec2(rng_.Normal(0, c.perception_noise_m), rng_.Normal(0, c.perception_noise_m));
-    trackers_[i].Observe(p.t_s, seen, p.agents[i].pose.yaw_rad);
-    others_.push_back(trackers_[i].Estimate());
-  }
-}
+void TaskRobotController::Observe(const Perception& p) { tracker_.Observe(p, self_, rng_); }
 
 void TaskRobotController::AccumulateStats() {
-  const ExecutionStats& s = executor_.stats();
-  total_.plans += s.plans;
-  total_.plan_failures += s.plan_failures;
-  total_.plan_changes += s.plan_changes;
-  total_.waits += s.waits;
-  total_.safe_replans += s.safe_replans;
+  total_ += executor_.stats();
   plan_id_offset_ += executor_.plan_id();
 }
 
@@ -101,7 +77,7 @@ void TaskRobotController::StartDriving(const Pose2& target) {
 }
 
 void TaskRobotController::Select(const Perception& p) {
-  estimator_.Begin(p.agents[self_].pose.position(), others_);
+  estimator_.Begin(p.agents[self_].pose.position(), tracker_.others());
   const ActionCostFn cost = [this](const TaskAction& a) { return estimator_.Cost(a.pose.position()); };
   const SequencerDecision d = sequencer_.Cycle(grippers_.hands(), cost);
   using Kind = SequencerDecision::Kind;
@@ -220,7 +196,7 @@ BaseCommand TaskRobotController::Compute(const Perception& p) {
     in.max_speed_mps = max_speed_mps_;
     in.max_accel_mps2 = nav.max_accel_mps2;
     in.robot_radius_m = nav.robot_radius_m;
-    in.others = others_;
+    in.others = tracker_.others();
     const FollowCommand f = executor_.Step(in);
     if (executor_.state() == ExecutionState::kFailed) {
       Fail("navigation: " + executor_.stats().failure, t);
@@ -265,8 +241,6 @@ const char* TaskRobotController::state() const {
 }
 
 void TaskRobotController::AppendMetrics(std::vector<std::pair<std::string, double>>* out) const {
-  const ExecutionStats& s = executor_.stats();
-  auto sum = [](int total, int current) { return static_cast<double>(total + current); };
   const int code = ClassifySequence(log_.sequence(), shared_->config.sequence_classes);
   out->emplace_back("task_done_s", log_.done_s());
   out->emplace_back("task_distance_m", log_.distance_m());
@@ -281,11 +255,9 @@ void TaskRobotController::AppendMetrics(std::vector<std::pair<std::string, doubl
   out->emplace_back("wait_mean_distance_m", log_.wait_mean_distance_m());
   out->emplace_back("wait_max_distance_m", log_.wait_max_distance_m());
   out->emplace_back("wait_episodes", wait_episodes_);
-  out->emplace_back("plans", sum(total_.plans, s.plans));
-  out->emplace_back("plan_failures", sum(total_.plan_failures, s.plan_failures));
-  out->emplace_back("plan_changes", sum(total_.plan_changes, s.plan_changes));
-  out->emplace_back("conflict_waits", sum(total_.waits, s.waits));
-  out->emplace_back("safe_replans", sum(total_.safe_replans, s.safe_replans));
+  ExecutionStats all = total_;
+  all += executor_.stats();
+  AppendExecutionMetrics(all, out);
   out->emplace_back("selection_plans", estimator_.plans());
   for (std::size_t k = 0; k < shared_->goals.size(); ++k) {
     const std::vector<double>& done = log_.goal_done_s();

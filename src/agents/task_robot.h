@@ -84,8 +84,7 @@ class TaskRobotController : public RobotController {
   Grippers grippers_;
   TaskLog log_;
   Rng rng_{0};
-  std::vector<HumanTracker> trackers_;
-  std::vector<HumanEstimate> others_;
+  OthersTracker tracker_;
 
   Phase phase_ = Phase::kIdle;
   std::optional<TaskAction> action_;  // what the process modules are doing

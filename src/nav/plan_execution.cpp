@@ -18,6 +18,23 @@ const char* ExecutionStateName(ExecutionState s) {
   return "?";
 }
 
+ExecutionStats& operator+=(ExecutionStats& a, const ExecutionStats& b) {
+  a.plans += b.plans;
+  a.plan_failures += b.plan_failures;
+  a.plan_changes += b.plan_changes;
+  a.waits += b.waits;
+  a.safe_replans += b.safe_replans;
+  return a;
+}
+
+void AppendExecutionMetrics(const ExecutionStats& s, std::vector<std::pair<std::string, double>>* out) {
+  out->emplace_back("plans", s.plans);
+  out->emplace_back("plan_failures", s.plan_failures);
+  out->emplace_back("plan_changes", s.plan_changes);
+  out->emplace_back("conflict_waits", s.waits);
+  out->emplace_back("safe_replans", s.safe_replans);
+}
+
 PlanExecutor::PlanExecutor(ExecutionConfig config, std::shared_ptr<const OccupancyGrid> grid,
                            std::unique_ptr<CostModel> optimistic, std::unique_ptr<CostModel> safe,
                            PlannerConfig planner, std::unique_ptr<VelocityMode> velocity)

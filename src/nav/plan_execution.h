@@ -51,6 +51,10 @@ struct ExecutionStats {
   std::string failure;   // why execution failed
 };
 
+ExecutionStats& operator+=(ExecutionStats& a, const ExecutionStats& b);  // sums the counts
+// The counts as metric columns: plans, plan_failures, plan_changes, conflict_waits, safe_replans.
+void AppendExecutionMetrics(const ExecutionStats& s, std::vector<std::pair<std::string, double>>* out);
+
 struct ExecutionInput {
   double t_s = 0.0;
   double dt_s = 0.05;

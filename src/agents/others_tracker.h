@@ -1,0 +1,33 @@
+// What a planning robot knows of the other agents: their perceived positions (with optional
+// Gaussian perception noise, SPEC §6) fed to one HumanTracker each (linear fit, SPEC §4). Every
+// other agent is a "human" to the planner, as in the thesis (E2's and E3's robots stand in for
+// people). Shared by the hanp and task controllers.
+#pragma once
+
+#include <vector>
+
+#include "agents/agent.h"
+#include "nav/human_tracker.h"
+
+namespace hrisim {
+
+class OthersTracker {
+ public:
+  OthersTracker(HumanTrackerConfig config, double perception_noise_m)
+      : config_(config), noise_m_(perception_noise_m) {}
+  void Reset() {
+    trackers_.clear();
+    others_.clear();
+  }
+  // The estimates of every agent but `self`, in the world's order.
+  const std::vector<HumanEstimate>& Observe(const Perception& p, int self, Rng& rng);
+  const std::vector<HumanEstimate>& others() const { return others_; }
+
+ private:
+  HumanTrackerConfig config_;
+  double noise_m_;
+  std::vector<HumanTracker> trackers_;
+  std::vector<HumanEstimate> others_;
+};
+
+}  // namespace hrisim
