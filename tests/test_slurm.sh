@@ -74,7 +74,8 @@ hw=$(slurmd -C | head -n 1 | sed -e 's/^NodeName=[^ ]* //')
 mkdir -p "$tmp/state" "$tmp/spool"
 cat >"$tmp/slurm.conf" <<EOF
 ClusterName=hrisimtest
-SlurmctldHost=localhost
+# An address, not only a name: minimal systems (debootstrap minbase) may lack /etc/hosts.
+SlurmctldHost=localhost(127.0.0.1)
 SlurmUser=$user
 SlurmdUser=$user
 SlurmctldPort=$ctld_port
