@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include <fmt/core.h>
 #include <lodepng.h>
 #include <gtest/gtest.h>
 
@@ -159,6 +160,22 @@ TEST(Cli, RenderRejectsAnUnknownCamera) {
                           " --out /tmp/x.png --camera fisheye 2>/dev/null";
   const int status = std::system(cmd.c_str());
   EXPECT_EQ(WEXITSTATUS(status), 2);
+}
+
+}  // namespace
+}  // namespace hrisim
+
+namespace hrisim {
+namespace {
+
+TEST(Cli, RenderWritesAFrameSequence) {
+  const std::string dir = test::TempDir();
+  const std::string cmd = std::string(HRISIM_BINARY) + " render " + test::SourceDir() +
+                          "/scenarios/go-to-goal/lab.yaml --frames-fps 4 --at 1 --width 64 --height 48 --out " + dir +
+                          " >/dev/null";
+  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  for (int k = 0; k <= 4; ++k) EXPECT_TRUE(std::filesystem::exists(fmt::format("{}/frame_{:05d}.png", dir, k))) << k;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/frame_00005.png"));
 }
 
 }  // namespace

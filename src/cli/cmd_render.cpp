@@ -1,6 +1,8 @@
 // hrisim render: off-screen (OSMesa) picture of a scenario at a given simulated time, with
 // each agent's trajectory so far drawn on the floor.
 #include <algorithm>
+#include <cstdlib>
+#include <stdexcept>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -10,6 +12,7 @@
 
 #include "cli/commands.h"
 #include "cli/overlays.h"
+#include "render/png_encoder.h"
 #include "common/config.h"
 #include "experiments/sweep.h"
 #include "experiments/trial.h"
@@ -27,7 +30,41 @@ struct RenderCommandOptions {
   std::string camera = "top";
   int width_px = 640;
   int height_px = 480;
+  double frames_fps = 0.0;  // > 0: a frame sequence (and an MP4 when ffmpeg is there) into --out
 };
+
+// Frames from t = 0 to --at (the trial's end when --at is 0) into DIR/frame_NNNNN.png, encoded
+// on their own thread; then DIR/video.mp4 if ffmpeg is installed (SPEC §9: frame sequences for
+// videos).
+int RenderFrames(const RenderCommandOptions& o, const Scenario& s, Trial& trial, CameraView camera) {
+  if (!std::filesystem::is_directory(o.out))
+    throw ConfigError(fmt::format("--out: with --frames-fps, '{}' must be an existing directory", o.out));
+  const double until_s = o.at_s > 0 ? o.at_s : s.timing.timeout_s;
+  Renderer renderer(s.world->model(), o.width_px, o.height_px);
+  int frame = 0;
+  {
+    PngEncoder encoder(8);
+    for (double t = 0.0; t <= until_s + 1e-9; t = ++frame / o.frames_fps) {
+      trial.RunUntil(t);
+      encoder.Write(fmt::format("{}/frame_{:05d}.png", o.out, frame),
+                    renderer.Render(trial.data(), camera, TrialOverlays(s, trial.Result())));
+      if (trial.finished()) {
+        ++frame;
+        break;
+      }
+    }
+    if (encoder.Finish() > 0) throw std::runtime_error(fmt::format("{}: some frames could not be written", o.out));
+  }
+  fmt::print("wrote {} frames to {} (t = 0 .. {:.2f} s at {} fps)\n", frame, o.out, trial.time_s(), o.frames_fps);
+  if (std::system("command -v ffmpeg >/dev/null 2>&1") == 0) {
+    const std::string cmd = fmt::format(
+        "ffmpeg -y -loglevel error -framerate {} -i '{}/frame_%05d.png' -pix_fmt yuv420p '{}/video.mp4'", o.frames_fps,
+        o.out, o.out);
+    if (std::system(cmd.c_str()) != 0) throw std::runtime_error(fmt::format("ffmpeg failed: {}", cmd));
+    fmt::print("wrote {}/video.mp4\n", o.out);
+  }
+  return 0;
+}
 
 int Render(const RenderCommandOptions& o) {
   CameraView camera;
@@ -36,8 +73,9 @@ int Render(const RenderCommandOptions& o) {
   if (o.width_px < 16 || o.height_px < 16 || o.width_px > 4096 || o.height_px > 4096)
     throw ConfigError(fmt::format("--width/--height: {}x{} is outside 16..4096 pixels", o.width_px, o.height_px));
   if (o.at_s < 0) throw ConfigError("--at: time must be >= 0");
+  if (o.frames_fps < 0 || o.frames_fps > 120) throw ConfigError("--frames-fps: expected 0..120");
   const std::string dir = std::filesystem::path(o.out).parent_path().string();
-  if (!dir.empty() && !std::filesystem::is_directory(dir))
+  if (o.frames_fps == 0 && !dir.empty() && !std::filesystem::is_directory(dir))
     throw ConfigError(fmt::format("--out: directory '{}' does not exist", dir));
   const Sweep sweep = LoadSweep(o.file);
   const SweepConfiguration& config = FindConfiguration(sweep, o.variant);
@@ -45,6 +83,7 @@ int Render(const RenderCommandOptions& o) {
   TrialOptions options;
   options.record_trajectory = true;
   Trial trial(s, o.seed.value_or(TrialSeed(s.seed, config.variant, config.point_text, 0)), options);
+  if (o.frames_fps > 0) return RenderFrames(o, s, trial, camera);
   trial.RunUntil(o.at_s);
   Renderer renderer(s.world->model(), o.width_px, o.height_px);
   WritePng(o.out, renderer.Render(trial.data(), camera, TrialOverlays(s, trial.Result())));
@@ -65,6 +104,8 @@ CommandAction AddRenderCommand(CLI::App& app) {
   render->add_option("--height", o->height_px, "image height [px]");
   render->add_option("--seed", o->seed, "trial seed (default: the variant's first trial)");
   render->add_option("--variant", o->variant, "variant of the scenario (default: the first)");
+  render->add_option("--frames-fps", o->frames_fps,
+                     "write a frame sequence at this rate into the directory --out (and video.mp4 with ffmpeg)");
   return [o] { return Render(*o); };
 }
 
