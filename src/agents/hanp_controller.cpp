@@ -22,7 +22,6 @@ void HanpController::Reset(Rng& rng) {
   plan_id_offset_ = 0;
   failed_ = false;
   last_v_mps_ = 0.0;
-  last_t_s_ = -1.0;
   if (!goals_.empty()) executor_.Reset(rng_.Next(), goals_.front().position());
 }
 
@@ -33,7 +32,6 @@ BaseCommand HanpController::Compute(const Perception& p) {
   const AgentView& me = p.agents[self_];
   ExecutionInput in;
   in.t_s = p.t_s;
-  in.dt_s = last_t_s_ >= 0 ? p.t_s - last_t_s_ : 0.0;
   in.pose = me.pose;
   in.speed_mps = me.velocity_mps.dot(Heading(me.pose.yaw_rad));
   in.command_mps = last_v_mps_;
@@ -41,7 +39,6 @@ BaseCommand HanpController::Compute(const Perception& p) {
   in.max_accel_mps2 = c.max_accel_mps2;
   in.robot_radius_m = c.robot_radius_m;
   in.others = others;
-  last_t_s_ = p.t_s;
   FollowCommand f = executor_.Step(in);
   if (executor_.state() == ExecutionState::kFailed) failed_ = true;
   if (executor_.state() == ExecutionState::kDone) {

@@ -56,7 +56,6 @@ class HanpController : public RobotController {
   OthersTracker tracker_;
   double max_speed_mps_ = 0.0;
   double last_v_mps_ = 0.0;
-  double last_t_s_ = -1.0;
   ExecutionStats total_;  // over finished goals
   int plan_id_offset_ = 0;
   bool failed_ = false;

@@ -189,7 +189,6 @@ BaseCommand TaskRobotController::Compute(const Perception& p) {
     const HanpConfig& nav = shared_->navigation->config;
     ExecutionInput in;
     in.t_s = t;
-    in.dt_s = dt;
     in.pose = me.pose;
     in.speed_mps = me.velocity_mps.dot(Heading(me.pose.yaw_rad));
     in.command_mps = last_v_mps_;

@@ -22,7 +22,7 @@ std::vector<Vec2> PathFollower::Remaining(const Pose2& pose) const {
   return out;
 }
 
-FollowCommand PathFollower::Compute(const Pose2& pose, double speed_limit_mps, double dt_s) {
+FollowCommand PathFollower::Compute(const Pose2& pose, double speed_limit_mps) {
   FollowCommand c;
   if (path_.empty()) return c;
   const Vec2 p = pose.position();

@@ -37,8 +37,8 @@ class PathFollower {
   const std::vector<Vec2>& path() const { return path_; }
   // Arc length already covered on the current path.
   double progress_m() const { return progress_s_m_; }
-  // speed_limit_mps comes from velocity adaptation; dt_s is the control period.
-  FollowCommand Compute(const Pose2& pose, double speed_limit_mps, double dt_s);
+  // speed_limit_mps comes from velocity adaptation.
+  FollowCommand Compute(const Pose2& pose, double speed_limit_mps);
   // The path ahead of the robot: its projection onto the path, then the rest.
   std::vector<Vec2> Remaining(const Pose2& pose) const;
 

@@ -142,7 +142,7 @@ FollowCommand PlanExecutor::Step(const ExecutionInput& in) {
   v.remaining_m = &remaining;
   v.humans = in.others;
   command_mps_ = velocity_->SpeedLimit(v);
-  return follower_.Compute(in.pose, command_mps_, in.dt_s);
+  return follower_.Compute(in.pose, command_mps_);
 }
 
 }  // namespace hrisim

@@ -57,7 +57,6 @@ void AppendExecutionMetrics(const ExecutionStats& s, std::vector<std::pair<std::
 
 struct ExecutionInput {
   double t_s = 0.0;
-  double dt_s = 0.05;
   Pose2 pose;
   double speed_mps = 0.0;
   double command_mps = 0.0;  // the last commanded forward speed
