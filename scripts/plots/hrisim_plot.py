@@ -73,3 +73,19 @@ def bars(ax, counts, labels, title, ylabel, totals=None):
 def figure(ncols, nrows=1, width=3.2, height=3.0):
     fig, axes = plt.subplots(nrows, ncols, figsize=(width * ncols, height * nrows), squeeze=False)
     return fig, axes
+
+
+def run_figures(figures, argv, doc):
+    """The command line of a plot script: `script.py RESULTS_DIR` draws every figure of
+    `figures` ({experiment: [function(results_dir) -> file name]}), skipping those whose data
+    is missing."""
+    if len(argv) != 2:
+        print(doc)
+        return 2
+    for experiment, fs in figures.items():
+        for f in fs:
+            try:
+                print(f"{experiment}: wrote plots/{f(argv[1])}")
+            except Skip as e:
+                print(f"{experiment}: skipped {f.__name__}: {e}")
+    return 0

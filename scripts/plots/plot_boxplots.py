@@ -188,16 +188,7 @@ FIGURES = {
 
 
 def main(argv):
-    if len(argv) != 2:
-        print(__doc__)
-        return 2
-    for experiment, figures in FIGURES.items():
-        for f in figures:
-            try:
-                print(f"{experiment}: wrote plots/{f(argv[1])}")
-            except Skip as e:
-                print(f"{experiment}: skipped {f.__name__}: {e}")
-    return 0
+    return hp.run_figures(FIGURES, argv, __doc__)
 
 
 if __name__ == "__main__":
