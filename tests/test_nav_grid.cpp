@@ -11,34 +11,19 @@
 #include <string>
 
 #include "nav/grid.h"
+#include "world/world.h"
 
 namespace hrisim {
 namespace {
 
-void ThrowMujocoError(const char* msg) { throw std::runtime_error(std::string("MuJoCo: ") + msg); }
-const bool kMujocoErrorHandlerInstalled = [] {
-  if (mju_user_error == nullptr) mju_user_error = ThrowMujocoError;
-  return true;
-}();
-
-// Loads inline MJCF through a temporary file (2.2.2's mj_loadXML takes a path).
+// Inline MJCF compiled from memory (world/world.h), kept alive for a test.
 class Model {
  public:
-  explicit Model(const std::string& xml) {
-    const std::string path =
-        (std::filesystem::temp_directory_path() / ("hrisim_nav_grid_" + std::to_string(::getpid()) + ".xml"))
-            .string();
-    std::ofstream(path) << xml;
-    char error[1000] = "";
-    m_ = mj_loadXML(path.c_str(), nullptr, error, sizeof(error));
-    std::filesystem::remove(path);
-    if (m_ == nullptr) throw std::runtime_error(std::string("mj_loadXML: ") + error);
-  }
-  ~Model() { mj_deleteModel(m_); }
-  const mjModel* get() const { return m_; }
+  explicit Model(const std::string& xml) : m_(LoadMjcfString(xml, "test model")) {}
+  const mjModel* get() const { return m_.get(); }
 
  private:
-  mjModel* m_ = nullptr;
+  ModelPtr m_;
 };
 
 double RectDistance(Vec2 p_local, double hx, double hy) {
@@ -48,7 +33,6 @@ double RectDistance(Vec2 p_local, double hx, double hy) {
 }
 
 TEST(NavGrid, WorldToCellReportsOffMapInsteadOfClamping) {
-  ASSERT_TRUE(kMujocoErrorHandlerInstalled);
   const OccupancyGrid grid = MakeEmptyGrid({-1.0, -0.5}, {2.0, 1.0}, 0.5);
   EXPECT_EQ(grid.width, 6);
   EXPECT_EQ(grid.height, 3);

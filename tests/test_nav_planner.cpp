@@ -13,6 +13,7 @@
 
 #include "nav/astar.h"
 #include "nav/cost_model.h"
+#include "world/world.h"
 
 namespace hrisim {
 namespace {
@@ -33,16 +34,8 @@ constexpr const char* kE1Xml = R"(<mujoco><worldbody>
   </worldbody></mujoco>)";
 
 OccupancyGrid E1Grid() {
-  const std::string path =
-      (std::filesystem::temp_directory_path() / ("hrisim_nav_e1_" + std::to_string(::getpid()) + ".xml"))
-          .string();
-  std::ofstream(path) << kE1Xml;
-  char error[1000] = "";
-  mjModel* m = mj_loadXML(path.c_str(), nullptr, error, sizeof(error));
-  std::filesystem::remove(path);
-  if (m == nullptr) throw std::runtime_error(error);
-  const OccupancyGrid grid = RasterizeStatic(m, GridConfig{});  // 15 cm, 0.26 m inflation
-  mj_deleteModel(m);
+  // 15 cm, 0.26 m inflation
+  const OccupancyGrid grid = RasterizeStatic(LoadMjcfString(kE1Xml, "E1 room").get(), GridConfig{});
   return grid;
 }
 

@@ -8,17 +8,10 @@
 #include <string>
 
 #include "render/renderer.h"
+#include "world/world.h"
 
 namespace hrisim {
 namespace {
-
-// MuJoCo's default error handler calls exit(); make it throw instead, unless the project has
-// already installed a handler.
-void ThrowMujocoError(const char* msg) { throw std::runtime_error(std::string("MuJoCo: ") + msg); }
-const bool kMujocoErrorHandlerInstalled = [] {
-  if (mju_user_error == nullptr) mju_user_error = ThrowMujocoError;
-  return true;
-}();
 
 // Floor 10 x 8 m, red box at +x, blue box at +y, green capsule on a free body, a marker site.
 constexpr const char* kSceneXml = R"(<mujoco>
@@ -45,22 +38,15 @@ std::string TempPath(const std::string& name) {
 class RenderTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    ASSERT_TRUE(kMujocoErrorHandlerInstalled);
-    xml_path_ = TempPath("scene.xml");
-    std::ofstream(xml_path_) << kSceneXml;
-    char error[1000] = "";
-    model_ = mj_loadXML(xml_path_.c_str(), nullptr, error, sizeof(error));
-    ASSERT_NE(model_, nullptr) << error;
+    model_ = LoadMjcfString(kSceneXml, "render test scene").release();
     data_ = mj_makeData(model_);
     mj_forward(model_, data_);
   }
   void TearDown() override {
     if (data_ != nullptr) mj_deleteData(data_);
     if (model_ != nullptr) mj_deleteModel(model_);
-    std::filesystem::remove(xml_path_);
   }
 
-  std::string xml_path_;
   mjModel* model_ = nullptr;
   mjData* data_ = nullptr;
 };

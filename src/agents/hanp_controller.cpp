@@ -15,7 +15,7 @@ HanpController::HanpController(std::shared_ptr<const HanpShared> shared, int sel
 void HanpController::Reset(Rng& rng) {
   rng_ = Rng(rng.Next());  // own stream: latency, noise and speed draws never shift the others'
   const HanpConfig& c = shared_->config;
-  max_speed_mps_ = c.max_speed_mps * (c.speed_jitter > 0 ? rng_.Uniform(1.0 - c.speed_jitter, 1.0 + c.speed_jitter) : 1.0);
+  max_speed_mps_ = Jittered(c.max_speed_mps, c.speed_jitter, rng_);
   next_goal_ = 0;
   tracker_.Reset();
   total_ = {};
@@ -25,21 +25,25 @@ void HanpController::Reset(Rng& rng) {
   if (!goals_.empty()) executor_.Reset(rng_.Next(), goals_.front().position());
 }
 
-BaseCommand HanpController::Compute(const Perception& p) {
-  if (done() || failed_) return {};
-  const HanpConfig& c = shared_->config;
-  const std::vector<HumanEstimate>& others = tracker_.Observe(p, self_, rng_);
-  const AgentView& me = p.agents[self_];
+ExecutionInput MakeExecutionInput(const HanpConfig& c, const AgentView& me, double t_s, double command_mps,
+                                  double max_speed_mps, std::span<const HumanEstimate> others) {
   ExecutionInput in;
-  in.t_s = p.t_s;
+  in.t_s = t_s;
   in.pose = me.pose;
   in.speed_mps = me.velocity_mps.dot(Heading(me.pose.yaw_rad));
-  in.command_mps = last_v_mps_;
-  in.max_speed_mps = max_speed_mps_;
+  in.command_mps = command_mps;
+  in.max_speed_mps = max_speed_mps;
   in.max_accel_mps2 = c.max_accel_mps2;
   in.robot_radius_m = c.robot_radius_m;
   in.others = others;
-  FollowCommand f = executor_.Step(in);
+  return in;
+}
+
+BaseCommand HanpController::Compute(const Perception& p) {
+  if (done() || failed_) return {};
+  const std::vector<HumanEstimate>& others = tracker_.Observe(p, self_, rng_);
+  FollowCommand f = executor_.Step(
+      MakeExecutionInput(shared_->config, p.agents[self_], p.t_s, last_v_mps_, max_speed_mps_, others));
   if (executor_.state() == ExecutionState::kFailed) failed_ = true;
   if (executor_.state() == ExecutionState::kDone) {
     total_ += executor_.stats();

@@ -61,6 +61,10 @@ class HanpController : public RobotController {
   bool failed_ = false;
 };
 
+// What the executor needs from one perception of the robot `me` (hanp and task controllers).
+ExecutionInput MakeExecutionInput(const HanpConfig& config, const AgentView& me, double t_s, double command_mps,
+                                  double max_speed_mps, std::span<const HumanEstimate> others);
+
 std::function<std::unique_ptr<RobotController>()> PrepareHanp(const ConfigNode& params, const AgentContext& context);
 // The navigation part of PrepareHanp without goals: parses the stack's parameters (the keys of
 // `controller: {type: hanp, ...}`) and builds the grid and makers. Controllers that choose their

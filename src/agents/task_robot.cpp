@@ -58,8 +58,7 @@ void TaskRobotController::Reset(Rng& rng) {
   total_ = {};
   plan_id_offset_ = 0;
   const HanpConfig& nav = shared_->navigation->config;
-  max_speed_mps_ = nav.max_speed_mps *
-                   (nav.speed_jitter > 0 ? rng_.Uniform(1.0 - nav.speed_jitter, 1.0 + nav.speed_jitter) : 1.0);
+  max_speed_mps_ = Jittered(nav.max_speed_mps, nav.speed_jitter, rng_);
   executor_.Reset(rng_.Next(), Vec2::Zero());
 }
 
@@ -186,17 +185,8 @@ BaseCommand TaskRobotController::Compute(const Perception& p) {
 
   BaseCommand cmd;
   if (phase_ == Phase::kDriving) {
-    const HanpConfig& nav = shared_->navigation->config;
-    ExecutionInput in;
-    in.t_s = t;
-    in.pose = me.pose;
-    in.speed_mps = me.velocity_mps.dot(Heading(me.pose.yaw_rad));
-    in.command_mps = last_v_mps_;
-    in.max_speed_mps = max_speed_mps_;
-    in.max_accel_mps2 = nav.max_accel_mps2;
-    in.robot_radius_m = nav.robot_radius_m;
-    in.others = tracker_.others();
-    const FollowCommand f = executor_.Step(in);
+    const FollowCommand f = executor_.Step(
+        MakeExecutionInput(shared_->navigation->config, me, t, last_v_mps_, max_speed_mps_, tracker_.others()));
     if (executor_.state() == ExecutionState::kFailed) {
       Fail("navigation: " + executor_.stats().failure, t);
     } else if (executor_.state() == ExecutionState::kDone) {

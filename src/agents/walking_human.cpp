@@ -14,8 +14,7 @@ WalkingHuman::WalkingHuman(Pose2 start, double radius_m, int self, WalkingHumanC
 }
 
 void WalkingHuman::Reset(Rng& rng) {
-  preferred_mps_ = config_.preferred_speed_mps *
-                   (config_.speed_jitter > 0 ? rng.Uniform(1.0 - config_.speed_jitter, 1.0 + config_.speed_jitter) : 1.0);
+  preferred_mps_ = Jittered(config_.preferred_speed_mps, config_.speed_jitter, rng);
   start_s_ = config_.start_delay_s + (config_.start_jitter_s > 0 ? rng.Uniform(0.0, config_.start_jitter_s) : 0.0);
   s_m_ = 0.0;
   v_mps_ = 0.0;

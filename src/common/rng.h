@@ -23,6 +23,12 @@ class Rng {
   std::mt19937_64 engine_;
 };
 
+// value · U[1 − jitter, 1 + jitter]: per-trial variation of a speed (SPEC §6). No draw when
+// jitter is 0, so adding variation to one agent does not shift another's stream.
+inline double Jittered(double value, double jitter, Rng& rng) {
+  return jitter > 0 ? value * rng.Uniform(1.0 - jitter, 1.0 + jitter) : value;
+}
+
 // Mixes several values into one seed (splitmix64 steps), for seeds derived from identities.
 uint64_t MixSeed(uint64_t a, uint64_t b);
 

@@ -80,6 +80,28 @@ int Require(const mjModel* m, mjtObj type, const std::string& name, const std::s
 
 }  // namespace
 
+ModelPtr LoadMjcfString(const std::string& xml, const std::string& name) {
+  InstallMujocoHandlers();
+  // mjVFS is large in 2.2.2 (fixed arrays), so it lives on the heap.
+  auto vfs = std::make_unique<mjVFS>();
+  mj_defaultVFS(vfs.get());
+  const char* vname = "hrisim_model.xml";
+  if (mj_makeEmptyFileVFS(vfs.get(), vname, static_cast<int>(xml.size())) != 0)
+    throw ConfigError(fmt::format("{}: cannot stage the model in memory", name));
+  std::memcpy(vfs->filedata[mj_findFileVFS(vfs.get(), vname)], xml.data(), xml.size());
+  char error[1024] = "";
+  mjModel* m = nullptr;
+  try {
+    m = mj_loadXML(vname, vfs.get(), error, sizeof(error));
+  } catch (const MujocoError& e) {
+    mj_deleteVFS(vfs.get());
+    throw ConfigError(fmt::format("{}: {}", name, e.what()));
+  }
+  mj_deleteVFS(vfs.get());
+  if (!m) throw ConfigError(fmt::format("{}: MJCF error: {}", name, error));
+  return ModelPtr(m);
+}
+
 std::string DefaultModelsDir() { return std::string(HRISIM_SOURCE_DIR) + "/models"; }
 
 std::shared_ptr<const World> World::Load(const WorldConfig& config) {
@@ -123,23 +145,7 @@ std::shared_ptr<const World> World::Load(const WorldConfig& config) {
   }
   w->mjcf_ = xml;
 
-  // Compile from memory; mjVFS is large in 2.2.2 (fixed arrays), so it lives on the heap.
-  auto vfs = std::make_unique<mjVFS>();
-  mj_defaultVFS(vfs.get());
-  const char* vname = "hrisim_scenario.xml";
-  if (mj_makeEmptyFileVFS(vfs.get(), vname, static_cast<int>(xml.size())) != 0)
-    throw ConfigError(fmt::format("{}: cannot stage the composed model", file));
-  std::memcpy(vfs->filedata[mj_findFileVFS(vfs.get(), vname)], xml.data(), xml.size());
-  char error[1024] = "";
-  mjModel* m = nullptr;
-  try {
-    m = mj_loadXML(vname, vfs.get(), error, sizeof(error));
-  } catch (const MujocoError& e) {
-    mj_deleteVFS(vfs.get());
-    throw ConfigError(fmt::format("{}: {}", file, e.what()));
-  }
-  mj_deleteVFS(vfs.get());
-  if (!m) throw ConfigError(fmt::format("{}: MJCF error (with the scenario's agents and items spliced in): {}", file, error));
+  mjModel* m = LoadMjcfString(xml, file + " (with the scenario's agents and items spliced in)").release();
   w->m_ = m;
   m->opt.timestep = config.timestep_s;
 

@@ -113,4 +113,11 @@ void SetMocapPose(const AgentHandle& agent, mjData* d, const Pose2& pose);
 
 std::string DefaultModelsDir();
 
+struct ModelDeleter {
+  void operator()(mjModel* m) const { mj_deleteModel(m); }
+};
+using ModelPtr = std::unique_ptr<mjModel, ModelDeleter>;
+// Compiles MJCF text from memory (mjVFS); throws ConfigError "name: MJCF error: ..." .
+ModelPtr LoadMjcfString(const std::string& xml, const std::string& name);
+
 }  // namespace hrisim

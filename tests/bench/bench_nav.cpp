@@ -13,6 +13,7 @@
 
 #include "nav/astar.h"
 #include "nav/grid.h"
+#include "world/world.h"
 
 namespace hrisim {
 namespace {
@@ -47,19 +48,11 @@ constexpr const char* kKitchenXml = R"(<mujoco><worldbody>
   </worldbody></mujoco>)";
 
 OccupancyGrid Rasterize(const char* xml, double cell_size_m) {
-  if (mju_user_error == nullptr) mju_user_error = [](const char* msg) { throw std::runtime_error(msg); };
-  const std::string path =
-      (std::filesystem::temp_directory_path() / ("hrisim_bench_nav_" + std::to_string(::getpid()) + ".xml"))
-          .string();
-  std::ofstream(path) << xml;
-  char error[1000] = "";
-  mjModel* m = mj_loadXML(path.c_str(), nullptr, error, sizeof(error));
-  std::filesystem::remove(path);
-  if (m == nullptr) throw std::runtime_error(error);
+  const ModelPtr model = LoadMjcfString(xml, "bench model");
+  const mjModel* m = model.get();
   GridConfig cfg;
   cfg.cell_size_m = cell_size_m;
   OccupancyGrid grid = RasterizeStatic(m, cfg);
-  mj_deleteModel(m);
   return grid;
 }
 
