@@ -3,12 +3,15 @@
 # by scripts/plots/report.py (titles and thesis sections), so these strings live here only.
 # trials are repetitions per configuration (variant × sweep point); `full` is the thesis' count.
 # timeseries: how many of them are recorded (`all`, or a number; 0 = none).
+# plan_sequence: Fig 3.18's three moments of one trial of that variant, drawn as the agent's
+# planner view into <id>/fig3_18_{1,2,3}.png in every mode (src/analysis/plan_sequence.h).
 experiments:
   - id: e1-crossing
     title: E1 crossing
-    thesis: §3.3.1, §3.3.3, Fig 3.17, 3.22, 3.23
+    thesis: §3.3.1, §3.3.3, Fig 3.17, 3.18, 3.22, 3.23
     trials: {full: 100, quick: 30, ci: 12}
     timeseries: {full: all, quick: 10, ci: 3}
+    plan_sequence: {variant: static, agent: robot}
   - id: e2a-corridor
     title: E2a corridor
     thesis: §3.2.5, Fig 3.10a, 3.11, 3.12

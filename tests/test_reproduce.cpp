@@ -42,6 +42,21 @@ int Shell(const std::string& command, std::string* output) {
   return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
 }
 
+// Table rows of a report that say "holds" without the tolerance it held within (the report's
+// rule: "holds" only through magnitude or rate_magnitude, which state it next to the verdict).
+std::string BareHolds(const std::string& report) {
+  std::string bad;
+  std::istringstream lines(report);
+  for (std::string line; std::getline(lines, line);) {
+    if (line.rfind("|", 0) != 0) continue;
+    for (std::size_t p = line.find("holds"); p != std::string::npos; p = line.find("holds", p + 1)) {
+      const std::string after = line.substr(p + 5, 16);
+      if (after.rfind(" (tolerance", 0) != 0 && after.rfind(" (95 % interval", 0) != 0) bad += line + "\n";
+    }
+  }
+  return bad;
+}
+
 bool PythonHas(const std::string& modules) {
   std::string out;
   return Shell("/usr/bin/python3 -c 'import " + modules + "'", &out) == 0;
@@ -168,6 +183,11 @@ TEST(Reproduce, ModesKeepTheThesisCountsForFull) {
   EXPECT_EQ(plans[2].full.trials, 300);  // E2b: 300 per strategy
   EXPECT_EQ(plans[4].full.trials, 50);   // E4: 50 per cell
   EXPECT_EQ(plans[5].full.trials, 80);   // E5: ≥ 80 per model
+  // Fig 3.18 is the Static robot's sequence of plans in E1 (§3.3.1), and only E1's.
+  ASSERT_TRUE(plans[0].plan_sequence.has_value());
+  EXPECT_EQ(plans[0].plan_sequence->variant, "static");
+  EXPECT_EQ(plans[0].plan_sequence->agent, "robot");
+  for (std::size_t i = 1; i < plans.size(); ++i) EXPECT_FALSE(plans[i].plan_sequence.has_value()) << plans[i].id;
 }
 
 // A tiny `reproduce --ci`: E1 only, 4 trials per variant of which the first 3 get time series
@@ -201,6 +221,14 @@ TEST(Reproduce, CiOnE1WritesResultsTimeSeriesAndReport) {
   EXPECT_NE(report.find("![fig3_17_e1_paths.png](plots/fig3_17_e1_paths.png)"), std::string::npos) << report;
   for (const char* f : {"fig3_23_crossing.png", "fig3_23_crossing.svg", "fig3_17_e1_paths.png", "fig3_22_e1_alpha_speed.svg"})
     EXPECT_TRUE(fs::exists(out + "/plots/" + f)) << f;
+  // Fig 3.18 in every mode: three moments of one Static trial, front, front, behind.
+  for (const char* f : {"fig3_18_1.png", "fig3_18_2.png", "fig3_18_3.png", "fig3_18.csv"})
+    EXPECT_TRUE(fs::exists(out + "/e1-crossing/" + f)) << f;
+  EXPECT_NE(report.find("### Fig 3.18: the Static robot's plans during one trial"), std::string::npos) << report;
+  EXPECT_NE(report.find("](e1-crossing/fig3_18_1.png)"), std::string::npos) << report;
+  EXPECT_NE(report.find("moment 1: t = "), std::string::npos) << report;
+  EXPECT_NE(report.find("the plan passes **behind** the interferer"), std::string::npos) << report;
+  EXPECT_EQ(BareHolds(report), "");
 }
 
 // The report builds from results whose metric columns are partly missing (scenarios others
@@ -239,7 +267,11 @@ TEST(Reproduce, ReportBuildsWithMissingColumns) {
             std::string::npos) << report;
   EXPECT_NE(report.find("plot fig_3_12 skipped"), std::string::npos) << report;
   EXPECT_NE(report.find("| A-5 | 0 (0) | 0 (0) | 3 (46) | 0 | 3 / 3 |"), std::string::npos) << report;
-  EXPECT_NE(report.find("| adaptive A-30 | 47 B-A-G (all successful) | 3/3 B-A-G | holds |"), std::string::npos) << report;
+  EXPECT_NE(report.find("| adaptive A-30 | 47 B-A-G (all successful) | 3/3 B-A-G | holds (95 % interval of ours "
+                        "[0.44, 1.00] at n = 3, thesis 1.00) |"),
+            std::string::npos) << report;
+  EXPECT_NE(report.find("| deadlocks with A | frequent (Fig 3.12a) | 1/4 | direction only |"), std::string::npos) << report;
+  EXPECT_EQ(BareHolds(report), "");
   EXPECT_NE(report.find("![fig4_9_distance.png](plots/fig4_9_distance.png)"), std::string::npos) << report;
   EXPECT_NE(report.find("No results: e1-crossing/trials.csv not found."), std::string::npos) << report;
   EXPECT_TRUE(fs::exists(dir + "/plots/fig4_8_sequences.csv"));

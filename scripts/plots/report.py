@@ -3,7 +3,9 @@
 (one folder per experiment with trials.csv and, for E1/E5, timeseries/; reproduction.json).
 
 Per experiment: the thesis' reported results (with the thesis section and figure) next to
-ours (median [q1, q3], counts) with the gap and whether the thesis' ordering holds; metric
+ours (median [q1, q3], counts) with the gap and a verdict ("holds" only through `magnitude` or
+`rate_magnitude`, within the tolerance they state; else "direction only" or "does not hold");
+for E1 Fig 3.18's plans at three moments (plan_sequence_lines); metric
 distributions per variant; tests between variants (one-way ANOVA as in the thesis, Mann–Whitney
 U, Cliff's delta); the plots. Experiments without results, and plots whose columns are missing,
 are listed with the reason instead, so the report always builds.
@@ -89,11 +91,14 @@ def table(header, rows):
     return "\n".join(out)
 
 
-def verdict(ok, *values):
-    """"holds" / "does not hold", or "n/a" when a value it depends on could not be measured."""
+def direction(ok, *values):
+    """For a claim the thesis makes without a value to compare a magnitude with (an ordering, "yes",
+    "frequent"): "direction only" when ours goes the thesis' way, else "does not hold"; "n/a" when
+    a value it depends on could not be measured. Never "holds": that takes `magnitude` or
+    `rate_magnitude` and the tolerance they state."""
     if any(v is None or (isinstance(v, float) and math.isnan(v)) for v in values):
         return "n/a (no values)"
-    return "holds" if ok else "does not hold"
+    return "direction only" if ok else "does not hold"
 
 
 def magnitude(ours, lo, hi, direction_ok, unit, tolerance=0.10):
@@ -103,7 +108,7 @@ def magnitude(ours, lo, hi, direction_ok, unit, tolerance=0.10):
     thesis', else "does not hold", with the distance."""
     if ours is None or (isinstance(ours, float) and math.isnan(ours)):
         return "n/a (no values)"
-    a, b = lo * (1 - tolerance), hi * (1 + tolerance)
+    a, b = min(lo * (1 - tolerance), lo * (1 + tolerance)), max(hi * (1 - tolerance), hi * (1 + tolerance))
     band = f"tolerance [{num(a)}, {num(b)}] {unit}"
     if a <= ours <= b:
         return f"holds ({band})"
@@ -214,31 +219,75 @@ def e1_claims(d):
          f"{signed(median(tc) - 25, 's')}; " + magnitude(median(tc), 25, 25, median(tc) < median(ts), "s")],
         ["ContextCost faster than Static", "yes, ≈ 40 → 25 s (§3.3.3)",
          f"CC − S = {signed(median(tc) - median(ts), 's')} (MWU p {pval(mw['p']) if mw else '–'})",
-         verdict(median(tc) < median(ts), median(tc), median(ts))],
+         direction(median(tc) < median(ts), median(tc), median(ts))],
         ["without interferer [s]", "17.5 (3.5 m at 0.2 m/s)", "not run; the same bound applies",
          f"CC {signed(median(tc) - 17.5, 's')} over it"],
     ]
     amin, amax = column_metric("alpha_min_deg")(d, c), column_metric("alpha_max_deg")(d, c)
+    amin_s, amax_s = column_metric("alpha_min_deg")(d, s), column_metric("alpha_max_deg")(d, s)
     rows.append(["α with ContextCost", "≈ 90° throughout (Fig 3.22a)",
                  f"median of per-trial min {num(median(amin))}°, max {num(median(amax))}°",
-                 verdict(abs(median(amin) - 90) <= 15 and abs(median(amax) - 90) <= 15, median(amin), median(amax))])
-    amin_s = column_metric("alpha_min_deg")(d, s)
+                 "min " + magnitude(median(amin), 90, 90, median(amin) > median(amin_s), "°")
+                 + "; max " + magnitude(median(amax), 90, 90, median(amax) < median(amax_s), "°")])
     rows.append(["α with Static", "swerves in front, then behind (Fig 3.18)",
                  f"median of per-trial min {num(median(amin_s))}°",
-                 verdict(median(amin_s) < median(amin), median(amin_s), median(amin))])
+                 direction(median(amin_s) < median(amin), median(amin_s), median(amin))])
     dev_s, dev_c = column_metric("max_lateral_deviation_m")(d, s), column_metric("max_lateral_deviation_m")(d, c)
     rows.append(["leaves the straight line", "Static yes, ContextCost no (Fig 3.17, 3.22)",
                  f"max lateral deviation S {short(dev_s)} m, CC {short(dev_c)} m",
-                 verdict(median(dev_s) > median(dev_c) and median(dev_c) < 0.15, median(dev_s), median(dev_c))])
+                 direction(median(dev_s) > median(dev_c) and median(dev_c) < 0.15, median(dev_s), median(dev_c))])
     st_c, st_s = column_metric("stopped_time_s")(d, c), column_metric("stopped_time_s")(d, s)
     rows.append(["ContextCost avoids by slowing down", "speed modulation (Fig 3.22b)",
                  f"stopped time CC {short(st_c)} s vs S {short(st_s)} s",
-                 verdict(median(st_c) > median(st_s), median(st_c), median(st_s))])
+                 direction(median(st_c) > median(st_s), median(st_c), median(st_s))])
     if d.human:
         hits, n = d.rate(f"{d.robot}.passed_first_{d.human}", s, "0")
         rows.append(["Static finally passes behind the interferer", "yes (Fig 3.18)", f"{hits}/{n} trials",
-                     verdict(hits > n / 2, float(n) if n else None)])
+                     direction(hits > n / 2, float(n) if n else None)])
+    front, behind = f"{d.robot}.first_plan_front", f"{d.robot}.last_plan_behind"
+    if d.t.has(front) and d.t.has(behind):
+        rows_s = d.rows(s)
+        both = sum(1 for f, b in zip(d.t.values(front, rows_s), d.t.values(behind, rows_s)) if f == 1 and b == 1)
+        rows.append(["Static plans: first in front, last behind", "yes in the sample trial (Fig 3.18)",
+                     f"{both}/{len(rows_s)} trials", direction(both > len(rows_s) / 2, float(len(rows_s)) or None)])
     return rows
+
+
+def plan_sequence_lines(results, experiment):
+    """Fig 3.18 from <experiment>/fig3_18.csv (src/analysis/plan_sequence.h): the three moments
+    with their times and passing sides, and how they were chosen; [] when not drawn."""
+    import csv
+    path = os.path.join(results, experiment, "fig3_18.csv")
+    if not os.path.exists(path):
+        return []
+    with open(path, newline="") as f:
+        moments = list(csv.DictReader(f))
+    if len(moments) != 3:
+        return [f"Fig 3.18 not shown: {path} has {len(moments)} moments, expected 3.", ""]
+    first = moments[0]
+    record = float(first["record_first_behind_s"])
+    out = ["### Fig 3.18: the Static robot's plans during one trial", "",
+           f"The planner's view as `hrisim costmap` draws it (yellow → dark red: social cost; purple: the "
+           f"interferer's blocked disc, green with its heading; light blue: cells the search expanded; blue line: "
+           f"the plan from the robot, green square, to its goal, red square) of trial `{first['trial_id']}` "
+           f"(seed {first['seed']}), as in Fig 3.18a–c (§3.3.1). "
+           f"The moments come from the trial itself: the view is taken once per replanning period "
+           f"({num(float(first['look_period_s']))} s) from t = 0, and (1) is the first plan passing in front of the "
+           f"interferer, (2) the longest plan still in front after it (the detour grown most, the robot alongside "
+           f"the interferer), (3) the first plan behind after that. The trial is the first Static one whose own "
+           f"adopted plans (trials.csv `first_plan_front`, `last_plan_behind`) went from front to behind; its "
+           f"robot adopted its first plan behind at t = {num(record)} s (`first_behind_s`).", ""]
+    words = {"front": "in front of", "behind": "behind", "none": "not across the line of"}
+    for m in moments:
+        side = words.get(m["side"], m["side"])
+        out.append(f"![Fig 3.18 ({m['moment']}): t = {float(m['t_s']):.1f} s, the plan passes {side} the interferer]"
+                   f"({experiment}/{m['png']})")
+        out.append("")
+        out.append(f"*Fig 3.18{'abc'[int(m['moment']) - 1]} in ours, moment {m['moment']}: t = {float(m['t_s']):.1f} s, "
+                   f"the plan passes **{side}** the interferer, {num(float(m['path_length_m']))} m long "
+                   f"(cost γ {num(float(m['plan_cost']))}).*")
+        out.append("")
+    return out
 
 
 def e2_claims(d, curved):
@@ -246,22 +295,22 @@ def e2_claims(d, curved):
     dead = {g: d.rate("outcome", g, "deadlock") for g in ("A", "B", "C")}
     a, c = dead["A"], dead["C"]
     rows.append(["deadlocks with A", "frequent (Fig 3.12a)", f"{a[0]}/{a[1]}",
-                 verdict(a[1] > 0 and c[1] > 0 and a[0] / a[1] > c[0] / c[1])])
-    rows.append(["deadlocks with C", "almost none", f"{c[0]}/{c[1]}", verdict(c[1] > 0 and c[0] / c[1] <= 0.05)])
+                 direction(a[1] > 0 and c[1] > 0 and a[0] / a[1] > c[0] / c[1])])
+    rows.append(["deadlocks with C", "almost none", f"{c[0]}/{c[1]}", direction(c[1] > 0 and c[0] / c[1] <= 0.05)])
     ttg = {g: sum_metric("time_to_goal_s")(d, g) for g in ("A", "B", "C")}
     meds = {g: median(v) for g, v in ttg.items()}
     others = [meds[g] for g in ("A", "B") if not math.isnan(meds[g])]
     rows.append(["C fastest (sum time to goal)", "C lowest", ", ".join(f"{g} {short(v)}" for g, v in ttg.items()),
-                 verdict(all(meds["C"] < m for m in others), meds["C"], *(others or [None]))
+                 direction(all(meds["C"] < m for m in others), meds["C"], *(others or [None]))
                  + ("" if len(others) != 1 else " (one of A, B has no trial without deadlock)")])
     dist_ = {g: median(sum_metric("path_length_m")(d, g)) for g in ("A", "B")}
     gap = dist_["B"] - dist_["A"]
     if curved:
         rows.append(["B shortens distance", "yes in the curved room (Fig 3.13)",
-                     f"sum distance B − A = {signed(gap, 'm')}", verdict(gap < 0, gap)])
+                     f"sum distance B − A = {signed(gap, 'm')}", direction(gap < 0, gap)])
     else:
         rows.append(["B shortens distance", "not in the corridor (Fig 3.12)",
-                     f"sum distance B − A = {signed(gap, 'm')}", verdict(abs(gap) <= 0.05 * dist_["A"], gap)])
+                     f"sum distance B − A = {signed(gap, 'm')}", direction(abs(gap) <= 0.05 * dist_["A"], gap)])
     if curved:
         rows.append(["samples", "300 successful per strategy", ", ".join(
             f"{g} {dead[g][1] - dead[g][0]}" for g in ("A", "B", "C")) + " without deadlock", "—"])
@@ -286,7 +335,7 @@ def e3_claims(d):
     wn, wo = w(d, non), w(d, opt)
     rows = [["where R waits (distance from its destination) [m]",
              "optimistic: close to it (legible); non-optimistic: wherever it was (§3.2.6)",
-             f"{opt} {short(wo)}, {non} {short(wn)}", verdict(median(wo) < median(wn), median(wo), median(wn))]]
+             f"{opt} {short(wo)}, {non} {short(wn)}", direction(median(wo) < median(wn), median(wo), median(wn))]]
     try:
         tt = column_metric("task_done_s")
         rows.append(["task time [s]", "not reported", f"{opt} {short(tt(d, opt))}, {non} {short(tt(d, non))}", "—"])
@@ -306,20 +355,27 @@ def e4_claims(d):
     if not d.t.has(f"{d.robot}.task_class"):
         raise Skip(f"no column {d.robot}.task_class")
     rows = []
+    # Fig 4.8 counts only the successful runs, so a cell's rate is of its successful trials: the
+    # thesis' S-80 is 47 of 47, A-80 45 of 47.
+    thesis_fixed = {"S-80": 47, "S-30": 46, "S-5": 43}
     s_cells = [g for g in d.names() if g.startswith("S-")]
-    hits = [e4_share(d, g, "B-G-A-G") for g in s_cells]
-    rows.append(["fixed order (S-80, S-30, S-5)", "all B-G-A-G (47, 46, 43 of 50)",
-                 ", ".join(f"{g} {h}/{n}" for g, (h, n) in zip(s_cells, hits)),
-                 verdict(bool(hits) and all(h == n and n > 0 for h, n in hits))])
-    for cell, cls, thesis, need in (("A-5", "A-B-G", "46 A-B-G (all successful)", 0.9),
-                                    ("A-30", "B-A-G", "47 B-A-G (all successful)", 0.9),
-                                    ("A-80", "B-G-A-G", "45 B-G-A-G, 2 B-A-G", 0.5)):
+    parts = []
+    for g in s_cells:
+        h, n = e4_share(d, g, "B-G-A-G")
+        k = thesis_fixed.get(g)
+        parts.append(f"{g} " + (rate_magnitude(h, n, k, k, h == n) if k else f"{h}/{n} (no thesis count)"))
+    rows.append(["fixed order (S-80, S-30, S-5)", "all B-G-A-G (47, 46, 43 of 50; the rest failed)",
+                 ", ".join(f"{g} {h}/{n}" for g, (h, n) in zip(s_cells, (e4_share(d, g, "B-G-A-G") for g in s_cells))),
+                 "; ".join(parts) or "n/a (no values)"])
+    for cell, cls, thesis, (k, m), need in (("A-5", "A-B-G", "46 A-B-G (all successful)", (46, 46), 0.9),
+                                            ("A-30", "B-A-G", "47 B-A-G (all successful)", (47, 47), 0.9),
+                                            ("A-80", "B-G-A-G", "45 B-G-A-G, 2 B-A-G", (45, 47), 0.5)):
         try:
             h, n = e4_share(d, cell, cls)
         except Skip as e:
             rows.append([f"adaptive {cell}", thesis, f"n/a: {e}", "—"])
             continue
-        rows.append([f"adaptive {cell}", thesis, f"{h}/{n} {cls}", verdict(n > 0 and h / n >= need)])
+        rows.append([f"adaptive {cell}", thesis, f"{h}/{n} {cls}", rate_magnitude(h, n, k, m, n > 0 and h / n >= need)])
     dcol = column_metric("task_distance_m")
     parts, ok = [], []
     for w in ("5", "30", "80"):
@@ -330,7 +386,7 @@ def e4_claims(d):
         parts.append(f"W{w}: A {num(a)} vs S {num(s)} m")
         ok.append(a <= 1.01 * s)  # "the same": within 1 %
     rows.append(["adaptive travels less or the same (within 1 %)", "yes (Fig 4.9)", "; ".join(parts) or "n/a",
-                 verdict(all(ok), *([] if ok else [None]))])
+                 direction(all(ok), *([] if ok else [None]))])
     return rows
 
 
@@ -348,20 +404,20 @@ def e5_claims(d):
     rev_c = column_metric("heading_reversals")(d, c)
     rows.append(["ContextCost never rotates", "never rotated, straight path only (Fig 3.29)",
                  f"total rotation CC {short(rot_c)} rad, heading reversals {short(rev_c)}",
-                 verdict(median(rot_c) < 0.35 and median(rev_c) == 0, median(rot_c), median(rev_c))])
+                 direction(median(rot_c) < 0.35 and median(rev_c) == 0, median(rot_c), median(rev_c))])
     rows.append(["Static rotates near the human", "yes (Fig 3.28a, f)", f"total rotation S {short(rot_s)} rad",
-                 verdict(median(rot_s) > median(rot_c), median(rot_s), median(rot_c))])
+                 direction(median(rot_s) > median(rot_c), median(rot_s), median(rot_c))])
     col = f"{d.robot}.passed_first_{d.human}"
     hs, ns = d.rate(col, s, "1")
     hc, nc = d.rate(col, c, "1")
-    rows.append(["robot passed first", "Static 20 of 80 (25 %), ContextCost never",
+    rows.append(["robot passed first", "Static 20 of 80 (25 %), ContextCost never (0 of 90, §3.4.3, §3.4.4)",
                  f"S {hs}/{ns}, CC {hc}/{nc}",
-                 ("Static " + rate_magnitude(hs, ns, 20, 80, hs > hc) + "; ContextCost "
-                  + ("never: holds" if nc and hc == 0 else f"{hc}/{nc}: does not hold")) if ns else "n/a (no values)"])
+                 "Static " + rate_magnitude(hs, ns, 20, 80, hs > hc)
+                 + "; ContextCost " + rate_magnitude(hc, nc, 0, 90, hc < hs)])
     try:
         re_c = column_metric("reaccelerations")(d, c)
         rows.append(["ContextCost velocity profile", "brake → wait → restart, no re-acceleration (Fig 3.26)",
-                     f"re-accelerations while braking or waiting {short(re_c)}", verdict(median(re_c) == 0, median(re_c))])
+                     f"re-accelerations while braking or waiting {short(re_c)}", direction(median(re_c) == 0, median(re_c))])
     except Skip:
         pass
     return rows
@@ -517,6 +573,7 @@ def experiment_section(results, experiment, title, thesis, run_info):
             notes.append(f"plot {f.__name__} skipped: {e}")
         except Exception as e:  # a plot must not keep the report from being written
             notes.append(f"plot {f.__name__} failed: {type(e).__name__}: {e}")
+    out += plan_sequence_lines(results, experiment)
     if figures:
         out += ["### Figures", ""] + [f"![{png}](plots/{png})" for png in figures] + [""]
     if notes:
@@ -542,8 +599,11 @@ def main(argv):
     lines += [
         "Simulated runs are not expected to hit the thesis' numbers to the decimal; they are expected to show "
         "the same orderings and effects. Each experiment lists the thesis' result, ours, the gap and "
-        "whether the ordering holds. Differences in setup: the interferers are kinematic agents following "
-        "scripts; E5 uses a B21 at the PR2's speeds and a walking-human model instead of participants. "
+        "a verdict: **holds** only when ours lies within the tolerance stated next to it (the thesis' own "
+        "range where it gives one, else ±10 % of its value; for a rate, when the thesis' rate lies in the 95 % "
+        "Wilson interval of ours at our trial count); **direction only** when ours goes the thesis' way but "
+        "misses that tolerance, or the thesis gives no value to compare with; else **does not hold**. "
+        "Differences in setup: the interferers are kinematic agents following scripts; E5 uses a B21 at the PR2's speeds and a walking-human model instead of participants. "
         "Quartiles interpolate linearly (R type 7, as summary.csv); tests are computed in NumPy "
         "(Mann–Whitney with the normal approximation, tie and continuity corrected).", "",
         "| experiment | thesis | status | trials per configuration | configurations | wall time [s] |",

@@ -82,7 +82,7 @@ std::vector<ExperimentPlan> LoadExperiments(const std::string& file) {
   std::vector<ExperimentPlan> out;
   for (std::size_t i = 0; i < list.size(); ++i) {
     const ConfigNode e = list.At(i);
-    e.CheckKeys({"id", "title", "thesis", "trials", "timeseries"});
+    e.CheckKeys({"id", "title", "thesis", "trials", "timeseries", "plan_sequence"});
     ExperimentPlan p;
     p.id = e["id"].AsString();
     p.title = e["title"].AsString();
@@ -104,6 +104,14 @@ std::vector<ExperimentPlan> LoadExperiments(const std::string& file) {
         modes[m]->timeseries_trials = n.AsString() == "all" ? -1 : n.AsInt();
         if (modes[m]->timeseries_trials < -1) n.Fail("expected 'all' or a count >= 0");
       }
+    }
+    if (e.Has("plan_sequence")) {
+      const ConfigNode ps = e["plan_sequence"];
+      ps.CheckKeys({"variant", "agent"});
+      PlanSequenceConfig c;
+      c.variant = ps["variant"].AsString();
+      c.agent = ps["agent"].AsString();
+      p.plan_sequence = c;
     }
     for (const ExperimentPlan& other : out)
       if (other.id == p.id) e["id"].Fail(fmt::format("experiment '{}' is listed twice", p.id));
@@ -197,6 +205,23 @@ ReproductionReport RunReproduction(const ReproduceOptions& o) {
           fs::rename(tmp / "timeseries", fs::path(dir) / "timeseries");
         }
         fs::remove_all(tmp);
+      }
+      if (r.complete && plan.plan_sequence) {
+        PlanSequenceConfig c = *plan.plan_sequence;
+        c.max_trials = std::min(c.max_trials, run.trials_per_configuration);
+        std::string why;
+        try {
+          const PlanSequence seq = FindPlanSequence(sweep, c);
+          WritePlanSequence(dir, seq);
+          if (seq.found)
+            fmt::print("{}: Fig 3.18 from trial {} at t = {:.1f}, {:.1f}, {:.1f} s\n", plan.id, seq.trial_id,
+                       seq.moments[0].t_s, seq.moments[1].t_s, seq.moments[2].t_s);
+          why = seq.note;
+          if (seq.found) why.clear();
+        } catch (const std::exception& e) {
+          why = e.what();
+        }
+        if (!why.empty()) run.note += fmt::format("{}Fig 3.18 not drawn: {}", run.note.empty() ? "" : "; ", why);
       }
     } catch (const ConfigError& e) {
       run.status = "failed";

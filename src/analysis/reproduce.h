@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "analysis/plan_sequence.h"
+
 namespace hrisim {
 
 enum class ReproductionMode { kCi, kQuick, kFull };
@@ -29,6 +31,9 @@ struct ExperimentPlan {
   std::string thesis;  // where the thesis reports it
   ModeCounts full, quick, ci;
   const ModeCounts& For(ReproductionMode mode) const;
+  // Fig 3.18's sequence of plans (analysis/plan_sequence.h), drawn after the trials in every
+  // mode (one trial re-run, a few dozen plans: well under a second of E1's run).
+  std::optional<PlanSequenceConfig> plan_sequence;
 };
 
 // The table of the thesis' experiments, `experiments.yaml` in the scenarios folder (E1, E2a, E2b,

@@ -37,6 +37,15 @@ PassingSide PlanPassingSide(const std::vector<Vec2>& path, std::span<const Human
   return PassingSide::kNone;
 }
 
+const char* PassingSideName(PassingSide side) {
+  switch (side) {
+    case PassingSide::kFront: return "front";
+    case PassingSide::kBehind: return "behind";
+    case PassingSide::kNone: return "none";
+  }
+  return "?";
+}
+
 Conflict ClassifyConflict(const std::vector<Vec2>& remaining_m, Vec2 goal_m, double robot_radius_m,
                           std::span<const HumanEstimate> agents, const ConflictConfig& config) {
   Conflict worst;

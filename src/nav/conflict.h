@@ -43,6 +43,7 @@ struct Conflict {
 // when no human moves or the plan does not cross that line.
 enum class PassingSide { kNone = 0, kFront = 1, kBehind = -1 };
 PassingSide PlanPassingSide(const std::vector<Vec2>& path_m, std::span<const HumanEstimate> humans);
+const char* PassingSideName(PassingSide side);  // "front", "behind", "none"
 
 // The most severe conflict (goal > path > potential future) with any of `agents`.
 Conflict ClassifyConflict(const std::vector<Vec2>& remaining_m, Vec2 goal_m, double robot_radius_m,
