@@ -40,5 +40,11 @@ variants:
   C:
     # The predicted region ahead of a moving robot spans its next 4 s (the nav default is 2 s,
     # made for people walking at 1–1.5 m/s); at 0.2 m/s, 2 s leave too little time to step aside.
-    agents.robot_west.controller.cost_model: {type: optimistic_predictive, predictive_lookahead_s: 4}
-    agents.robot_east.controller.cost_model: {type: optimistic_predictive, predictive_lookahead_s: 4}
+    # Its peak is the safety peak (weight 1; the default 3/355 serves the kitchen, E3/E4): the
+    # corridor's whole width lies inside the other robot's collision disc, whose optimistic cost
+    # (human_cell_cost, the safety peak) says only where the other is; only the region ahead says
+    # where it goes — "making the predictive search of the other robot prefer the other side"
+    # (§3.2.5.1). At 3/355 it cannot outweigh one disc cell, and C sways as A does
+    # (docs/models.md#predictive).
+    agents.robot_west.controller.cost_model: &strategy_c {type: optimistic_predictive, predictive_lookahead_s: 4, predictive_weight: 1}
+    agents.robot_east.controller.cost_model: *strategy_c

@@ -40,5 +40,6 @@ variants:
   C:
     # The predicted region ahead of a moving robot spans its next 4 s (the nav default is 2 s,
     # made for people walking at 1–1.5 m/s); at 0.2 m/s, 2 s leave too little time to step aside.
-    agents.robot_sw.controller.cost_model: {type: optimistic_predictive, predictive_lookahead_s: 4}
-    agents.robot_nw.controller.cost_model: {type: optimistic_predictive, predictive_lookahead_s: 4}
+    # Strategy C as in the corridor (e2a-corridor.yaml): the region ahead at the safety peak.
+    agents.robot_sw.controller.cost_model: &strategy_c {type: optimistic_predictive, predictive_lookahead_s: 4, predictive_weight: 1}
+    agents.robot_nw.controller.cost_model: *strategy_c
