@@ -6,7 +6,9 @@ name: e1-crossing
 world: ../models/worlds/crossing_room.xml
 seed: 1
 trials: 30
-timing: {physics_dt_s: 0.002, control_rate_hz: 20, timeout_s: 120, deadlock_window_s: 60}
+# control_phase_jitter: the subject's and the interferer's control loops tick on their own
+# clocks, "natural dithering in ... the local planner" (§3.3.1).
+timing: {physics_dt_s: 0.002, control_rate_hz: 20, timeout_s: 120, deadlock_window_s: 60, control_phase_jitter: true}
 agents:
   - name: robot
     kind: robot

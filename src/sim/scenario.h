@@ -23,6 +23,11 @@ struct TimingConfig {
   double deadlock_progress_m = 0.05; // ... more than this within the window (docs/models.md#metrics)
   double stop_speed_mps = 0.02;      // v_stop: below it a robot counts as stopped (docs/models.md#metrics)
   double record_period_s = 0.1;      // trajectory sample period when recording
+  // Each agent's control loop (its local planner) runs on its own clock: its first tick falls
+  // U[0, period) after the trial's start instead of on the common tick, as independently
+  // started processes do ("natural dithering in ... the local planner", §3.3.1;
+  // docs/models.md#dithering). Off: every agent acts on the same ticks.
+  bool control_phase_jitter = false;
 };
 
 enum class AgentKind { kRobot, kHuman };

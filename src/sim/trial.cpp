@@ -54,7 +54,13 @@ Trial::Trial(const Scenario& scenario, uint64_t seed, TrialOptions options)
     Rng agent_rng(MixSeed(seed_, Fnv1a64(scenario.agents[i].name)));
     agents_[i]->Reset(agent_rng);
     const double steps = agents_[i]->control_period_s() / m_->opt.timestep;
-    control_every_steps_.push_back(std::max(1L, std::lround(steps)));
+    const long every = std::max(1L, std::lround(steps));
+    control_every_steps_.push_back(every);
+    // A stream of its own (the name plus a suffix), so switching the jitter on leaves every
+    // other draw of the agent unchanged.
+    Rng clock_rng(MixSeed(seed_, Fnv1a64(scenario.agents[i].name + "/control_phase")));
+    control_phase_steps_.push_back(
+        scenario.timing.control_phase_jitter ? std::min(every - 1, static_cast<long>(clock_rng.Uniform(0.0, every))) : 0);
     perception_.agents[i].radius_m = handles[i].radius_m;
     perception_.agents[i].is_human = scenario.agents[i].kind == AgentKind::kHuman;
     results_[i].name = handles[i].name;
@@ -101,7 +107,7 @@ bool Trial::Step() {
   const double dt = m_->opt.timestep;
   bool perceived = false;
   for (std::size_t i = 0; i < agents_.size(); ++i) {
-    if (steps_ % control_every_steps_[i] != 0) continue;
+    if (steps_ % control_every_steps_[i] != control_phase_steps_[i]) continue;
     if (!perceived) Perceive();
     perceived = true;
     perception_.self = static_cast<int>(i);

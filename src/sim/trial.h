@@ -90,6 +90,7 @@ class Trial {
   TrialOptions options_;
   std::vector<std::unique_ptr<Agent>> agents_;
   std::vector<long> control_every_steps_;
+  std::vector<long> control_phase_steps_;  // TimingConfig::control_phase_jitter
   Perception perception_;
   std::vector<Pose2> poses_;
   std::vector<Vec2> velocities_;
