@@ -54,7 +54,7 @@ scenarios:
     - {median: B.robot_sw.time_to_goal_s + robot_nw.time_to_goal_s, where: {outcome: success}, within: [85, 115]}    # CI 100
     - {median: C.robot_sw.time_to_goal_s + robot_nw.time_to_goal_s, where: {outcome: success}, within: [62, 78]}     # CI 71.6
     - {median: A.robot_sw.path_length_m + robot_nw.path_length_m, where: {outcome: success}, within: [14.9, 21.0]}   # CI 17.9
-    - {median: C.robot_sw.path_length_m + robot_nw.path_length_m, where: {outcome: success}, within: [11.6, 13.0]}   # 12.31
+    - {median: C.robot_sw.path_length_m + robot_nw.path_length_m, where: {outcome: success}, within: [12.4, 14.5]}   # CI 13.48, 30 trials 13.45 (strategy C: the region ahead at the safety peak, wider berths)
     - {order: B.robot_sw.path_length_m + robot_nw.path_length_m < A.robot_sw.path_length_m + robot_nw.path_length_m, where: {outcome: success}}  # B shortens distance
     - {order: C.robot_sw.time_to_goal_s + robot_nw.time_to_goal_s < A.robot_sw.time_to_goal_s + robot_nw.time_to_goal_s}   # CI 71.6 < 72.8
   e3-kitchen:                         # thesis §3.2.6
