@@ -20,10 +20,10 @@ double TimeToGoal(const TrialResult& r) {
 
 TEST(ControlPhase, SameSeedSameTrialAndThePhasesMatter) {
   const Sweep sweep = LoadSweep(test::SourceDir() + "/scenarios/e1-crossing.yaml");
-  Scenario aligned = sweep.configurations.back().scenario;  // context
-  ASSERT_FALSE(aligned.timing.control_phase_jitter);
-  Scenario phased = aligned;
-  phased.timing.control_phase_jitter = true;
+  Scenario phased = sweep.configurations.back().scenario;  // context
+  ASSERT_TRUE(phased.timing.control_phase_jitter);         // E1 sets it
+  Scenario aligned = phased;
+  aligned.timing.control_phase_jitter = false;
   int differ = 0;
   for (uint64_t seed = 1; seed <= 3; ++seed) {
     const TrialResult a = RunTrial(phased, seed), b = RunTrial(phased, seed);
