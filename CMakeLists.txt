@@ -8,6 +8,18 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 
+# Opt-in checks (docs/architecture.md "Sanitizers and fuzzing"): scripts/sanitize.sh builds with
+# HRISIM_SANITIZE into build-asan/, scripts/fuzz.sh with clang and HRISIM_FUZZ into build-fuzz/.
+option(HRISIM_SANITIZE "AddressSanitizer + UndefinedBehaviorSanitizer on every target" OFF)
+option(HRISIM_FUZZ "the libFuzzer target fuzz_parsers (clang only)" OFF)
+if(HRISIM_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(HRISIM_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 # All dependencies come from Debian 12 (scripts/install-deps.sh installs them).
 find_package(mujoco REQUIRED)          # libmujoco-dev 2.2.2 (needs libqhull-dev for its config)
 find_package(Eigen3 REQUIRED NO_MODULE)
@@ -86,6 +98,13 @@ add_test(NAME check_layers COMMAND bash ${CMAKE_SOURCE_DIR}/tests/test_check_lay
 # Slurm is not installed and CI is not set).
 add_test(NAME slurm_job_array COMMAND bash ${CMAKE_SOURCE_DIR}/tests/test_slurm.sh $<TARGET_FILE:hrisim>)
 set_tests_properties(slurm_job_array PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180 RUN_SERIAL TRUE)
+
+if(HRISIM_FUZZ)
+  add_executable(fuzz_parsers ${CMAKE_SOURCE_DIR}/tests/fuzz/fuzz_parsers.cpp)
+  target_include_directories(fuzz_parsers PRIVATE ${CMAKE_SOURCE_DIR}/tests)
+  target_link_libraries(fuzz_parsers PRIVATE hrisim_core)
+  target_link_options(fuzz_parsers PRIVATE -fsanitize=fuzzer)
+endif()
 
 find_package(benchmark REQUIRED)
 file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/bench/*.cpp)

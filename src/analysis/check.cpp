@@ -12,6 +12,7 @@
 
 #include <fmt/core.h>
 
+#include "common/io.h"
 #include "results/csv_table.h"
 #include "results/summary.h"
 #include "sim/outcome.h"
@@ -64,10 +65,15 @@ MetricSelector ParseSelector(const ConfigNode& at, const std::string& text, cons
     }
     if (term.find_first_of(" \t") != std::string::npos)
       at.Fail(fmt::format("'{}': a column name has no spaces (sums are written a + b)", term));
+    // Columns are agent names and metric names joined by '.' (README "trials.csv").
+    const bool column_chars = std::all_of(term.begin(), term.end(), [](char c) { return c == '.' || IsValidName(std::string(1, c)); });
+    if (!column_chars) at.Fail(fmt::format("'{}': a column name is made of A-Z, a-z, 0-9, '_', '-' and '.'", term));
     s.columns.push_back(term);
   }
   if (s.columns.empty()) at.Fail("expected a metric, found nothing");
   if (variant) s.variant = *variant;
+  if (s.variant != "*" && !IsValidName(s.variant))
+    at.Fail(fmt::format("'{}': variant '{}' is not a variant name (docs/scenario-format.md#names)", text, s.variant));
   return s;
 }
 
@@ -83,6 +89,8 @@ void SplitComparison(const ConfigNode& at, const std::string& text, std::string*
   *left = Trim(text.substr(0, p));
   *right = Trim(text.substr(p + o.size()));
   *op = o == "==" ? "=" : o;
+  if (right->find_first_of("!<>=") != std::string::npos)
+    at.Fail(fmt::format("'{}': one comparison per check (found a second operator in '{}')", text, *right));
 }
 
 bool Compare(double a, const std::string& op, double b) {
@@ -238,13 +246,11 @@ class Evaluator {
     if (it != tables_.end()) return it->second;
     LoadedTable t;
     t.path = (std::filesystem::path(dir_) / scenario / "trials.csv").string();
-    std::ifstream in(t.path, std::ios::binary);
-    if (!in) {
+    std::error_code ec;
+    if (!std::filesystem::exists(t.path, ec)) {
       t.missing = fmt::format("no results: {} not found", t.path);
     } else {
-      std::stringstream ss;
-      ss << in.rdbuf();
-      t.table = ParseCsv(ss.str(), t.path);
+      t.table = ParseCsv(ReadFile(t.path, "trials.csv"), t.path);
       if (t.table->rows.empty()) {
         t.table.reset();
         t.missing = fmt::format("no trials in {}", t.path);

@@ -133,6 +133,27 @@ ReproductionReport RunReproduction(const ReproduceOptions& o) {
   if (o.trials && *o.trials < 1) throw ConfigError(fmt::format("--trials: must be >= 1, got {}", *o.trials));
   if (o.jobs < 1) throw ConfigError(fmt::format("--jobs: must be >= 1, got {}", o.jobs));
 
+  // Every experiment's sweep and output directory checked before the first one runs.
+  std::error_code ec;
+  if (fs::exists(o.out_dir, ec) && !fs::is_directory(o.out_dir, ec))
+    throw ConfigError(fmt::format("--out: {} exists and is not a directory", o.out_dir));
+  std::map<std::string, bool> resume;  // by experiment id
+  for (const ExperimentPlan& plan : plans) {
+    if (!o.only.empty() && std::find(o.only.begin(), o.only.end(), plan.id) == o.only.end()) continue;
+    const std::string file = (fs::path(o.scenarios_dir) / (plan.id + ".yaml")).string();
+    const fs::path manifest = fs::path(o.out_dir) / plan.id / "manifest.yaml";
+    if (!fs::exists(file, ec) || !fs::exists(manifest, ec)) continue;
+    SweepOverrides overrides;
+    overrides.trials = o.trials.value_or(plan.For(o.mode).trials);
+    const std::string hash = LoadSweep(file, overrides).configuration_hash;
+    const std::string old = ReadManifest(manifest.string()).configuration_hash;
+    if (hash == old) resume[plan.id] = true;
+    else if (!o.overwrite)
+      throw ConfigError(fmt::format("{}: configuration hash {} differs from this run's {} ({} mode, the scenario or "
+                                    "its world changed); choose another --out or pass --overwrite",
+                                    manifest.string(), old, hash, ModeName(o.mode)));
+  }
+
   const auto t0 = std::chrono::steady_clock::now();
   ReproductionReport report;
   MakeDirectories(o.out_dir);
@@ -149,7 +170,7 @@ ReproductionReport RunReproduction(const ReproduceOptions& o) {
     run.trials_per_configuration = o.trials.value_or(counts.trials);
     run.timeseries_trials = counts.timeseries_trials < 0 ? run.trials_per_configuration
                                                          : std::min(counts.timeseries_trials, run.trials_per_configuration);
-    if (!fs::exists(run.file)) {
+    if (!fs::exists(run.file, ec)) {
       run.status = "skipped";
       run.note = fmt::format("{} not found", run.file);
       fmt::print("{}: skipped ({})\n", plan.id, run.note);
@@ -166,7 +187,8 @@ ReproductionReport RunReproduction(const ReproduceOptions& o) {
       RunnerOptions ro;
       ro.out_dir = dir;
       ro.jobs = o.jobs;
-      ro.resume = o.resume && fs::exists(fs::path(dir) / "manifest.yaml");
+      ro.resume = resume.count(plan.id) > 0;
+      ro.overwrite = o.overwrite;  // a differing run there was refused above
       ro.timeseries = run.timeseries_trials >= run.trials_per_configuration && run.timeseries_trials > 0;
       ro.progress = o.progress;
       ro.stop = o.stop;

@@ -49,7 +49,10 @@ struct ReproduceOptions {
   int jobs = 1;
   std::vector<std::string> only;  // experiment ids to run (empty: all)
   std::optional<int> trials;      // replaces every experiment's count (tests, smoke runs)
-  bool resume = false;            // keep finished trials of an earlier identical reproduction
+  // An experiment directory that already holds a run is resumed when its configuration hash is
+  // this run's (so running reproduce twice is cheap and keeps the results), and refused before
+  // anything runs when it differs, unless overwrite.
+  bool overwrite = false;
   bool progress = true;
   const std::atomic<bool>* stop = nullptr;
 };

@@ -106,7 +106,8 @@ std::string FormatManifest(const Manifest& m) {
 }
 
 Manifest ReadManifest(const std::string& path) {
-  if (!std::filesystem::exists(path)) throw ConfigError(fmt::format("{}: no manifest (not an hrisim run directory?)", path));
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) throw ConfigError(fmt::format("{}: no manifest (not an hrisim run directory?)", path));
   const ConfigNode root = LoadYamlFile(path);
   Manifest m;
   try {

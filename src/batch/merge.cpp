@@ -22,6 +22,9 @@ namespace {
 }  // namespace
 
 MergeReport MergeRuns(const std::vector<std::string>& dirs, const std::string& out_dir) {
+  std::error_code ec;
+  if (std::filesystem::exists(out_dir, ec) && !std::filesystem::is_directory(out_dir, ec))
+    throw ConfigError(fmt::format("--out: {} exists and is not a directory", out_dir));
   if (dirs.empty()) throw ConfigError("merge: no run directories given");
   MergeReport report;
   std::vector<Manifest> manifests;

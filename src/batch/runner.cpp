@@ -94,6 +94,32 @@ TrialResult ErrorResult(const Scenario& s, uint64_t seed, const std::string& mes
   return r;
 }
 
+// An output directory that holds finished trials is only written with --resume (keep them) or
+// --overwrite (replace them): rerunning a sweep by mistake must not truncate expensive results.
+void CheckOutputDirectory(const RunnerOptions& o, const std::string& trials_path) {
+  if (o.resume && o.overwrite) throw ConfigError("--resume and --overwrite: choose one");
+  std::error_code ec;
+  const fs::file_status st = fs::status(o.out_dir, ec);
+  if (fs::exists(st) && !fs::is_directory(st))
+    throw ConfigError(fmt::format("--out: {} exists and is not a directory", o.out_dir));
+  if (o.resume || !fs::exists(st)) return;
+  std::size_t finished = 0;
+  if (fs::exists(trials_path, ec)) {
+    try {
+      finished = ParseCsv(ReadFile(trials_path, "trials.csv"), trials_path).rows.size();
+    } catch (const ConfigError&) {
+      finished = 1;  // unreadable: still not ours to destroy silently
+    }
+  }
+  if (finished == 0) return;
+  if (!o.overwrite)
+    throw ConfigError(fmt::format("--out: {} already holds {} finished trial(s); continue them with --resume or "
+                                  "replace them with --overwrite",
+                                  trials_path, finished));
+  // Outputs of the earlier run that this one may not rewrite: never mixed with the new ones.
+  for (const char* stale : {"timeseries", "renders", "summary.csv"}) fs::remove_all(fs::path(o.out_dir) / stale, ec);
+}
+
 }  // namespace
 
 std::string ShardSpec::Text() const { return fmt::format("{}/{}", index, count); }
@@ -134,8 +160,10 @@ RunnerReport RunSweep(const Sweep& sweep, const RunnerOptions& o) {
   std::vector<char> have(shard.size(), 0);
   std::vector<std::string> outcome(shard.size());
   Manifest manifest = MakeManifest(sweep);
+  CheckOutputDirectory(o, trials_path);
   if (o.resume) {
-    if (!fs::exists(manifest_path))
+    std::error_code ec;
+    if (!fs::exists(manifest_path, ec))
       throw ConfigError(fmt::format("--resume: {} not found; there is no run to resume in {}", manifest_path, o.out_dir));
     const Manifest old = ReadManifest(manifest_path);
     if (old.configuration_hash != sweep.configuration_hash)
@@ -146,7 +174,7 @@ RunnerReport RunSweep(const Sweep& sweep, const RunnerOptions& o) {
     if (old.shard != o.shard.Text())
       throw ConfigError(fmt::format("--resume: {} was shard {}, this run is shard {}", manifest_path, old.shard,
                                     o.shard.Text()));
-    if (fs::exists(trials_path)) {
+    if (fs::exists(trials_path, ec)) {
       const CsvTable table = ParseCsv(ReadFile(trials_path, "trials.csv"), trials_path);
       if (table.header != ParseCsv(header, "header").header)
         throw ConfigError(fmt::format("--resume: {} has other columns than this run writes", trials_path));
@@ -209,6 +237,23 @@ RunnerReport RunSweep(const Sweep& sweep, const RunnerOptions& o) {
   trial_options.record_trajectory = o.timeseries || o.record_trajectory;
   auto stopping = [&] { return abort.load(std::memory_order_relaxed) || (o.stop && o.stop->load(std::memory_order_relaxed)); };
 
+  // A finished trial's row, under the lock.
+  auto record = [&](std::size_t k, std::string line, const std::string& result_outcome, bool r_error, double trial_s,
+                    const std::string& observer_error, const std::string& id) {
+    std::lock_guard<std::mutex> lock(mu);
+    lines[k] = std::move(line);
+    have[k] = 1;
+    outcome[k] = result_outcome;
+    ++done;
+    failures += r_error;
+    report.trial_wall_s += trial_s;
+    if (!observer_error.empty() && report.observer_failures++ == 0)
+      std::fprintf(stderr, "warning: trial %s: %s\n", id.c_str(), observer_error.c_str());
+    cv.notify_one();
+  };
+
+  // Nothing may escape a worker: the first exception stops the others and is rethrown after
+  // every finished trial was written.
   auto worker = [&] {
     try {
       TrialObserver observer = o.make_observer ? o.make_observer() : TrialObserver{};
@@ -240,24 +285,15 @@ RunnerReport RunSweep(const Sweep& sweep, const RunnerOptions& o) {
           r = ErrorResult(conf.scenario, spec.seed, e.what());
         }
         const double trial_s = Seconds(Clock::now() - t0);
-        if (o.timeseries)
-          WriteFileAtomic(fmt::format("{}/timeseries/{}.csv", o.out_dir, TrialFileStem(spec.id)),
-                          FormatTimeseriesCsv(conf.scenario, r));
+        const std::string timeseries = o.timeseries ? FormatTimeseriesCsv(conf.scenario, r) : "";
         r.trajectory.clear();
         const std::string result_outcome(TrialOutcomeName(r.outcome));
         const bool r_error = r.outcome == TrialOutcome::kError;
         std::string line = TrialsCsvLine(conf.scenario, TrialRow{spec.id, conf.variant, conf.parameters, std::move(r)});
-        std::lock_guard<std::mutex> lock(mu);
-        lines[k] = std::move(line);
-        have[k] = 1;
-        outcome[k] = result_outcome;
-        ++done;
-        failures += r_error;
-        report.trial_wall_s += trial_s;
-        if (!observer_error.empty()) {
-          if (report.observer_failures++ == 0) std::fprintf(stderr, "warning: trial %s: %s\n", spec.id.c_str(), observer_error.c_str());
-        }
-        cv.notify_one();
+        // The row first: a time series that cannot be written stops the run but keeps the trial.
+        record(k, std::move(line), result_outcome, r_error, trial_s, observer_error, spec.id);
+        if (o.timeseries)
+          WriteFileAtomic(fmt::format("{}/timeseries/{}.csv", o.out_dir, TrialFileStem(spec.id)), timeseries);
       }
     } catch (...) {
       std::lock_guard<std::mutex> lock(mu);
@@ -267,6 +303,21 @@ RunnerReport RunSweep(const Sweep& sweep, const RunnerOptions& o) {
     std::lock_guard<std::mutex> lock(mu);
     --active;
     cv.notify_one();
+  };
+
+  // trials.csv as the workers finish; a failed write stops them (the last complete file stays).
+  std::size_t saved = report.resumed;  // rows in the last trials.csv written completely
+  std::string write_error;
+  auto save = [&](const std::string& content, std::size_t rows) {
+    try {
+      WriteFileAtomic(trials_path, content);
+      saved = rows;
+      return true;
+    } catch (const std::exception& e) {
+      if (write_error.empty()) write_error = e.what();
+      abort = true;
+      return false;
+    }
   };
 
   Progress progress(o.progress, todo.size());
@@ -283,13 +334,14 @@ RunnerReport RunSweep(const Sweep& sweep, const RunnerOptions& o) {
     while (active > 0) {
       cv.wait_for(lock, std::chrono::milliseconds(100));
       progress.Update(done, failures, false);
-      const bool due = done != flushed && (done - flushed >= flush_every ||
-                                           Seconds(Clock::now() - last_flush) >= o.flush_period_s);
+      const bool due = write_error.empty() && done != flushed &&
+                       (done - flushed >= flush_every || Seconds(Clock::now() - last_flush) >= o.flush_period_s);
       if (!due) continue;
       const std::string content = file_content();
+      const std::size_t rows = report.resumed + done;
       flushed = done;
       lock.unlock();
-      WriteFileAtomic(trials_path, content);
+      save(content, rows);
       last_flush = Clock::now();
       lock.lock();
     }
@@ -304,12 +356,32 @@ RunnerReport RunSweep(const Sweep& sweep, const RunnerOptions& o) {
   const std::string error(TrialOutcomeName(TrialOutcome::kError));
   report.errors = report.outcomes.count(error) ? report.outcomes[error] : 0;
   const std::string content = file_content();
-  WriteFileAtomic(trials_path, content);
-  WriteFileAtomic(o.out_dir + "/summary.csv",
-                  FormatSummaryCsv(ParseCsv(content, trials_path), sweep.parameter_names.size()));
-  manifest.trials_run = report.ran;
-  write_manifest(report.complete);
-  if (fatal) std::rethrow_exception(fatal);
+  // Once more after a failure too: space may have come back, and every finished row counts.
+  save(content, report.resumed + report.ran);
+  std::string failure = write_error;  // the first write that failed, in a worker or here
+  if (failure.empty() && fatal) {
+    try {
+      std::rethrow_exception(fatal);
+    } catch (const std::exception& e) {
+      failure = e.what();
+    } catch (...) {
+      failure = "a worker failed with an unknown exception";
+    }
+  }
+  if (failure.empty()) {
+    try {
+      WriteFileAtomic(o.out_dir + "/summary.csv",
+                      FormatSummaryCsv(ParseCsv(content, trials_path), sweep.parameter_names.size()));
+      manifest.trials_run = report.ran;
+      write_manifest(report.complete);
+    } catch (const std::exception& e) {
+      failure = e.what();  // the manifest then still says complete: false, so --resume works
+    }
+  }
+  if (!failure.empty())
+    throw std::runtime_error(fmt::format("{}; {} of {} finished trial(s) are in {} (its last complete write); "
+                                         "free space if needed and continue with --resume",
+                                         failure, saved, report.resumed + report.ran, trials_path));
   report.wall_s = Seconds(Clock::now() - t_start);
   return report;
 }

@@ -40,6 +40,7 @@ struct RunnerOptions {
   int jobs = 1;                  // worker threads (capped at the number of trials to run)
   ShardSpec shard;
   bool resume = false;           // keep the rows of out_dir/trials.csv; needs the same configuration hash
+  bool overwrite = false;        // replace the results in out_dir (without it or resume, finished trials there are refused)
   bool timeseries = false;       // timeseries/<trial>.csv (records trajectories)
   bool record_trajectory = false;  // for an observer that draws trajectories
   bool progress = true;          // progress on stderr: a bar on a terminal, else a line every total/20 trials
@@ -60,7 +61,10 @@ struct RunnerReport {
   std::map<std::string, std::size_t> outcomes;  // over the final trials.csv
 };
 
-// Throws ConfigError for bad input (--resume mismatch, ...) before writing anything.
+// Throws ConfigError for bad input (--resume mismatch, an --out holding finished trials without
+// --resume or --overwrite, ...) before writing anything. A failed write (a full disk) stops the
+// workers and throws std::runtime_error saying how many finished trials the last complete
+// trials.csv holds; that file is never left half-written.
 RunnerReport RunSweep(const Sweep& sweep, const RunnerOptions& options);
 
 }  // namespace hrisim

@@ -19,7 +19,10 @@ namespace {
 namespace fs = std::filesystem;
 
 const std::vector<std::string> kSweepKeys = {"trials", "variants", "sweep"};
-constexpr std::size_t kMaxConfigurations = 100000;  // each compiles a world: beyond this, a typo
+constexpr std::size_t kMaxConfigurations = 100000;  // each is parsed and kept: beyond this, a typo
+// Every trial gets a row in memory before the first one runs: a count beyond this is a typo
+// (`trials: 2000000000`), refused before anything is allocated for it.
+constexpr std::size_t kMaxTrials = 1000000;
 
 bool IsSweepKey(const std::string& key) {
   return std::find(kSweepKeys.begin(), kSweepKeys.end(), key) != kSweepKeys.end();
@@ -140,6 +143,45 @@ YAML::Node Unmarked(const YAML::Node& n) {
   return YAML::Node(YAML::NodeType::Null);
 }
 
+// The text with the file's top-level `trials`, `variants` and `sweep` entries blanked (every
+// character but newlines made a space): a configuration's own tree then keeps every other
+// node's file:line:col but not the sweep's lists. A yaml-cpp tree holds on to its whole
+// document, so 90,000 configurations each holding a 90,000-point sweep would be quadratic in
+// memory. "" when the top level is not a block map (the caller then parses the whole text).
+std::string WithoutSweepKeys(const std::string& text, const YAML::Node& file_doc) {
+  if (!file_doc.IsMap() || file_doc.Style() == YAML::EmitterStyle::Flow) return "";
+  std::vector<std::pair<std::size_t, bool>> keys;  // position of each top-level key, a sweep key?
+  for (const auto& kv : file_doc) {
+    if (kv.first.Mark().pos < 0) return "";
+    keys.emplace_back(static_cast<std::size_t>(kv.first.Mark().pos), IsSweepKey(kv.first.Scalar()));
+  }
+  std::sort(keys.begin(), keys.end());
+  std::string out = text;
+  for (std::size_t i = 0; i < keys.size(); ++i) {
+    if (!keys[i].second) continue;
+    const std::size_t end = i + 1 < keys.size() ? keys[i + 1].first : text.size();
+    for (std::size_t p = keys[i].first; p < end && p < out.size(); ++p)
+      if (out[p] != '\n') out[p] = ' ';
+  }
+  return out;
+}
+
+// `value` (from the one parse of the whole file) as the node of a small document of its own,
+// placed at the same line and column so that it keeps its file:line:col; the configuration's
+// tree then does not take in the whole document (see WithoutSweepKeys). Values far into a
+// file (line or column beyond 1000, e.g. a long one-line sweep list) are copied without a
+// place instead: the padding would cost as much as the problem; the configuration's context
+// ([sweep point N: path=value]) still names them.
+YAML::Node Detached(const YAML::Node& value, const std::string& file) {
+  const YAML::Mark m = value.Mark();
+  if (m.line < 0 || m.line > 1000 || m.column > 1000) return Unmarked(value);
+  YAML::Emitter e;
+  e.SetMapFormat(YAML::Flow);
+  e.SetSeqFormat(YAML::Flow);
+  e << value;
+  return ParseYamlString(std::string(m.line, '\n') + std::string(m.column, ' ') + e.c_str(), file).node;
+}
+
 YAML::Node ParseSetValue(const std::string& path, const std::string& text) {
   return Unmarked(ParseYamlString(text, "--set " + path).node);
 }
@@ -158,14 +200,6 @@ std::string CanonicalText(const YAML::Node& n) {
 bool Overlaps(const std::vector<std::string>& a, const std::vector<std::string>& b) {
   const std::size_t n = std::min(a.size(), b.size());
   return std::equal(a.begin(), a.begin() + n, b.begin());
-}
-
-void CheckVariantName(const ConfigNode& key) {
-  const std::string name = key.AsString();
-  const bool ok = !name.empty() && std::all_of(name.begin(), name.end(), [](char c) {
-    return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.' || c == '+';
-  });
-  if (!ok) key.Fail(fmt::format("variant name '{}' must be letters, digits, '_', '-', '.' or '+' (it names files)", name));
 }
 
 struct CommandLineSet {
@@ -213,7 +247,8 @@ Sweep LoadSweep(const std::string& path, const SweepOverrides& overrides) {
     throw ConfigError(fmt::format("--trials: must be >= 1, got {}", *overrides.trials));
 
   // Every configuration is a fresh parse of the file, so each has its own tree and every node
-  // keeps its file:line:col (YAML::Clone would drop the marks).
+  // keeps its file:line:col (YAML::Clone would drop the marks); `doc` is the one tree with the
+  // variants and the sweep.
   auto prepare = [&]() {
     ConfigNode doc = ParseYamlString(text, path);
     if (!doc.IsMap()) doc.Fail("expected a scenario map (world, agents, ...)");
@@ -223,6 +258,12 @@ Sweep LoadSweep(const std::string& path, const SweepOverrides& overrides) {
   };
 
   const ConfigNode doc = prepare();
+  std::string configuration_text = WithoutSweepKeys(text, ParseYamlString(text, path).node);
+  try {
+    ParseYamlString(configuration_text, path);  // e.g. an alias in the scenario to an anchor in `variants`
+  } catch (const ConfigError&) {
+    configuration_text.clear();
+  }
   Sweep sweep;
   sweep.file = path;
   if (doc.Has("trials")) {
@@ -242,8 +283,7 @@ Sweep LoadSweep(const std::string& path, const SweepOverrides& overrides) {
     if (!vs.IsMap() || vs.size() == 0) vs.Fail("expected a map of variant name → {dotted.path: value}");
     for (const auto& kv : vs.node) {
       const ConfigNode key{kv.first, doc.file, "variants"};
-      CheckVariantName(key);
-      const std::string name = key.AsString();
+      const std::string name = key.AsName("variant name");
       if (std::find(variant_names.begin(), variant_names.end(), name) != variant_names.end())
         key.Fail(fmt::format("duplicate variant '{}'", name));
       const ConfigNode body{kv.second, doc.file, "variants." + name};
@@ -281,25 +321,36 @@ Sweep LoadSweep(const std::string& path, const SweepOverrides& overrides) {
       parameters.push_back(std::move(p));
     }
   }
+  const std::size_t configurations = points * variant_names.size();
+  if (configurations * static_cast<std::size_t>(sweep.trials) > kMaxTrials) {
+    const std::string what = fmt::format("{} configuration(s) x {} trials is more than {} trials", configurations,
+                                         sweep.trials, kMaxTrials);
+    if (overrides.trials) throw ConfigError(fmt::format("--trials: {}", what));
+    if (doc.Has("trials")) doc["trials"].Fail(what);
+    throw ConfigError(fmt::format("{}: {}", path, what));
+  }
   for (const CommandLineSet& s : scenario_sets)
     for (const SweepParameter& q : parameters)
       if (Overlaps(s.path.segments, q.path.segments))
         throw ConfigError(fmt::format("{}: overlaps the sweep parameter '{}' ({}); drop one of them", s.path.label,
                                       q.path.path, q.path.label.substr(0, q.path.label.find(": sweep"))));
 
+  WorldCache worlds;
   for (const std::string& variant : variant_names) {
     for (std::size_t point = 0; point < points; ++point) {
-      ConfigNode root = prepare();
+      // The variants and sweep values come from `doc`, each detached, into a tree of the text
+      // without them (WithoutSweepKeys).
+      ConfigNode root = configuration_text.empty() ? prepare() : ParseYamlString(configuration_text, path);
       SweepConfiguration c;
       c.variant = variant;
       c.point = static_cast<int>(point);
       if (has_variants) {
-        const YAML::Node& body = static_cast<const YAML::Node&>(root.node)["variants"][variant];
+        const YAML::Node& body = static_cast<const YAML::Node&>(doc.node)["variants"][variant];
         if (body.IsMap())
           for (const auto& o : body) {
             const ConfigNode okey{o.first, root.file, ""};
             ApplyOverride(root.node, MakePath(fmt::format("{}: override '{}'", okey.Where(), okey.AsString()), okey.AsString()),
-                          o.second);
+                          Detached(o.second, path));
           }
       }
       std::size_t rest = point;
@@ -309,9 +360,9 @@ Sweep LoadSweep(const std::string& path, const SweepOverrides& overrides) {
         rest /= parameters[k].size;
       }
       for (std::size_t k = 0; k < parameters.size(); ++k) {
-        const YAML::Node& values = static_cast<const YAML::Node&>(root.node)["sweep"][parameters[k].path.path];
+        const YAML::Node& values = static_cast<const YAML::Node&>(doc.node)["sweep"][parameters[k].path.path];
         const YAML::Node value = values[index[k]];
-        ApplyOverride(root.node, parameters[k].path, value);
+        ApplyOverride(root.node, parameters[k].path, Detached(value, path));
         c.parameters.emplace_back(parameters[k].path.path, CanonicalText(value));
         c.point_text += fmt::format("{}{}={}", k ? ";" : "", parameters[k].path.path, CanonicalText(value));
       }
@@ -320,7 +371,7 @@ Sweep LoadSweep(const std::string& path, const SweepOverrides& overrides) {
         ApplyOverride(root.node, s.path, ParseSetValue(s.path.path, s.value_text));
       c.resolved_yaml = YAML::Dump(root.node);
       try {
-        c.scenario = ParseScenario(root, base_dir);
+        c.scenario = ParseScenario(root, base_dir, &worlds);
       } catch (const ConfigError& e) {
         // Say which configuration failed: the same file line can be fine in another one.
         std::vector<std::string> context;
@@ -346,9 +397,11 @@ Sweep LoadSweep(const std::string& path, const SweepOverrides& overrides) {
           "differ; every configuration of a sweep needs the same agent names",
           path, first.variant, first.point, c.variant, c.point));
 
-  std::string canonical = fmt::format("hrisim-sweep-1\ntrials={}\n", sweep.trials);
+  // The YAML alone does not say what ran: an edited world or template must change the hash too.
+  std::string canonical = fmt::format("hrisim-sweep-2\ntrials={}\n", sweep.trials);
   for (const SweepConfiguration& c : sweep.configurations)
-    canonical += fmt::format("{}\n{}\n{}\n\x1e", c.variant, c.point_text, c.resolved_yaml);
+    canonical += fmt::format("{}\n{}\n{}\nworld={}\n\x1e", c.variant, c.point_text, c.resolved_yaml,
+                             c.scenario.world->source_digest());
   sweep.configuration_hash = fmt::format("{:016x}", Fnv1a64(canonical));
   return sweep;
 }

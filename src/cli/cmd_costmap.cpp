@@ -57,11 +57,12 @@ CommandAction AddCostmapCommand(CLI::App& app) {
   c->add_option("scenario", o->file, "scenario YAML file")->required();
   c->add_option("--agent", o->agent, "the planning agent")->required();
   c->add_option("--out", o->out, "PNG file to write")->required();
-  c->add_option("--at", o->at_s, "simulated time [s]");
+  c->add_option("--at", o->at_s, "simulated time [s]")->check(FiniteIn(0, 1e6));
   c->add_option("--variant", o->variant, "variant of the scenario (default: the first)");
   c->add_option("--seed", o->seed, "trial seed (default: the variant's first trial)");
   c->add_option("--cost-model", o->cost_model, "none | static | optimistic | optimistic_predictive | context");
-  c->add_option("--cell-size", o->cell_size_m, "grid cell size [m] (default: the agent's)");
+  // The planner's own bounds (cell_size_m of hanp): a tiny cell would allocate a huge grid.
+  c->add_option("--cell-size", o->cell_size_m, "grid cell size [m] (default: the agent's)")->check(FiniteIn(0.01, 1.0));
   c->add_option("--pixels-per-cell", o->pixels_per_cell, "image scale");
   return [o] { return Costmap(*o); };
 }

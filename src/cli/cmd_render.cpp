@@ -37,7 +37,8 @@ struct RenderCommandOptions {
 // on their own thread; then DIR/video.mp4 if ffmpeg is installed (README "Commands": frame sequences for
 // videos).
 int RenderFrames(const RenderCommandOptions& o, const Scenario& s, Trial& trial, CameraView camera) {
-  if (!std::filesystem::is_directory(o.out))
+  std::error_code ec;
+  if (!std::filesystem::is_directory(o.out, ec))
     throw ConfigError(fmt::format("--out: with --frames-fps, '{}' must be an existing directory", o.out));
   const double until_s = o.at_s > 0 ? o.at_s : s.timing.timeout_s;
   Renderer renderer(s.world->model(), o.width_px, o.height_px);
@@ -75,7 +76,8 @@ int Render(const RenderCommandOptions& o) {
   if (o.at_s < 0) throw ConfigError("--at: time must be >= 0");
   if (o.frames_fps < 0 || o.frames_fps > 120) throw ConfigError("--frames-fps: expected 0..120");
   const std::string dir = std::filesystem::path(o.out).parent_path().string();
-  if (o.frames_fps == 0 && !dir.empty() && !std::filesystem::is_directory(dir))
+  std::error_code ec;
+  if (o.frames_fps == 0 && !dir.empty() && !std::filesystem::is_directory(dir, ec))
     throw ConfigError(fmt::format("--out: directory '{}' does not exist", dir));
   const Sweep sweep = LoadSweep(o.file);
   const SweepConfiguration& config = FindConfiguration(sweep, o.variant);
@@ -98,14 +100,15 @@ CommandAction AddRenderCommand(CLI::App& app) {
   CLI::App* render = app.add_subcommand("render", "render a scenario off-screen (OSMesa) to a PNG");
   render->add_option("scenario", o->file, "scenario YAML file")->required();
   render->add_option("--out", o->out, "PNG file to write")->required();
-  render->add_option("--at", o->at_s, "simulated time to render at [s]");
+  render->add_option("--at", o->at_s, "simulated time to render at [s]")->check(FiniteIn(0, 1e6));
   render->add_option("--camera", o->camera, "top | perspective");
   render->add_option("--width", o->width_px, "image width [px]");
   render->add_option("--height", o->height_px, "image height [px]");
   render->add_option("--seed", o->seed, "trial seed (default: the variant's first trial)");
   render->add_option("--variant", o->variant, "variant of the scenario (default: the first)");
   render->add_option("--frames-fps", o->frames_fps,
-                     "write a frame sequence at this rate into the directory --out (and video.mp4 with ffmpeg)");
+                     "write a frame sequence at this rate into the directory --out (and video.mp4 with ffmpeg)")
+      ->check(FiniteIn(0, 120));
   return [o] { return Render(*o); };
 }
 

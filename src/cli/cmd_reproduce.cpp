@@ -32,7 +32,8 @@ struct ReproduceCommandOptions {
   std::optional<int> jobs;
   std::vector<std::string> only;
   std::optional<int> trials;
-  bool resume = false;
+  bool resume = false;  // the default now; the flag stays for scripts that pass it
+  bool overwrite = false;
   bool no_plots = false;
   std::string scenarios_dir;
   std::string scripts_dir;
@@ -84,7 +85,7 @@ int Reproduce(const ReproduceCommandOptions& c) {
     }
   }
   o.trials = c.trials;
-  o.resume = c.resume;
+  o.overwrite = c.overwrite;
   o.progress = !c.quiet;
   o.stop = &g_interrupted;
   const std::string scripts = c.scripts_dir.empty() ? DefaultDir("scripts/plots") : c.scripts_dir;
@@ -137,7 +138,8 @@ CommandAction AddReproduceCommand(CLI::App& app) {
   cmd->add_option("--jobs,-j", o->jobs, "worker threads (default: the number of cores)");
   cmd->add_option("--only", o->only, "experiment ids, comma-separated (e1-crossing,e5-lab-crossing,...)");
   cmd->add_option("--trials", o->trials, "repetitions per configuration for every experiment (overrides the mode)");
-  cmd->add_flag("--resume", o->resume, "keep the finished trials of an interrupted reproduction into the same DIR");
+  cmd->add_flag("--resume", o->resume, "keep the finished trials in DIR (the default when the configurations match)");
+  cmd->add_flag("--overwrite", o->overwrite, "replace results in DIR whose configurations differ from this run's");
   cmd->add_flag("--no-plots", o->no_plots, "run the experiments only (no plots, no REPORT.md)");
   cmd->add_option("--scenarios", o->scenarios_dir, "folder of the scenario files (default: ./scenarios, else the source tree's)");
   cmd->add_option("--scripts", o->scripts_dir, "folder of report.py (default: ./scripts/plots, else the source tree's)");

@@ -38,6 +38,7 @@ struct RunCommandOptions {
   std::string out_dir;
   std::string shard = "0/1";
   bool resume = false;
+  bool overwrite = false;
   bool timeseries = false;
   bool render = false;
   bool quiet = false;
@@ -96,6 +97,7 @@ int Run(const RunCommandOptions& o) {
   ro.jobs = o.jobs.value_or(static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
   ro.shard = shard;
   ro.resume = o.resume;
+  ro.overwrite = o.overwrite;
   ro.timeseries = o.timeseries;
   ro.progress = !o.quiet;
   ro.stop = &g_interrupted;
@@ -143,6 +145,7 @@ CommandAction AddRunCommand(CLI::App& app) {
   run->add_option("--out", o->out_dir, "output directory (default: results/<scenario name>)");
   run->add_option("--shard", o->shard, "run shard I of N (0-based: 0/4 ... 3/4): trials whose index % N == I");
   run->add_flag("--resume", o->resume, "keep the trials already in DIR/trials.csv (same configuration hash)");
+  run->add_flag("--overwrite", o->overwrite, "replace the results already in DIR (without it or --resume, finished trials there are refused)");
   run->add_flag("--timeseries", o->timeseries, "write timeseries/<trial>.csv (poses and speeds)");
   run->add_flag("--render", o->render, "write renders/<trial>.png (top-down, trajectories)");
   run->add_flag("--quiet,-q", o->quiet, "no progress on stderr");

@@ -5,12 +5,26 @@
 #include <functional>
 
 #include <CLI/CLI.hpp>
+#include <fmt/core.h>
 
 namespace hrisim {
 
 using CommandAction = std::function<int()>;
 
 constexpr int kExitBadInput = 2;
+
+// The one check of every floating-point option: a finite number in [lo, hi]. CLI11's Range
+// lets NaN through (every comparison with NaN is false), so options use this instead.
+inline CLI::Validator FiniteIn(double lo, double hi) {
+  return CLI::Validator(
+      [lo, hi](std::string& text) -> std::string {
+        double v = 0.0;
+        if (!CLI::detail::lexical_cast(text, v) || !(v >= lo && v <= hi))
+          return fmt::format("expected a number from {} to {}, got '{}'", lo, hi, text);
+        return "";
+      },
+      fmt::format("NUMBER in [{}, {}]", lo, hi));
+}
 
 CommandAction AddRunCommand(CLI::App& app);
 CommandAction AddRenderCommand(CLI::App& app);

@@ -1,8 +1,15 @@
 #include "common/config.h"
 
+#include <algorithm>
 #include <cmath>
-#include <fstream>
+#include <limits>
+#include <map>
+#include <set>
 #include <sstream>
+#include <vector>
+
+#include <yaml-cpp/depthguard.h>
+#include <yaml-cpp/eventhandler.h>
 
 #include <fmt/core.h>
 
@@ -18,7 +25,119 @@ std::string Describe(const YAML::Node& n) {
   return "a map";
 }
 
+std::string Position(const std::string& name, const YAML::Mark& mark) {
+  return fmt::format("{}:{}:{}", name, mark.line + 1, mark.column + 1);
+}
+
+// A pass over the parser's events before yaml-cpp builds its tree: it holds the text to the
+// limits of config.h (depth, nodes after alias expansion) and refuses repeated keys, which
+// yaml-cpp accepts and then silently reads the first of.
+class YamlGuard : public YAML::EventHandler {
+ public:
+  explicit YamlGuard(const std::string& name) : name_(name) {}
+
+  void OnDocumentStart(const YAML::Mark&) override {}
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& mark, YAML::anchor_t anchor) override { Leaf(mark, anchor, nullptr); }
+  void OnAlias(const YAML::Mark& mark, YAML::anchor_t anchor) override {
+    auto it = sizes_.find(anchor);
+    Add(mark, it == sizes_.end() ? 1 : it->second, nullptr);
+  }
+  void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor, const std::string& value) override {
+    Leaf(mark, anchor, &value);
+  }
+  void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor,
+                       YAML::EmitterStyle::value) override {
+    Open(mark, anchor, false);
+  }
+  void OnSequenceEnd() override { Close(); }
+  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor,
+                  YAML::EmitterStyle::value) override {
+    Open(mark, anchor, true);
+  }
+  void OnMapEnd() override { Close(); }
+
+ private:
+  struct Frame {
+    YAML::Mark mark;
+    YAML::anchor_t anchor = 0;
+    bool is_map = false;
+    std::size_t children = 0;  // events directly inside: in a map, even = key, odd = value
+    std::size_t nodes = 1;     // this node and everything below it, aliases expanded
+    std::set<std::string> keys;
+  };
+
+  [[noreturn]] void Fail(const YAML::Mark& mark, const std::string& what) const {
+    throw ConfigError(fmt::format("{}: {}", Position(name_, mark), what));
+  }
+
+  void Leaf(const YAML::Mark& mark, YAML::anchor_t anchor, const std::string* scalar) {
+    if (anchor) sizes_[anchor] = 1;
+    Add(mark, 1, scalar);
+  }
+
+  // A finished child of the innermost open node (or the document itself).
+  void Add(const YAML::Mark& mark, std::size_t nodes, const std::string* scalar) {
+    if (stack_.empty()) {
+      Count(mark, nodes);
+      return;
+    }
+    Frame& f = stack_.back();
+    if (f.is_map && f.children % 2 == 0) {
+      // Every key hrisim reads is text; a null or alias key would reach the readers as a
+      // conversion error instead of a message.
+      if (!scalar) Fail(mark, "a map key must be plain text, not null or an alias");
+      if (!f.keys.insert(*scalar).second)
+        Fail(mark, fmt::format("key '{}' is repeated in this map (YAML keys must be unique)", *scalar));
+    }
+    ++f.children;
+    f.nodes = std::min(f.nodes + nodes, kMaxYamlNodes + 1);
+    Count(mark, nodes);
+  }
+
+  void Count(const YAML::Mark& mark, std::size_t nodes) {
+    total_ = std::min(total_ + nodes, kMaxYamlNodes + 1);
+    if (total_ > kMaxYamlNodes)
+      Fail(mark, fmt::format("more than {} YAML nodes once aliases are expanded (an alias chain?)", kMaxYamlNodes));
+  }
+
+  void Open(const YAML::Mark& mark, YAML::anchor_t anchor, bool is_map) {
+    if (static_cast<int>(stack_.size()) >= kMaxYamlDepth)
+      Fail(mark, fmt::format("nested more than {} levels deep", kMaxYamlDepth));
+    if (!stack_.empty()) {
+      Frame& parent = stack_.back();
+      if (parent.is_map && parent.children % 2 == 0) Fail(mark, "a map key must be plain text, not a list or a map");
+      ++parent.children;
+    }
+    Frame f;
+    f.mark = mark;
+    f.anchor = anchor;
+    f.is_map = is_map;
+    stack_.push_back(std::move(f));
+  }
+
+  void Close() {
+    Frame f = std::move(stack_.back());
+    stack_.pop_back();
+    if (f.anchor) sizes_[f.anchor] = f.nodes;
+    if (stack_.empty()) return;
+    // The container's own node was counted when it opened (its children one by one).
+    stack_.back().nodes = std::min(stack_.back().nodes + f.nodes, kMaxYamlNodes + 1);
+  }
+
+  const std::string& name_;
+  std::vector<Frame> stack_;
+  std::map<YAML::anchor_t, std::size_t> sizes_;
+  std::size_t total_ = 0;
+};
+
 }  // namespace
+
+bool IsValidName(const std::string& name) {
+  return !name.empty() && name.size() <= kMaxNameLength && std::all_of(name.begin(), name.end(), [](char c) {
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' || c == '-';
+  });
+}
 
 std::string ConfigNode::Where() const {
   const YAML::Mark mark = node.Mark();
@@ -55,7 +174,9 @@ void ConfigNode::CheckKeys(const std::vector<std::string>& allowed) const {
     if (known) continue;
     std::string list;
     for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-    ConfigNode{kv.first, file, path}.Fail(fmt::format("unknown key '{}'; expected one of: {}", key, list));
+    // A key added by an override has no place of its own; its value has the override's.
+    const YAML::Node& at = kv.first.Mark().line >= 0 ? kv.first : kv.second;
+    ConfigNode{at, file, path}.Fail(fmt::format("unknown key '{}'; expected one of: {}", key, list));
   }
 }
 
@@ -73,6 +194,20 @@ int ConfigNode::AsInt() const {
   return static_cast<int>(v);
 }
 
+uint64_t ConfigNode::AsUint64() const {
+  const std::string text = node.IsScalar() ? node.Scalar() : "";
+  uint64_t v = 0;
+  bool ok = !text.empty() && text.size() <= 20;
+  for (std::size_t i = 0; ok && i < text.size(); ++i) {
+    const char c = text[i];
+    const uint64_t d = static_cast<uint64_t>(c - '0');
+    ok = c >= '0' && c <= '9' && v <= (std::numeric_limits<uint64_t>::max() - d) / 10;
+    v = v * 10 + d;
+  }
+  if (!ok) Fail(fmt::format("expected an integer from 0 to {}, found {}", std::numeric_limits<uint64_t>::max(), Describe(node)));
+  return v;
+}
+
 bool ConfigNode::AsBool() const {
   bool v = false;
   if (!node.IsScalar() || !YAML::convert<bool>::decode(node, v))
@@ -83,6 +218,18 @@ bool ConfigNode::AsBool() const {
 std::string ConfigNode::AsString() const {
   if (!node.IsScalar()) Fail(fmt::format("expected a string, found {}", Describe(node)));
   return node.Scalar();
+}
+
+std::string ConfigNode::AsName(const std::string& what) const {
+  const std::string name = AsString();
+  if (!IsValidName(name)) {
+    std::string shown;  // the name as written, control characters escaped, so the message stays one line
+    for (char c : name.substr(0, 80)) shown += (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) ? fmt::format("\\x{:02x}", static_cast<unsigned>(static_cast<unsigned char>(c))) : std::string(1, c);
+    Fail(fmt::format("{} '{}' must be 1 to {} characters from A-Z, a-z, 0-9, '_' and '-' (it names columns, "
+                     "files and model bodies; docs/scenario-format.md#names)",
+                     what, shown, kMaxNameLength));
+  }
+  return name;
 }
 
 std::vector<double> ConfigNode::AsDoubles() const {
@@ -108,6 +255,22 @@ std::string ConfigNode::GetString(const std::string& key, const std::string& fal
 ConfigNode ParseYamlString(const std::string& text, const std::string& name) {
   auto file = std::make_shared<const std::string>(name);
   try {
+    std::istringstream in(text);
+    YAML::Parser parser(in);
+    YamlGuard guard(name);
+    try {
+      parser.HandleNextDocument(guard);
+    } catch (const ConfigError&) {
+      // The guard sees events as the parser makes them, so on broken text it may object to a
+      // half-read structure: a syntax error, when there is one, is the better message.
+      try {
+        YAML::Load(text);
+      } catch (const YAML::DeepRecursion&) {
+      } catch (const YAML::ParserException&) {
+        throw;
+      }
+      throw;
+    }
     return {YAML::Load(text), file, ""};
   } catch (const YAML::Exception& e) {
     throw ConfigError(fmt::format("{}:{}:{}: invalid YAML: {}", name, e.mark.line + 1, e.mark.column + 1, e.msg));

@@ -3,6 +3,7 @@
 // their own parameters from a ConfigNode, so adding a planner or behaviour touches one file.
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -17,6 +18,10 @@ class ConfigError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
+
+inline constexpr std::size_t kMaxNameLength = 64;
+// True when `name` is a valid name (see ConfigNode::AsName).
+bool IsValidName(const std::string& name);
 
 // A YAML node and the file it came from.
 struct ConfigNode {
@@ -42,8 +47,13 @@ struct ConfigNode {
 
   double AsDouble() const;
   int AsInt() const;
+  uint64_t AsUint64() const;  // seeds: 0 … 2^64 − 1, as --seed takes them
   bool AsBool() const;
   std::string AsString() const;
+  // A name that ends up in file names, CSV headers, MJCF and dotted override paths: 1 to
+  // kMaxNameLength characters from [A-Za-z0-9_-] (docs/scenario-format.md "Names"). `what`
+  // says which name ("agent name", "variant name", ...).
+  std::string AsName(const std::string& what) const;
   std::vector<double> AsDoubles() const;
 
   double GetDouble(const std::string& key, double fallback) const;
@@ -52,7 +62,14 @@ struct ConfigNode {
   std::string GetString(const std::string& key, const std::string& fallback) const;
 };
 
-// Parses a YAML file; syntax errors become ConfigError with file:line:col.
+// Limits every YAML text is held to before yaml-cpp builds its tree (docs/scenario-format.md
+// "YAML"): nesting depth, and the number of nodes after expanding aliases (a chain of aliases
+// doubles at every step). A repeated key in a map is an error, not "the first one wins".
+inline constexpr int kMaxYamlDepth = 64;
+inline constexpr std::size_t kMaxYamlNodes = 100000;
+
+// Parses a YAML file; syntax errors, repeated keys and the limits above become ConfigError
+// with file:line:col.
 ConfigNode LoadYamlFile(const std::string& path);
 ConfigNode ParseYamlString(const std::string& text, const std::string& name);
 

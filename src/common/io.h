@@ -1,15 +1,25 @@
+// Every input file is read and every output file written here, so the limits and checks below
+// hold for all of them (docs/architecture.md "Input and output").
+//
 // Files are written atomically (temporary file, then rename), so an interrupted run never
-// leaves a half-written output behind.
+// leaves a half-written output behind; every write, flush, close and rename is checked.
 #pragma once
 
+#include <cstddef>
 #include <string>
 
 namespace hrisim {
 
-// The whole file. Throws ConfigError "PATH: cannot read WHAT: reason" when it is missing, a
-// directory or unreadable: the one reader of input files.
+// Inputs larger than this are refused: the largest real input (a world with its templates) is
+// a few hundred kB, and reading /dev/zero or a huge file by mistake must not exhaust memory.
+inline constexpr std::size_t kMaxInputFileBytes = 64u << 20;
+
+// The whole file. Throws ConfigError "PATH: cannot read WHAT: reason" when it is missing, not a
+// regular file (a directory, a FIFO, a device), larger than kMaxInputFileBytes or unreadable:
+// the one reader of input files.
 std::string ReadFile(const std::string& path, const std::string& what = "file");
-// Throws std::runtime_error naming the path when the file cannot be written.
+// Throws std::runtime_error naming the path and the system's reason (e.g. "No space left on
+// device") when the file cannot be written completely; the final name is then untouched.
 void WriteFileAtomic(const std::string& path, const std::string& content);
 // Creates the directory and its parents; throws naming the path on failure.
 void MakeDirectories(const std::string& path);

@@ -66,7 +66,11 @@ template <typename Zeta>
 void AccumulateSocial(const OccupancyGrid& grid, std::span<const HumanEstimate> humans,
                       const CostModelParams& params, bool optimistic, Zeta&& zeta_and_range, CostLayer* out) {
   for (const HumanEstimate& h : humans) {
-    const auto [zeta, range_m] = zeta_and_range(h);
+    // Not a structured binding: Debian 12's clang 14 cannot capture one in a lambda
+    // (scripts/fuzz.sh builds with it).
+    const auto zeta_range = zeta_and_range(h);
+    const auto& zeta = zeta_range.first;
+    const double range_m = zeta_range.second;
     ForFreeCellsNear(grid, h.position_m, range_m, [&](int i, Vec2 p) {
       out->social[i] = std::max(out->social[i], static_cast<float>(params.social_scale * zeta(p)));
     });

@@ -2,6 +2,8 @@
 
 #include <lodepng.h>
 
+#include "common/io.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -140,18 +142,13 @@ RgbImage DrawCostmap(const OccupancyGrid& grid, const CostLayer& costs, std::spa
 }
 
 void WritePng(const std::string& path, const RgbImage& image) {
-  const std::string tmp = path + ".tmp";
-  const unsigned error = lodepng::encode(tmp, image.rgb, static_cast<unsigned>(image.width_px),
+  // Encoded in memory, then written by the one checked writer: lodepng's own file output
+  // ignores write errors, which left truncated PNGs under their final names on a full disk.
+  std::vector<unsigned char> png;
+  const unsigned error = lodepng::encode(png, image.rgb, static_cast<unsigned>(image.width_px),
                                          static_cast<unsigned>(image.height_px), LCT_RGB, 8);
-  if (error != 0) {
-    throw std::runtime_error("cannot write PNG '" + tmp + "': " + lodepng_error_text(error));
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::filesystem::remove(tmp);
-    throw std::runtime_error("cannot rename '" + tmp + "' to '" + path + "': " + ec.message());
-  }
+  if (error != 0) throw std::runtime_error("cannot encode PNG '" + path + "': " + lodepng_error_text(error));
+  WriteFileAtomic(path, std::string(png.begin(), png.end()));
 }
 
 void WriteCostmapPng(const std::string& path, const OccupancyGrid& grid, const CostLayer& costs,

@@ -55,6 +55,8 @@ class PngEncoder {
       } catch (const std::exception& e) {
         if (failures_ == 0) std::fprintf(stderr, "warning: %s\n", e.what());
         ++failures_;
+      } catch (...) {  // nothing may escape this thread (std::terminate)
+        ++failures_;
       }
       lock.lock();
     }

@@ -1,5 +1,7 @@
 #include "render/renderer.h"
 
+#include "common/io.h"
+
 #include <GL/osmesa.h>
 #include <fmt/format.h>
 #include <lodepng.h>
@@ -252,21 +254,14 @@ void WritePng(const std::string& path, const Image& image) {
     throw std::runtime_error(fmt::format("WritePng {}: bad image ({}x{} px, {} bytes)", path,
                                          image.width_px, image.height_px, image.rgb.size()));
   }
-  // Write to a temporary name and rename so readers never see a half-written PNG.
-  const std::string tmp_path = path + ".tmp";
-  const unsigned error = lodepng::encode(tmp_path, image.rgb, static_cast<unsigned>(image.width_px),
+  // Encoded in memory, then written by the one checked writer (write, close, rename): lodepng's
+  // own file output ignores write errors and left truncated PNGs under their final names.
+  std::vector<unsigned char> png;
+  const unsigned error = lodepng::encode(png, image.rgb, static_cast<unsigned>(image.width_px),
                                          static_cast<unsigned>(image.height_px), LCT_RGB, 8);
-  if (error != 0) {
-    std::remove(tmp_path.c_str());
-    throw std::runtime_error(
-        fmt::format("WritePng {}: {} (lodepng error {})", path, lodepng_error_text(error), error));
-  }
-  if (std::rename(tmp_path.c_str(), path.c_str()) != 0) {
-    const std::string reason = std::generic_category().message(errno);
-    std::remove(tmp_path.c_str());
-    throw std::runtime_error(fmt::format("WritePng {}: rename from {} failed: {}", path,
-                                         tmp_path, reason));
-  }
+  if (error != 0)
+    throw std::runtime_error(fmt::format("WritePng {}: {} (lodepng error {})", path, lodepng_error_text(error), error));
+  WriteFileAtomic(path, std::string(png.begin(), png.end()));
 }
 
 }  // namespace hrisim

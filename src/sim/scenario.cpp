@@ -1,10 +1,15 @@
 #include "sim/scenario.h"
 
+#include <algorithm>
+#include <cmath>
+#include <deque>
 #include <filesystem>
+#include <map>
 
 #include <fmt/core.h>
 
 #include "agents/registry.h"
+#include "nav/grid.h"
 
 namespace hrisim {
 namespace {
@@ -107,22 +112,69 @@ std::function<std::unique_ptr<Agent>()> PrepareAgent(const Scenario& s, std::siz
   };
 }
 
+// Cells of 10 cm, each blocked where its centre is within (radius − half the cell diagonal) of
+// static geometry. Any position the robot's centre can really take (clearance ≥ radius) lies
+// in a cell whose centre has clearance ≥ that inflation, and a continuous path crosses cells
+// that are 8-neighbours; so a goal cell outside the start's 8-connected component cannot be
+// reached by any controller (docs/architecture.md#trial-outcomes, no_path). Free border cells
+// are connected through the open floor beyond the map.
+constexpr double kReachCell_m = 0.1;
+
+OccupancyGrid ReachabilityGrid(const World& world, double radius_m) {
+  GridConfig cfg;
+  cfg.cell_size_m = kReachCell_m;
+  cfg.inflation_m = std::max(0.0, radius_m - 0.5 * std::sqrt(2.0) * kReachCell_m);
+  return RasterizeStatic(world.model(), cfg);
+}
+
+// The cells reachable from `start` (which may itself be in the inflated zone: a robot parked
+// close to a wall); empty when the start is off the map (then nothing is proven).
+std::vector<uint8_t> ReachableCells(const OccupancyGrid& g, Vec2 start) {
+  std::vector<uint8_t> seen;
+  Cell s;
+  if (!WorldToCell(g, start, &s)) return seen;
+  seen.assign(g.num_cells(), 0);
+  std::deque<Cell> queue{s};
+  seen[g.Index(s)] = 1;
+  bool border_done = false;
+  auto on_border = [&](Cell c) { return c.x == 0 || c.y == 0 || c.x == g.width - 1 || c.y == g.height - 1; };
+  auto visit = [&](Cell c) {
+    if (!g.Contains(c) || seen[g.Index(c)] || g.occupied[g.Index(c)]) return;
+    seen[g.Index(c)] = 1;
+    queue.push_back(c);
+  };
+  while (!queue.empty()) {
+    const Cell c = queue.front();
+    queue.pop_front();
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) visit({c.x + dx, c.y + dy});
+    if (on_border(c) && !border_done) {
+      border_done = true;
+      for (int x = 0; x < g.width; ++x) visit({x, 0}), visit({x, g.height - 1});
+      for (int y = 0; y < g.height; ++y) visit({0, y}), visit({g.width - 1, y});
+    }
+  }
+  return seen;
+}
+
 }  // namespace
 
-Scenario ParseScenario(const ConfigNode& root, const std::string& base_dir) {
+Scenario ParseScenario(const ConfigNode& root, const std::string& base_dir, WorldCache* cache) {
   root.CheckKeys({"name", "world", "models_dir", "seed", "timing", "agents", "items"});
   Scenario s;
   s.file = *root.file;
   s.name = root.GetString("name", fs::path(s.file).stem().string());
-  const long long seed = root.Has("seed") ? root["seed"].AsInt() : 1;
-  if (seed < 0) root["seed"].Fail("seed must be >= 0");
-  s.seed = static_cast<uint64_t>(seed);
+  s.seed = root.Has("seed") ? root["seed"].AsUint64() : 1;
   if (root.Has("timing")) s.timing = ParseTiming(root["timing"]);
 
   WorldConfig wc;
   const ConfigNode world_node = root["world"];
   wc.world_file = (fs::path(base_dir) / world_node.AsString()).lexically_normal().string();
-  if (!fs::exists(wc.world_file)) world_node.Fail(fmt::format("world file '{}' does not exist", wc.world_file));
+  // Non-throwing filesystem calls on every path from input: a name too long for the system is
+  // bad input (exit 2), not an exception from std::filesystem.
+  std::error_code ec;
+  if (!fs::exists(wc.world_file, ec))
+    world_node.Fail(fmt::format("world file '{}' {}", wc.world_file, ec ? ec.message() : "does not exist"));
   // models/worlds/x.xml → models/ holds the agents/ and items/ templates.
   wc.models_dir = root.Has("models_dir")
                       ? (fs::path(base_dir) / root["models_dir"].AsString()).lexically_normal().string()
@@ -139,7 +191,7 @@ Scenario ParseScenario(const ConfigNode& root, const std::string& base_dir) {
       WorldConfig empty = wc;
       empty.agents.clear();
       empty.items.clear();
-      bare = World::Load(empty);
+      bare = World::Load(empty, cache);
     }
     return *bare;
   };
@@ -149,7 +201,7 @@ Scenario ParseScenario(const ConfigNode& root, const std::string& base_dir) {
     a.CheckKeys({"name", "kind", "model", "start", "goal", "goals", "controller", "behaviour", "limits",
                  "control_rate_hz", "radius_m", "blocks_physically"});
     AgentConfig ac;
-    ac.name = a["name"].AsString();
+    ac.name = a["name"].AsName("agent name");
     for (const AgentConfig& other : s.agents)
       if (other.name == ac.name) a["name"].Fail(fmt::format("duplicate agent name '{}'", ac.name));
     const std::string kind = a["kind"].AsString();
@@ -162,7 +214,7 @@ Scenario ParseScenario(const ConfigNode& root, const std::string& base_dir) {
 
     AgentPlacement p;
     p.name = ac.name;
-    p.model = a.GetString("model", ac.kind == AgentKind::kRobot ? "b21" : "human");
+    p.model = a.Has("model") ? a["model"].AsName("agent model") : ac.kind == AgentKind::kRobot ? "b21" : "human";
     const PoseSpec start = ParsePoseSpec(a["start"]);
     p.start = start.site.empty() ? start.pose : SitePoseFromWorld(bare_world(), a["start"], start.site);
     p.radius_m = a.GetDouble("radius_m", 0.25);
@@ -180,8 +232,12 @@ Scenario ParseScenario(const ConfigNode& root, const std::string& base_dir) {
       const ConfigNode it = items.At(i);
       it.CheckKeys({"name", "kind", "at", "position", "yaw_deg"});
       ItemPlacement ip;
-      ip.name = it["name"].AsString();
-      ip.kind = it["kind"].AsString();
+      ip.name = it["name"].AsName("item name");
+      for (const ItemPlacement& other : wc.items)
+        if (other.name == ip.name) it["name"].Fail(fmt::format("duplicate item name '{}'", ip.name));
+      for (const AgentPlacement& other : wc.agents)
+        if (other.name == ip.name) it["name"].Fail(fmt::format("item name '{}' is also an agent's name", ip.name));
+      ip.kind = it["kind"].AsName("item kind");
       ip.yaw_rad = it.GetDouble("yaw_deg", 0.0) * kDegToRad;
       if (it.Has("at")) {
         const std::string site = it["at"].AsString();
@@ -198,7 +254,7 @@ Scenario ParseScenario(const ConfigNode& root, const std::string& base_dir) {
     }
   }
 
-  s.world = World::Load(wc);
+  s.world = World::Load(wc, cache);
   for (std::size_t i = 0; i < s.agents.size(); ++i) {
     const ConfigNode& a = s.agents[i].node;
     if (a.Has("goal") && a.Has("goals")) a.Fail("give either 'goal' or 'goals', not both");
@@ -213,6 +269,40 @@ Scenario ParseScenario(const ConfigNode& root, const std::string& base_dir) {
         const Vec2 g = ResolvePoint(gs.At(k), *s.world);
         s.agents[i].goals.push_back({g.x(), g.y(), 0.0});
       }
+    }
+  }
+  // Goals the static map proves unreachable: the trial's outcome, not a wait for the timeout.
+  std::map<double, OccupancyGrid> grids;  // by robot radius
+  for (std::size_t i = 0; i < s.agents.size(); ++i) {
+    AgentConfig& ac = s.agents[i];
+    if (ac.kind != AgentKind::kRobot) continue;
+    const double radius_m = s.world->agents()[i].radius_m;
+    auto it = grids.find(radius_m);
+    if (it == grids.end()) {
+      try {
+        it = grids.emplace(radius_m, ReachabilityGrid(*s.world, radius_m)).first;
+      } catch (const std::invalid_argument&) {
+        continue;  // no static geometry at all: nothing can enclose a goal
+      }
+    }
+    const OccupancyGrid& g = it->second;
+    const Vec2 start = wc.agents[i].start.position();
+    Cell sc;
+    if (WorldToCell(g, start, &sc) && g.obstacle[g.Index(sc)])
+      ac.node["start"].Fail(fmt::format("the start ({:.2f}, {:.2f}) of robot '{}' is inside static geometry of {}",
+                                        start.x(), start.y(), ac.name, wc.world_file));
+    if (ac.goals.empty()) continue;
+    const std::vector<uint8_t> reachable = ReachableCells(g, start);
+    if (reachable.empty()) continue;
+    for (std::size_t k = 0; k < ac.goals.size() && ac.unreachable.empty(); ++k) {
+      Cell gc;
+      const Vec2 goal = ac.goals[k].position();
+      if (!WorldToCell(g, goal, &gc) || g.occupied[g.Index(gc)] || reachable[g.Index(gc)]) continue;
+      const ConfigNode& gn = ac.node.Has("goal") ? ac.node["goal"] : ac.node["goals"].At(k);
+      const std::string label = gn.IsScalar() ? fmt::format(" '{}'", gn.AsString()) : "";
+      ac.unreachable = fmt::format(
+          "robot '{}' cannot reach goal {}{} ({:.2f}, {:.2f}): static geometry encloses it or its start ({:.2f}, {:.2f})",
+          ac.name, k, label, goal.x(), goal.y(), start.x(), start.y());
     }
   }
   // Every controller/behaviour parameter error surfaces now, before anything runs.

@@ -38,6 +38,9 @@ struct AgentConfig {
   std::vector<Pose2> goals;
   double control_rate_hz = 20.0;
   ConfigNode node;  // the agent's whole map
+  // Non-empty when the static grid proves a goal of this robot unreachable from its start: the
+  // trial then ends at once with outcome no_path and this message (docs/architecture.md#trial-outcomes).
+  std::string unreachable;
   std::function<std::unique_ptr<Agent>()> make;  // prepared once at load, called per trial
 };
 
@@ -52,7 +55,8 @@ struct Scenario {
 
 // Parses and validates (builds the world and every agent once). Throws ConfigError.
 Scenario LoadScenario(const std::string& path);
-Scenario ParseScenario(const ConfigNode& root, const std::string& base_dir);
+// With a cache, configurations that compose the same model share one compiled World.
+Scenario ParseScenario(const ConfigNode& root, const std::string& base_dir, WorldCache* cache = nullptr);
 
 // Fresh agents for one trial, in the world's order. Thread-safe.
 std::vector<std::unique_ptr<Agent>> BuildAgents(const Scenario& scenario);

@@ -77,6 +77,13 @@ Trial::Trial(const Scenario& scenario, uint64_t seed, TrialOptions options)
   UpdateMetrics();
   SampleMotion();
   if (options_.record_trajectory) Record();
+  // A goal the static map proves unreachable ends the trial before its first step.
+  for (const AgentConfig& a : scenario.agents)
+    if (!a.unreachable.empty()) {
+      outcome_ = TrialOutcome::kNoPath;
+      message_ = a.unreachable;
+      break;
+    }
 }
 
 void Trial::SampleMotion() {

@@ -2,6 +2,7 @@
 
 #include "common/io.h"
 
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <cstring>
@@ -11,6 +12,7 @@
 #include <fmt/core.h>
 
 #include "common/config.h"
+#include "common/rng.h"
 #include "world/mujoco_errors.h"
 
 namespace hrisim {
@@ -43,20 +45,91 @@ std::string Section(const std::string& raw, const std::string& tag, const std::s
   return xml.substr(begin, end - begin);
 }
 
+// Names reach the MJCF inside attribute values; the scenario parser allows only [A-Za-z0-9_-]
+// (docs/scenario-format.md#names), and this keeps any other caller from writing markup.
+std::string XmlEscape(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      case '\'': out += "&apos;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+// The value of attribute `name` in the element text `element` ("" when absent).
+std::string Attribute(const std::string& element, const std::string& name) {
+  for (std::size_t at = element.find(name); at != std::string::npos; at = element.find(name, at + 1)) {
+    const bool starts = at > 0 && std::isspace(static_cast<unsigned char>(element[at - 1]));
+    std::size_t p = at + name.size();
+    while (p < element.size() && std::isspace(static_cast<unsigned char>(element[p]))) ++p;
+    if (!starts || p >= element.size() || element[p] != '=') continue;
+    ++p;
+    while (p < element.size() && std::isspace(static_cast<unsigned char>(element[p]))) ++p;
+    if (p >= element.size() || (element[p] != '"' && element[p] != '\'')) continue;
+    const std::size_t end = element.find(element[p], p + 1);
+    if (end == std::string::npos) return "";
+    return element.substr(p + 1, end - p - 1);
+  }
+  return "";
+}
+
+// MJCF <include file="..."/> elements replaced by the children of the included file's <mujoco>
+// root, each file read relative to the world file's folder as MuJoCo resolves it from a file on
+// disk (the model itself is compiled from memory, where MuJoCo would look in the current
+// directory instead). Every file read is appended to `sources` for the world's digest.
+std::string ExpandIncludes(const std::string& xml, const fs::path& dir, const std::string& file, int depth,
+                           std::vector<std::string>* included, std::string* sources) {
+  std::string out = StripComments(xml);
+  if (out.find("<include") == std::string::npos) return xml;  // as written: MuJoCo's line numbers stay right
+  for (std::size_t at = out.find("<include"); at != std::string::npos; at = out.find("<include", at)) {
+    const std::size_t end = out.find('>', at);
+    if (end == std::string::npos) throw ConfigError(fmt::format("{}: <include> is not closed", file));
+    const std::string element = out.substr(at, end + 1 - at);
+    const std::string name = Attribute(element, "file");
+    if (name.empty()) throw ConfigError(fmt::format("{}: <include> needs a file attribute", file));
+    if (depth >= 8) throw ConfigError(fmt::format("{}: <include> nested more than 8 files deep", file));
+    const std::string path = (dir / name).lexically_normal().string();
+    for (const std::string& seen : *included)
+      if (seen == path) throw ConfigError(fmt::format("{}: '{}' is included more than once", file, path));
+    included->push_back(path);
+    const std::string text = ReadFile(path, "included MJCF file");
+    *sources += path + "\n" + text + "\x1e";
+    const std::string body = StripComments(text);
+    const std::size_t open = body.find("<mujoco");
+    const std::size_t open_end = open == std::string::npos ? open : body.find('>', open);
+    const std::size_t close = body.rfind("</mujoco>");
+    if (open_end == std::string::npos || close == std::string::npos || close < open_end)
+      throw ConfigError(fmt::format("{}: included file '{}' has no <mujoco> ... </mujoco> root", file, path));
+    const std::string inner = ExpandIncludes(body.substr(open_end + 1, close - open_end - 1), dir, path, depth + 1,
+                                             included, sources);
+    out.replace(at, end + 1 - at, inner);
+    at += inner.size();
+  }
+  return out;
+}
+
 std::string Num(double v) { return fmt::format("{:.17g}", v); }  // round-trips exactly
 
 // Fills a model template (models/agents/*.xml, models/items/*.xml): $NAME, $X, $Y, $Z, $YAW...
 std::string FillTemplate(const std::string& path, const std::string& what,
-                         const std::vector<std::pair<std::string, std::string>>& tokens) {
-  if (!fs::exists(path)) {
+                         const std::vector<std::pair<std::string, std::string>>& tokens, std::string* sources) {
+  std::error_code ec;
+  if (!fs::exists(path, ec)) {
     std::string known;
     const fs::path dir = fs::path(path).parent_path();
-    if (fs::is_directory(dir))
-      for (const auto& e : fs::directory_iterator(dir))
+    if (fs::is_directory(dir, ec))
+      for (const auto& e : fs::directory_iterator(dir, ec))
         if (e.path().extension() == ".xml") known += (known.empty() ? "" : ", ") + e.path().stem().string();
     throw ConfigError(fmt::format("{}: no such {} model; known: {}", path, what, known));
   }
   std::string text = ReadFile(path, what + " model");
+  *sources += path + "\n" + text + "\x1e";
   // In the given order: $NAME before $X (so "$NAME_x" stays whole), $YAW before $Y.
   for (const auto& [token, value] : tokens) ReplaceAll(&text, token, value);
   return text;
@@ -99,34 +172,46 @@ ModelPtr LoadMjcfString(const std::string& xml, const std::string& name) {
 
 std::string DefaultModelsDir() { return std::string(HRISIM_SOURCE_DIR) + "/models"; }
 
-std::shared_ptr<const World> World::Load(const WorldConfig& config) {
+std::shared_ptr<const World> WorldCache::Find(const std::string& key) const {
+  auto it = worlds_.find(key);
+  return it == worlds_.end() ? nullptr : it->second;
+}
+
+void WorldCache::Add(const std::string& key, std::shared_ptr<const World> world) { worlds_[key] = std::move(world); }
+
+std::shared_ptr<const World> World::Load(const WorldConfig& config, WorldCache* cache) {
   InstallMujocoHandlers();
   std::shared_ptr<World> w(new World());
   w->config_ = config;
   const std::string& file = config.world_file;
-  std::string xml = ReadFile(file, "world file");
+  const std::string raw = ReadFile(file, "world file");
+  std::string sources = file + "\n" + raw + "\x1e";
+  std::vector<std::string> included;
+  std::string xml = ExpandIncludes(raw, fs::path(file).parent_path(), file, 0, &included, &sources);
 
   std::string bodies, actuators;
   for (const AgentPlacement& a : config.agents) {
     const std::string path = config.models_dir + "/agents/" + a.model + ".xml";
     const std::string text = FillTemplate(path, "agent",
-                                          {{"$NAME", a.name},
+                                          {{"$NAME", XmlEscape(a.name)},
                                            {"$YAW", Num(a.start.yaw_rad)},
                                            {"$X", Num(a.start.x_m)},
                                            {"$Y", Num(a.start.y_m)},
                                            {"$RADIUS", Num(a.radius_m)},
-                                           {"$GAP", a.blocks_physically ? "0" : "10"}});
+                                           {"$GAP", a.blocks_physically ? "0" : "10"}},
+                                          &sources);
     bodies += Section(text, "worldbody", path);
     actuators += Section(text, "actuator", path);
   }
   for (const ItemPlacement& it : config.items) {
     const std::string path = config.models_dir + "/items/" + it.kind + ".xml";
     const std::string text = FillTemplate(path, "item",
-                                          {{"$NAME", it.name},
+                                          {{"$NAME", XmlEscape(it.name)},
                                            {"$YAW", Num(it.yaw_rad)},
                                            {"$X", Num(it.position_m.x())},
                                            {"$Y", Num(it.position_m.y())},
-                                           {"$Z", Num(it.z_m)}});
+                                           {"$Z", Num(it.z_m)}},
+                                          &sources);
     bodies += Section(text, "worldbody", path);
   }
 
@@ -139,6 +224,16 @@ std::shared_ptr<const World> World::Load(const WorldConfig& config) {
     xml.insert(end_at, "<actuator>" + actuators + "</actuator>\n");
   }
   w->mjcf_ = xml;
+  w->source_digest_ = fmt::format("{:016x}", Fnv1a64(sources));
+
+  // Everything the compiled World depends on besides the text: what its config says directly.
+  std::string key;
+  if (cache) {
+    key = fmt::format("{}\n{}\n{:.17g}\n", config.world_file, config.models_dir, config.timestep_s);
+    for (const AgentPlacement& a : config.agents) key += fmt::format("{}|{:.17g}|{:.17g};", a.model, a.radius_m, a.start.yaw_rad);
+    key += w->source_digest_ + "\n" + xml;
+    if (auto shared = cache->Find(key)) return shared;
+  }
 
   mjModel* m = LoadMjcfString(xml, file + " (with the scenario's agents and items spliced in)").release();
   w->m_ = m;
@@ -206,6 +301,7 @@ std::shared_ptr<const World> World::Load(const WorldConfig& config) {
     for (const ItemHandle& it : w->items_)
       if (it.body_id == root) w->geom_agent_[g] = -2;
   }
+  if (cache) cache->Add(key, w);
   return w;
 }
 

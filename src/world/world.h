@@ -4,6 +4,7 @@
 
 #include <memory>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include <mujoco/mujoco.h>
@@ -67,10 +68,14 @@ struct ItemHandle {
   int qvel_adr = -1;
 };
 
+class WorldCache;
+
 class World {
  public:
-  // Throws ConfigError naming the file and what is missing or malformed.
-  static std::shared_ptr<const World> Load(const WorldConfig& config);
+  // Throws ConfigError naming the file and what is missing or malformed. With a cache, a
+  // configuration that composes the same model as an earlier one shares its compiled World
+  // (a sweep over controller parameters compiles its world once, not once per point).
+  static std::shared_ptr<const World> Load(const WorldConfig& config, WorldCache* cache = nullptr);
   ~World();
   World(const World&) = delete;
   World& operator=(const World&) = delete;
@@ -93,15 +98,30 @@ class World {
 
   // Composed MJCF text (for debugging: `hrisim validate --dump-mjcf`).
   const std::string& mjcf() const { return mjcf_; }
+  // 16 hex digits (FNV-1a 64) over the bytes of every file the model was composed from (the
+  // world file, its <include>s, the agent and item templates): part of a sweep's configuration
+  // hash, so --resume notices an edited model (docs/architecture.md "Configuration hash").
+  const std::string& source_digest() const { return source_digest_; }
 
  private:
   World() = default;
   mjModel* m_ = nullptr;
   WorldConfig config_;
   std::string mjcf_;
+  std::string source_digest_;
   std::vector<AgentHandle> agents_;
   std::vector<ItemHandle> items_;
   std::vector<int> geom_agent_;
+};
+
+// Compiled worlds by what they were composed from; not thread-safe (used while loading).
+class WorldCache {
+ public:
+  std::shared_ptr<const World> Find(const std::string& key) const;
+  void Add(const std::string& key, std::shared_ptr<const World> world);
+
+ private:
+  std::unordered_map<std::string, std::shared_ptr<const World>> worlds_;
 };
 
 // State access for one agent in one trial.
