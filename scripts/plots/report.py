@@ -116,15 +116,20 @@ def magnitude(ours, lo, hi, direction_ok, unit, tolerance=0.10):
     return f"{'direction only' if direction_ok else 'does not hold'}: {signed(gap, unit)} outside ({band})"
 
 
+def wilson(hits, n):
+    """The 95 % Wilson interval of the rate hits / n (n > 0)."""
+    z, p = 1.96, hits / n
+    centre = (p + z * z / (2 * n)) / (1 + z * z / n)
+    half = z * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / (1 + z * z / n)
+    return max(0.0, centre - half), min(1.0, centre + half)
+
+
 def rate_magnitude(hits, n, thesis_hits, thesis_n, direction_ok):
     """A rate against the thesis': "holds" when the thesis' rate lies in the 95 % Wilson interval
     of ours at our trial count, stated next to the verdict."""
     if not n:
         return "n/a (no values)"
-    z, p = 1.96, hits / n
-    centre = (p + z * z / (2 * n)) / (1 + z * z / n)
-    half = z * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / (1 + z * z / n)
-    lo, hi = max(0.0, centre - half), min(1.0, centre + half)
+    lo, hi = wilson(hits, n)
     thesis = thesis_hits / thesis_n
     band = f"95 % interval of ours [{lo:.2f}, {hi:.2f}] at n = {n}, thesis {thesis:.2f}"
     if lo <= thesis <= hi:
@@ -296,7 +301,11 @@ def e2_claims(d, curved):
     a, c = dead["A"], dead["C"]
     rows.append(["deadlocks with A", "frequent (Fig 3.12a)", f"{a[0]}/{a[1]}",
                  direction(a[1] > 0 and c[1] > 0 and a[0] / a[1] > c[0] / c[1])])
-    rows.append(["deadlocks with C", "almost none", f"{c[0]}/{c[1]}", direction(c[1] > 0 and c[0] / c[1] <= 0.05)])
+    # "Almost none" has no number: read as at most 5 %, which our rate's 95 % interval must reach.
+    c_lo = wilson(*c)[0] if c[1] else float("nan")
+    rows.append(["deadlocks with C", "almost none (≤ 5 %)",
+                 f"{c[0]}/{c[1]}" + (f" (95 % interval from {c_lo:.2f})" if c[1] else ""),
+                 direction(c[1] > 0 and c_lo <= 0.05, c_lo)])
     ttg = {g: sum_metric("time_to_goal_s")(d, g) for g in ("A", "B", "C")}
     meds = {g: median(v) for g, v in ttg.items()}
     others = [meds[g] for g in ("A", "B") if not math.isnan(meds[g])]
