@@ -58,9 +58,12 @@ Trial::Trial(const Scenario& scenario, uint64_t seed, TrialOptions options)
     control_every_steps_.push_back(every);
     // A stream of its own (the name plus a suffix), so switching the jitter on leaves every
     // other draw of the agent unchanged.
-    Rng clock_rng(MixSeed(seed_, Fnv1a64(scenario.agents[i].name + "/control_phase")));
-    control_phase_steps_.push_back(
-        scenario.timing.control_phase_jitter ? std::min(every - 1, static_cast<long>(clock_rng.Uniform(0.0, every))) : 0);
+    long phase = 0;
+    if (scenario.timing.control_phase_jitter) {
+      Rng clock_rng(MixSeed(seed_, Fnv1a64(scenario.agents[i].name + "/control_phase")));
+      phase = std::min(every - 1, static_cast<long>(clock_rng.Uniform(0.0, every)));
+    }
+    control_phase_steps_.push_back(phase);
     perception_.agents[i].radius_m = handles[i].radius_m;
     perception_.agents[i].is_human = scenario.agents[i].kind == AgentKind::kHuman;
     results_[i].name = handles[i].name;
