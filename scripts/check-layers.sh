@@ -15,6 +15,7 @@ declare -A allowed=(
   [batch]="common world nav tasks agents sim results render"
   [analysis]="common world nav tasks agents sim results batch render"
   [cli]="common world render nav tasks agents sim results batch analysis"
+  [view]=""  # the results browser's HTML, JavaScript and CSS (no C++; embedded into analysis)
 )
 status=0
 for dir in "$src"/*/; do

@@ -10,7 +10,11 @@ packages=(
   libgtest-dev libbenchmark-dev
   slurm-wlm munge                     # the Slurm job-array test starts a private single-node Slurm
   python3 python3-matplotlib python3-numpy python3-yaml  # plot scripts (run with /usr/bin/python3)
+  chromium                            # the results browser's test (tests/browser/, headless)
 )
+# Node.js and npm for that test's puppeteer-core (tests/browser/package.json); a Node.js already
+# on PATH (e.g. from nodesource, which bundles npm and conflicts with Debian's npm) is kept.
+command -v node >/dev/null && command -v npm >/dev/null || packages+=(nodejs npm)
 
 missing=()
 for p in "${packages[@]}"; do

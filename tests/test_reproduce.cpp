@@ -213,6 +213,13 @@ TEST(Reproduce, CiOnE1WritesResultsTimeSeriesAndReport) {
   EXPECT_NE(json.find("\"id\": \"e1-crossing\""), std::string::npos) << json;
   EXPECT_NE(json.find("\"timeseries_trials\": 3"), std::string::npos) << json;
   EXPECT_EQ(json.find("warning"), std::string::npos) << json;  // recorded trials equal trials.csv's
+  // The results browser beside them (docs/results-browser.md): every trial, the recorded ones replayable.
+  EXPECT_TRUE(fs::exists(out + "/index.html"));
+  const std::string index = Read(out + "/view/index.js");
+  EXPECT_NE(index.find("\"id\":\"e1-crossing\""), std::string::npos);
+  EXPECT_NE(index.find("\"series\":[\"context_0_0\",\"context_0_1\",\"context_0_2\",\"static_0_0\""), std::string::npos);
+  EXPECT_TRUE(fs::exists(out + "/view/series/e1-crossing/static_0_2.js"));
+  EXPECT_EQ(index.find("\"report_md\":null"), plots ? std::string::npos : index.find("\"report_md\""));
   if (!plots) GTEST_SKIP() << "/usr/bin/python3 lacks matplotlib or numpy: plots not tested";
   const std::string report = Read(out + "/REPORT.md");
   EXPECT_NE(report.find("## E1 crossing"), std::string::npos);

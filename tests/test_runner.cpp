@@ -234,8 +234,11 @@ TEST(Runner, WritesTimeSeriesAndRendersOnRequestWithoutChangingTrialsCsv) {
   EXPECT_EQ(Read(dir + "/plain/trials.csv"), Read(dir + "/extra/trials.csv"));
   const std::string ts = Read(dir + "/extra/timeseries/default_0_1.csv");
   EXPECT_EQ(ts.substr(0, ts.find('\n')),
-            "t_s,robot.x_m,robot.y_m,robot.yaw_rad,robot.speed_mps,robot.plan_id,robot.state,interferer.x_m,"
-            "interferer.y_m,interferer.yaw_rad,interferer.speed_mps,interferer.plan_id,interferer.state");
+            "t_s,robot.x_m,robot.y_m,robot.yaw_rad,robot.speed_mps,robot.plan_id,robot.state,robot.phase,robot.plan,"
+            "interferer.x_m,interferer.y_m,interferer.yaw_rad,interferer.speed_mps,interferer.plan_id,interferer.state,"
+            "interferer.phase,interferer.plan");
+  EXPECT_TRUE(fs::exists(dir + "/extra/index.html"));  // --timeseries writes the results browser
+  EXPECT_FALSE(fs::exists(dir + "/plain/index.html"));
   EXPECT_GT(DataRows(ts), 150u);  // 18.5 s at 0.1 s
   std::vector<unsigned char> rgb;
   unsigned w = 0, h = 0;

@@ -57,6 +57,8 @@ class Agent {
   virtual const std::vector<Vec2>* plan() const { return nullptr; }
   virtual int plan_id() const { return -1; }
   virtual const char* state() const { return ""; }
+  // The velocity mode's phase (cruise / brake / wait / restart, Fig 3.26); "" without one.
+  virtual const char* velocity_phase() const { return ""; }
   virtual std::optional<Vec2> destination() const { return std::nullopt; }
 };
 

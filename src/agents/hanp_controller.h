@@ -53,6 +53,7 @@ class HanpController : public RobotController {
   const std::vector<Vec2>* plan() const override { return &executor_.path(); }
   int plan_id() const override { return plan_id_offset_ + executor_.plan_id(); }
   const char* state() const override { return ExecutionStateName(executor_.state()); }
+  const char* velocity_phase() const override { return VelocityPhaseName(executor_.velocity_phase()); }
   const PlanExecutor& executor() const { return executor_; }
 
  private:

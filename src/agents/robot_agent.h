@@ -25,6 +25,7 @@ class RobotController {
   virtual const std::vector<Vec2>* plan() const { return nullptr; }
   virtual int plan_id() const { return -1; }
   virtual const char* state() const { return ""; }
+  virtual const char* velocity_phase() const { return ""; }
 };
 
 struct RobotLimits {
@@ -56,6 +57,7 @@ class RobotAgent : public Agent {
   const std::vector<Vec2>* plan() const override { return controller_->plan(); }
   int plan_id() const override { return controller_->plan_id(); }
   const char* state() const override { return controller_->state(); }
+  const char* velocity_phase() const override { return controller_->velocity_phase(); }
 
  private:
   AgentHandle handle_;

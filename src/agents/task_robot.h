@@ -59,6 +59,7 @@ class TaskRobotController : public RobotController {
   const std::vector<Vec2>* plan() const override { return &executor_.path(); }
   int plan_id() const override { return plan_id_offset_ + executor_.plan_id(); }
   const char* state() const override;
+  const char* velocity_phase() const override { return VelocityPhaseName(executor_.velocity_phase()); }
 
   const Sequencer& sequencer() const { return sequencer_; }
   const TaskLog& log() const { return log_; }

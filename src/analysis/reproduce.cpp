@@ -13,6 +13,7 @@
 
 #include "common/config.h"
 #include "common/io.h"
+#include "common/json.h"
 #include "results/csv_table.h"
 #include "batch/manifest.h"
 #include "batch/runner.h"
@@ -22,23 +23,6 @@ namespace fs = std::filesystem;
 
 namespace hrisim {
 namespace {
-
-
-std::string JsonString(const std::string& s) {
-  std::string out = "\"";
-  for (const char c : s) {
-    switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\n': out += "\\n"; break;
-      case '\t': out += "\\t"; break;
-      default:
-        if (static_cast<unsigned char>(c) < 0x20) out += fmt::format("\\u{:04x}", static_cast<int>(c));
-        else out += c;
-    }
-  }
-  return out + "\"";
-}
 
 // The rows two runs of the same sweep share must be the same trials: a cheap guard that the
 // time series shown belong to the trials in trials.csv.

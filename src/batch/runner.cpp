@@ -117,7 +117,7 @@ void CheckOutputDirectory(const RunnerOptions& o, const std::string& trials_path
                                   "replace them with --overwrite",
                                   trials_path, finished));
   // Outputs of the earlier run that this one may not rewrite: never mixed with the new ones.
-  for (const char* stale : {"timeseries", "renders", "summary.csv"}) fs::remove_all(fs::path(o.out_dir) / stale, ec);
+  for (const char* stale : {"timeseries", "renders", "summary.csv", "index.html", "view"}) fs::remove_all(fs::path(o.out_dir) / stale, ec);
 }
 
 }  // namespace

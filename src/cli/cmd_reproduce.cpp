@@ -1,5 +1,6 @@
 // hrisim reproduce: runs the thesis' experiments (experiments/reproduce.h) into DIR/<experiment>/,
-// then scripts/plots/report.py, which draws the figures into DIR/plots/ and writes DIR/REPORT.md.
+// then scripts/plots/report.py, which draws the figures into DIR/plots/ and writes DIR/REPORT.md,
+// then DIR/index.html, the results browser (docs/results-browser.md).
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -119,6 +120,12 @@ int Reproduce(const ReproduceCommandOptions& c) {
                    o.out_dir.c_str(), rc);
       return 1;
     }
+  }
+  try {
+    WriteViewAndSay(o.out_dir);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "error: the results page: %s\n", e.what());
+    status = 1;
   }
   for (const ExperimentRun& e : r.experiments)
     if (e.status == "failed") std::fprintf(stderr, "failed: %s: %s\n", e.id.c_str(), e.note.c_str());

@@ -1,6 +1,6 @@
 // hrisim run: every trial of a scenario or sweep (variants × sweep points × repetitions), or one
 // shard of them, on worker threads → DIR/trials.csv, summary.csv, manifest.yaml, and on
-// request timeseries/ and renders/.
+// request timeseries/ (with index.html, the results browser) and renders/.
 #include <signal.h>
 #include <stdlib.h>
 
@@ -129,7 +129,16 @@ int Run(const RunCommandOptions& o) {
                  r.resumed + r.ran, r.total, ro.out_dir.c_str());
     return kExitInterrupted;
   }
-  return r.errors > 0 || r.observer_failures > 0 || png_failures > 0 ? 1 : 0;
+  bool view_failed = false;
+  if (o.timeseries) {
+    try {
+      WriteViewAndSay(ro.out_dir);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "error: the results page: %s\n", e.what());
+      view_failed = true;
+    }
+  }
+  return r.errors > 0 || r.observer_failures > 0 || png_failures > 0 || view_failed ? 1 : 0;
 }
 
 }  // namespace
@@ -146,7 +155,7 @@ CommandAction AddRunCommand(CLI::App& app) {
   run->add_option("--shard", o->shard, "run shard I of N (0-based: 0/4 ... 3/4): trials whose index % N == I");
   run->add_flag("--resume", o->resume, "keep the trials already in DIR/trials.csv (same configuration hash)");
   run->add_flag("--overwrite", o->overwrite, "replace the results already in DIR (without it or --resume, finished trials there are refused)");
-  run->add_flag("--timeseries", o->timeseries, "write timeseries/<trial>.csv (poses and speeds)");
+  run->add_flag("--timeseries", o->timeseries, "write timeseries/<trial>.csv (poses, speeds, plans) and index.html (replays)");
   run->add_flag("--render", o->render, "write renders/<trial>.png (top-down, trajectories)");
   run->add_flag("--quiet,-q", o->quiet, "no progress on stderr");
   return [o] { return Run(*o); };

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <functional>
+#include <string>
 
 #include <CLI/CLI.hpp>
 #include <fmt/core.h>
@@ -34,5 +35,9 @@ CommandAction AddCostmapCommand(CLI::App& app);
 CommandAction AddReproduceCommand(CLI::App& app);
 CommandAction AddCheckCommand(CLI::App& app);
 CommandAction AddListCommand(CLI::App& app);
+CommandAction AddViewCommand(CLI::App& app);
+
+// Writes DIR/index.html (the results browser) and says so; run and reproduce call it too.
+int WriteViewAndSay(const std::string& dir);
 
 }  // namespace hrisim

@@ -16,7 +16,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("hrisim ") + HRISIM_VERSION + " (MuJoCo " + mj_versionString() + ")");
 
   std::vector<std::pair<CLI::App*, CommandAction>> commands;
-  for (auto add : {AddRunCommand, AddRenderCommand, AddValidateCommand, AddMergeCommand, AddCostmapCommand, AddReproduceCommand, AddCheckCommand, AddListCommand}) {
+  for (auto add : {AddRunCommand, AddRenderCommand, AddValidateCommand, AddMergeCommand, AddCostmapCommand, AddReproduceCommand, AddCheckCommand, AddListCommand, AddViewCommand}) {
     const std::size_t before = app.get_subcommands({}).size();
     CommandAction action = add(app);
     commands.emplace_back(app.get_subcommands({})[before], std::move(action));

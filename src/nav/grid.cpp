@@ -80,15 +80,6 @@ Vec2 DirectionVector(int direction) {
 
 namespace {
 
-// Floor footprint of one geom: the convex polygon `hull` (CCW; 1 or 2 points allowed) grown by
-// `radius_m`, plus the geom's vertical extent.
-struct Footprint {
-  std::vector<Vec2> hull;
-  double radius_m = 0.0;
-  double z_min_m = 0.0;
-  double z_max_m = 0.0;
-};
-
 double Cross(Vec2 o, Vec2 a, Vec2 b) {
   return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
 }
@@ -227,16 +218,29 @@ Footprint MakeFootprint(const mjModel* m, const mjData* d, int g) {
 
 }  // namespace
 
+std::vector<StaticGeomFootprint> StaticFootprints(const mjModel* m) {
+  // Static bodies do not depend on qpos, so the kinematics at qpos0 give their world poses.
+  std::unique_ptr<mjData, void (*)(mjData*)> data(mj_makeData(m), mj_deleteData);
+  mj_kinematics(m, data.get());
+  std::vector<StaticGeomFootprint> out;
+  for (int g = 0; g < m->ngeom; ++g) {
+    const int type = m->geom_type[g];
+    if (type != mjGEOM_SPHERE && type != mjGEOM_CAPSULE && type != mjGEOM_CYLINDER &&
+        type != mjGEOM_ELLIPSOID && type != mjGEOM_BOX && type != mjGEOM_MESH) {
+      continue;  // planes, height fields
+    }
+    if (!IsStaticBody(m, m->geom_bodyid[g])) continue;
+    out.push_back({g, MakeFootprint(m, data.get(), g), m->geom_contype[g] == 0 && m->geom_conaffinity[g] == 0});
+  }
+  return out;
+}
+
 OccupancyGrid RasterizeStatic(const mjModel* m, const GridConfig& cfg) {
   if (m == nullptr) throw std::invalid_argument("RasterizeStatic: model is null");
   if (!(cfg.cell_size_m > 0.0)) {
     throw std::invalid_argument("RasterizeStatic: cell_size_m must be > 0, got " +
                                 std::to_string(cfg.cell_size_m));
   }
-  // Static bodies do not depend on qpos, so the kinematics at qpos0 give their world poses.
-  std::unique_ptr<mjData, void (*)(mjData*)> data(mj_makeData(m), mj_deleteData);
-  mj_kinematics(m, data.get());
-
   struct Obstacle {
     Footprint footprint;
     bool blocks_base = false;
@@ -245,17 +249,10 @@ OccupancyGrid RasterizeStatic(const mjModel* m, const GridConfig& cfg) {
   std::vector<Obstacle> obstacles;
   Vec2 lo = Vec2::Constant(std::numeric_limits<double>::infinity());
   Vec2 hi = -lo;
-  for (int g = 0; g < m->ngeom; ++g) {
-    const int type = m->geom_type[g];
-    if (type == mjGEOM_PLANE || type == mjGEOM_HFIELD) continue;
-    if (type != mjGEOM_SPHERE && type != mjGEOM_CAPSULE && type != mjGEOM_CYLINDER &&
-        type != mjGEOM_ELLIPSOID && type != mjGEOM_BOX && type != mjGEOM_MESH) {
-      continue;
-    }
-    if (!IsStaticBody(m, m->geom_bodyid[g])) continue;
-    if (!cfg.include_visual_only && m->geom_contype[g] == 0 && m->geom_conaffinity[g] == 0) continue;
+  for (StaticGeomFootprint& g : StaticFootprints(m)) {
+    if (!cfg.include_visual_only && g.visual_only) continue;
     Obstacle o;
-    o.footprint = MakeFootprint(m, data.get(), g);
+    o.footprint = std::move(g.footprint);
     const Footprint& f = o.footprint;
     o.blocks_base = f.z_max_m >= cfg.min_blocking_height_m && f.z_min_m <= cfg.max_blocking_height_m;
     o.occludes = o.blocks_base && f.z_max_m >= cfg.min_occluding_height_m;

@@ -74,6 +74,26 @@ struct GridConfig {
   std::optional<Bounds2> bounds;
 };
 
+// Floor footprint of one geom: the convex polygon `hull` (CCW; 1 or 2 points allowed) grown by
+// `radius_m`, plus the geom's vertical extent.
+struct Footprint {
+  std::vector<Vec2> hull;
+  double radius_m = 0.0;
+  double z_min_m = 0.0;
+  double z_max_m = 0.0;
+};
+
+// One static geom as RasterizeStatic sees it (the kinds and bodies it describes below).
+struct StaticGeomFootprint {
+  int geom = -1;
+  Footprint footprint;
+  bool visual_only = false;  // contype = conaffinity = 0
+};
+
+// Every static geom's footprint (at qpos0; static bodies do not move), visual-only ones
+// included: the grid's obstacles, and the top-down map of the results browser.
+std::vector<StaticGeomFootprint> StaticFootprints(const mjModel* m);
+
 // Rasterizes the static geometry analytically: geoms of bodies welded to the world (body 0 and
 // jointless, non-mocap descendants, which is how furniture is usually written), except planes
 // and height fields. Every geom becomes an exact floor footprint "convex polygon ⊕ disc":

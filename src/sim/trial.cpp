@@ -197,9 +197,17 @@ void Trial::Record() {
   s.t_s = d_->time;
   s.poses = poses_;
   for (const Vec2& v : velocities_) s.speeds_mps.push_back(v.norm());
-  for (const auto& a : agents_) {
-    s.plan_ids.push_back(a->plan_id());
-    s.states.push_back(a->state());
+  recorded_plan_id_.resize(agents_.size(), -1);
+  for (std::size_t i = 0; i < agents_.size(); ++i) {
+    const Agent& a = *agents_[i];
+    s.plan_ids.push_back(a.plan_id());
+    s.states.push_back(a.state());
+    s.velocity_phases.push_back(a.velocity_phase());
+    const std::vector<Vec2>* plan = a.plan();
+    if (plan && a.plan_id() != recorded_plan_id_[i] && (!plan->empty() || recorded_plan_id_[i] >= 0)) {
+      s.new_plans.emplace_back(i, *plan);
+      recorded_plan_id_[i] = a.plan_id();
+    }
   }
   trajectory_.push_back(std::move(s));
   next_record_s_ += scenario_.timing.record_period_s;

@@ -35,6 +35,10 @@ struct TrajectorySample {
   std::vector<double> speeds_mps;
   std::vector<int> plan_ids;            // -1 for agents without a plan
   std::vector<const char*> states;      // the agents' execution states (static strings)
+  std::vector<const char*> velocity_phases;  // their velocity modes' phases ("" without one)
+  // The plans adopted since the previous sample: (agent index, waypoints), each agent's first
+  // plan at the first sample it has one (the replay draws the last plan at or before a time).
+  std::vector<std::pair<std::size_t, std::vector<Vec2>>> new_plans;
 };
 
 struct TrialResult {
@@ -100,6 +104,7 @@ class Trial {
   std::vector<uint8_t> in_contact_;  // (n+1)^2 pairs, slot n = static geometry
   std::vector<uint8_t> touching_;
   std::vector<TrajectorySample> trajectory_;
+  std::vector<int> recorded_plan_id_;  // per agent, the plan id of its last recorded plan
   MotionMetrics motion_;
   std::vector<AgentMotion> motion_sample_;
   long motion_every_steps_ = 1;

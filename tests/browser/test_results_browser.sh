@@ -1,0 +1,43 @@
+#!/usr/bin/env bash
+# The results browser in a real browser (docs/results-browser.md): a small E1 sweep with
+# --timeseries writes index.html; Debian's chromium, driven headless by puppeteer-core (pinned
+# in tests/browser/package.json, installed by `npm ci` into BUILD/browser-test/), opens it from
+# file:// without --allow-file-access-from-files and checks the trial list, the filters and a
+# replay (results_browser.test.js). Skipped (exit 77) when chromium or node is missing and CI is
+# not set; scripts/install-deps.sh installs both.
+# Usage: test_results_browser.sh HRISIM BUILD_DIR [SCREENSHOT_DIR]
+set -euo pipefail
+hrisim="$1"
+build="$2"
+shots="${3:-}"
+here="$(cd "$(dirname "$0")" && pwd)"
+repo="$(cd "$here/../.." && pwd)"
+chromium="${CHROMIUM:-/usr/bin/chromium}"
+if [[ ! -x "$chromium" ]] || ! command -v node >/dev/null || ! command -v npm >/dev/null; then
+  echo "chromium, node or npm not installed (scripts/install-deps.sh installs them)" >&2
+  [[ -n "${CI:-}" ]] && exit 1
+  exit 77
+fi
+
+# puppeteer-core at the pinned version, once per build tree (npm ci: exactly package-lock.json).
+deps="$build/browser-test"
+mkdir -p "$deps"
+if ! cmp -s "$here/package-lock.json" "$deps/package-lock.json" || [[ ! -d "$deps/node_modules/puppeteer-core" ]]; then
+  cp "$here/package.json" "$here/package-lock.json" "$deps/"
+  (cd "$deps" && npm ci --no-audit --no-fund --loglevel=error)
+fi
+
+work="$(mktemp -d)"
+trap 'rm -rf "$work"' EXIT
+# Two trials of each E1 variant (Static, ContextCost), every one with a time series.
+"$hrisim" run "$repo/scenarios/e1-crossing.yaml" --trials 2 -j2 -q --timeseries --out "$work/e1" >"$work/run.log"
+grep -q "index.html" "$work/run.log" || { cat "$work/run.log" >&2; echo "run --timeseries did not write index.html" >&2; exit 1; }
+test -f "$work/e1/index.html" && test -f "$work/e1/view/index.js"
+# `hrisim view` rewrites the same page; a directory without results is bad input (exit 2).
+rm "$work/e1/index.html"
+"$hrisim" view "$work/e1" | grep -q "4 trial(s) in 1 results dir(s), 4 with a replay"
+test -f "$work/e1/index.html"
+status=0
+"$hrisim" view "$work/e1/timeseries" 2>"$work/err.txt" || status=$?
+[[ $status -eq 2 ]] && grep -q "no results here" "$work/err.txt" || { cat "$work/err.txt" >&2; echo "view of a directory without results: exit $status" >&2; exit 1; }
+NODE_PATH="$deps/node_modules" CHROMIUM="$chromium" node "$here/results_browser.test.js" "$work/e1/index.html" "$shots"
