@@ -22,6 +22,8 @@
 # E4 runs from the kitchen's own robot_start with the completion rating (≥ 90 % dominant class).
 # A change meant to alter behaviour (tuning a scenario, a planner fix) re-measures and updates
 # this file in the same commit; `hrisim check` prints the measured values next to each band.
+# 2026-12-15 (issue 13): checks on the standard set (docs/metrics.md) added for E1 and E5 from the
+# same CI trials (metrics only: no trial changed).
 scenarios:
   e1-crossing:                        # thesis §3.3, Fig 3.17, 3.22, 3.23
     - {rate: "*.outcome = success", at_least: 0.95}
@@ -40,6 +42,13 @@ scenarios:
     - {median: static.robot.plan_changes, at_least: 2}                         # 5
     - {median: context.robot.stopped_time_s, within: [4.0, 6.2]}               # 5.07: slows down instead
     - {order: static.robot.stopped_time_s < context.robot.stopped_time_s}
+    # The standard set (docs/metrics.md), CI 2026-12-15 (issue 13): the same trials, new columns.
+    - {rate: "*.robot.collision = 0", at_least: 0.95}                         # 24/24
+    - {median: static.robot.path_efficiency, within: [0.57, 0.71]}             # 0.641: the swerve (Fig 3.18)
+    - {median: context.robot.path_efficiency, at_least: 0.95}                  # 1.0: the straight line
+    - {mean: context.robot.spl, at_least: 0.95}                                # 1.0
+    - {order: context.robot.path_irregularity_rad < static.robot.path_irregularity_rad}        # 0.66 < 8.7
+    - {order: static.robot.min_time_to_collision_s < context.robot.min_time_to_collision_s}    # 2.8 < 4.4 s
   e2a-corridor:                       # thesis §3.2.5, Fig 3.12; sums over both robots, trials without deadlock
     - {rate: A.outcome = deadlock, at_least: 0.5}                              # 1.0: frequent with A
     - {rate: C.outcome = deadlock, at_most: 0.25}                              # 100 trials: 0.04 (seeds 5, 9: 0.06, 0.01): almost none with C
@@ -90,3 +99,8 @@ scenarios:
     - {order: context.robot.total_rotation_rad < static.robot.total_rotation_rad}
     - {median: static.robot.time_to_goal_s, within: [12.5, 17]}              # 14.4
     - {median: context.robot.time_to_goal_s, within: [15.5, 20]}             # 17.6
+    # The standard set (docs/metrics.md), CI 2026-12-15 (issue 13): the same trials, new columns.
+    - {rate: "*.robot.collision = 0", at_least: 0.95}                          # 24/24
+    - {order: context.robot.path_irregularity_rad < static.robot.path_irregularity_rad}        # 0.16 < 2.1
+    - {median: context.robot.share_personal, at_most: 0.05}                     # 0: keeps 1.3 m (keep_distance)
+    - {order: context.robot.share_personal < static.robot.share_personal}      # 0 < 0.062

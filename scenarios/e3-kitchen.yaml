@@ -14,6 +14,8 @@ world: ../models/worlds/kitchen.xml
 seed: 1
 trials: 30
 timing: {timeout_s: 300, deadlock_window_s: 60}
+# --counterfactual: the cost R imposes on H, who stands in for the human (docs/metrics.md#counterfactual).
+counterfactual: {remove: [R], enabled: false}
 agents:
   - name: R
     kind: robot

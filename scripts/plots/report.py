@@ -501,6 +501,66 @@ THESIS_RESULTS = {
 }
 
 
+# The standard set of docs/metrics.md (Francis et al. 2023, Table 1): label, column suffix of the
+# main robot (or of the human, "{human}."), and "mean" for per-trial 0/1 columns whose mean is a
+# rate (success rate, collision rate, SPL).
+STANDARD_SET = [
+    ("success rate", "success", "mean"),
+    ("collision rate", "collision", "mean"),
+    ("SPL", "spl", "mean"),
+    ("time to goal [s]", "time_to_goal_s", None),
+    ("path length [m]", "path_length_m", None),
+    ("path efficiency", "path_efficiency", None),
+    ("path irregularity [rad]", "path_irregularity_rad", None),
+    ("speed mean / max [m/s]", ("speed_mean_mps", "speed_max_mps"), None),
+    ("acceleration mean / max [m/s²]", ("accel_mean_mps2", "accel_max_mps2"), None),
+    ("jerk mean / max [m/s³]", ("jerk_mean_mps3", "jerk_max_mps3"), None),
+    ("min distance to human [m]", "min_distance_to_humans_m", None),
+    ("mean distance to closest human [m]", "mean_distance_to_closest_human_m", None),
+    ("share of time intimate / personal / social", ("share_intimate", "share_personal", "share_social"), "mean"),
+    ("space compliance (< 0.5 m)", "space_compliance", "mean"),
+    ("personal-space violations robot→person / person→robot",
+     ("robot_on_person_personal_violations", "person_on_robot_personal_violations"), "mean"),
+    ("min time to collision [s]", "min_time_to_collision_s", None),
+    ("stalled time [s]", "stopped_time_s", None),
+    ("failure to progress", "failure_to_progress", "mean"),
+    ("human: extra time to goal caused [s]", "{human}.cf_extra_time_to_goal_s", None),
+    ("human: extra path length caused [m]", "{human}.cf_extra_path_length_m", None),
+    ("human: drop in min walking speed [m/s]", "{human}.cf_min_speed_drop_mps", None),
+]
+
+
+def standard_set_lines(d):
+    """The standard set per variant: medians [q1, q3], means for rates (docs/metrics.md)."""
+    names = d.names()
+    rows, missing = [], []
+    for label, suffixes, kind in STANDARD_SET:
+        suffixes = suffixes if isinstance(suffixes, tuple) else (suffixes,)
+        cells = []
+        try:
+            for g in names:
+                parts = []
+                for sfx in suffixes:
+                    column = sfx.format(human=d.human) if sfx.startswith("{human}") else f"{d.robot}.{sfx}"
+                    v = d.col(column, g)
+                    v = v[~np.isnan(v)] if len(v) else v
+                    parts.append(("–" if len(v) == 0 else num(float(np.mean(v)))) if kind == "mean" else short(v))
+                cells.append(" / ".join(parts))
+        except Skip:
+            missing.append(label)
+            continue
+        rows.append([label] + cells)
+    if not rows:
+        return []
+    out = ["### The standard metric set (docs/metrics.md)", "",
+           "Francis et al. 2023 (Table 1), SocNavBench and SEAN 2.0 names; rates and shares as means, "
+           "the rest median [q1, q3] over trials.", "", table(["metric"] + names, rows), ""]
+    if missing:
+        out += [f"Not in these results: {', '.join(missing)}"
+                + (" (run with --counterfactual for the human's cost)." if any(m.startswith("human:") for m in missing) else "."), ""]
+    return out
+
+
 def metric_tables(d, spec, notes):
     names = d.names()
     dist_rows, test_rows = [], []
@@ -559,6 +619,8 @@ def experiment_section(results, experiment, title, thesis, run_info):
     except (Skip, KeyError, ZeroDivisionError) as e:
         out += [f"Comparison not available: {e}.", ""]
 
+    if experiment in ("e1-crossing", "e5-lab-crossing"):
+        out += standard_set_lines(d)
     dist_rows, test_rows = metric_tables(d, spec, notes)
     if dist_rows:
         out += ["### Per variant: median [q1, q3] (min–max) n", "",

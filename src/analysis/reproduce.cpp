@@ -129,6 +129,7 @@ ReproductionReport RunReproduction(const ReproduceOptions& o) {
     if (!fs::exists(file, ec) || !fs::exists(manifest, ec)) continue;
     SweepOverrides overrides;
     overrides.trials = o.trials.value_or(plan.For(o.mode).trials);
+    overrides.counterfactual = o.counterfactual;
     const std::string hash = LoadSweep(file, overrides).configuration_hash;
     const std::string old = ReadManifest(manifest.string()).configuration_hash;
     if (hash == old) resume[plan.id] = true;
@@ -165,6 +166,7 @@ ReproductionReport RunReproduction(const ReproduceOptions& o) {
     try {
       SweepOverrides overrides;
       overrides.trials = run.trials_per_configuration;
+      overrides.counterfactual = o.counterfactual;
       const Sweep sweep = LoadSweep(run.file, overrides);
       run.configurations = static_cast<int>(sweep.configurations.size());
       const std::string dir = (fs::path(o.out_dir) / plan.id).string();
@@ -181,6 +183,7 @@ ReproductionReport RunReproduction(const ReproduceOptions& o) {
       std::fflush(stdout);
       const RunnerReport r = RunSweep(sweep, ro);
       run.trials = r.resumed + r.ran;
+      run.counterfactual_wall_s = r.counterfactual_wall_s;
       for (const auto& [outcome, n] : r.outcomes) run.outcomes.emplace_back(outcome, n);
       run.status = r.errors > 0 ? "failed" : "ran";
       if (r.errors > 0) run.note = fmt::format("{} trial(s) ended in error (see the message column)", r.errors);
@@ -238,7 +241,9 @@ ReproductionReport RunReproduction(const ReproduceOptions& o) {
     std::string counts_text;
     for (const auto& [outcome, n] : run.outcomes) counts_text += fmt::format("{}{} {}", counts_text.empty() ? "" : ", ", n, outcome);
     if (run.status != "failed" || !run.outcomes.empty())
-      fmt::print("{}: {} trials in {:.1f} s: {}\n", plan.id, run.trials, run.wall_s, counts_text.empty() ? "none" : counts_text);
+      fmt::print("{}: {} trials in {:.1f} s{}: {}\n", plan.id, run.trials, run.wall_s,
+                 run.counterfactual_wall_s > 0 ? fmt::format(" (counterfactual runs {:.1f} s of it)", run.counterfactual_wall_s) : "",
+                 counts_text.empty() ? "none" : counts_text);
     std::fflush(stdout);
     report.experiments.push_back(std::move(run));
     if (report.interrupted) break;
@@ -268,9 +273,9 @@ std::string FormatReproductionJson(const ReproduceOptions& o, const Reproduction
     for (const auto& [k, n] : e.outcomes) outcomes += fmt::format("{}{}: {}", outcomes.empty() ? "" : ", ", JsonString(k), n);
     s += fmt::format(
         "{}\n    {{\"id\": {}, \"file\": {}, \"status\": {}, \"note\": {}, \"trials_per_configuration\": {}, "
-        "\"configurations\": {}, \"trials\": {}, \"timeseries_trials\": {}, \"wall_s\": {:.1f}, \"outcomes\": {{{}}}}}",
+        "\"configurations\": {}, \"trials\": {}, \"timeseries_trials\": {}, \"wall_s\": {:.1f}, \"counterfactual_wall_s\": {:.1f}, \"outcomes\": {{{}}}}}",
         i ? "," : "", JsonString(e.id), JsonString(e.file), JsonString(e.status), JsonString(e.note),
-        e.trials_per_configuration, e.configurations, e.trials, e.timeseries_trials, e.wall_s, outcomes);
+        e.trials_per_configuration, e.configurations, e.trials, e.timeseries_trials, e.wall_s, e.counterfactual_wall_s, outcomes);
   }
   s += "\n  ]\n}\n";
   return s;

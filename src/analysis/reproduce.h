@@ -54,6 +54,7 @@ struct ReproduceOptions {
   // anything runs when it differs, unless overwrite.
   bool overwrite = false;
   bool progress = true;
+  bool counterfactual = false;  // --counterfactual: every trial paired with its run without the robots
   const std::atomic<bool>* stop = nullptr;
 };
 
@@ -67,6 +68,7 @@ struct ExperimentRun {
   std::size_t trials = 0;
   int timeseries_trials = 0;  // per configuration; -1 all
   double wall_s = 0.0;
+  double counterfactual_wall_s = 0.0;  // of the trials' time, spent in their counterfactual runs
   std::vector<std::pair<std::string, std::size_t>> outcomes;
 };
 

@@ -239,7 +239,7 @@ RunnerReport RunSweep(const Sweep& sweep, const RunnerOptions& o) {
 
   // A finished trial's row, under the lock.
   auto record = [&](std::size_t k, std::string line, const std::string& result_outcome, bool r_error, double trial_s,
-                    const std::string& observer_error, const std::string& id) {
+                    double counterfactual_s, const std::string& observer_error, const std::string& id) {
     std::lock_guard<std::mutex> lock(mu);
     lines[k] = std::move(line);
     have[k] = 1;
@@ -247,6 +247,7 @@ RunnerReport RunSweep(const Sweep& sweep, const RunnerOptions& o) {
     ++done;
     failures += r_error;
     report.trial_wall_s += trial_s;
+    report.counterfactual_wall_s += counterfactual_s;
     if (!observer_error.empty() && report.observer_failures++ == 0)
       std::fprintf(stderr, "warning: trial %s: %s\n", id.c_str(), observer_error.c_str());
     cv.notify_one();
@@ -284,14 +285,20 @@ RunnerReport RunSweep(const Sweep& sweep, const RunnerOptions& o) {
         } catch (const std::exception& e) {
           r = ErrorResult(conf.scenario, spec.seed, e.what());
         }
-        const double trial_s = Seconds(Clock::now() - t0);
+        double trial_s = Seconds(Clock::now() - t0), counterfactual_s = 0.0;
+        if (conf.scenario.counterfactual && r.outcome != TrialOutcome::kError) {
+          // The same seed without the agents under study: what the others do when alone.
+          const auto t1 = Clock::now();
+          ApplyCounterfactual(RunTrial(*conf.scenario.counterfactual, spec.seed), &r);
+          counterfactual_s = Seconds(Clock::now() - t1);
+        }
         const std::string timeseries = o.timeseries ? FormatTimeseriesCsv(conf.scenario, r) : "";
         r.trajectory.clear();
         const std::string result_outcome(TrialOutcomeName(r.outcome));
         const bool r_error = r.outcome == TrialOutcome::kError;
         std::string line = TrialsCsvLine(conf.scenario, TrialRow{spec.id, conf.variant, conf.parameters, std::move(r)});
         // The row first: a time series that cannot be written stops the run but keeps the trial.
-        record(k, std::move(line), result_outcome, r_error, trial_s, observer_error, spec.id);
+        record(k, std::move(line), result_outcome, r_error, trial_s, counterfactual_s, observer_error, spec.id);
         if (o.timeseries)
           WriteFileAtomic(fmt::format("{}/timeseries/{}.csv", o.out_dir, TrialFileStem(spec.id)), timeseries);
       }

@@ -58,6 +58,7 @@ struct RunnerReport {
   bool complete = false;     // every trial of the shard is in trials.csv
   double wall_s = 0.0;       // RunSweep from start to end
   double trial_wall_s = 0.0; // sum of the trials' own wall times (overhead = the rest)
+  double counterfactual_wall_s = 0.0;  // sum of the paired counterfactual trials' wall times
   std::map<std::string, std::size_t> outcomes;  // over the final trials.csv
 };
 

@@ -369,6 +369,12 @@ Sweep LoadSweep(const std::string& path, const SweepOverrides& overrides) {
       for (const std::string& key : kSweepKeys) root.node.remove(key);
       for (const CommandLineSet& s : scenario_sets)
         ApplyOverride(root.node, s.path, ParseSetValue(s.path.path, s.value_text));
+      if (overrides.counterfactual) {
+        // On, keeping the scenario's own list of agents to remove.
+        const YAML::Node given = static_cast<const YAML::Node&>(root.node)["counterfactual"];
+        if (given && given.IsMap()) root.node["counterfactual"]["enabled"] = true;
+        else root.node["counterfactual"] = true;
+      }
       c.resolved_yaml = YAML::Dump(root.node);
       try {
         c.scenario = ParseScenario(root, base_dir, &worlds);

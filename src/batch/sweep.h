@@ -52,6 +52,9 @@ struct SweepOverrides {
   std::vector<std::string> sets;  // "path=value", value parsed as YAML (--set, repeatable)
   std::optional<int> trials;      // --trials: replaces the file's `trials`
   std::optional<uint64_t> seed;   // --seed: the same as --set seed=N
+  // --counterfactual: the counterfactual on in every configuration (`counterfactual: true`, or
+  // `enabled: true` in a scenario's own `counterfactual: {remove: [...]}`; docs/metrics.md#counterfactual).
+  bool counterfactual = false;
 };
 
 // Parses the file, expands and parses every configuration. Throws ConfigError naming

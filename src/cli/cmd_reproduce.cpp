@@ -35,6 +35,7 @@ struct ReproduceCommandOptions {
   std::optional<int> trials;
   bool resume = false;  // the default now; the flag stays for scripts that pass it
   bool overwrite = false;
+  bool counterfactual = false;
   bool no_plots = false;
   std::string scenarios_dir;
   std::string scripts_dir;
@@ -87,6 +88,7 @@ int Reproduce(const ReproduceCommandOptions& c) {
   }
   o.trials = c.trials;
   o.overwrite = c.overwrite;
+  o.counterfactual = c.counterfactual;
   o.progress = !c.quiet;
   o.stop = &g_interrupted;
   const std::string scripts = c.scripts_dir.empty() ? DefaultDir("scripts/plots") : c.scripts_dir;
@@ -147,6 +149,8 @@ CommandAction AddReproduceCommand(CLI::App& app) {
   cmd->add_option("--trials", o->trials, "repetitions per configuration for every experiment (overrides the mode)");
   cmd->add_flag("--resume", o->resume, "keep the finished trials in DIR (the default when the configurations match)");
   cmd->add_flag("--overwrite", o->overwrite, "replace results in DIR whose configurations differ from this run's");
+  cmd->add_flag("--counterfactual", o->counterfactual,
+                "pair every trial with the same seed's run without the robots (E3: without R, as its scenario says)");
   cmd->add_flag("--no-plots", o->no_plots, "run the experiments only (no plots, no REPORT.md)");
   cmd->add_option("--scenarios", o->scenarios_dir, "folder of the scenario files (default: ./scenarios, else the source tree's)");
   cmd->add_option("--scripts", o->scripts_dir, "folder of report.py (default: ./scripts/plots, else the source tree's)");

@@ -40,6 +40,7 @@ struct RunCommandOptions {
   bool resume = false;
   bool overwrite = false;
   bool timeseries = false;
+  bool counterfactual = false;
   bool render = false;
   bool quiet = false;
 };
@@ -90,7 +91,7 @@ int Run(const RunCommandOptions& o) {
   // Every check before anything is written.
   const ShardSpec shard = ParseShard(o.shard);
   if (o.jobs && *o.jobs < 1) throw ConfigError(fmt::format("--jobs: must be >= 1, got {}", *o.jobs));
-  const Sweep sweep = LoadSweep(o.file, {o.sets, o.trials, o.seed});
+  const Sweep sweep = LoadSweep(o.file, {o.sets, o.trials, o.seed, o.counterfactual});
 
   RunnerOptions ro;
   ro.out_dir = o.out_dir.empty() ? "results/" + sweep.configurations.front().scenario.name : o.out_dir;
@@ -123,6 +124,9 @@ int Run(const RunCommandOptions& o) {
   fmt::print("{}: {} of {} trials in {}{} ({} run now, {} resumed) in {:.1f} s: {}\n", sweep.file,
              r.resumed + r.ran, r.total, ro.out_dir, shard.count > 1 ? " (shard " + shard.Text() + ")" : "", r.ran,
              r.resumed, r.wall_s, counts.empty() ? "none" : counts);
+  if (r.counterfactual_wall_s > 0)
+    fmt::print("counterfactual runs: {:.1f} s of trial time next to {:.1f} s for the trials themselves ({:.0f} %)\n",
+               r.counterfactual_wall_s, r.trial_wall_s, 100.0 * r.counterfactual_wall_s / std::max(1e-9, r.trial_wall_s));
   fmt::print("wrote {0}/trials.csv, {0}/summary.csv, {0}/manifest.yaml\n", ro.out_dir);
   if (!r.complete) {
     std::fprintf(stderr, "interrupted: %zu of %zu trials are in %s/trials.csv; continue with --resume\n",
@@ -150,6 +154,8 @@ CommandAction AddRunCommand(CLI::App& app) {
   run->add_option("--set", o->sets, "override PATH=VALUE (dotted path, YAML value); repeatable")->allow_extra_args(false);
   run->add_option("--trials", o->trials, "repetitions per configuration (default: the file's `trials`, else 1)");
   run->add_option("--seed", o->seed, "the scenario's seed (same as --set seed=N)");
+  run->add_flag("--counterfactual", o->counterfactual,
+                "pair every trial with the same seed's run without the robots (or the scenario's counterfactual.remove)");
   run->add_option("--jobs,-j", o->jobs, "worker threads (default: the number of cores)");
   run->add_option("--out", o->out_dir, "output directory (default: results/<scenario name>)");
   run->add_option("--shard", o->shard, "run shard I of N (0-based: 0/4 ... 3/4): trials whose index % N == I");

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <set>
 
 #include <fmt/core.h>
 
@@ -49,15 +50,54 @@ std::vector<MetricValue> FlattenMetrics(const Scenario& s, const TrialResult& r)
     num("alpha_min_deg", m.alpha_min_deg);
     num("alpha_max_deg", m.alpha_max_deg);
     num("max_lateral_deviation_m", m.max_lateral_deviation_m);
-    num("time_intimate_s", m.time_intimate_s);
-    num("time_personal_s", m.time_personal_s);
-    num("time_social_s", m.time_social_s);
+    num("time_intimate_s", m.proximity.time_intimate_s);
+    num("time_personal_s", m.proximity.time_personal_s);
+    num("time_social_s", m.proximity.time_social_s);
     num("brake_phases", m.brake_phases);
     num("wait_phases", m.wait_phases);
     num("restart_phases", m.restart_phases);
     num("reaccelerations", m.reaccelerations);
     for (std::size_t j = 0; j < n; ++j)
       if (j != i) num(fmt::format("passed_first_{}", s.agents[j].name), have ? m.passed_first[j] : kNaN);
+    // The standard set (docs/metrics.md).
+    num("success", a.success);
+    num("collision", a.collision);
+    num("radius_overlaps", a.radius_overlaps);
+    num("shortest_path_m", a.shortest_path_m);
+    num("path_efficiency", a.path_efficiency);
+    num("spl", a.spl);
+    num("path_irregularity_rad", a.path_irregularity_rad);
+    num("speed_mean_mps", m.speed_mean_mps);
+    num("speed_max_mps", m.speed_max_mps);
+    num("accel_mean_mps2", m.accel_mean_mps2);
+    num("accel_max_mps2", m.accel_max_mps2);
+    num("jerk_mean_mps3", m.jerk_mean_mps3);
+    num("jerk_max_mps3", m.jerk_max_mps3);
+    num("failure_to_progress", m.failure_to_progress);
+    if (s.agents[i].kind == AgentKind::kRobot) {
+      const ProximityStats& p = m.proximity;
+      const double observed = p.observed_s > 0 ? p.observed_s : kNaN;
+      num("min_distance_to_humans_m", a.min_distance_to_humans_m);
+      num("mean_distance_to_closest_human_m", p.mean_closest_m());
+      for (std::size_t j = 0; j < n; ++j)
+        if (j != i && s.agents[j].kind == AgentKind::kHuman)
+          num(fmt::format("mean_distance_{}_m", s.agents[j].name), have ? m.mean_distance_m[j] : kNaN);
+      num("share_intimate", p.time_intimate_s / observed);
+      num("share_personal", p.time_personal_s / observed);
+      num("share_social", p.time_social_s / observed);
+      num("space_compliance", p.time_space_violation_s / observed);
+      num("robot_on_person_personal_violations", p.robot_on_person_personal);
+      num("person_on_robot_personal_violations", p.person_on_robot_personal);
+      num("robot_on_person_intimate_violations", p.robot_on_person_intimate);
+      num("person_on_robot_intimate_violations", p.person_on_robot_intimate);
+      num("min_time_to_collision_s", p.min_ttc_s);
+    }
+    if (s.counterfactual && !s.Removed(name)) {
+      num("cf_extra_time_to_goal_s", a.cf_extra_time_to_goal_s);
+      num("cf_extra_path_length_m", a.cf_extra_path_length_m);
+      num("cf_extra_rotation_rad", a.cf_extra_rotation_rad);
+      num("cf_min_speed_drop_mps", a.cf_min_speed_drop_mps);
+    }
     for (const auto& [metric, value] : have ? a.extra : extra_names[i]) num(metric, value);
     for (const auto& [metric, text] : have ? a.extra_text : text_names[i])
       out.push_back(Text(name + "." + metric, have ? text : ""));
@@ -83,7 +123,14 @@ std::string TrialsCsvHeader(const Scenario& s, const std::vector<std::string>& p
   std::string out = "trial_id,scenario,variant";
   for (const std::string& p : parameter_names) out += "," + FormatCsvField(p);
   out += ",seed,outcome";
-  for (const MetricValue& m : FlattenMetrics(s, TrialResult{})) out += "," + m.name;
+  std::set<std::string> seen;
+  for (const MetricValue& m : FlattenMetrics(s, TrialResult{})) {
+    // An agent's name inside another's column (min_distance_<name>_m) must not repeat a column.
+    if (!seen.insert(m.name).second)
+      throw ConfigError(fmt::format("{}: two trials.csv columns would be named '{}'; rename the agent whose name makes it",
+                                    s.file, m.name));
+    out += "," + m.name;
+  }
   return out + ",message\n";
 }
 

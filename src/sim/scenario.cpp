@@ -127,6 +127,31 @@ OccupancyGrid ReachabilityGrid(const World& world, double radius_m) {
   return RasterizeStatic(world.model(), cfg);
 }
 
+// The reference paths' grid: the reachability grid's cells and inflation, over the static
+// geometry and every point of the paths with 1 m around them (the floor beyond the walls).
+OccupancyGrid PathGrid(const World& world, double radius_m, const std::vector<Vec2>& points) {
+  GridConfig cfg;
+  cfg.cell_size_m = kReachCell_m;
+  cfg.inflation_m = std::max(0.0, radius_m - 0.5 * std::sqrt(2.0) * kReachCell_m);
+  Bounds2 b{points.front(), points.front()};
+  try {
+    const OccupancyGrid g = RasterizeStatic(world.model(), cfg);
+    b.min_m = b.min_m.cwiseMin(g.origin_m);
+    b.max_m = b.max_m.cwiseMax(g.origin_m + Vec2(g.width, g.height) * g.cell_size_m);
+  } catch (const std::invalid_argument&) {
+    // no static geometry: open floor
+  }
+  for (const Vec2& p : points) b.min_m = b.min_m.cwiseMin(p), b.max_m = b.max_m.cwiseMax(p);
+  b.min_m -= Vec2(1.0, 1.0);
+  b.max_m += Vec2(1.0, 1.0);
+  cfg.bounds = b;
+  try {
+    return RasterizeStatic(world.model(), cfg);
+  } catch (const std::invalid_argument&) {
+    return MakeEmptyGrid(b.min_m, b.max_m, kReachCell_m);
+  }
+}
+
 // The cells reachable from `start` (which may itself be in the inflated zone: a robot parked
 // close to a wall); empty when the start is off the map (then nothing is proven).
 std::vector<uint8_t> ReachableCells(const OccupancyGrid& g, Vec2 start) {
@@ -157,10 +182,66 @@ std::vector<uint8_t> ReachableCells(const OccupancyGrid& g, Vec2 start) {
   return seen;
 }
 
+
+// `counterfactual: true` (remove every robot) or `counterfactual: {remove: [names]}`: the same
+// configuration without those agents, parsed from the same nodes (errors keep their
+// file:line:col), its world composed without their bodies.
+void ParseCounterfactual(const ConfigNode& root, const std::string& base_dir, WorldCache* cache, Scenario* s) {
+  const ConfigNode n = root["counterfactual"];
+  std::vector<std::string> remove;
+  if (n.IsScalar()) {
+    if (!n.AsBool()) return;
+    for (const AgentConfig& a : s->agents)
+      if (a.kind == AgentKind::kRobot) remove.push_back(a.name);
+    if (remove.empty()) n.Fail("counterfactual: true removes every robot, and there is none; name the agents: {remove: [names]}");
+  } else {
+    if (!n.IsMap()) n.Fail("expected true, false or {remove: [agent names], enabled: true|false}");
+    n.CheckKeys({"remove", "enabled"});
+    const ConfigNode names = n["remove"];
+    if (!names.IsSequence() || names.size() == 0) names.Fail("expected a non-empty list of agent names");
+    for (std::size_t k = 0; k < names.size(); ++k) {
+      const std::string name = names.At(k).AsString();
+      bool known = false;
+      std::string all;
+      for (const AgentConfig& a : s->agents) {
+        known = known || a.name == name;
+        all += (all.empty() ? "" : ", ") + a.name;
+      }
+      if (!known) names.At(k).Fail(fmt::format("no agent '{}' to remove; agents: {}", name, all));
+      if (std::find(remove.begin(), remove.end(), name) != remove.end())
+        names.At(k).Fail(fmt::format("agent '{}' is named twice", name));
+      remove.push_back(name);
+    }
+  }
+  if (remove.size() == s->agents.size()) n.Fail("counterfactual: removing every agent leaves nobody to measure");
+  // `enabled: false` names who the counterfactual removes without running it (--counterfactual
+  // switches it on).
+  if (n.IsMap() && !n.GetBool("enabled", true)) return;
+  YAML::Node without(YAML::NodeType::Map);
+  for (const auto& kv : root.node) {
+    const std::string key = kv.first.as<std::string>();
+    if (key == "counterfactual") continue;
+    if (key != "agents") {
+      without.force_insert(kv.first, kv.second);
+      continue;
+    }
+    YAML::Node agents(YAML::NodeType::Sequence);
+    for (std::size_t i = 0; i < kv.second.size(); ++i)
+      if (std::find(remove.begin(), remove.end(), s->agents[i].name) == remove.end()) agents.push_back(kv.second[i]);
+    without.force_insert(kv.first, agents);
+  }
+  s->counterfactual_removed = remove;
+  s->counterfactual = std::make_shared<const Scenario>(ParseScenario(ConfigNode{without, root.file, root.path}, base_dir, cache));
+}
+
 }  // namespace
 
+bool Scenario::Removed(const std::string& agent) const {
+  return std::find(counterfactual_removed.begin(), counterfactual_removed.end(), agent) != counterfactual_removed.end();
+}
+
 Scenario ParseScenario(const ConfigNode& root, const std::string& base_dir, WorldCache* cache) {
-  root.CheckKeys({"name", "world", "models_dir", "seed", "timing", "agents", "items"});
+  root.CheckKeys({"name", "world", "models_dir", "seed", "timing", "agents", "items", "counterfactual"});
   Scenario s;
   s.file = *root.file;
   s.name = root.GetString("name", fs::path(s.file).stem().string());
@@ -307,6 +388,19 @@ Scenario ParseScenario(const ConfigNode& root, const std::string& base_dir, Worl
   }
   // Every controller/behaviour parameter error surfaces now, before anything runs.
   for (std::size_t i = 0; i < s.agents.size(); ++i) s.agents[i].make = PrepareAgent(s, i);
+  for (std::size_t i = 0; i < s.agents.size(); ++i) {
+    AgentConfig& ac = s.agents[i];
+    std::vector<Vec2> goals;
+    for (const Pose2& g : ac.goals) goals.push_back(g.position());
+    if (goals.empty())
+      if (const auto d = ac.make()->destination()) goals.push_back(*d);
+    if (goals.empty()) continue;
+    const Pose2 start = wc.agents[i].start;
+    std::vector<Vec2> points = goals;
+    points.push_back(start.position());
+    ac.reference = ShortestPath(PathGrid(*s.world, s.world->agents()[i].radius_m, points), start, goals);
+  }
+  if (root.Has("counterfactual")) ParseCounterfactual(root, base_dir, cache, &s);
   return s;
 }
 

@@ -11,6 +11,7 @@
 
 #include "agents/agent.h"
 #include "common/config.h"
+#include "sim/reference_path.h"
 #include "world/world.h"
 
 namespace hrisim {
@@ -42,6 +43,9 @@ struct AgentConfig {
   // trial then ends at once with outcome no_path and this message (docs/architecture.md#trial-outcomes).
   std::string unreachable;
   std::function<std::unique_ptr<Agent>()> make;  // prepared once at load, called per trial
+  // The shortest collision-free path through its goals (or its behaviour's destination) in the
+  // static map, for path efficiency, SPL and path irregularity (docs/metrics.md#efficiency).
+  ReferencePath reference;
 };
 
 struct Scenario {
@@ -51,6 +55,12 @@ struct Scenario {
   TimingConfig timing;
   std::vector<AgentConfig> agents;  // same order as world->agents()
   std::shared_ptr<const World> world;
+  // `counterfactual:` (docs/metrics.md#counterfactual): every trial is paired with the same
+  // seed's trial of this configuration without the agents in counterfactual_removed (default
+  // every robot); null when off.
+  std::vector<std::string> counterfactual_removed;
+  std::shared_ptr<const Scenario> counterfactual;
+  bool Removed(const std::string& agent) const;
 };
 
 // Parses and validates (builds the world and every agent once). Throws ConfigError.

@@ -26,6 +26,24 @@ MotionMetrics MakeMotionMetrics(const Scenario& s, const std::vector<std::unique
 
 }  // namespace
 
+void StandardMetrics(const Scenario& s, std::size_t i, AgentResult* a) {
+  const ReferencePath& ref = s.agents[i].reference;
+  a->collision = a->collisions > 0 || a->radius_overlaps > 0 ? 1.0 : 0.0;
+  a->shortest_path_m = ref.length_m;
+  if (a->outcome != AgentOutcome::kNoGoal) a->success = a->outcome == AgentOutcome::kReached && a->collision == 0.0;
+  if (a->outcome == AgentOutcome::kReached && !std::isnan(ref.length_m))
+    a->path_efficiency = ref.length_m > 0 ? ref.length_m / std::max(a->path_length_m, ref.length_m) : 1.0;
+  if (!std::isnan(a->success) && !std::isnan(ref.length_m)) a->spl = a->success > 0 ? a->path_efficiency : 0.0;
+  if (!std::isnan(ref.rotation_rad))
+    a->path_irregularity_rad = std::max(0.0, a->motion.total_rotation_rad - ref.rotation_rad);
+  if (s.agents[i].kind == AgentKind::kRobot)
+    for (std::size_t j = 0; j < s.agents.size(); ++j)
+      if (j != i && s.agents[j].kind == AgentKind::kHuman)
+        a->min_distance_to_humans_m = std::isnan(a->min_distance_to_humans_m)
+                                      ? a->min_distance_m[j]
+                                      : std::min(a->min_distance_to_humans_m, a->min_distance_m[j]);
+}
+
 Trial::Trial(const Scenario& scenario, uint64_t seed, TrialOptions options)
     : scenario_(scenario),
       m_(scenario.world->model()),
@@ -48,6 +66,7 @@ Trial::Trial(const Scenario& scenario, uint64_t seed, TrialOptions options)
   progress_anchor_t_.assign(n, 0.0);
   in_contact_.assign((n + 1) * (n + 1), 0);
   touching_.assign((n + 1) * (n + 1), 0);
+  overlapping_.assign(n * n, 0);
   for (std::size_t i = 0; i < n; ++i) {
     // Each agent's own stream, from the trial's seed and its name: reordering, adding or
     // removing an agent does not change another's draws (docs/architecture.md).
@@ -94,6 +113,8 @@ void Trial::SampleMotion() {
     motion_sample_[i].pose = poses_[i];
     motion_sample_[i].is_human = scenario_.agents[i].kind == AgentKind::kHuman;
     motion_sample_[i].goal_open = agents_[i]->has_goal() && !agents_[i]->done();
+    motion_sample_[i].has_goal = agents_[i]->has_goal();
+    motion_sample_[i].radius_m = perception_.agents[i].radius_m;
   }
   motion_.Sample(d_->time, motion_sample_);
 }
@@ -157,6 +178,10 @@ void Trial::UpdateMetrics() {
       const double dist = (poses_[i].position() - poses_[j].position()).norm();
       r.min_distance_m[j] = std::min(r.min_distance_m[j], dist);
       results_[j].min_distance_m[i] = r.min_distance_m[j];
+      const bool overlap = dist < perception_.agents[i].radius_m + perception_.agents[j].radius_m;
+      uint8_t& was = overlapping_[i * n + j];
+      if (overlap && !was) ++r.radius_overlaps, ++results_[j].radius_overlaps;
+      was = overlap;
     }
     const bool open = agents_[i]->has_goal() && !agents_[i]->done();
     if (open && velocities_[i].norm() < scenario_.timing.stop_speed_mps) r.stopped_time_s += dt;
@@ -269,9 +294,23 @@ TrialResult Trial::Result() const {
     r.final_plans.push_back(plan ? *plan : std::vector<Vec2>{});
     if (!agents_[i]->has_goal()) a.outcome = AgentOutcome::kNoGoal;
     else a.outcome = agents_[i]->done() ? AgentOutcome::kReached : AgentOutcome::kNotReached;
+    StandardMetrics(scenario_, i, &a);
   }
   r.trajectory = trajectory_;
   return r;
+}
+
+void ApplyCounterfactual(const TrialResult& without, TrialResult* with) {
+  if (with->outcome == TrialOutcome::kError || without.outcome == TrialOutcome::kError) return;
+  for (AgentResult& a : with->agents)
+    for (const AgentResult& b : without.agents) {
+      if (a.name != b.name) continue;
+      if (a.outcome == AgentOutcome::kReached && b.outcome == AgentOutcome::kReached)
+        a.cf_extra_time_to_goal_s = a.time_to_goal_s - b.time_to_goal_s;
+      a.cf_extra_path_length_m = a.path_length_m - b.path_length_m;
+      a.cf_extra_rotation_rad = a.motion.total_rotation_rad - b.motion.total_rotation_rad;
+      a.cf_min_speed_drop_mps = b.motion.min_walking_speed_mps - a.motion.min_walking_speed_mps;
+    }
 }
 
 TrialResult RunTrial(const Scenario& scenario, uint64_t seed, TrialOptions options) {

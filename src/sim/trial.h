@@ -23,8 +23,23 @@ struct AgentResult {
   double path_length_m = 0.0;
   double stopped_time_s = 0.0;   // speed below v_stop while its goal is still open
   int collisions = 0;            // contact onsets with other agents or static obstacles
+  int radius_overlaps = 0;       // onsets of a centre distance below the sum of the radii, with another agent
   std::vector<double> min_distance_m;  // centre to centre, per agent in world order (NaN for self)
   MotionSummary motion;
+  // The standard set (docs/metrics.md), from the above, the motion summary and the reference path.
+  double success = std::numeric_limits<double>::quiet_NaN();  // 1: reached its goal without collision; NaN: no goal
+  double collision = 0.0;        // 1: a contact onset or a radius overlap
+  double shortest_path_m = std::numeric_limits<double>::quiet_NaN();
+  double path_efficiency = std::numeric_limits<double>::quiet_NaN();  // shortest / max(driven, shortest), when reached
+  double spl = std::numeric_limits<double>::quiet_NaN();  // success × path efficiency (Anderson et al. 2018)
+  double path_irregularity_rad = std::numeric_limits<double>::quiet_NaN();  // rotation beyond the reference's
+  double min_distance_to_humans_m = std::numeric_limits<double>::quiet_NaN();   // robots: to the closest human
+  // Counterfactual cost (docs/metrics.md#counterfactual): this run minus the same seed's run
+  // without the agents under study; NaN when not run or not applicable.
+  double cf_extra_time_to_goal_s = std::numeric_limits<double>::quiet_NaN();
+  double cf_extra_path_length_m = std::numeric_limits<double>::quiet_NaN();
+  double cf_extra_rotation_rad = std::numeric_limits<double>::quiet_NaN();
+  double cf_min_speed_drop_mps = std::numeric_limits<double>::quiet_NaN();
   std::vector<std::pair<std::string, double>> extra;  // the controller's or behaviour's own metrics
   std::vector<std::pair<std::string, std::string>> extra_text;  // ... and its text ones
 };
@@ -103,6 +118,7 @@ class Trial {
   std::vector<double> progress_anchor_t_;
   std::vector<uint8_t> in_contact_;  // (n+1)^2 pairs, slot n = static geometry
   std::vector<uint8_t> touching_;
+  std::vector<uint8_t> overlapping_;  // n^2 pairs: centre distance below the sum of radii
   std::vector<TrajectorySample> trajectory_;
   std::vector<int> recorded_plan_id_;  // per agent, the plan id of its last recorded plan
   MotionMetrics motion_;
@@ -113,6 +129,16 @@ class Trial {
   std::optional<TrialOutcome> outcome_;
   std::string message_;
 };
+
+// The standard set of agent i (docs/metrics.md): success, collision, path efficiency, SPL, path
+// irregularity, distance to the closest human, from its result, motion and reference path.
+void StandardMetrics(const Scenario& scenario, std::size_t i, AgentResult* agent);
+
+// The counterfactual cost (docs/metrics.md#counterfactual) of every agent of `with` that is also
+// in `without` (the same seed's trial of scenario.counterfactual): extra time to goal (both
+// reached it), extra path length, extra rotation, drop in minimum walking speed (both trials
+// finished without error).
+void ApplyCounterfactual(const TrialResult& without, TrialResult* with);
 
 // Runs a whole trial; exceptions and MuJoCo instabilities become outcome "error".
 TrialResult RunTrial(const Scenario& scenario, uint64_t seed, TrialOptions options = {});
