@@ -28,6 +28,7 @@ find_package(fmt REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 find_package(CLI11 CONFIG REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)  # nlohmann-json3-dev: the external planner protocol (docs/external-planners.md)
 find_path(LODEPNG_INCLUDE_DIR lodepng.h REQUIRED)
 find_library(LODEPNG_LIBRARY lodepng REQUIRED)
 
@@ -77,6 +78,10 @@ string(APPEND view_assets_text "}  // namespace hrisim\n")
 file(CONFIGURE OUTPUT ${HRISIM_VIEW_ASSETS_CPP} CONTENT "${view_assets_text}" @ONLY)
 target_sources(hrisim_analysis PRIVATE ${HRISIM_VIEW_ASSETS_CPP})
 
+# Planners from outside (docs/external-planners.md): the external controller's JSON, and the
+# plugin controller's dlopen of libraries built against include/hrisim_planner.h.
+target_include_directories(hrisim_agents PRIVATE ${CMAKE_SOURCE_DIR}/include)
+target_link_libraries(hrisim_agents PRIVATE nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
 # Everything a program linking hrisim needs (the CLI, the tests, a user's own main).
 add_library(hrisim_core INTERFACE)
 target_link_libraries(hrisim_core INTERFACE hrisim_analysis hrisim_render)
@@ -99,13 +104,24 @@ target_link_libraries(hrisim PRIVATE hrisim_core)
 target_link_libraries(hrisim PRIVATE CLI11::CLI11)
 target_compile_options(hrisim PRIVATE -Wall -Wextra)
 
+# The example planner plugin (examples/planners/, docs/external-planners.md): plain C against
+# include/hrisim_planner.h alone; the tests and scenarios/compare-your-planner.yaml load it.
+add_library(straight_to_goal_planner MODULE ${CMAKE_SOURCE_DIR}/examples/planners/straight_to_goal.c)
+target_include_directories(straight_to_goal_planner PRIVATE ${CMAKE_SOURCE_DIR}/include)
+target_link_libraries(straight_to_goal_planner PRIVATE m)
+target_compile_options(straight_to_goal_planner PRIVATE -Wall -Wextra -std=c99 -fvisibility=hidden)
+set_target_properties(straight_to_goal_planner PROPERTIES OUTPUT_NAME straight_to_goal PREFIX lib
+  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/examples/planners)
+
 enable_testing()
 find_package(GTest REQUIRED)
 file(GLOB TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/*.cpp ${CMAKE_SOURCE_DIR}/tests/plugins/*.cpp)
 add_executable(hrisim_tests ${TEST_SOURCES})
 target_link_libraries(hrisim_tests PRIVATE hrisim_core GTest::gtest GTest::gtest_main)
 target_compile_definitions(hrisim_tests PRIVATE HRISIM_BINARY="$<TARGET_FILE:hrisim>")
-add_dependencies(hrisim_tests hrisim)
+set_source_files_properties(${CMAKE_SOURCE_DIR}/tests/test_external_planner.cpp ${CMAKE_SOURCE_DIR}/tests/bench/bench_external_planner.cpp
+  PROPERTIES COMPILE_DEFINITIONS HRISIM_EXAMPLE_PLUGIN="$<TARGET_FILE:straight_to_goal_planner>")
+add_dependencies(hrisim_tests hrisim straight_to_goal_planner)
 include(GoogleTest)
 gtest_discover_tests(hrisim_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
@@ -135,3 +151,4 @@ find_package(benchmark REQUIRED)
 file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/bench/*.cpp)
 add_executable(hrisim_bench ${BENCH_SOURCES})
 target_link_libraries(hrisim_bench PRIVATE hrisim_core benchmark::benchmark)
+add_dependencies(hrisim_bench straight_to_goal_planner)

@@ -8,9 +8,11 @@ packages=(
   libmujoco-dev libqhull-dev          # MuJoCo 2.2.2; its CMake config needs qhull
   libeigen3-dev libyaml-cpp-dev libfmt-dev libosmesa6-dev libcli11-dev liblodepng-dev
   libgtest-dev libbenchmark-dev
+  nlohmann-json3-dev                  # the external planner protocol's JSON (docs/external-planners.md)
   slurm-wlm munge                     # the Slurm job-array test starts a private single-node Slurm
   python3 python3-matplotlib python3-numpy python3-yaml  # plot scripts (run with /usr/bin/python3)
   chromium                            # the results browser's test (tests/browser/, headless)
+  python3-jsonschema                  # the tests validate the planner protocol against its schema
 )
 # Node.js and npm for that test's puppeteer-core (tests/browser/package.json); a Node.js already
 # on PATH (e.g. from nodesource, which bundles npm and conflicts with Debian's npm) is kept.

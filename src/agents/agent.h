@@ -7,6 +7,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <mujoco/mujoco.h>
@@ -32,6 +33,12 @@ struct Perception {
   std::vector<AgentView> agents; // all agents, in the world's order
 };
 
+// Which trial is starting, for controllers that tell an outside planner (agents/foreign_controller.h).
+struct TrialInfo {
+  std::string scenario;
+  uint64_t seed = 0;  // the trial's seed (each agent's own stream is drawn from it and its name)
+};
+
 struct BaseCommand {
   double v_mps = 0.0;
   double omega_radps = 0.0;
@@ -42,6 +49,10 @@ class Agent {
   virtual ~Agent() = default;
   // At trial start; draws this agent's trial-to-trial variation from the trial's generator.
   virtual void Reset(Rng& rng) = 0;
+  // After Reset, and when the trial has ended (its outcome's name): controllers that drive an
+  // outside planner tell it (docs/external-planners.md); others ignore both.
+  virtual void Begin(const TrialInfo& /*trial*/) {}
+  virtual void End(std::string_view /*outcome*/) {}
   virtual void Control(const Perception& perception) = 0;
   // Before each physics step; t_s is the time at the end of that step.
   virtual void Actuate(mjData* d, double t_s, double dt_s) = 0;
@@ -72,6 +83,8 @@ struct AgentContext {
   double radius_m = kB21Radius_m;         // the agent's footprint
   double max_speed_mps = kDefaultMaxSpeed_mps;     // robots: from their limits
   double max_accel_mps2 = kDefaultMaxAccel_mps2;
+  double max_turn_rate_radps = 1.0;        // robots: RobotLimits' defaults unless the scenario sets them
+  double max_turn_accel_radps2 = 2.0;
   // Turns a scenario point ([x, y] or a site name) into world coordinates.
   std::function<Vec2(const ConfigNode&)> resolve_point;
 };

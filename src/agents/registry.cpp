@@ -1,5 +1,6 @@
 #include "agents/registry.h"
 
+#include "agents/foreign_controller.h"
 #include "agents/go_to_goal.h"
 #include "agents/hanp_controller.h"
 #include "agents/human_script.h"
@@ -22,6 +23,8 @@ Registry<RobotControllerFactory>* MakeBuiltInControllers() {
           HanpParamTable().Describe(), PrepareHanp});
   r->Add({"task", "AT(item, location) goals, action selection by γ (§4.1.6) driving with the hanp stack",
           TaskRobotParamTable().Describe(), PrepareTaskRobot});
+  r->Add(ExternalControllerEntry());
+  r->Add(PluginControllerEntry());
   return r;
 }
 

@@ -10,6 +10,8 @@ class RobotController {
  public:
   virtual ~RobotController() = default;
   virtual void Reset(Rng& /*rng*/) {}
+  virtual void Begin(const TrialInfo& /*trial*/) {}    // Agent::Begin
+  virtual void End(std::string_view /*outcome*/) {}    // Agent::End
   virtual BaseCommand Compute(const Perception& perception) = 0;
   // Before each physics step, after the base command is written: controllers that move things
   // in the world (grippers holding items, src/tasks/grippers.h) write them here.
@@ -42,6 +44,8 @@ class RobotAgent : public Agent {
   RobotAgent(const AgentHandle& handle, RobotLimits limits, double control_period_s,
              std::unique_ptr<RobotController> controller);
   void Reset(Rng& rng) override;
+  void Begin(const TrialInfo& trial) override { controller_->Begin(trial); }
+  void End(std::string_view outcome) override { controller_->End(outcome); }
   void Control(const Perception& perception) override;
   void Actuate(mjData* d, double t_s, double dt_s) override;
   double control_period_s() const override { return control_period_s_; }

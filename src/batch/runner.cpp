@@ -148,8 +148,10 @@ RunnerReport RunSweep(const Sweep& sweep, const RunnerOptions& o) {
     if (t.index % static_cast<std::size_t>(o.shard.count) == static_cast<std::size_t>(o.shard.index)) shard.push_back(t);
   report.total = shard.size();
 
-  const Scenario& first = sweep.configurations.front().scenario;
-  const std::string header = TrialsCsvHeader(first, sweep.parameter_names);
+  std::vector<const Scenario*> scenarios;
+  for (const SweepConfiguration& c : sweep.configurations) scenarios.push_back(&c.scenario);
+  const std::vector<std::string> metric_columns = MetricColumns(scenarios);
+  const std::string header = TrialsCsvHeader(metric_columns, sweep.parameter_names);
   const std::size_t outcome_col = TrialsCsvLayout{sweep.parameter_names.size()}.outcome();
   const std::string trials_path = o.out_dir + "/trials.csv";
   const std::string manifest_path = o.out_dir + "/manifest.yaml";
@@ -296,7 +298,7 @@ RunnerReport RunSweep(const Sweep& sweep, const RunnerOptions& o) {
         r.trajectory.clear();
         const std::string result_outcome(TrialOutcomeName(r.outcome));
         const bool r_error = r.outcome == TrialOutcome::kError;
-        std::string line = TrialsCsvLine(conf.scenario, TrialRow{spec.id, conf.variant, conf.parameters, std::move(r)});
+        std::string line = TrialsCsvLine(conf.scenario, TrialRow{spec.id, conf.variant, conf.parameters, std::move(r)}, metric_columns);
         // The row first: a time series that cannot be written stops the run but keeps the trial.
         record(k, std::move(line), result_outcome, r_error, trial_s, counterfactual_s, observer_error, spec.id);
         if (o.timeseries)

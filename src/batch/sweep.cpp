@@ -393,11 +393,17 @@ Sweep LoadSweep(const std::string& path, const SweepOverrides& overrides) {
     }
   }
 
-  // Every row of trials.csv must line up: the same agents (hence metric columns) everywhere.
+  // Every row of trials.csv must line up: the same agents everywhere (controllers with other
+  // metrics leave the columns they lack empty, MetricColumns).
   const SweepConfiguration& first = sweep.configurations.front();
-  const std::string header = TrialsCsvHeader(first.scenario, sweep.parameter_names);
+  const auto agent_names = [](const Scenario& s) {
+    std::vector<std::string> names;
+    for (const AgentConfig& a : s.agents) names.push_back(a.name);
+    return names;
+  };
+  const std::vector<std::string> agents = agent_names(first.scenario);
   for (const SweepConfiguration& c : sweep.configurations)
-    if (TrialsCsvHeader(c.scenario, sweep.parameter_names) != header)
+    if (agent_names(c.scenario) != agents)
       throw ConfigError(fmt::format(
           "{}: variant '{}' point {} and variant '{}' point {} have different agents, so their trials.csv columns "
           "differ; every configuration of a sweep needs the same agent names",

@@ -1,8 +1,11 @@
 #include "results/trials_csv.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <set>
+#include <unordered_map>
+#include <unordered_set>
 
 #include <fmt/core.h>
 
@@ -119,29 +122,84 @@ std::string FormatMetricValue(const MetricValue& v) {
   return fmt::format("{:.9g}", v.value);
 }
 
-std::string TrialsCsvHeader(const Scenario& s, const std::vector<std::string>& parameter_names) {
-  std::string out = "trial_id,scenario,variant";
-  for (const std::string& p : parameter_names) out += "," + FormatCsvField(p);
-  out += ",seed,outcome";
+std::vector<std::string> MetricColumns(const Scenario& s) {
+  std::vector<std::string> out;
   std::set<std::string> seen;
   for (const MetricValue& m : FlattenMetrics(s, TrialResult{})) {
     // An agent's name inside another's column (min_distance_<name>_m) must not repeat a column.
     if (!seen.insert(m.name).second)
       throw ConfigError(fmt::format("{}: two trials.csv columns would be named '{}'; rename the agent whose name makes it",
                                     s.file, m.name));
-    out += "," + m.name;
+    out.push_back(m.name);
+  }
+  return out;
+}
+
+std::vector<std::string> MetricColumns(const std::vector<const Scenario*>& scenarios) {
+  std::vector<std::string> out;
+  std::unordered_set<std::string> have;
+  for (const Scenario* s : scenarios) {
+    auto at = out.begin();  // after the previous name of this scenario
+    for (const std::string& name : MetricColumns(*s)) {
+      if (have.insert(name).second) {
+        at = out.insert(at, name) + 1;
+      } else {
+        at = std::find(out.begin(), out.end(), name) + 1;
+      }
+    }
+  }
+  return out;
+}
+
+std::string TrialsCsvHeader(const std::vector<std::string>& metric_columns, const std::vector<std::string>& parameter_names) {
+  std::string out = "trial_id,scenario,variant";
+  for (const std::string& p : parameter_names) out += "," + FormatCsvField(p);
+  out += ",seed,outcome";
+  for (const std::string& m : metric_columns) {
+    out += ',';  // (`"," + m` trips GCC 12's -Wrestrict false positive)
+    out += m;
   }
   return out + ",message\n";
 }
 
-std::string TrialsCsvLine(const Scenario& s, const TrialRow& row) {
+std::string TrialsCsvHeader(const Scenario& s, const std::vector<std::string>& parameter_names) {
+  return TrialsCsvHeader(MetricColumns(s), parameter_names);
+}
+
+namespace {
+
+std::string RowStart(const TrialRow& row) {
   const TrialResult& r = row.result;
   std::string out = fmt::format("{},{},{}", FormatCsvField(row.trial_id), FormatCsvField(r.scenario),
                                 FormatCsvField(row.variant));
-  for (const auto& p : row.parameters) out += "," + FormatCsvField(p.second);
-  out += fmt::format(",{},{}", r.seed, r.finished ? TrialOutcomeName(r.outcome) : "running");
-  for (const MetricValue& m : FlattenMetrics(s, r)) out += "," + FormatMetricValue(m);
-  return out + "," + FormatCsvField(r.message) + "\n";
+  for (const auto& p : row.parameters) {
+    out += ',';
+    out += FormatCsvField(p.second);
+  }
+  return out + fmt::format(",{},{}", r.seed, r.finished ? TrialOutcomeName(r.outcome) : "running");
+}
+
+}  // namespace
+
+std::string TrialsCsvLine(const Scenario& s, const TrialRow& row) {
+  std::string out = RowStart(row);
+  for (const MetricValue& m : FlattenMetrics(s, row.result)) {
+    out += ',';
+    out += FormatMetricValue(m);
+  }
+  return out + "," + FormatCsvField(row.result.message) + "\n";
+}
+
+std::string TrialsCsvLine(const Scenario& s, const TrialRow& row, const std::vector<std::string>& metric_columns) {
+  std::unordered_map<std::string, std::string> values;
+  for (const MetricValue& m : FlattenMetrics(s, row.result)) values.emplace(m.name, FormatMetricValue(m));
+  std::string out = RowStart(row);
+  for (const std::string& name : metric_columns) {
+    const auto it = values.find(name);
+    out += ',';
+    if (it != values.end()) out += it->second;
+  }
+  return out + "," + FormatCsvField(row.result.message) + "\n";
 }
 
 std::string FormatTrialsCsv(const Scenario& s, const std::vector<TrialRow>& rows) {

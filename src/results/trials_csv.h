@@ -44,9 +44,19 @@ struct TrialRow {
 std::string FormatCsvField(const std::string& s);
 std::string FormatMetricValue(const MetricValue& v);
 
-// Header line (with newline) and one line per row.
+// The metric columns of a scenario (FlattenMetrics' names), and those of several: every name of
+// each, in the first's order, a name the first lacks placed after the name before it in its own
+// scenario (so an agent's columns stay together). A sweep whose variants use controllers with
+// different metrics (hanp next to an external planner) writes this union; a row leaves the
+// columns its controller does not have empty.
+std::vector<std::string> MetricColumns(const Scenario& scenario);
+std::vector<std::string> MetricColumns(const std::vector<const Scenario*>& scenarios);
+
+// Header line (with newline) and one line per row; without `metric_columns`, the scenario's own.
 std::string TrialsCsvHeader(const Scenario& scenario, const std::vector<std::string>& parameter_names);
+std::string TrialsCsvHeader(const std::vector<std::string>& metric_columns, const std::vector<std::string>& parameter_names);
 std::string TrialsCsvLine(const Scenario& scenario, const TrialRow& row);
+std::string TrialsCsvLine(const Scenario& scenario, const TrialRow& row, const std::vector<std::string>& metric_columns);
 std::string FormatTrialsCsv(const Scenario& scenario, const std::vector<TrialRow>& rows);
 
 }  // namespace hrisim

@@ -99,6 +99,8 @@ std::function<std::unique_ptr<Agent>()> PrepareAgent(const Scenario& s, std::siz
     const RobotLimits limits = ac.node.Has("limits") ? ParseRobotLimits(ac.node["limits"]) : RobotLimits{};
     context.max_speed_mps = limits.max_speed_mps;
     context.max_accel_mps2 = limits.max_accel_mps2;
+    context.max_turn_rate_radps = limits.max_turn_rate_radps;
+    context.max_turn_accel_radps2 = limits.max_turn_accel_radps2;
     RobotControllerMaker controller = PrepareRobotController(ac.node["controller"], context);
     return [handle, limits, period_s, controller]() -> std::unique_ptr<Agent> {
       return std::make_unique<RobotAgent>(handle, limits, period_s, controller());

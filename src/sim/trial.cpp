@@ -106,6 +106,33 @@ Trial::Trial(const Scenario& scenario, uint64_t seed, TrialOptions options)
       message_ = a.unreachable;
       break;
     }
+  // Outside planners start their trial (docs/external-planners.md): a failure is this trial's error.
+  const TrialInfo info{scenario.name, seed_};
+  for (std::size_t i = 0; i < n && !outcome_; ++i) {
+    try {
+      agents_[i]->Begin(info);
+    } catch (const std::exception& e) {
+      Fail(i, e.what());
+    }
+  }
+  if (outcome_) NotifyEnd();
+}
+
+void Trial::Fail(std::size_t agent, const std::string& what) {
+  outcome_ = TrialOutcome::kError;
+  message_ = fmt::format("trial {} seed {}, step {} (t={:.3f} s), agent {}: {}", scenario_.name, seed_, steps_,
+                         d_->time, scenario_.agents[agent].name, what);
+}
+
+void Trial::NotifyEnd() {
+  const std::string_view outcome = TrialOutcomeName(outcome_.value_or(TrialOutcome::kError));
+  for (auto& a : agents_) {
+    try {
+      a->End(outcome);
+    } catch (const std::exception&) {
+      // The trial's outcome stands; a planner that fails to hear its end is replaced next trial.
+    }
+  }
 }
 
 void Trial::SampleMotion() {
@@ -142,7 +169,13 @@ bool Trial::Step() {
     if (!perceived) Perceive();
     perceived = true;
     perception_.self = static_cast<int>(i);
-    agents_[i]->Control(perception_);
+    try {
+      agents_[i]->Control(perception_);
+    } catch (const std::exception& e) {  // a controller's failure ends this trial, not the sweep
+      Fail(i, e.what());
+      NotifyEnd();
+      return false;
+    }
   }
   // Kinematic bodies take the pose of the step's end, so a pose read after mj_step is exact.
   for (auto& a : agents_) a->Actuate(d_, d_->time + dt, dt);
@@ -162,6 +195,7 @@ bool Trial::Step() {
   if (steps_ % motion_every_steps_ == 0) SampleMotion();
   if (options_.record_trajectory && d_->time + 1e-9 >= next_record_s_) Record();
   CheckEnd();
+  if (finished()) NotifyEnd();
   return !finished();
 }
 

@@ -101,6 +101,9 @@ class Trial {
   void UpdateMetrics();
   void CountContacts();
   void CheckEnd();
+  // Ends the trial as `error`, the message naming the trial, the step and the agent.
+  void Fail(std::size_t agent, const std::string& what);
+  void NotifyEnd();  // Agent::End with the outcome
 
   const Scenario& scenario_;
   const mjModel* m_;

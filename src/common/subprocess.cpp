@@ -1,0 +1,242 @@
+#include "common/subprocess.h"
+
+#include <fcntl.h>
+#include <poll.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <thread>
+
+#include <fmt/core.h>
+
+extern char** environ;
+
+namespace hrisim {
+namespace {
+
+void CloseFd(int* fd) {
+  if (*fd >= 0) ::close(*fd);
+  *fd = -1;
+}
+
+int MillisecondsUntil(ChildProcess::Clock::time_point deadline) {
+  const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - ChildProcess::Clock::now());
+  return static_cast<int>(std::max<long>(0, std::min<long>(left.count() + 1, 1 << 30)));
+}
+
+// SIGPIPE blocked on this thread while it lives; a SIGPIPE our write raised is consumed
+// before the mask is restored, so it is never delivered (the write returns EPIPE instead).
+class BlockSigpipe {
+ public:
+  BlockSigpipe() {
+    sigemptyset(&pipe_);
+    sigaddset(&pipe_, SIGPIPE);
+    pthread_sigmask(SIG_BLOCK, &pipe_, &old_);
+  }
+  ~BlockSigpipe() {
+    const timespec zero{0, 0};
+    while (sigtimedwait(&pipe_, nullptr, &zero) > 0) {
+    }
+    pthread_sigmask(SIG_SETMASK, &old_, nullptr);
+  }
+
+ private:
+  sigset_t pipe_, old_;
+};
+
+}  // namespace
+
+ChildProcess::ChildProcess(const std::vector<std::string>& argv, const std::string& working_directory) {
+  if (argv.empty()) throw ProcessError("empty command");
+  int in[2] = {-1, -1}, out[2] = {-1, -1}, err[2] = {-1, -1};
+  if (pipe2(in, O_CLOEXEC) != 0 || pipe2(out, O_CLOEXEC) != 0 || pipe2(err, O_CLOEXEC) != 0) {
+    const int e = errno;
+    for (int* p : {in, out, err}) {
+      CloseFd(&p[0]);
+      CloseFd(&p[1]);
+    }
+    throw ProcessError(fmt::format("cannot create pipes: {}", std::strerror(e)));
+  }
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_adddup2(&actions, in[0], 0);  // dup2 clears close-on-exec on 0, 1, 2
+  posix_spawn_file_actions_adddup2(&actions, out[1], 1);
+  posix_spawn_file_actions_adddup2(&actions, err[1], 2);
+  posix_spawn_file_actions_addclosefrom_np(&actions, 3);  // nothing else of ours leaks into it
+  if (!working_directory.empty()) posix_spawn_file_actions_addchdir_np(&actions, working_directory.c_str());
+  posix_spawnattr_t attr;
+  posix_spawnattr_init(&attr);
+  // Its own process group (killed as a whole on a timeout), default signal handling and an
+  // empty mask whatever this thread has blocked.
+  sigset_t none, defaults;
+  sigemptyset(&none);
+  sigemptyset(&defaults);
+  sigaddset(&defaults, SIGPIPE);
+  posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETPGROUP | POSIX_SPAWN_SETSIGMASK | POSIX_SPAWN_SETSIGDEF);
+  posix_spawnattr_setpgroup(&attr, 0);
+  posix_spawnattr_setsigmask(&attr, &none);
+  posix_spawnattr_setsigdefault(&attr, &defaults);
+  std::vector<char*> args;
+  for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+  args.push_back(nullptr);
+  const int rc = posix_spawnp(&pid_, argv[0].c_str(), &actions, &attr, args.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  posix_spawnattr_destroy(&attr);
+  CloseFd(&in[0]);
+  CloseFd(&out[1]);
+  CloseFd(&err[1]);
+  in_ = in[1];
+  out_ = out[0];
+  err_ = err[0];
+  if (rc != 0) {
+    pid_ = -1;
+    CloseFd(&in_);
+    CloseFd(&out_);
+    CloseFd(&err_);
+    throw ProcessError(fmt::format("cannot start '{}'{}: {}", argv[0],
+                                   working_directory.empty() ? "" : " in " + working_directory, std::strerror(rc)));
+  }
+  for (int fd : {in_, out_, err_}) fcntl(fd, F_SETFL, fcntl(fd, F_GETFL) | O_NONBLOCK);
+}
+
+ChildProcess::~ChildProcess() { Stop(std::chrono::milliseconds(500)); }
+
+void ChildProcess::DrainStderr() {
+  char buf[4096];
+  while (err_ >= 0) {
+    const ssize_t n = ::read(err_, buf, sizeof buf);
+    if (n > 0) {
+      stderr_tail_.append(buf, static_cast<std::size_t>(n));
+      if (stderr_tail_.size() > 2 * kStderrTail) stderr_tail_.erase(0, stderr_tail_.size() - kStderrTail);
+      continue;
+    }
+    if (n < 0 && errno == EINTR) continue;
+    if (n == 0) CloseFd(&err_);  // the child closed stderr (or ended)
+    return;                      // EAGAIN: nothing more for now
+  }
+}
+
+std::string ChildProcess::StderrTail() {
+  DrainStderr();
+  if (stderr_tail_.size() <= kStderrTail) return stderr_tail_;
+  return stderr_tail_.substr(stderr_tail_.size() - kStderrTail);
+}
+
+bool ChildProcess::Reap(bool block) {
+  if (pid_ <= 0 || reaped_) return true;
+  int status = 0;
+  pid_t r;
+  do r = ::waitpid(pid_, &status, block ? 0 : WNOHANG);
+  while (r < 0 && errno == EINTR);
+  if (r == pid_ || (r < 0 && errno == ECHILD)) {
+    reaped_ = true;
+    status_ = r == pid_ ? status : 0;
+  }
+  return reaped_;
+}
+
+std::string ChildProcess::ExitDescription(std::chrono::milliseconds wait) {
+  const auto until = Clock::now() + wait;
+  while (!Reap(false) && Clock::now() < until) std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  if (!reaped_) return "";
+  if (WIFEXITED(status_)) return fmt::format("exited with status {}", WEXITSTATUS(status_));
+  if (WIFSIGNALED(status_))
+    return fmt::format("killed by signal {} ({})", WTERMSIG(status_), strsignal(WTERMSIG(status_)));
+  return "ended";
+}
+
+void ChildProcess::Fail(const std::string& what) {
+  // The child's last words: what it still writes to stderr while it ends.
+  const auto until = Clock::now() + std::chrono::milliseconds(200);
+  while (err_ >= 0 && Clock::now() < until) {
+    pollfd p{err_, POLLIN, 0};
+    if (::poll(&p, 1, MillisecondsUntil(until)) <= 0) break;
+    DrainStderr();
+  }
+  std::string message = what;
+  const std::string exit = ExitDescription(std::chrono::milliseconds(50));
+  if (!exit.empty()) message += "; the process " + exit;
+  std::string tail = StderrTail();
+  while (!tail.empty() && (tail.back() == '\n' || tail.back() == '\r')) tail.pop_back();
+  if (!tail.empty()) message += "; its stderr ends: " + tail;
+  throw ProcessError(message);
+}
+
+void ChildProcess::Write(const std::string& text, Clock::time_point deadline) {
+  if (in_ < 0) Fail("its stdin is closed");
+  BlockSigpipe guard;
+  std::size_t done = 0;
+  while (done < text.size()) {
+    const ssize_t n = ::write(in_, text.data() + done, text.size() - done);
+    if (n > 0) {
+      done += static_cast<std::size_t>(n);
+      continue;
+    }
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0 && errno == EPIPE) Fail("it closed its stdin (no longer reads)");
+    if (n < 0 && errno != EAGAIN) Fail(fmt::format("writing to it failed: {}", std::strerror(errno)));
+    // A full pipe: wait for room, emptying its stderr meanwhile so it cannot block on that.
+    pollfd p[2] = {{in_, POLLOUT, 0}, {err_, POLLIN, 0}};
+    const int timeout = MillisecondsUntil(deadline);
+    if (timeout == 0) Fail("it did not read its input in time");
+    if (::poll(p, err_ >= 0 ? 2 : 1, timeout) < 0 && errno != EINTR) Fail("poll failed");
+    if (err_ >= 0 && p[1].revents) DrainStderr();
+  }
+}
+
+std::string ChildProcess::ReadLine(Clock::time_point deadline, std::size_t max_line_bytes) {
+  char buf[65536];
+  std::size_t scanned = 0;
+  while (true) {
+    const std::size_t nl = pending_.find('\n', scanned);
+    if (nl != std::string::npos) {
+      std::string line = pending_.substr(0, nl);
+      pending_.erase(0, nl + 1);
+      return line;
+    }
+    scanned = pending_.size();
+    if (pending_.size() > max_line_bytes) Fail(fmt::format("its line is longer than {} bytes", max_line_bytes));
+    if (out_ < 0) Fail("its stdout is closed");
+    const ssize_t n = ::read(out_, buf, sizeof buf);
+    if (n > 0) {
+      pending_.append(buf, static_cast<std::size_t>(n));
+      continue;
+    }
+    if (n == 0) {
+      CloseFd(&out_);
+      Fail(pending_.empty() ? "it closed its output (ended?) before answering"
+                            : "it closed its output in the middle of a line");
+    }
+    if (errno == EINTR) continue;
+    if (errno != EAGAIN) Fail(fmt::format("reading from it failed: {}", std::strerror(errno)));
+    pollfd p[2] = {{out_, POLLIN, 0}, {err_, POLLIN, 0}};
+    const int timeout = MillisecondsUntil(deadline);
+    if (timeout == 0) Fail("no answer in time");
+    if (::poll(p, err_ >= 0 ? 2 : 1, timeout) < 0 && errno != EINTR) Fail("poll failed");
+    if (err_ >= 0 && p[1].revents) DrainStderr();
+  }
+}
+
+void ChildProcess::Stop(std::chrono::milliseconds grace) {
+  CloseFd(&in_);  // end of input: a well-behaved planner exits
+  if (pid_ > 0 && !reaped_) {
+    const auto until = Clock::now() + grace;
+    while (!Reap(false) && Clock::now() < until) {
+      DrainStderr();
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+    if (!reaped_) {
+      ::kill(-pid_, SIGKILL);  // its process group: a wrapper script's children too
+      ::kill(pid_, SIGKILL);
+      Reap(true);
+    }
+  }
+  CloseFd(&out_);
+  CloseFd(&err_);
+}
+
+}  // namespace hrisim
