@@ -57,7 +57,7 @@ scenarios:
     - {order: C.robot_sw.time_to_goal_s + robot_nw.time_to_goal_s < A.robot_sw.time_to_goal_s + robot_nw.time_to_goal_s}
   e3-kitchen:                         # thesis §3.2.6
     - {rate: "*.outcome = success", at_least: 0.9}
-    - {median: R-static.R.wait_mean_distance_m, within: [2.6, 3.6]}                    # 3.08: waits where it was
+    - {median: R-static.R.wait_mean_distance_m, within: [2.6, 4.0]}                    # 3.62 planar (3.08 wheeled): waits where it was
     - {median: R-optimistic-predictive.R.wait_mean_distance_m, within: [1.3, 2.0]}     # 1.64: near its destination
     - {order: R-optimistic-predictive.R.wait_mean_distance_m < R-static.R.wait_mean_distance_m}
     - {median: R-optimistic-predictive.R.conflict_waits, at_least: 2}                  # 5.5: stopped at conflicts

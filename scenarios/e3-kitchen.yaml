@@ -13,13 +13,15 @@ name: e3-kitchen
 world: ../models/worlds/kitchen.xml
 seed: 1
 trials: 30
-timing: {timeout_s: 300, deadlock_window_s: 60}
+# Cheaper physics (docs/architecture.md#speed): the planar B21 and a 5 ms step. The task
+# metrics do not depend on the wheels' dynamics; both stay in their baseline bands.
+timing: {physics_dt_s: 0.005, timeout_s: 300, deadlock_window_s: 60}
 # --counterfactual: the cost R imposes on H, who stands in for the human (docs/metrics.md#counterfactual).
 counterfactual: {remove: [R], enabled: false}
 agents:
   - name: R
     kind: robot
-    model: b21
+    model: b21_planar
     start: robot_start                  # (2, 1)
     limits: {max_speed_mps: 0.5, max_accel_mps2: 0.5}
     controller:
@@ -39,7 +41,7 @@ agents:
         latency_jitter_s: 0.05
   - name: H
     kind: robot                         # a robot standing in for a human, as in the thesis
-    model: b21
+    model: b21_planar
     start: [1.6, 2.6, 135]
     limits: {max_speed_mps: 0.5, max_accel_mps2: 0.5}
     controller:

@@ -8,11 +8,13 @@ world: ../models/worlds/kitchen.xml
 seed: 1
 trials: 20
 # R waits near A while H blocks it (W80), then picks for pick_duration_s without moving.
-timing: {timeout_s: 300, deadlock_window_s: 150}
+# Cheaper physics (docs/architecture.md#speed): the planar B21 and a 5 ms step. The task
+# metrics do not depend on the wheels' dynamics; both stay in their baseline bands.
+timing: {physics_dt_s: 0.005, timeout_s: 300, deadlock_window_s: 150}
 agents:
   - name: R
     kind: robot
-    model: b21
+    model: b21_planar
     start: robot_start                  # (2, 1), facing north: nearer A (3.3 m) than B (4.2 m)
     limits: {max_speed_mps: 0.5, max_accel_mps2: 0.5}   # 0.5 m/s in E3/E4 (§4.3; docs/models.md#b21)
     controller:

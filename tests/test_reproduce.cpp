@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <sstream>
 #include <string>
 
@@ -220,9 +221,22 @@ TEST(Reproduce, CiOnE1WritesResultsTimeSeriesAndReport) {
   EXPECT_NE(index.find("\"series\":[\"context_0_0\",\"context_0_1\",\"context_0_2\",\"static_0_0\""), std::string::npos);
   EXPECT_TRUE(fs::exists(out + "/view/series/e1-crossing/static_0_2.js"));
   EXPECT_EQ(index.find("\"report_md\":null"), plots ? std::string::npos : index.find("\"report_md\""));
+  // The benchmark: 8 trials run now, their simulated seconds and the real-time factor.
+  EXPECT_NE(json.find("\"ran\": 8,"), std::string::npos) << json;
+  const std::smatch rtf = [&] {
+    std::smatch m;
+    std::regex_search(json, m, std::regex("\"sim_s\": ([0-9.]+), \"sweep_wall_s\": ([0-9.]+), \"trials_per_s\": "
+                                          "([0-9.]+), \"realtime_factor\": ([0-9.]+)"));
+    return m;
+  }();
+  ASSERT_EQ(rtf.size(), 5u) << json;
+  EXPECT_GT(std::stod(rtf[1]), 8 * 10.0);  // E1's trials take tens of simulated seconds each
+  EXPECT_NEAR(std::stod(rtf[4]), std::stod(rtf[1]) / std::stod(rtf[2]), 0.01 * std::stod(rtf[4]) + 0.01);
+  EXPECT_NEAR(std::stod(rtf[3]), 8 / std::stod(rtf[2]), 0.01 * std::stod(rtf[3]) + 0.001);
   if (!plots) GTEST_SKIP() << "/usr/bin/python3 lacks matplotlib or numpy: plots not tested";
   const std::string report = Read(out + "/REPORT.md");
   EXPECT_NE(report.find("## E1 crossing"), std::string::npos);
+  EXPECT_NE(report.find("| wall time [s] | trials/s | real-time factor |"), std::string::npos) << report;
   EXPECT_NE(report.find("| time to goal, Static [s] | ≈ 40 (Fig 3.23) |"), std::string::npos) << report;
   EXPECT_NE(report.find("![fig3_23_crossing.png](plots/fig3_23_crossing.png)"), std::string::npos) << report;
   EXPECT_NE(report.find("![fig3_17_e1_paths.png](plots/fig3_17_e1_paths.png)"), std::string::npos) << report;
@@ -236,6 +250,28 @@ TEST(Reproduce, CiOnE1WritesResultsTimeSeriesAndReport) {
   EXPECT_NE(report.find("moment 1: t = "), std::string::npos) << report;
   EXPECT_NE(report.find("the plan passes **behind** the interferer"), std::string::npos) << report;
   EXPECT_EQ(BareHolds(report), "");
+}
+
+// E3 and E4 run on cheaper physics (the planar B21, a 5 ms step, sleeping items;
+// docs/architecture.md#speed): their CI-sized runs stay within every band of baselines/ci.yaml.
+TEST(Reproduce, E3AndE4OnCheaperPhysicsStayInTheirCiBands) {
+  const std::string out = test::TempDir() + "/results";
+  std::string log;
+  ASSERT_EQ(Shell(std::string(HRISIM_BINARY) + " reproduce --ci --only e3-kitchen --only e4-opportunism -j2 -q --no-plots --out " +
+                      out + " --scenarios " + test::SourceDir() + "/scenarios",
+                  &log),
+            0)
+      << log;
+  Shell(std::string(HRISIM_BINARY) + " check " + out + " --baseline " + test::SourceDir() + "/baselines/ci.yaml", &log);
+  std::size_t checked = 0;
+  std::istringstream lines(log);
+  for (std::string line; std::getline(lines, line);) {
+    const bool ours = line.find("e3-kitchen") != std::string::npos || line.find("e4-opportunism") != std::string::npos;
+    if (!ours) continue;
+    ++checked;
+    EXPECT_EQ(line.find("FAILED"), std::string::npos) << line;
+  }
+  EXPECT_GE(checked, 19u) << log;  // 7 checks of E3 and 12 of E4
 }
 
 // The report builds from results whose metric columns are partly missing (scenarios others

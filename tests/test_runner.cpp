@@ -83,6 +83,24 @@ TEST(Runner, TrialsCsvIsByteIdenticalForAnyNumberOfJobs) {
     EXPECT_NE(manifest.find(key), std::string::npos) << key << "\n" << manifest;
 }
 
+// Sleeping items keep their state per trial (world/sleep.h): the kitchen's trials are the same
+// for any number of jobs, and the switch turns them off from the command line.
+TEST(Runner, SleepingItemsAreTheSameForAnyNumberOfJobs) {
+  const std::string sweep = test::SourceDir() + "/tests/data/sweep-kitchen.yaml";
+  const std::string dir = test::TempDir();
+  RunInto(dir + "/j1", "run " + sweep + " --jobs 1 -q");
+  RunInto(dir + "/j2", "run " + sweep + " --jobs 2 -q");
+  const std::string a = Read(dir + "/j1/trials.csv");
+  EXPECT_EQ(DataRows(a), 4u);
+  EXPECT_EQ(a, Read(dir + "/j2/trials.csv"));
+  const CsvTable t = ParseCsv(a, "trials.csv");
+  for (const CsvRecord& row : t.rows) EXPECT_EQ(row.fields[ColumnIndex(t, "outcome")], "success") << row.fields[0];
+  RunInto(dir + "/off", "run " + sweep + " --jobs 2 -q --set timing.sleeping_items=false");
+  const CsvTable off = ParseCsv(Read(dir + "/off/trials.csv"), "trials.csv");
+  ASSERT_EQ(off.rows.size(), 4u);
+  for (const CsvRecord& row : off.rows) EXPECT_EQ(row.fields[ColumnIndex(off, "outcome")], "success") << row.fields[0];
+}
+
 TEST(Runner, ShardsMergeIntoTheSingleRunsFiles) {
   const std::string dir = test::TempDir();
   RunInto(dir + "/all", "run " + kSweep + " --trials 2 -j2 -q");

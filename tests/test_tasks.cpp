@@ -446,6 +446,37 @@ TEST(TaskTrial, FailedGraspsAreRetriedAfterRecovery) {
   EXPECT_EQ(TextMetric(s, r, "R.task_sequence"), "B-G-A-G");
 }
 
+// Sleeping items (world/sleep.h) leave the task as it was: same sequence, times and places.
+TEST(TaskTrial, SleepingItemsGiveTheTaskResultsOfATrialWithoutThem) {
+  std::vector<double> done_s;
+  std::vector<std::vector<double>> items_xyz;
+  for (bool sleeping : {true, false}) {
+    std::string yaml = KitchenTask("fixed_order", 5);
+    yaml.replace(yaml.find("deadlock_window_s: 60}"), 22, std::string("deadlock_window_s: 60, sleeping_items: ") +
+                                                            (sleeping ? "true}" : "false}"));
+    const Scenario s = test::ScenarioFromYaml(yaml);
+    Trial trial(s, 1);
+    trial.RunUntil(1.0);
+    // knife_B sleeps before R comes near; knife_A stays awake: H stands in front of it until t = 5 s.
+    EXPECT_EQ(trial.item_sleep().sleeps(), sleeping ? 1 : 0);
+    EXPECT_EQ(trial.item_sleep().asleep(s.world->FindItem("knife_B")), sleeping);
+    EXPECT_FALSE(trial.item_sleep().asleep(s.world->FindItem("knife_A")));
+    while (trial.Step()) {
+    }
+    const TrialResult r = trial.Result();
+    ASSERT_EQ(r.outcome, TrialOutcome::kSuccess) << r.message;
+    if (sleeping) EXPECT_GE(trial.item_sleep().wakes(), 2);  // each knife for its pick
+    EXPECT_EQ(Metric(s, r, "R.items_moved"), 2);
+    done_s.push_back(Metric(s, r, "R.done_knife_A_s"));
+    std::vector<double> xyz;
+    for (const ItemHandle& it : s.world->items())
+      for (int k = 0; k < 3; ++k) xyz.push_back(trial.data()->qpos[it.qpos_adr + k]);
+    items_xyz.push_back(xyz);
+  }
+  EXPECT_NEAR(done_s[0], done_s[1], 0.5);
+  for (std::size_t k = 0; k < items_xyz[0].size(); ++k) EXPECT_NEAR(items_xyz[0][k], items_xyz[1][k], 0.01) << k;
+}
+
 TEST(TaskTrial, ConfigErrorsNameTheirPlace) {
   std::string yaml = KitchenTask("opportunistic", 5);
   yaml.replace(yaml.find("item: knife_A"), 13, "item: spoon_Z");

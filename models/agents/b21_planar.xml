@@ -1,6 +1,8 @@
-<!-- Planar B21: slide x, slide y and hinge yaw with velocity servos. About 5x cheaper to step than
-     the wheeled model. The controller commands velocity only along the heading, so it stays
-     non-holonomic. Template tokens as in b21.xml. Dimensions as b21.xml (docs/models.md#b21). -->
+<!-- Planar B21: slide x, slide y and hinge yaw with velocity servos. About 2x cheaper to step than
+     the wheeled model (two robots in the kitchen: 18 vs 36 us a step, measured on a loaded
+     machine; docs/architecture.md#speed). The controller commands velocity only along the
+     heading, so it stays non-holonomic. Template tokens as in b21.xml. Dimensions as b21.xml
+     (docs/models.md#b21). -->
 <mujoco model="b21_planar">
   <worldbody>
     <body name="$NAME" pos="$X $Y 0">

@@ -677,16 +677,20 @@ def main(argv):
         "Differences in setup: the interferers are kinematic agents following scripts; E5 uses a B21 at the PR2's speeds and a walking-human model instead of participants. "
         "Quartiles interpolate linearly (R type 7, as summary.csv); tests are computed in NumPy "
         "(Mann–Whitney with the normal approximation, tie and continuity corrected).", "",
-        "| experiment | thesis | status | trials per configuration | configurations | wall time [s] |",
-        "|---|---|---|---|---|---|",
+        "| experiment | thesis | status | trials per configuration | configurations | wall time [s] | trials/s | "
+        "real-time factor |",
+        "|---|---|---|---|---|---|---|---|",
     ]
     experiments = load_experiments(results)
     for experiment, title, thesis in experiments:
         r = runs.get(experiment, {})
         exists = load_trials(results, experiment) is not None
         status = r.get("status", "results found" if exists else "no results")
+        # The benchmark columns (docs/architecture.md "Speed"): the sweep's trials run now per wall
+        # second, and their simulated seconds per wall second (every worker together).
+        speed = (f"{r['trials_per_s']:.2f} | {r['realtime_factor']:.1f}" if r.get("ran") else "– | –")
         lines.append(f"| {title} | {thesis} | {status} | {r.get('trials_per_configuration', '–')} | "
-                     f"{r.get('configurations', '–')} | {r.get('wall_s', '–')} |")
+                     f"{r.get('configurations', '–')} | {r.get('wall_s', '–')} | {speed} |")
     lines.append("")
     for experiment, title, thesis in experiments:
         lines += experiment_section(results, experiment, title, thesis, runs.get(experiment))

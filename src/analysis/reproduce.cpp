@@ -122,6 +122,7 @@ ReproductionReport RunReproduction(const ReproduceOptions& o) {
   if (fs::exists(o.out_dir, ec) && !fs::is_directory(o.out_dir, ec))
     throw ConfigError(fmt::format("--out: {} exists and is not a directory", o.out_dir));
   std::map<std::string, bool> resume;  // by experiment id
+  WorldCache worlds;                    // one compiled world per distinct model, over every experiment
   for (const ExperimentPlan& plan : plans) {
     if (!o.only.empty() && std::find(o.only.begin(), o.only.end(), plan.id) == o.only.end()) continue;
     const std::string file = (fs::path(o.scenarios_dir) / (plan.id + ".yaml")).string();
@@ -130,7 +131,7 @@ ReproductionReport RunReproduction(const ReproduceOptions& o) {
     SweepOverrides overrides;
     overrides.trials = o.trials.value_or(plan.For(o.mode).trials);
     overrides.counterfactual = o.counterfactual;
-    const std::string hash = LoadSweep(file, overrides).configuration_hash;
+    const std::string hash = LoadSweep(file, overrides, &worlds).configuration_hash;
     const std::string old = ReadManifest(manifest.string()).configuration_hash;
     if (hash == old) resume[plan.id] = true;
     else if (!o.overwrite)
@@ -167,7 +168,7 @@ ReproductionReport RunReproduction(const ReproduceOptions& o) {
       SweepOverrides overrides;
       overrides.trials = run.trials_per_configuration;
       overrides.counterfactual = o.counterfactual;
-      const Sweep sweep = LoadSweep(run.file, overrides);
+      const Sweep sweep = LoadSweep(run.file, overrides, &worlds);
       run.configurations = static_cast<int>(sweep.configurations.size());
       const std::string dir = (fs::path(o.out_dir) / plan.id).string();
       RunnerOptions ro;
@@ -184,6 +185,9 @@ ReproductionReport RunReproduction(const ReproduceOptions& o) {
       const RunnerReport r = RunSweep(sweep, ro);
       run.trials = r.resumed + r.ran;
       run.counterfactual_wall_s = r.counterfactual_wall_s;
+      run.ran = r.ran;
+      run.sim_s = r.sim_s;
+      run.sweep_wall_s = r.wall_s;
       for (const auto& [outcome, n] : r.outcomes) run.outcomes.emplace_back(outcome, n);
       run.status = r.errors > 0 ? "failed" : "ran";
       if (r.errors > 0) run.note = fmt::format("{} trial(s) ended in error (see the message column)", r.errors);
@@ -193,7 +197,7 @@ ReproductionReport RunReproduction(const ReproduceOptions& o) {
       } else if (run.timeseries_trials > 0 && !ro.timeseries) {
         // Time series for the first repetitions only: the same trials again, recorded.
         overrides.trials = run.timeseries_trials;
-        const Sweep small = LoadSweep(run.file, overrides);
+        const Sweep small = LoadSweep(run.file, overrides, &worlds);
         const fs::path tmp = fs::path(dir) / ".timeseries-run";
         fs::remove_all(tmp);
         RunnerOptions so = ro;
@@ -241,9 +245,10 @@ ReproductionReport RunReproduction(const ReproduceOptions& o) {
     std::string counts_text;
     for (const auto& [outcome, n] : run.outcomes) counts_text += fmt::format("{}{} {}", counts_text.empty() ? "" : ", ", n, outcome);
     if (run.status != "failed" || !run.outcomes.empty())
-      fmt::print("{}: {} trials in {:.1f} s{}: {}\n", plan.id, run.trials, run.wall_s,
+      fmt::print("{}: {} trials in {:.1f} s{}: {}; {:.2f} trials/s, real-time factor {:.1f} ({:.0f} simulated s)\n",
+                 plan.id, run.trials, run.wall_s,
                  run.counterfactual_wall_s > 0 ? fmt::format(" (counterfactual runs {:.1f} s of it)", run.counterfactual_wall_s) : "",
-                 counts_text.empty() ? "none" : counts_text);
+                 counts_text.empty() ? "none" : counts_text, run.trials_per_s(), run.realtime_factor(), run.sim_s);
     std::fflush(stdout);
     report.experiments.push_back(std::move(run));
     if (report.interrupted) break;
@@ -273,9 +278,12 @@ std::string FormatReproductionJson(const ReproduceOptions& o, const Reproduction
     for (const auto& [k, n] : e.outcomes) outcomes += fmt::format("{}{}: {}", outcomes.empty() ? "" : ", ", JsonString(k), n);
     s += fmt::format(
         "{}\n    {{\"id\": {}, \"file\": {}, \"status\": {}, \"note\": {}, \"trials_per_configuration\": {}, "
-        "\"configurations\": {}, \"trials\": {}, \"timeseries_trials\": {}, \"wall_s\": {:.1f}, \"counterfactual_wall_s\": {:.1f}, \"outcomes\": {{{}}}}}",
+        "\"configurations\": {}, \"trials\": {}, \"timeseries_trials\": {}, \"wall_s\": {:.1f}, \"counterfactual_wall_s\": {:.1f}, \"ran\": {}, "
+        "\"sim_s\": {:.1f}, \"sweep_wall_s\": {:.2f}, \"trials_per_s\": {:.3f}, \"realtime_factor\": {:.2f}, "
+        "\"outcomes\": {{{}}}}}",
         i ? "," : "", JsonString(e.id), JsonString(e.file), JsonString(e.status), JsonString(e.note),
-        e.trials_per_configuration, e.configurations, e.trials, e.timeseries_trials, e.wall_s, e.counterfactual_wall_s, outcomes);
+        e.trials_per_configuration, e.configurations, e.trials, e.timeseries_trials, e.wall_s, e.counterfactual_wall_s, e.ran, e.sim_s,
+        e.sweep_wall_s, e.trials_per_s(), e.realtime_factor(), outcomes);
   }
   s += "\n  ]\n}\n";
   return s;

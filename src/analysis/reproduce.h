@@ -67,8 +67,16 @@ struct ExperimentRun {
   int configurations = 0;
   std::size_t trials = 0;
   int timeseries_trials = 0;  // per configuration; -1 all
-  double wall_s = 0.0;
+  double wall_s = 0.0;         // everything: the sweep, a time-series re-run, Fig 3.18
   double counterfactual_wall_s = 0.0;  // of the trials' time, spent in their counterfactual runs
+  // The benchmark (docs/architecture.md "Speed"): the sweep's trials run now, their simulated
+  // seconds and the sweep's wall time; trials per second and the real-time factor (simulated
+  // seconds per wall second, all workers together) follow from them.
+  std::size_t ran = 0;
+  double sim_s = 0.0;
+  double sweep_wall_s = 0.0;
+  double trials_per_s() const { return sweep_wall_s > 0 ? ran / sweep_wall_s : 0.0; }
+  double realtime_factor() const { return sweep_wall_s > 0 ? sim_s / sweep_wall_s : 0.0; }
   std::vector<std::pair<std::string, std::size_t>> outcomes;
 };
 

@@ -241,7 +241,7 @@ RunnerReport RunSweep(const Sweep& sweep, const RunnerOptions& o) {
 
   // A finished trial's row, under the lock.
   auto record = [&](std::size_t k, std::string line, const std::string& result_outcome, bool r_error, double trial_s,
-                    double counterfactual_s, const std::string& observer_error, const std::string& id) {
+                    double counterfactual_s, double sim_s, const std::string& observer_error, const std::string& id) {
     std::lock_guard<std::mutex> lock(mu);
     lines[k] = std::move(line);
     have[k] = 1;
@@ -250,6 +250,7 @@ RunnerReport RunSweep(const Sweep& sweep, const RunnerOptions& o) {
     failures += r_error;
     report.trial_wall_s += trial_s;
     report.counterfactual_wall_s += counterfactual_s;
+    report.sim_s += sim_s;
     if (!observer_error.empty() && report.observer_failures++ == 0)
       std::fprintf(stderr, "warning: trial %s: %s\n", id.c_str(), observer_error.c_str());
     cv.notify_one();
@@ -298,9 +299,10 @@ RunnerReport RunSweep(const Sweep& sweep, const RunnerOptions& o) {
         r.trajectory.clear();
         const std::string result_outcome(TrialOutcomeName(r.outcome));
         const bool r_error = r.outcome == TrialOutcome::kError;
+        const double sim_s = r.sim_time_s;
         std::string line = TrialsCsvLine(conf.scenario, TrialRow{spec.id, conf.variant, conf.parameters, std::move(r)}, metric_columns);
         // The row first: a time series that cannot be written stops the run but keeps the trial.
-        record(k, std::move(line), result_outcome, r_error, trial_s, counterfactual_s, observer_error, spec.id);
+        record(k, std::move(line), result_outcome, r_error, trial_s, counterfactual_s, sim_s, observer_error, spec.id);
         if (o.timeseries)
           WriteFileAtomic(fmt::format("{}/timeseries/{}.csv", o.out_dir, TrialFileStem(spec.id)), timeseries);
       }

@@ -59,6 +59,7 @@ struct RunnerReport {
   double wall_s = 0.0;       // RunSweep from start to end
   double trial_wall_s = 0.0; // sum of the trials' own wall times (overhead = the rest)
   double counterfactual_wall_s = 0.0;  // sum of the paired counterfactual trials' wall times
+  double sim_s = 0.0;        // simulated seconds of the trials run now (real-time factor = sim_s / wall_s)
   std::map<std::string, std::size_t> outcomes;  // over the final trials.csv
 };
 

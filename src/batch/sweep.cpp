@@ -225,7 +225,7 @@ uint64_t TrialSeed(uint64_t scenario_seed, const std::string& variant, const std
   return seed;
 }
 
-Sweep LoadSweep(const std::string& path, const SweepOverrides& overrides) {
+Sweep LoadSweep(const std::string& path, const SweepOverrides& overrides, WorldCache* shared_worlds) {
   const std::string text = ReadFile(path, "scenario file");
   const std::string base_dir = fs::path(path).parent_path().string();
 
@@ -335,7 +335,8 @@ Sweep LoadSweep(const std::string& path, const SweepOverrides& overrides) {
         throw ConfigError(fmt::format("{}: overlaps the sweep parameter '{}' ({}); drop one of them", s.path.label,
                                       q.path.path, q.path.label.substr(0, q.path.label.find(": sweep"))));
 
-  WorldCache worlds;
+  WorldCache own_worlds;
+  WorldCache& worlds = shared_worlds ? *shared_worlds : own_worlds;
   for (const std::string& variant : variant_names) {
     for (std::size_t point = 0; point < points; ++point) {
       // The variants and sweep values come from `doc`, each detached, into a tree of the text

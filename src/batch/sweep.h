@@ -59,7 +59,9 @@ struct SweepOverrides {
 
 // Parses the file, expands and parses every configuration. Throws ConfigError naming
 // file:line:col (or the option) and, when there are several configurations, which one.
-Sweep LoadSweep(const std::string& path, const SweepOverrides& overrides = {});
+// With `worlds`, the compiled worlds are shared beyond this sweep too (a reproduction loads each
+// experiment's sweep up to three times, and E3 and E4 share the kitchen).
+Sweep LoadSweep(const std::string& path, const SweepOverrides& overrides = {}, WorldCache* worlds = nullptr);
 
 // One trial of a sweep, in the deterministic order (configuration, then repetition).
 struct TrialSpec {

@@ -57,7 +57,7 @@ Pose2 SitePoseFromWorld(const World& world, const ConfigNode& at, const std::str
 
 TimingConfig ParseTiming(const ConfigNode& n) {
   n.CheckKeys({"physics_dt_s", "control_rate_hz", "timeout_s", "deadlock_window_s", "deadlock_progress_m",
-               "stop_speed_mps", "record_period_s", "control_phase_jitter"});
+               "stop_speed_mps", "record_period_s", "control_phase_jitter", "sleeping_items"});
   TimingConfig t;
   t.physics_dt_s = n.GetDouble("physics_dt_s", t.physics_dt_s);
   t.control_rate_hz = n.GetDouble("control_rate_hz", t.control_rate_hz);
@@ -67,6 +67,7 @@ TimingConfig ParseTiming(const ConfigNode& n) {
   t.stop_speed_mps = n.GetDouble("stop_speed_mps", t.stop_speed_mps);
   t.record_period_s = n.GetDouble("record_period_s", t.record_period_s);
   t.control_phase_jitter = n.GetBool("control_phase_jitter", t.control_phase_jitter);
+  t.sleeping_items = n.GetBool("sleeping_items", t.sleeping_items);
   if (t.physics_dt_s <= 0 || t.physics_dt_s > 0.05) n["physics_dt_s"].Fail("physics_dt_s must be in (0, 0.05]");
   if (t.control_rate_hz <= 0 || t.control_rate_hz > 1.0 / t.physics_dt_s)
     n.Fail(fmt::format("control_rate_hz must be in (0, {}] (one control step per physics step at most)",

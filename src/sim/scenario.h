@@ -29,6 +29,9 @@ struct TimingConfig {
   // started processes do ("natural dithering in ... the local planner", §3.3.1;
   // docs/models.md#dithering). Off: every agent acts on the same ticks.
   bool control_phase_jitter = false;
+  // Items at rest on their support are frozen until something comes near (world/sleep.h,
+  // docs/architecture.md "Sleeping items"): the same trials at a fraction of the contact cost.
+  bool sleeping_items = true;
 };
 
 enum class AgentKind { kRobot, kHuman };

@@ -46,7 +46,8 @@ void StandardMetrics(const Scenario& s, std::size_t i, AgentResult* a) {
 
 Trial::Trial(const Scenario& scenario, uint64_t seed, TrialOptions options)
     : scenario_(scenario),
-      m_(scenario.world->model()),
+      sleep_(*scenario.world, SleepConfig{.enabled = scenario.timing.sleeping_items}),
+      m_(sleep_.model()),
       seed_(seed),
       options_(options),
       agents_(BuildAgents(scenario)),
@@ -179,7 +180,9 @@ bool Trial::Step() {
   }
   // Kinematic bodies take the pose of the step's end, so a pose read after mj_step is exact.
   for (auto& a : agents_) a->Actuate(d_, d_->time + dt, dt);
+  sleep_.BeforeStep(d_);
   mj_step(m_, d_);
+  sleep_.AfterStep(d_);
   ++steps_;
 
   const auto& handles = scenario_.world->agents();

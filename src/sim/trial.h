@@ -13,6 +13,7 @@
 #include "sim/motion_metrics.h"
 #include "sim/outcome.h"
 #include "sim/scenario.h"
+#include "world/sleep.h"
 
 namespace hrisim {
 
@@ -87,6 +88,7 @@ class Trial {
   bool finished() const { return outcome_.has_value(); }
   double time_s() const;
   const mjData* data() const { return d_; }
+  const ItemSleep& item_sleep() const { return sleep_; }
   // What the agents perceive now: every agent's pose, velocity and radius (ground truth).
   const Perception& perception() {
     Perceive();
@@ -106,6 +108,7 @@ class Trial {
   void NotifyEnd();  // Agent::End with the outcome
 
   const Scenario& scenario_;
+  ItemSleep sleep_;  // before m_: it owns the model this trial steps
   const mjModel* m_;
   mjData* d_ = nullptr;
   uint64_t seed_;

@@ -118,6 +118,29 @@ void BM_TrialVsPureStepping(benchmark::State& state, std::string name) {
   state.counters["trial_over_pure"] = trial_s / pure_s;
 }
 
+// Whole trials of a thesis experiment, one per configuration (variant × sweep point) with the
+// sweep's seeds: trials per second and the real-time factor (simulated s per wall s) on one
+// core, the figures `hrisim reproduce` prints per experiment over all its workers
+// (docs/architecture.md "Speed").
+void BM_ExperimentTrials(benchmark::State& state, std::string id) {
+  static std::map<std::string, Sweep> sweeps;
+  if (!sweeps.count(id)) {
+    SweepOverrides one;
+    one.trials = 1;
+    sweeps.emplace(id, LoadSweep(std::string(HRISIM_SOURCE_DIR) + "/scenarios/" + id + ".yaml", one));
+  }
+  const Sweep& sweep = sweeps.at(id);
+  double sim_s = 0.0, trials = 0.0;
+  for (auto _ : state)
+    for (const TrialSpec& t : ListTrials(sweep)) {
+      const TrialResult r = RunTrial(sweep.configurations[t.configuration].scenario, t.seed);
+      sim_s += r.sim_time_s;
+      trials += 1.0;
+    }
+  state.counters["trials_per_s"] = benchmark::Counter(trials, benchmark::Counter::kIsRate);
+  state.counters["realtime_factor"] = benchmark::Counter(sim_s, benchmark::Counter::kIsRate);
+}
+
 BENCHMARK_CAPTURE(BM_MjStep, crossing, "crossing");
 BENCHMARK_CAPTURE(BM_MjStep, corridor, "corridor");
 BENCHMARK_CAPTURE(BM_MjStep, curved_room, "curved-room");
@@ -131,6 +154,9 @@ BENCHMARK_CAPTURE(BM_TrialVsPureStepping, lab, "lab")->Unit(benchmark::kMillisec
 BENCHMARK_CAPTURE(BM_TrialVsPureStepping, e1_static, "e1-crossing:static")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_TrialVsPureStepping, e1_context, "e1-crossing:context")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_TrialVsPureStepping, e5_context, "e5-lab-crossing:context")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ExperimentTrials, e1, "e1-crossing")->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
+BENCHMARK_CAPTURE(BM_ExperimentTrials, e3, "e3-kitchen")->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
+BENCHMARK_CAPTURE(BM_ExperimentTrials, e4, "e4-opportunism")->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
 
 }  // namespace
 }  // namespace hrisim
