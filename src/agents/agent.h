@@ -14,6 +14,7 @@
 
 #include "common/config.h"
 #include "common/rng.h"
+#include "common/shared_objects.h"
 #include "common/types.h"
 #include "world/world.h"
 
@@ -53,6 +54,8 @@ class Agent {
   // outside planner tell it (docs/external-planners.md); others ignore both.
   virtual void Begin(const TrialInfo& /*trial*/) {}
   virtual void End(std::string_view /*outcome*/) {}
+  // Once, before Reset: the trial's shared objects (a crowd its pedestrians step together in).
+  virtual void Join(SharedObjects& /*trial*/) {}
   virtual void Control(const Perception& perception) = 0;
   // Before each physics step; t_s is the time at the end of that step.
   virtual void Actuate(mjData* d, double t_s, double dt_s) = 0;
@@ -87,6 +90,9 @@ struct AgentContext {
   double max_turn_accel_radps2 = 2.0;
   // Turns a scenario point ([x, y] or a site name) into world coordinates.
   std::function<Vec2(const ConfigNode&)> resolve_point;
+  // Read-only data the factories of one configuration share (built once, e.g. wall segments);
+  // may be null.
+  SharedObjects* prepared = nullptr;
 };
 
 }  // namespace hrisim

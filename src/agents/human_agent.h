@@ -12,6 +12,8 @@ class HumanBehaviour {
  public:
   virtual ~HumanBehaviour() = default;
   virtual void Reset(Rng& /*rng*/) {}
+  // Once, before Reset: the trial's shared objects (agents/crowd.h joins its crowd here).
+  virtual void Join(SharedObjects& /*trial*/) {}
   // At the control rate; reactive behaviours read the others here.
   virtual void Observe(const Perception& /*perception*/) {}
   // Every physics step, with non-decreasing t_s.
@@ -28,6 +30,7 @@ class HumanAgent : public Agent {
  public:
   HumanAgent(const AgentHandle& handle, double control_period_s, std::unique_ptr<HumanBehaviour> behaviour);
   void Reset(Rng& rng) override { behaviour_->Reset(rng); }
+  void Join(SharedObjects& trial) override { behaviour_->Join(trial); }
   void Control(const Perception& perception) override { behaviour_->Observe(perception); }
   void Actuate(mjData* d, double t_s, double dt_s) override;
   double control_period_s() const override { return control_period_s_; }

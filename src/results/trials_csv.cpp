@@ -1,6 +1,8 @@
 #include "results/trials_csv.h"
 
 #include <algorithm>
+#include "results/crowd_columns.h"
+
 #include <cmath>
 #include <limits>
 #include <set>
@@ -34,9 +36,14 @@ std::vector<MetricValue> FlattenMetrics(const Scenario& s, const TrialResult& r)
       fresh[i]->AppendTextMetrics(&text_names[i]);
     }
   }
+  // With a crowd, people get no columns of their own and robots no per-person pair columns:
+  // aggregates instead (results/crowd_columns.h).
+  const bool crowd = UsesCrowdColumns(s);
+  auto pair_column = [&](std::size_t j) { return !crowd || s.agents[j].kind != AgentKind::kHuman; };
   for (std::size_t i = 0; i < n; ++i) {
     const std::string& name = s.agents[i].name;
     const bool have = i < r.agents.size();
+    if (crowd && s.agents[i].kind == AgentKind::kHuman) continue;
     const AgentResult a = have ? r.agents[i] : AgentResult{};
     const MotionSummary& m = a.motion;
     auto num = [&](const std::string& metric, double v) { out.push_back(Num(name + "." + metric, have ? v : kNaN)); };
@@ -46,7 +53,7 @@ std::vector<MetricValue> FlattenMetrics(const Scenario& s, const TrialResult& r)
     num("stopped_time_s", a.stopped_time_s);
     num("collisions", a.collisions);
     for (std::size_t j = 0; j < n; ++j)
-      if (j != i) num(fmt::format("min_distance_{}_m", s.agents[j].name), have ? a.min_distance_m[j] : kNaN);
+      if (j != i && pair_column(j)) num(fmt::format("min_distance_{}_m", s.agents[j].name), have ? a.min_distance_m[j] : kNaN);
     num("total_rotation_rad", m.total_rotation_rad);
     num("heading_reversals", m.heading_reversals);
     num("alpha_mean_deg", m.alpha_mean_deg);
@@ -61,7 +68,7 @@ std::vector<MetricValue> FlattenMetrics(const Scenario& s, const TrialResult& r)
     num("restart_phases", m.restart_phases);
     num("reaccelerations", m.reaccelerations);
     for (std::size_t j = 0; j < n; ++j)
-      if (j != i) num(fmt::format("passed_first_{}", s.agents[j].name), have ? m.passed_first[j] : kNaN);
+      if (j != i && pair_column(j)) num(fmt::format("passed_first_{}", s.agents[j].name), have ? m.passed_first[j] : kNaN);
     // The standard set (docs/metrics.md).
     num("success", a.success);
     num("collision", a.collision);
@@ -83,7 +90,7 @@ std::vector<MetricValue> FlattenMetrics(const Scenario& s, const TrialResult& r)
       num("min_distance_to_humans_m", a.min_distance_to_humans_m);
       num("mean_distance_to_closest_human_m", p.mean_closest_m());
       for (std::size_t j = 0; j < n; ++j)
-        if (j != i && s.agents[j].kind == AgentKind::kHuman)
+        if (j != i && s.agents[j].kind == AgentKind::kHuman && pair_column(j))
           num(fmt::format("mean_distance_{}_m", s.agents[j].name), have ? m.mean_distance_m[j] : kNaN);
       num("share_intimate", p.time_intimate_s / observed);
       num("share_personal", p.time_personal_s / observed);
@@ -105,6 +112,7 @@ std::vector<MetricValue> FlattenMetrics(const Scenario& s, const TrialResult& r)
     for (const auto& [metric, text] : have ? a.extra_text : text_names[i])
       out.push_back(Text(name + "." + metric, have ? text : ""));
   }
+  if (crowd) AppendCrowdColumns(s, r, r.agents.size() == n, &out);
   return out;
 }
 

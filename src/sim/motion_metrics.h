@@ -6,6 +6,7 @@
 // failure to progress.
 #pragma once
 
+#include <cstdint>
 #include <limits>
 #include <vector>
 
@@ -93,6 +94,8 @@ struct MotionSummary {
   double max_lateral_deviation_m = 0.0;  // from the straight line start → last goal
   int brake_phases = 0, wait_phases = 0, restart_phases = 0;
   int reaccelerations = 0;  // speed rising while braking or waiting
+  // Robots: how often a person entered the personal zone (< personal_m), counted per person
+  // and onset (the crowd columns, docs/crowds.md#columns).
   std::vector<double> passed_first;  // per agent: 1 crossed the paths' crossing point first, 0 second, NaN n/a
   // Motion quality while active (goal open; the whole trial without a goal), by finite
   // differences of the sampled positions: v_k = (p_k − p_{k−1})/Δt, a_k = (v_k − v_{k−1})/Δt,

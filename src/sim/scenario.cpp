@@ -78,22 +78,23 @@ TimingConfig ParseTiming(const ConfigNode& n) {
   return t;
 }
 
-AgentContext MakeContext(const Scenario& s, std::size_t i) {
+AgentContext MakeContext(const Scenario& s, std::size_t i, SharedObjects* prepared) {
   AgentContext c;
   c.world = s.world.get();
   c.index = static_cast<int>(i);
   c.start = s.world->config().agents[i].start;
   c.goals = s.agents[i].goals;
   c.control_rate_hz = s.agents[i].control_rate_hz;
+  c.prepared = prepared;
   const World* world = s.world.get();
   c.resolve_point = [world](const ConfigNode& n) { return ResolvePoint(n, *world); };
   return c;
 }
 
-std::function<std::unique_ptr<Agent>()> PrepareAgent(const Scenario& s, std::size_t i) {
+std::function<std::unique_ptr<Agent>()> PrepareAgent(const Scenario& s, std::size_t i, SharedObjects* prepared) {
   const AgentConfig& ac = s.agents[i];
   const AgentHandle handle = s.world->agents()[i];
-  AgentContext context = MakeContext(s, i);
+  AgentContext context = MakeContext(s, i, prepared);
   context.radius_m = handle.radius_m;
   const double period_s = 1.0 / ac.control_rate_hz;
   if (ac.kind == AgentKind::kRobot) {
@@ -390,7 +391,8 @@ Scenario ParseScenario(const ConfigNode& root, const std::string& base_dir, Worl
     }
   }
   // Every controller/behaviour parameter error surfaces now, before anything runs.
-  for (std::size_t i = 0; i < s.agents.size(); ++i) s.agents[i].make = PrepareAgent(s, i);
+  SharedObjects prepared;  // read-only data the factories of this configuration share
+  for (std::size_t i = 0; i < s.agents.size(); ++i) s.agents[i].make = PrepareAgent(s, i, &prepared);
   for (std::size_t i = 0; i < s.agents.size(); ++i) {
     AgentConfig& ac = s.agents[i];
     std::vector<Vec2> goals;
@@ -416,6 +418,10 @@ Scenario LoadScenario(const std::string& path) {
 std::vector<std::unique_ptr<Agent>> BuildAgents(const Scenario& s) {
   std::vector<std::unique_ptr<Agent>> out;
   for (const AgentConfig& a : s.agents) out.push_back(a.make());
+  // The trial's shared objects (its crowd), joined in the world's order; the agents keep what
+  // they joined alive.
+  SharedObjects trial;
+  for (auto& a : out) a->Join(trial);
   return out;
 }
 

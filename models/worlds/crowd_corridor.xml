@@ -1,0 +1,24 @@
+<!-- Crowd corridor (docs/crowds.md#worlds): an open-ended corridor along x, inner width 4 m (y in [-2, 2]), 20 m long (x in [0, 20]), walls 1 m high; the floor runs 4 m beyond each end, where a pool of pedestrians waits outside and enters and leaves (scenarios/crowd-corridor.yaml). -->
+<mujoco model="crowd_corridor">
+  <compiler angle="radian"/>
+  <option timestep="0.002" integrator="implicit"><flag multiccd="enable"/></option>
+  <size njmax="600" nconmax="300" nstack="600000"/>
+  <visual><global offwidth="1280" offheight="960"/><quality shadowsize="0"/></visual>
+  <asset>
+    <texture name="floor_tex" type="2d" builtin="checker" rgb1="0.82 0.82 0.80" rgb2="0.70 0.70 0.68" width="64" height="64"/>
+    <material name="floor_mat" texture="floor_tex" texrepeat="1 1" texuniform="true"/>
+    <material name="wall_mat" rgba="0.85 0.83 0.78 1"/>
+  </asset>
+  <worldbody>
+    <light name="sun" directional="true" castshadow="false" pos="10 0 8" dir="0 0 -1" diffuse="0.7 0.7 0.7" ambient="0.3 0.3 0.3"/>
+    <geom name="floor" type="plane" pos="10 0 0" size="14 4 0.1" material="floor_mat" friction="1 0.005 0.0001"/>
+    <!-- walls: inner faces at y=-2 and y=2, 0.1 m thick, x in [0, 20]; both ends open -->
+    <geom name="wall_south" type="box" pos="10 -2.05 0.5" size="10 0.05 0.5" material="wall_mat"/>
+    <geom name="wall_north" type="box" pos="10 2.05 0.5" size="10 0.05 0.5" material="wall_mat"/>
+    <!-- locations -->
+    <site name="robot_west" pos="1 0 0" euler="0 0 0" size="0.05" group="3" rgba="0.1 0.4 0.9 0.6"/>
+    <site name="robot_east" pos="19 0 0" euler="0 0 3.1416" size="0.05" group="3" rgba="0.1 0.4 0.9 0.6"/>
+    <site name="west_area" pos="-2 0 0" size="0.05" group="3" rgba="0.9 0.5 0.1 0.6"/>
+    <site name="east_area" pos="22 0 0" size="0.05" group="3" rgba="0.9 0.5 0.1 0.6"/>
+  </worldbody>
+</mujoco>

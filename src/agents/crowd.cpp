@@ -1,0 +1,385 @@
+#include "agents/crowd.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace hrisim {
+
+namespace {
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kMinTurnSpeedMps = 0.1;  // slower: the body keeps its heading
+}  // namespace
+
+const char* ReactionName(Reaction r) {
+  switch (r) {
+    case Reaction::kRegular: return "regular";
+    case Reaction::kImpassive: return "impassive";
+    case Reaction::kSurprised: return "surprised";
+    case Reaction::kCurious: return "curious";
+    case Reaction::kScared: return "scared";
+    case Reaction::kThreatening: return "threatening";
+  }
+  return "regular";
+}
+
+int Crowd::Join(const CrowdMemberConfig& config) {
+  Member m;
+  m.c = config;
+  if (!config.group.empty()) {
+    auto it = std::find(group_names_.begin(), group_names_.end(), config.group);
+    if (it == group_names_.end()) {
+      group_names_.push_back(config.group);
+      groups_.emplace_back();
+      it = group_names_.end() - 1;
+    }
+    m.group = static_cast<int>(it - group_names_.begin());
+    m.slot = static_cast<int>(groups_[m.group].size());
+    groups_[m.group].push_back(static_cast<int>(members_.size()));
+  }
+  members_.push_back(m);
+  h_ = members_.size() == 1 ? config.step_s : std::min(h_, config.step_s);
+  range_m_ = members_.size() == 1 ? config.interaction_range_m : std::max(range_m_, config.interaction_range_m);
+  if (config.agent_index >= 0) {
+    if (member_of_agent_.size() <= static_cast<std::size_t>(config.agent_index))
+      member_of_agent_.resize(config.agent_index + 1, -1);
+    member_of_agent_[config.agent_index] = static_cast<int>(members_.size()) - 1;
+  }
+  return static_cast<int>(members_.size()) - 1;
+}
+
+void Crowd::Reset(int i, Rng& rng) {
+  Member& m = members_[i];
+  const CrowdMemberConfig& c = m.c;
+  m.v0_mps = c.speed_sd_mps > 0 ? std::clamp(rng.Normal(c.preferred_speed_mps, c.speed_sd_mps), 0.5, 2.0)
+                                : c.preferred_speed_mps;
+  m.wait_until_s = c.start_delay_s + (c.start_jitter_s > 0 ? rng.Uniform(0.0, c.start_jitter_s) : 0.0);
+  m.rng = Rng(rng.Next());  // the member's later draws (waits, targets) come from its own stream
+  m.p = c.start.position();
+  m.v = Vec2::Zero();
+  m.yaw = c.start.yaw_rad;
+  m.phase = c.goals_m.empty() ? Phase::kDone : Phase::kWaiting;
+  m.goal = 0;
+  m.target = m.p;
+  m.reacting = false;
+  m.reacted_s = 0;
+  m.legs = 0;
+  m.extra_sum_s = m.walked_m = m.walking_s = 0;
+  m.collisions = 0;
+  t_k_ = 0;
+  computed_ = false;
+  touching_.clear();
+}
+
+void Crowd::Perceive(const Perception& p) {
+  if (p.t_s <= seen_t_s_) return;  // the same moment, seen by another member
+  seen_t_s_ = p.t_s;
+  seen_.clear();
+  for (std::size_t j = 0; j < p.agents.size(); ++j) {
+    if (j < member_of_agent_.size() && member_of_agent_[j] >= 0) continue;
+    const AgentView& a = p.agents[j];
+    seen_.push_back({static_cast<int>(j), a.pose.position(), a.velocity_mps, a.pose.yaw_rad, a.radius_m, a.is_human});
+  }
+}
+
+Pose2 Crowd::PoseAt(int i, double t_s) {
+  // Finish the segments that end before t_s; each new segment's velocities are computed from
+  // the state at its start, for all members at once.
+  while (true) {
+    if (!computed_) {
+      if (t_s <= t_k_ + 1e-12) break;
+      Step();
+      computed_ = true;
+    }
+    if (t_s <= t_k_ + h_ + 1e-12) break;
+    for (Member& m : members_) {
+      m.p += m.v * h_;
+      if (m.phase == Phase::kWalking) {
+        m.walked_m += m.v.norm() * h_;
+        m.walking_s += h_;
+      }
+    }
+    t_k_ += h_;
+    computed_ = false;
+  }
+  const Member& m = members_[i];
+  const Vec2 p = m.p + m.v * (computed_ ? t_s - t_k_ : 0.0);
+  return {p.x(), p.y(), m.yaw};
+}
+
+void Crowd::Depart(int i) {
+  Member& m = members_[i];
+  const Vec2 goal = m.c.goals_m[m.goal];
+  Vec2 jitter(m.c.goal_jitter_m.x() > 0 ? m.rng.Uniform(-m.c.goal_jitter_m.x(), m.c.goal_jitter_m.x()) : 0.0,
+              m.c.goal_jitter_m.y() > 0 ? m.rng.Uniform(-m.c.goal_jitter_m.y(), m.c.goal_jitter_m.y()) : 0.0);
+  auto go = [&](Member& w, Vec2 target) {
+    w.target = target;
+    w.phase = Phase::kWalking;
+    w.leg_start_s = t_k_;
+    w.leg_free_s = (target - w.p).norm() / w.v0_mps;
+  };
+  if (m.group < 0) {
+    go(m, goal + jitter);
+    return;
+  }
+  // The group leaves together, to the leader's target, each in its lateral slot.
+  const std::vector<int>& g = groups_[m.group];
+  const Vec2 d = goal - m.p;
+  const Vec2 lateral = d.norm() > 1e-9 ? Vec2(-d.y() / d.norm(), d.x() / d.norm()) : Vec2::UnitY();
+  for (int k : g) {
+    Member& w = members_[k];
+    w.goal = m.goal;
+    go(w, goal + jitter + (w.slot - 0.5 * (g.size() - 1)) * m.c.group_spacing_m * lateral);
+  }
+}
+
+void Crowd::Transitions() {
+  for (std::size_t i = 0; i < members_.size(); ++i) {
+    Member& m = members_[i];
+    if (m.phase == Phase::kWalking) {
+      const double slack = m.group >= 0 ? 0.5 * m.c.group_spacing_m : 0.0;
+      if ((m.target - m.p).norm() > m.c.goal_tolerance_m + slack) continue;
+      ++m.legs;
+      m.extra_sum_s += (t_k_ - m.leg_start_s) - m.leg_free_s;
+      const bool last = m.goal + 1 >= m.c.goals_m.size();
+      if (last && !m.c.cycle) {
+        m.phase = Phase::kDone;
+        continue;
+      }
+      m.goal = last ? 0 : m.goal + 1;
+      m.phase = Phase::kWaiting;
+      m.wait_until_s = t_k_ + (m.c.wait_max_s > m.c.wait_min_s ? m.rng.Uniform(m.c.wait_min_s, m.c.wait_max_s) : m.c.wait_min_s);
+    }
+  }
+  for (std::size_t i = 0; i < members_.size(); ++i) {
+    Member& m = members_[i];
+    if (m.phase != Phase::kWaiting || t_k_ < m.wait_until_s) continue;
+    if (m.group >= 0) {
+      // The leader (first member) starts the group once everyone waits and is ready.
+      const std::vector<int>& g = groups_[m.group];
+      if (g.front() != static_cast<int>(i)) continue;
+      bool ready = true;
+      for (int k : g) ready = ready && members_[k].phase == Phase::kWaiting && t_k_ >= members_[k].wait_until_s;
+      if (!ready) continue;
+    }
+    Depart(static_cast<int>(i));
+  }
+}
+
+Vec2 Crowd::Desired(int i, const Other* robot, bool* face_robot) {
+  Member& m = members_[i];
+  *face_robot = false;
+  Vec2 target = m.target;
+  double speed = m.v0_mps;
+  const bool walking = m.phase == Phase::kWalking;
+  const ReactionParams& r = m.c.reaction;
+  m.reacting = false;
+  // Slowing into the target: the speed that stops within the relaxation time.
+  auto towards = [&](Vec2 to, double v) {
+    const Vec2 d = to - m.p;
+    const double n = d.norm();
+    return n > 1e-9 ? Vec2(d / n * std::min(v, n / m.c.sf.relaxation_s)) : Vec2::Zero();
+  };
+  if (robot && r.kind != Reaction::kRegular && r.kind != Reaction::kImpassive && m.phase != Phase::kDone &&
+      m.reacted_s < r.duration_s && (robot->p - m.p).norm() <= r.detection_range_m) {
+    m.reacting = true;
+    m.reacted_s += h_;
+    const Vec2 away = (m.p - robot->p).norm() > 1e-9 ? Vec2((m.p - robot->p).normalized()) : Vec2::UnitX();
+    switch (r.kind) {
+      case Reaction::kSurprised:
+        *face_robot = true;
+        return Vec2::Zero();  // stops and looks at the robot
+      case Reaction::kCurious:
+        target = robot->p + r.curious_distance_m * away;
+        speed *= r.speed_factor;
+        *face_robot = (target - m.p).norm() < m.c.goal_tolerance_m;
+        break;
+      case Reaction::kScared:
+        speed *= r.speed_factor;
+        break;
+      case Reaction::kThreatening:
+        target = robot->p + r.threat_distance_m * Heading(robot->yaw);
+        break;
+      default: break;
+    }
+    if (r.kind != Reaction::kScared || walking) return towards(target, speed);
+  }
+  return walking ? towards(target, speed) : Vec2::Zero();
+}
+
+Vec2 Crowd::SocialForceVelocity(int i, Vec2 desired, const std::vector<Other>& others) {
+  const Member& m = members_[i];
+  const SocialForceParams& s = m.c.sf;
+  const Vec2 e = desired.norm() > 1e-9 ? Vec2(desired.normalized()) : Heading(m.yaw);
+  const double cos_fov = std::cos(0.5 * s.fov_deg * kPi / 180.0);
+  Vec2 f = DrivingForce(m.v, desired, s.relaxation_s);
+  auto gap = [&](Vec2 r, double other_radius_m) { return s.from_body_surface ? SurfaceGap(r, m.c.radius_m + other_radius_m) : r; };
+  grid_.Query(m.p, m.c.interaction_range_m, &near_);
+  for (int j : near_) {
+    if (j == i) continue;
+    const Vec2 r = m.p - members_[j].p;
+    f += ViewWeight(e, -r, cos_fov, s.out_of_view_weight) *
+         PedestrianRepulsion(gap(r, members_[j].c.radius_m), members_[j].v, s.step_s, s.ped_strength_m2ps2, s.ped_range_m);
+  }
+  for (const Other& o : others) {
+    const Vec2 r = m.p - o.p;
+    if (r.norm() > m.c.interaction_range_m) continue;
+    if (o.is_human) {
+      f += ViewWeight(e, -r, cos_fov, s.out_of_view_weight) * PedestrianRepulsion(gap(r, o.radius_m), o.v, s.step_s, s.ped_strength_m2ps2, s.ped_range_m);
+      continue;
+    }
+    if (m.c.robot_strength_m2ps2 <= 0) continue;  // invisible robot
+    if (m.c.reaction.kind == Reaction::kImpassive) {
+      // A static obstacle: the wall term from its surface.
+      const double d = r.norm();
+      if (d > 1e-9) f += WallRepulsion(r / d * std::max(0.01, d - o.radius_m), s.wall_strength_m2ps2, s.wall_range_m);
+      continue;
+    }
+    const double strength = m.c.robot_strength_m2ps2 * (m.reacting && m.c.reaction.kind == Reaction::kScared ? m.c.reaction.repulsion_factor : 1.0);
+    f += ViewWeight(e, -r, cos_fov, s.out_of_view_weight) * PedestrianRepulsion(gap(r, o.radius_m), o.v, s.step_s, strength, s.ped_range_m);
+  }
+  if (m.c.walls) {
+    m.c.walls->Near(m.p, m.c.interaction_range_m, &wall_points_);
+    for (const Vec2& q : wall_points_) f += WallRepulsion(m.p - q, s.wall_strength_m2ps2, s.wall_range_m);
+  }
+  if (m.group >= 0 && m.phase == Phase::kWalking) {
+    const std::vector<int>& g = groups_[m.group];
+    Vec2 centre = Vec2::Zero(), others_centre = Vec2::Zero();
+    for (int k : g) {
+      centre += members_[k].p;
+      if (k != i) others_centre += members_[k].p;
+    }
+    centre /= static_cast<double>(g.size());
+    if (g.size() > 1) {
+      others_centre /= static_cast<double>(g.size() - 1);
+      f += GroupGaze(m.v, e, others_centre - m.p, m.c.group_forces);
+      f += GroupCoherence(centre - m.p, static_cast<int>(g.size()), m.c.group_forces);
+      for (int k : g)
+        if (k != i) f += GroupRepulsion(m.p - members_[k].p, m.c.radius_m + members_[k].c.radius_m, m.c.group_forces);
+    }
+  }
+  Vec2 v = m.v + f * h_;
+  const double v_max = s.max_speed_factor * m.v0_mps;
+  if (v.norm() > v_max) v *= v_max / v.norm();
+  return v;
+}
+
+Vec2 Crowd::OrcaVelocity(int i, Vec2 desired, const std::vector<Other>& others) {
+  Member& m = members_[i];
+  const OrcaParams& o = m.c.orca;
+  Vec2 perturbation = Vec2::Zero();
+  if (o.perturbation_mps > 0)
+    perturbation = m.rng.Uniform(0.0, o.perturbation_mps) * Heading(m.rng.Uniform(-kPi, kPi));
+  lines_.clear();
+  // Walls first: hard constraints (τ_obst), each nearby wall point a static obstacle.
+  int hard = 0;
+  if (m.c.walls) {
+    const double reach = o.time_horizon_obst_s * m.c.sf.max_speed_factor * m.v0_mps + m.c.radius_m;
+    m.c.walls->Near(m.p, reach, &wall_points_);
+    for (const Vec2& q : wall_points_) {
+      lines_.push_back(OrcaAgentLine(m.v, q - m.p, m.v, m.c.radius_m + o.safety_space_m, o.time_horizon_obst_s, h_, 1.0));
+      ++hard;
+    }
+  }
+  // The max_neighbors nearest within neighbor_dist, nearest first.
+  grid_.Query(m.p, o.neighbor_dist_m, &near_);
+  std::vector<std::pair<double, int>> by_distance;
+  for (int j : near_)
+    if (j != i) by_distance.emplace_back((members_[j].p - m.p).squaredNorm(), j);
+  std::sort(by_distance.begin(), by_distance.end());
+  if (static_cast<int>(by_distance.size()) > o.max_neighbors) by_distance.resize(o.max_neighbors);
+  for (const auto& [d2, j] : by_distance) {
+    const Member& n = members_[j];
+    const double share = n.c.model == CrowdModel::kOrca ? 0.5 : 1.0;  // only ORCA agents reciprocate
+    lines_.push_back(OrcaAgentLine(m.v, n.p - m.p, m.v - n.v, m.c.radius_m + n.c.radius_m + o.safety_space_m,
+                                   o.time_horizon_s, h_, share));
+  }
+  for (const Other& a : others) {
+    if ((a.p - m.p).norm() > o.neighbor_dist_m) continue;
+    if (!a.is_human && m.c.robot_strength_m2ps2 <= 0) continue;  // invisible robot
+    const bool static_robot = !a.is_human && m.c.reaction.kind == Reaction::kImpassive;
+    const Vec2 va = static_robot ? Vec2::Zero() : a.v;
+    double gap = o.safety_space_m;
+    if (!a.is_human && m.reacting && m.c.reaction.kind == Reaction::kScared)
+      gap += m.c.reaction.repulsion_factor * m.c.sf.ped_range_m;  // keeps a wider berth
+    lines_.push_back(OrcaAgentLine(m.v, a.p - m.p, m.v - va, m.c.radius_m + a.radius_m + gap, o.time_horizon_s, h_, 1.0));
+  }
+  return SolveOrca(lines_, hard, m.c.sf.max_speed_factor * m.v0_mps, desired + perturbation);
+}
+
+void Crowd::CountCollisions() {
+  touching_next_.clear();
+  for (std::size_t i = 0; i < members_.size(); ++i) {
+    const Member& m = members_[i];
+    grid_.Query(m.p, 2.0 * m.c.radius_m + 0.5, &near_);
+    for (int j : near_)
+      if (j > static_cast<int>(i) && (members_[j].p - m.p).norm() < m.c.radius_m + members_[j].c.radius_m)
+        touching_next_.emplace_back(static_cast<int>(i), j);
+  }
+  std::sort(touching_next_.begin(), touching_next_.end());
+  for (const auto& pr : touching_next_)
+    if (!std::binary_search(touching_.begin(), touching_.end(), pr)) {
+      ++members_[pr.first].collisions;
+      ++members_[pr.second].collisions;
+    }
+  touching_.swap(touching_next_);
+}
+
+void Crowd::Step() {
+  Transitions();
+  positions_.resize(members_.size());
+  for (std::size_t i = 0; i < members_.size(); ++i) positions_[i] = members_[i].p;
+  grid_.Rebuild(positions_, range_m_);
+  CountCollisions();
+  // The others where they are now (constant velocity since they were seen).
+  std::vector<Other> others = seen_;
+  for (Other& o : others) o.p += o.v * std::max(0.0, t_k_ - seen_t_s_);
+  const Other* robot = nullptr;  // the nearest robot, per member
+  std::vector<Vec2> next(members_.size());
+  std::vector<bool> face(members_.size(), false);
+  for (std::size_t i = 0; i < members_.size(); ++i) {
+    const Member& m = members_[i];
+    robot = nullptr;
+    double best = std::numeric_limits<double>::infinity();
+    if (m.c.robot_strength_m2ps2 > 0)
+      for (const Other& o : others)
+        if (!o.is_human && (o.p - m.p).norm() < best) best = (o.p - m.p).norm(), robot = &o;
+    bool face_robot = false;
+    const Vec2 desired = Desired(static_cast<int>(i), robot, &face_robot);
+    face[i] = face_robot;
+    next[i] = m.c.model == CrowdModel::kOrca ? OrcaVelocity(static_cast<int>(i), desired, others)
+                                             : SocialForceVelocity(static_cast<int>(i), desired, others);
+    if (face_robot && robot) {
+      const Vec2 d = robot->p - m.p;
+      members_[i].yaw = std::atan2(d.y(), d.x());
+    }
+  }
+  for (std::size_t i = 0; i < members_.size(); ++i) {
+    Member& m = members_[i];
+    m.v = next[i];
+    if (!face[i] && m.v.norm() >= kMinTurnSpeedMps) m.yaw = std::atan2(m.v.y(), m.v.x());
+  }
+}
+
+const char* Crowd::state(int i) const {
+  const Member& m = members_[i];
+  if (m.reacting) return ReactionName(m.c.reaction.kind);
+  switch (m.phase) {
+    case Phase::kWaiting: return "waiting";
+    case Phase::kWalking: return "walking";
+    case Phase::kDone: return "done";
+  }
+  return "";
+}
+
+void Crowd::AppendMetrics(int i, std::vector<std::pair<std::string, double>>* out) const {
+  const Member& m = members_[i];
+  out->emplace_back("preferred_speed_mps", m.v0_mps);
+  out->emplace_back("legs", m.legs);
+  out->emplace_back("mean_walking_speed_mps", m.walking_s > 0 ? m.walked_m / m.walking_s : kNaN);
+  // Per leg: the time taken minus the straight line at the preferred speed.
+  out->emplace_back("mean_extra_time_s", m.legs > 0 ? m.extra_sum_s / m.legs : kNaN);
+  out->emplace_back("person_collisions", m.collisions);
+  out->emplace_back("reaction_s", m.reacted_s);
+}
+
+}  // namespace hrisim

@@ -1,0 +1,154 @@
+// The pedestrians of one trial stepped together (docs/crowds.md): one Crowd per trial, shared
+// by the behaviours of its members (joined through the trial's SharedObjects), so every step
+// computes all members' new velocities from the same state, through one spatial grid rebuilt
+// per step. Models: the social force model (Helbing & Molnár 1995) with group forces
+// (Moussaïd et al. 2010), or ORCA (van den Berg et al. 2011); over either, a HuNavSim reaction
+// to robots (Pérez-Higueras et al. 2023). Members are kinematic: the crowd integrates their
+// velocities, the trial places their mocap bodies at p_k + v_k (t − t_k), continuous in time.
+#pragma once
+
+#include <limits>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "agents/agent.h"
+#include "nav/obstacle_segments.h"
+#include "nav/orca.h"
+#include "nav/social_force.h"
+#include "nav/spatial_grid.h"
+
+namespace hrisim {
+
+enum class CrowdModel { kSocialForce, kOrca };
+
+// HuNavSim's reactions to a robot (Pérez-Higueras et al. 2023, §III-B).
+enum class Reaction { kRegular, kImpassive, kSurprised, kCurious, kScared, kThreatening };
+const char* ReactionName(Reaction r);
+
+struct ReactionParams {
+  Reaction kind = Reaction::kRegular;
+  // A reaction starts when a robot comes within this distance and lasts while it stays there,
+  // at most duration_s per trial (HuNavSim: a behaviour `duration`, run `once`).
+  double detection_range_m = 4.0;
+  double duration_s = 40.0;
+  // scared / curious walk at this factor of the preferred speed (HuNavSim's behaviour `vel`
+  // 0.6 m/s against its default desired speed ≈ 1 m/s).
+  double speed_factor = 0.6;
+  // scared: the robot's repulsion strength × this (HuNavSim: other_force_factor 20 against
+  // social_force_factor 5).
+  double repulsion_factor = 4.0;
+  double curious_distance_m = 1.5;    // curious approaches the robot to this distance
+  double threat_distance_m = 1.0;     // threatening aims this far ahead of the robot
+};
+
+struct OrcaParams {
+  // CrowdNav's pedestrians (Chen et al. 2019): neighbour distance 10 m, 10 neighbours, time
+  // horizons 5 s for agents and obstacles.
+  double neighbor_dist_m = 10.0;
+  int max_neighbors = 10;
+  double time_horizon_s = 5.0;
+  double time_horizon_obst_s = 5.0;
+  double safety_space_m = 0.0;
+  // The preferred velocity plus a random vector of at most this length, drawn per step from the
+  // member's stream: perfectly symmetric situations (a circle swap) are equilibria of ORCA,
+  // which RVO2's own examples break the same way (a perturbation of 1e-4).
+  double perturbation_mps = 1e-4;
+};
+
+struct CrowdMemberConfig {
+  CrowdModel model = CrowdModel::kSocialForce;
+  SocialForceParams sf;
+  GroupForceParams group_forces;
+  OrcaParams orca;
+  ReactionParams reaction;
+  // Preferred speed ~ N(mean, sd) per trial, truncated to [0.5, 2] m/s (Helbing & Molnár
+  // 1995 / Weidmann 1993: 1.34 ± 0.26 m/s).
+  double preferred_speed_mps = 1.34;
+  double speed_sd_mps = 0.26;
+  // Robots act on me with this V⁰ (social force; 0: I do not see robots, CrowdNav's
+  // invisible robot). ORCA: any value > 0 makes robots a non-reciprocating neighbour.
+  double robot_strength_m2ps2 = 2.1;
+  std::vector<Vec2> goals_m;
+  bool cycle = false;                 // walk the goals forever (enter and leave, the pool)
+  Vec2 goal_jitter_m = Vec2::Zero();  // each leg's target: goal + U[−j, j] per axis
+  double wait_min_s = 0.0, wait_max_s = 0.0;  // at each goal before the next leg
+  double start_delay_s = 0.0, start_jitter_s = 0.0;
+  double goal_tolerance_m = 0.3;      // HuNavSim's goal_radius
+  std::string group;                  // members with the same name walk as a group
+  double group_spacing_m = 0.7;       // lateral slots of the group's targets
+  double step_s = 0.02;               // crowd integration step (the crowd uses the smallest)
+  double interaction_range_m = 3.0;   // neighbours farther than this are ignored (social force)
+  // Set by the factory:
+  int agent_index = -1;
+  Pose2 start;
+  double radius_m = 0.25;
+  std::shared_ptr<const ObstacleSegments> walls;
+};
+
+class Crowd {
+ public:
+  int Join(const CrowdMemberConfig& config);
+  void Reset(int member, Rng& rng);
+  void Perceive(const Perception& p);
+  Pose2 PoseAt(int member, double t_s);
+
+  bool done(int member) const { return members_[member].phase == Phase::kDone; }
+  const char* state(int member) const;
+  void AppendMetrics(int member, std::vector<std::pair<std::string, double>>* out) const;
+  int size() const { return static_cast<int>(members_.size()); }
+
+ private:
+  enum class Phase { kWaiting, kWalking, kDone };
+  struct Member {
+    CrowdMemberConfig c;
+    Rng rng{0};
+    double v0_mps = 1.34;
+    int group = -1;       // index into groups_
+    int slot = 0;         // position within its group
+    Phase phase = Phase::kWaiting;
+    double wait_until_s = 0;
+    std::size_t goal = 0;  // index of the goal walked to (or waited for)
+    Vec2 target = Vec2::Zero();
+    Vec2 p = Vec2::Zero(), v = Vec2::Zero();
+    double yaw = 0;
+    bool reacting = false;
+    double reacted_s = 0;
+    // metrics
+    int legs = 0;
+    double leg_start_s = 0, leg_free_s = 0;
+    double extra_sum_s = 0;
+    double walked_m = 0, walking_s = 0;
+    int collisions = 0;
+  };
+  struct Other {  // an agent of the trial that is not a member: robots, other humans
+    int agent = -1;
+    Vec2 p = Vec2::Zero(), v = Vec2::Zero();
+    double yaw = 0, radius_m = 0;
+    bool is_human = false;
+  };
+  void Step();
+  void Transitions();
+  void Depart(int i);
+  Vec2 Desired(int i, const Other* robot, bool* face_robot);
+  Vec2 SocialForceVelocity(int i, Vec2 desired, const std::vector<Other>& others);
+  Vec2 OrcaVelocity(int i, Vec2 desired, const std::vector<Other>& others);
+  void CountCollisions();
+
+  std::vector<Member> members_;
+  std::vector<std::vector<int>> groups_;
+  std::vector<std::string> group_names_;
+  std::vector<Other> seen_;  // non-members at their last perception
+  double seen_t_s_ = -1;
+  std::vector<int> member_of_agent_;
+  double t_k_ = 0, h_ = 0.02, range_m_ = 3.0;
+  bool computed_ = false;
+  SpatialGrid grid_;
+  std::vector<Vec2> positions_;
+  std::vector<int> near_;
+  std::vector<Vec2> wall_points_;
+  std::vector<OrcaLine> lines_;
+  std::vector<std::pair<int, int>> touching_, touching_next_;
+};
+
+}  // namespace hrisim

@@ -1,0 +1,65 @@
+// The social force model's terms (Helbing & Molnár 1995, "Social force model for pedestrian
+// dynamics", Phys. Rev. E 51; docs/crowds.md#social-force), and the group terms of Moussaïd et
+// al. 2010 ("The walking behaviour of pedestrian social groups", PLoS ONE 5). Pure functions of
+// positions and velocities; the crowd (agents/crowd.h) sums them.
+#pragma once
+
+#include "common/types.h"
+
+namespace hrisim {
+
+struct SocialForceParams {
+  double relaxation_s = 0.5;        // τ_α (Helbing & Molnár 1995: 0.5 s)
+  double ped_strength_m2ps2 = 2.1;  // V⁰_αβ (2.1 m²/s²)
+  double ped_range_m = 0.3;         // σ (0.3 m)
+  double step_s = 0.4;              // Δt of the elliptical potential's step s_β = v_β Δt (a step's duration)
+  double wall_strength_m2ps2 = 10.0;  // U⁰_αB (10 m²/s²)
+  double wall_range_m = 0.2;        // R (0.2 m)
+  double fov_deg = 200.0;           // 2φ, the field of view (200°)
+  double out_of_view_weight = 0.5;  // c: weight of what is behind (0.5)
+  double max_speed_factor = 1.3;    // v_max = 1.3 v⁰ (Helbing & Molnár 1995)
+  // Helbing & Molnár's pedestrians are points; hrisim's are discs (docs/models.md#human-body).
+  // True: the pedestrian potential is evaluated at the gap between the two bodies (r shortened
+  // by the sum of the radii), as Helbing, Farkas & Vicsek (2000) write their repulsion,
+  // A e^{(r_αβ − d_αβ)/B}. False: centre to centre, as in the 1995 paper (docs/crowds.md).
+  bool from_body_surface = true;
+};
+
+// r shortened by `radii` along its direction (at least 1 cm left): the gap between two discs.
+Vec2 SurfaceGap(Vec2 r_m, double radii_m);
+
+// (v⁰ e − v) / τ: the acceleration towards the desired velocity.
+Vec2 DrivingForce(Vec2 velocity_mps, Vec2 desired_velocity_mps, double relaxation_s);
+
+// −∇_r V(b) with V(b) = V⁰ e^{−b/σ} and the elliptical b of Eq. (4):
+// 2b = √((‖r‖ + ‖r − v_β Δt‖)² − (‖v_β‖ Δt)²), r = r_α − r_β. For a standing β the circle b = ‖r‖.
+Vec2 PedestrianRepulsion(Vec2 r_ab_m, Vec2 v_b_mps, double step_s, double strength_m2ps2, double range_m);
+
+// −∇ U(‖r‖), U = U⁰ e^{−‖r‖/R}, r from the nearest wall point to α.
+Vec2 WallRepulsion(Vec2 r_aB_m, double strength_m2ps2, double range_m);
+
+// w(e, f) of Eq. (7): 1 when the source lies within the field of view around the desired
+// direction e (it is seen), c otherwise. `to_source` points from α to the source.
+double ViewWeight(Vec2 desired_dir, Vec2 to_source, double cos_half_fov, double out_of_view_weight);
+
+struct GroupForceParams {
+  // Moussaïd et al. 2010: β1 = 4 (gaze), β2 = 3 (coherence), β3 = 1 (repulsion); the gaze
+  // turns the head at most φ = 90° from the walking direction.
+  double gaze_strength = 4.0;
+  double coherence_strength = 3.0;
+  double repulsion_strength = 1.0;
+  double vision_half_angle_deg = 90.0;
+  // Members within this body gap of each other repel (the overlap term; Moussaïd et al. 2010
+  // use the bodies' sizes; the gap is a comfort margin, documented in docs/crowds.md).
+  double repulsion_gap_m = 0.1;
+};
+
+// f_vis = −β1 α v: slow down when the group's centre of mass needs a head turn α beyond the
+// vision half-angle to be seen (Moussaïd et al. 2010, Eq. 3).
+Vec2 GroupGaze(Vec2 velocity_mps, Vec2 walking_dir, Vec2 to_centre_m, const GroupForceParams& p);
+// f_att = q_A β2 U: towards the centre when farther than (N − 1)/2 m from it (Eq. 4).
+Vec2 GroupCoherence(Vec2 to_centre_m, int group_size, const GroupForceParams& p);
+// f_rep = q_R β3 W: away from a member closer than the two bodies plus the gap (Eq. 5).
+Vec2 GroupRepulsion(Vec2 from_member_m, double contact_m, const GroupForceParams& p);
+
+}  // namespace hrisim

@@ -1,0 +1,345 @@
+// Pedestrians that react (docs/crowds.md): the social force and ORCA crowds in real trials
+// (MuJoCo, the trial loop), their reactions to a robot, groups, the neighbour grid and the
+// sanity checks against the thesis' data.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <random>
+#include <sstream>
+
+#include <fmt/core.h>
+
+#include "batch/sweep.h"
+#include "fixture.h"
+#include "nav/orca.h"
+#include "nav/spatial_grid.h"
+#include "results/trials_csv.h"
+#include "sim/trial.h"
+
+namespace hrisim {
+namespace {
+
+double Extra(const AgentResult& a, const std::string& name) {
+  for (const auto& [k, v] : a.extra)
+    if (k == name) return v;
+  ADD_FAILURE() << "no metric " << name;
+  return std::nan("");
+}
+
+const AgentResult& ByName(const TrialResult& r, const std::string& name) {
+  for (const AgentResult& a : r.agents)
+    if (a.name == name) return a;
+  throw std::runtime_error("no agent " + name);
+}
+
+TrialResult RunCrowd(const std::string& yaml, uint64_t seed = 1, bool record = false) {
+  const Scenario s = test::ScenarioFromYaml(yaml);
+  TrialOptions o;
+  o.record_trajectory = record;
+  TrialResult r = RunTrial(s, seed, o);
+  EXPECT_NE(r.outcome, TrialOutcome::kError) << r.message;
+  return r;
+}
+
+// Two people in the empty lab, 10 m apart, walking towards each other's start.
+std::string HeadOn(const std::string& type, double lateral_m) {
+  return fmt::format(R"(world: $WORLDS/lab.xml
+timing: {{timeout_s: 30}}
+agents:
+  - {{name: a, kind: human, start: [1, {0}], behaviour: {{type: {1}, goal: [11, {0}], speed_sd_mps: 0}}}}
+  - {{name: b, kind: human, start: [11, {2}], behaviour: {{type: {1}, goal: [1, {2}], speed_sd_mps: 0}}}}
+)",
+                     -3.5 + 0.5 * lateral_m, type, -3.5 - 0.5 * lateral_m);
+}
+
+TEST(SocialForce, TwoPedestriansHeadOnPassWithoutCollision) {
+  // 10 cm apart laterally: exactly on one line the model's forces have no sideways component
+  // (an unstable equilibrium that its fluctuation term, left out here, would break).
+  const TrialResult r = RunCrowd(HeadOn("social_force", 0.1));
+  EXPECT_EQ(r.outcome, TrialOutcome::kSuccess);
+  const AgentResult& a = ByName(r, "a");
+  EXPECT_GT(a.min_distance_m[1], 0.5) << "bodies of radius 0.25 touch below 0.5 m";
+  EXPECT_EQ(Extra(a, "person_collisions"), 0);
+  EXPECT_EQ(Extra(ByName(r, "b"), "person_collisions"), 0);
+  EXPECT_LT(a.time_to_goal_s, 10.0 / 1.34 + 3.0);
+  std::printf("[ head-on social force: min distance %.3f m, times %.2f / %.2f s ]\n", a.min_distance_m[1],
+              a.time_to_goal_s, ByName(r, "b").time_to_goal_s);
+}
+
+TEST(Orca, TwoPedestriansHeadOnPassWithoutCollision) {
+  const TrialResult r = RunCrowd(HeadOn("orca", 0.1));
+  EXPECT_EQ(r.outcome, TrialOutcome::kSuccess);
+  EXPECT_GE(ByName(r, "a").min_distance_m[1], 0.5 - 1e-3);
+}
+
+TEST(Orca, CircleSwapArrivesWithoutCollision) {
+  // 12 people on a circle of radius 3.5 m walk to the antipodal points of their starts (van
+  // den Berg et al. 2011's benchmark). As in CrowdNav's circle crossing, the starts are a
+  // little off the exact circle (here ±0.1 rad, ±0.2 m, fixed): with them exactly symmetric
+  // and a 5 s horizon longer than the walk, every pair meets on its cut-off circle and the
+  // velocities shrink geometrically to a standstill (ORCA's symmetric equilibrium).
+  std::string yaml = "world: $WORLDS/lab.xml\ntiming: {timeout_s: 60}\nagents:\n";
+  const int n = 12;
+  const Vec2 c(5.75, -3.5);
+  for (int k = 0; k < n; ++k) {
+    const double a = 2 * kPi * k / n + 0.1 * std::sin(12.9898 * k);
+    const double radius = 3.5 + 0.2 * std::cos(7.3 * k);
+    const Vec2 p = c + radius * Heading(a), g = c - radius * Heading(a);
+    yaml += fmt::format("  - {{name: p{}, kind: human, start: [{}, {}], behaviour: {{type: orca, goal: [{}, {}]}}}}\n", k,
+                        p.x(), p.y(), g.x(), g.y());
+  }
+  const TrialResult r = RunCrowd(yaml);
+  EXPECT_EQ(r.outcome, TrialOutcome::kSuccess);
+  double closest = 1e9;
+  for (const AgentResult& a : r.agents) {
+    for (double d : a.min_distance_m)
+      if (!std::isnan(d)) closest = std::min(closest, d);
+    EXPECT_EQ(a.outcome, AgentOutcome::kReached) << a.name;
+    EXPECT_EQ(Extra(a, "person_collisions"), 0) << a.name;
+  }
+  EXPECT_GE(closest, 0.5 - 1e-3);
+  std::printf("[ ORCA circle of %d: closest approach %.3f m, last arrival %.1f s ]\n", n, closest, r.sim_time_s);
+}
+
+// A robot driving the corridor's length among six pedestrians (three each way).
+std::string CorridorWithRobot(bool with_robot, double strength) {
+  std::string yaml = "world: $WORLDS/crowd_corridor.xml\ntiming: {timeout_s: 25}\nagents:\n";
+  if (with_robot)
+    yaml += "  - {name: robot, kind: robot, start: robot_west, goal: robot_east, limits: {max_speed_mps: 0.6},\n"
+            "     controller: {type: go_to_goal}}\n";
+  for (int k = 0; k < 3; ++k) {
+    yaml += fmt::format("  - {{name: e{}, kind: human, start: [-1, {}], behaviour: {{type: social_force, goal: [21, {}], "
+                        "robot_strength_m2ps2: {}, start_jitter_s: 2}}}}\n",
+                        k, -1.0 + k, -1.0 + k, strength);
+    yaml += fmt::format("  - {{name: w{}, kind: human, start: [21, {}], behaviour: {{type: social_force, goal: [-1, {}], "
+                        "robot_strength_m2ps2: {}, start_jitter_s: 2}}}}\n",
+                        k, -0.8 + k, -0.8 + k, strength);
+  }
+  return yaml;
+}
+
+std::vector<std::vector<Pose2>> HumanPaths(const TrialResult& r, bool skip_first) {
+  std::vector<std::vector<Pose2>> out;
+  for (const TrajectorySample& s : r.trajectory)
+    out.emplace_back(s.poses.begin() + (skip_first ? 1 : 0), s.poses.end());
+  return out;
+}
+
+TEST(SocialForce, RobotWithStrengthZeroLeavesTrajectoriesIdentical) {
+  const TrialResult alone = RunCrowd(CorridorWithRobot(false, 0.0), 3, true);
+  const TrialResult invisible = RunCrowd(CorridorWithRobot(true, 0.0), 3, true);
+  const TrialResult visible = RunCrowd(CorridorWithRobot(true, 2.1), 3, true);
+  const auto a = HumanPaths(alone, false), b = HumanPaths(invisible, true), c = HumanPaths(visible, true);
+  const std::size_t n = std::min({a.size(), b.size(), c.size()});
+  ASSERT_GT(n, 100u);
+  double max_diff_invisible = 0, max_diff_visible = 0;
+  for (std::size_t k = 0; k < n; ++k)
+    for (std::size_t i = 0; i < a[k].size(); ++i) {
+      max_diff_invisible = std::max(max_diff_invisible, (a[k][i].position() - b[k][i].position()).norm());
+      max_diff_visible = std::max(max_diff_visible, (a[k][i].position() - c[k][i].position()).norm());
+    }
+  EXPECT_EQ(max_diff_invisible, 0.0);
+  EXPECT_GT(max_diff_visible, 0.05) << "a visible robot must change someone's path";
+}
+
+// One person walking +x along y = −3.5 and a robot driving −x towards them, `offset_m` to the side.
+TrialResult Encounter(const std::string& reaction, double offset_m, uint64_t seed = 1) {
+  return RunCrowd(fmt::format(R"(world: $WORLDS/lab.xml
+timing: {{timeout_s: 30}}
+agents:
+  - {{name: robot, kind: robot, start: [11, {0}, 180], goal: [0, {0}], limits: {{max_speed_mps: 0.5}}, controller: {{type: go_to_goal}}}}
+  - {{name: p, kind: human, start: [0.5, -3.5], behaviour: {{type: social_force, goal: [11.5, -3.5], speed_sd_mps: 0, reaction: {1}}}}}
+)",
+                         -3.5 + offset_m, reaction),
+             seed, true);
+}
+
+TEST(Reactions, EachShowsItsEffect) {
+  const TrialResult regular = Encounter("regular", 0.6);
+  const TrialResult scared = Encounter("scared", 0.6);
+  const TrialResult surprised = Encounter("surprised", 0.6);
+  const TrialResult impassive = Encounter("impassive", 0.6);
+  const TrialResult curious = Encounter("curious", 3.0);
+  const TrialResult regular_far = Encounter("regular", 3.0);
+  const TrialResult threatening = Encounter("threatening", 3.0);
+  auto dist = [](const TrialResult& r) { return ByName(r, "p").min_distance_m[0]; };
+  auto time = [](const TrialResult& r) { return ByName(r, "p").time_to_goal_s; };
+  std::printf("[ min distance to the robot: regular %.2f, scared %.2f, surprised %.2f, impassive %.2f; passing 3 m "
+              "away: regular %.2f, curious %.2f, threatening %.2f ]\n",
+              dist(regular), dist(scared), dist(surprised), dist(impassive), dist(regular_far), dist(curious),
+              dist(threatening));
+  std::printf("[ time to goal: regular %.2f, scared %.2f, surprised %.2f, impassive %.2f, curious %.2f ]\n", time(regular),
+              time(scared), time(surprised), time(impassive), time(curious));
+  EXPECT_GT(dist(scared), dist(regular) + 0.1);       // keeps away
+  EXPECT_GT(time(scared), time(regular) + 1.0);       // and slows down
+  EXPECT_GT(time(surprised), time(regular) + 2.0);    // stops and looks
+  EXPECT_GT(Extra(ByName(surprised, "p"), "reaction_s"), 1.0);
+  EXPECT_LT(dist(curious), dist(regular_far) - 0.8);  // comes closer
+  EXPECT_LT(dist(threatening), dist(regular_far) - 1.5);  // steps into its path
+  EXPECT_NE(dist(impassive), dist(regular));          // the robot as a static obstacle
+  EXPECT_EQ(Extra(ByName(regular, "p"), "reaction_s"), 0.0);
+}
+
+TEST(SocialForce, WalksAtItsPreferredSpeed) {
+  // Alone: the mean walking speed is the preferred speed (the driving term's fixed point).
+  const TrialResult r = RunCrowd(R"(world: $WORLDS/lab.xml
+agents:
+  - {name: p, kind: human, start: [0.5, -3.5], behaviour: {type: social_force, goal: [11.5, -3.5]}}
+)",
+                            7);
+  const AgentResult& p = ByName(r, "p");
+  EXPECT_NEAR(Extra(p, "mean_walking_speed_mps"), Extra(p, "preferred_speed_mps"), 0.08 * Extra(p, "preferred_speed_mps"));
+  // Over trials, preferred speeds average ≈ 1.3 m/s (1.34 ± 0.26, Helbing & Molnár 1995).
+  double sum = 0;
+  const int n = 40;
+  for (int s = 0; s < n; ++s) {
+    const Scenario sc = test::ScenarioFromYaml(R"(world: $WORLDS/lab.xml
+timing: {timeout_s: 0.01}
+agents:
+  - {name: p, kind: human, start: [0.5, -3.5], behaviour: {type: social_force, goal: [11.5, -3.5]}}
+)");
+    sum += Extra(ByName(RunTrial(sc, s + 1), "p"), "preferred_speed_mps");
+  }
+  EXPECT_NEAR(sum / n, 1.3, 0.1);
+}
+
+TEST(SocialForce, PassesBehindACrossingPersonAtTheThesisDistance) {
+  // §3.3.2: a person crossing an interferer's path at 90° who passes behind them keeps an
+  // average minimum distance of almost 0.5 m (as low as 0.4 m), centre to centre. The
+  // interferer ignores the subject (a script, as instructed in the experiment) and arrives first.
+  double sum = 0;
+  const int n = 10;
+  for (int s = 0; s < n; ++s) {
+    const TrialResult r = RunCrowd(R"(world: $WORLDS/lab.xml
+timing: {timeout_s: 20}
+agents:
+  - {name: interferer, kind: human, start: [6, 0.5], behaviour: {type: script, start_jitter_s: 0.6, steps: [{move_to: [6, -8], speed_mps: 1.3}]}}
+  - {name: subject, kind: human, start: [1.5, -3.5], behaviour: {type: social_force, goal: [10.5, -3.5], speed_sd_mps: 0.1}}
+)",
+                              s + 1);
+    sum += ByName(r, "subject").min_distance_m[0];
+  }
+  const double mean = sum / n;
+  std::printf("[ passing behind at 90°: mean minimum distance %.2f m (thesis ≈ 0.5 m) ]\n", mean);
+  EXPECT_GT(mean, 0.4);
+  EXPECT_LT(mean, 1.0);
+}
+
+TEST(SocialForce, GroupWalksTogether) {
+  const TrialResult r = RunCrowd(R"(world: $WORLDS/lab.xml
+timing: {timeout_s: 30}
+agents:
+  - {name: a, kind: human, start: [0.5, -3.0], behaviour: {type: social_force, goal: [11.5, -3.5], group: friends}}
+  - {name: b, kind: human, start: [0.5, -4.0], behaviour: {type: social_force, goal: [11.5, -3.5], group: friends}}
+  - {name: alone, kind: human, start: [0.5, -6.0], behaviour: {type: social_force, goal: [11.5, -6.0]}}
+  - {name: alone2, kind: human, start: [0.5, -7.0], behaviour: {type: social_force, goal: [11.5, -7.0]}}
+)",
+                            5, true);
+  EXPECT_EQ(r.outcome, TrialOutcome::kSuccess);
+  double max_apart = 0, max_apart_alone = 0;
+  for (const TrajectorySample& s : r.trajectory)
+    if (s.t_s > 1.0 && s.speeds_mps[0] > 0.5) {
+      max_apart = std::max(max_apart, (s.poses[0].position() - s.poses[1].position()).norm());
+      max_apart_alone = std::max(max_apart_alone, std::abs(s.poses[2].x_m - s.poses[3].x_m));
+    }
+  // The pair differ in preferred speed as the two alone do, but walk side by side.
+  EXPECT_LT(max_apart, 1.6);
+  const double gap = std::abs(ByName(r, "a").time_to_goal_s - ByName(r, "b").time_to_goal_s);
+  EXPECT_LT(gap, 1.0);
+  std::printf("[ group: largest distance %.2f m, arrivals %.2f s apart; two alone up to %.2f m apart along x ]\n",
+              max_apart, gap, max_apart_alone);
+}
+
+std::string ReadAll(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+TEST(Crowd, CorridorTrialsAreIdenticalForAnyNumberOfJobs) {
+  // The crowd corridor's three configurations, 20 s each, two trials: 1 worker against 2.
+  const std::string dir = test::TempDir();
+  for (int jobs : {1, 2}) {
+    const std::string cmd = fmt::format("{} run {}/scenarios/crowd-corridor.yaml --trials 2 --jobs {} --set timing.timeout_s=20 "
+                                        "-q --out {}/j{} > {}/log{}.txt 2>&1",
+                                        HRISIM_BINARY, test::SourceDir(), jobs, dir, jobs, dir, jobs);
+    ASSERT_EQ(std::system(cmd.c_str()), 0) << ReadAll(fmt::format("{}/log{}.txt", dir, jobs));
+  }
+  const std::string a = ReadAll(dir + "/j1/trials.csv");
+  EXPECT_GT(a.size(), 1000u);
+  EXPECT_EQ(a, ReadAll(dir + "/j2/trials.csv"));
+}
+
+TEST(Crowd, ManyPeopleGetAggregateColumnsInsteadOfPairs) {
+  const Sweep sweep = LoadSweep(test::SourceDir() + "/scenarios/crowd-corridor.yaml", {{"timing.timeout_s=35"}});
+  const Scenario& s = FindConfiguration(sweep, "none").scenario;
+  std::vector<std::string> names;
+  for (const MetricValue& m : FlattenMetrics(s, TrialResult{})) names.push_back(m.name);
+  auto has = [&](const std::string& n) { return std::find(names.begin(), names.end(), n) != names.end(); };
+  for (const char* n : {"robot.min_distance_to_humans_m", "robot.share_intimate", "robot.share_personal", "robot.share_social",
+                        "robot.person_on_robot_personal_violations", "crowd.people", "crowd.mean_speed_mps", "crowd.mean_extra_time_s",
+                        "crowd.collisions", "crowd.legs"})
+    EXPECT_TRUE(has(n)) << n;
+  EXPECT_FALSE(has("robot.min_distance_e00_m"));
+  EXPECT_FALSE(has("e00.outcome"));
+  EXPECT_LT(names.size(), 80u);
+  // A run: the aggregates are filled in and agree with the per-person results.
+  const TrialResult r = RunTrial(s, 1);
+  double closest = 1e9;
+  for (std::size_t j = 1; j < r.agents.size(); ++j) closest = std::min(closest, r.agents[0].min_distance_m[j]);
+  for (const MetricValue& m : FlattenMetrics(s, r)) {
+    if (m.name == "robot.min_distance_to_humans_m") EXPECT_EQ(m.value, closest);
+    if (m.name == "crowd.people") EXPECT_EQ(m.value, 30);
+    if (m.name == "crowd.mean_speed_mps") EXPECT_GT(m.value, 0.5);
+    if (m.name == "crowd.legs") EXPECT_GT(m.value, 5);
+  }
+}
+
+TEST(Crowd, BadParametersNameTheirPlace) {
+  auto error = [](const std::string& behaviour) {
+    return test::ConfigErrorOf([&] {
+      test::ScenarioFromYaml("world: $WORLDS/lab.xml\nagents:\n  - {name: p, kind: human, start: [1, -3], behaviour: " + behaviour + "}\n");
+    });
+  };
+  EXPECT_NE(error("{type: social_force, goal: [5, -3], reaction: angry}").find("unknown reaction 'angry'"), std::string::npos);
+  EXPECT_NE(error("{type: social_force, goal: [5, -3], reaction: angry}").find("scenario.yaml:3:"), std::string::npos);
+  EXPECT_NE(error("{type: orca, goal: [5, -3], group: g}").find("groups need the social_force model"), std::string::npos);
+  EXPECT_NE(error("{type: social_force}").find("needs a 'goal' or 'goals'"), std::string::npos);
+  EXPECT_NE(error("{type: social_force, goal: [5, -3], wait_s: [3, 1]}").find("max below min"), std::string::npos);
+  EXPECT_NE(error("{type: orca, goal: [5, -3], relaxation_s: 0.5}").find("unknown key 'relaxation_s'"), std::string::npos);
+}
+
+TEST(SpatialGrid, FindsExactlyThePointsWithinTheRadius) {
+  std::mt19937 gen(3);
+  std::uniform_real_distribution<double> u(-10, 10);
+  std::vector<Vec2> pts(500);
+  for (Vec2& p : pts) p = {u(gen), u(gen)};
+  SpatialGrid g;
+  g.Rebuild(pts, 2.0);
+  std::vector<int> near;
+  for (int q = 0; q < 50; ++q) {
+    const Vec2 c(u(gen), u(gen));
+    g.Query(c, 2.0, &near);
+    std::sort(near.begin(), near.end());
+    std::vector<int> brute;
+    for (std::size_t i = 0; i < pts.size(); ++i)
+      if ((pts[i] - c).norm() <= 2.0) brute.push_back(static_cast<int>(i));
+    EXPECT_EQ(near, brute);
+  }
+}
+
+TEST(Orca, SolverKeepsThePreferredVelocityWhenFreeAndAvoidsOtherwise) {
+  // Nobody near: the preferred velocity.
+  EXPECT_TRUE(SolveOrca({}, 0, 1.5, Vec2(1.3, 0)).isApprox(Vec2(1.3, 0)));
+  // Someone 2 m ahead coming at 1.3 m/s: the new velocity leaves the collision course.
+  const Vec2 v(1.3, 0);
+  const OrcaLine l = OrcaAgentLine(v, Vec2(2, 0), v - Vec2(-1.3, 0), 0.5, 5.0, 0.02, 0.5);
+  const Vec2 out = SolveOrca({l}, 0, 1.7, v);
+  EXPECT_GT(std::abs(out.y()), 0.05);
+}
+
+}  // namespace
+}  // namespace hrisim
