@@ -1,5 +1,6 @@
 cmake_minimum_required(VERSION 3.20)
-project(hrisim VERSION 0.1.0 LANGUAGES C CXX)
+project(hrisim VERSION 0.2.0 LANGUAGES C CXX)
+include(GNUInstallDirs)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -18,6 +19,12 @@ if(HRISIM_SANITIZE)
 endif()
 if(HRISIM_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+# CI builds with warnings as errors (scripts/build.sh sets it when CI is set).
+option(HRISIM_WERROR "treat compiler warnings as errors" OFF)
+set(HRISIM_WARNINGS -Wall -Wextra)
+if(HRISIM_WERROR)
+  list(APPEND HRISIM_WARNINGS -Werror)
 endif()
 
 # All dependencies come from Debian 12 (scripts/install-deps.sh installs them).
@@ -47,18 +54,35 @@ set(HRISIM_DEPS_sim hrisim_agents)
 set(HRISIM_DEPS_results hrisim_sim)
 set(HRISIM_DEPS_batch hrisim_results hrisim_render)
 set(HRISIM_DEPS_analysis hrisim_batch)
+# The version and git revision (src/common/build_info.h), rewritten on every build when they
+# change, so `hrisim --version` and the manifests name the commit the binary was built from.
+set(HRISIM_BUILD_INFO ${CMAKE_BINARY_DIR}/generated/build_info.cpp)
+set(HRISIM_BUILD_INFO_COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DVERSION=${PROJECT_VERSION}
+    -DOUT=${HRISIM_BUILD_INFO} -P ${CMAKE_SOURCE_DIR}/scripts/cmake/build-info.cmake)
+execute_process(COMMAND ${HRISIM_BUILD_INFO_COMMAND})
+add_custom_target(hrisim_build_info COMMAND ${HRISIM_BUILD_INFO_COMMAND} BYPRODUCTS ${HRISIM_BUILD_INFO} VERBATIM)
+# A build-tree binary finds models/, scenarios/ and scripts/ through this file (common/data_dir.h);
+# an installed one through <prefix>/share/hrisim. No source path is compiled in.
+file(WRITE ${CMAKE_BINARY_DIR}/hrisim-source-dir "${CMAKE_SOURCE_DIR}\n")
+
 set(HRISIM_ALL_SOURCES)
 foreach(layer ${HRISIM_LAYERS})
   file(GLOB layer_sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/${layer}/*.cpp)
   file(GLOB layer_headers CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/${layer}/*.h)
   list(APPEND HRISIM_ALL_SOURCES ${layer_sources} ${layer_headers})
+  if(layer STREQUAL "common")
+    list(APPEND layer_sources ${HRISIM_BUILD_INFO})
+  endif()
   add_library(hrisim_${layer} STATIC ${layer_sources})
-  target_include_directories(hrisim_${layer} PUBLIC ${CMAKE_SOURCE_DIR}/src ${LODEPNG_INCLUDE_DIR})
+  add_library(hrisim::hrisim_${layer} ALIAS hrisim_${layer})
+  set_target_properties(hrisim_${layer} PROPERTIES EXPORT_NAME ${layer} POSITION_INDEPENDENT_CODE ON)
+  target_include_directories(hrisim_${layer} PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/src>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/hrisim> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+    ${LODEPNG_INCLUDE_DIR})
   target_link_libraries(hrisim_${layer} PUBLIC ${HRISIM_DEPS_${layer}})
-  target_compile_options(hrisim_${layer} PRIVATE -Wall -Wextra)
-  target_compile_definitions(hrisim_${layer} PUBLIC
-    HRISIM_VERSION="${PROJECT_VERSION}"
-    HRISIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  target_compile_options(hrisim_${layer} PRIVATE ${HRISIM_WARNINGS})
+  install(FILES ${layer_headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/hrisim/${layer})
 endforeach()
 # The results browser's page (src/view/, docs/results-browser.md) embedded into hrisim_analysis
 # as NUL-terminated byte arrays, so `hrisim view` needs no files beside the binary. Written at
@@ -81,10 +105,9 @@ target_sources(hrisim_analysis PRIVATE ${HRISIM_VIEW_ASSETS_CPP})
 # Planners from outside (docs/external-planners.md): the external controller's JSON, and the
 # plugin controller's dlopen of libraries built against include/hrisim_planner.h.
 target_include_directories(hrisim_agents PRIVATE ${CMAKE_SOURCE_DIR}/include)
-target_link_libraries(hrisim_agents PRIVATE nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
-# Everything a program linking hrisim needs (the CLI, the tests, a user's own main).
-add_library(hrisim_core INTERFACE)
-target_link_libraries(hrisim_core INTERFACE hrisim_analysis hrisim_render)
+# nlohmann-json is header-only and used inside only: not a dependency of the installed package.
+target_link_libraries(hrisim_agents PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json> ${CMAKE_DL_LIBS})
+add_dependencies(hrisim_common hrisim_build_info)
 
 file(GLOB CLI_FILES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/cli/*.cpp ${CMAKE_SOURCE_DIR}/src/cli/*.h)
 add_custom_command(
@@ -98,11 +121,28 @@ foreach(layer ${HRISIM_LAYERS})
   add_dependencies(hrisim_${layer} check_layers)
 endforeach()
 
+# The command line as a library too (cli/app.h: RunCli), so a program that registers its own
+# components has the full `hrisim` command (examples/extension/). CLI11 is header-only and used
+# inside only, so consumers of the installed package do not need it.
 file(GLOB CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/cli/*.cpp)
-add_executable(hrisim ${CLI_SOURCES})
+list(REMOVE_ITEM CLI_SOURCES ${CMAKE_SOURCE_DIR}/src/cli/main.cpp)
+add_library(hrisim_cli STATIC ${CLI_SOURCES})
+add_library(hrisim::hrisim_cli ALIAS hrisim_cli)
+set_target_properties(hrisim_cli PROPERTIES EXPORT_NAME cli POSITION_INDEPENDENT_CODE ON)
+target_link_libraries(hrisim_cli PUBLIC hrisim_analysis hrisim_render PRIVATE $<BUILD_INTERFACE:CLI11::CLI11>)
+target_compile_options(hrisim_cli PRIVATE ${HRISIM_WARNINGS})
+install(FILES ${CMAKE_SOURCE_DIR}/src/cli/app.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/hrisim/cli)
+
+# Everything a program linking hrisim needs (the CLI, the tests, a user's own main); installed
+# as hrisim::hrisim.
+add_library(hrisim_core INTERFACE)
+add_library(hrisim::hrisim ALIAS hrisim_core)
+set_target_properties(hrisim_core PROPERTIES EXPORT_NAME hrisim)
+target_link_libraries(hrisim_core INTERFACE hrisim_cli hrisim_analysis hrisim_render)
+
+add_executable(hrisim ${CMAKE_SOURCE_DIR}/src/cli/main.cpp)
 target_link_libraries(hrisim PRIVATE hrisim_core)
-target_link_libraries(hrisim PRIVATE CLI11::CLI11)
-target_compile_options(hrisim PRIVATE -Wall -Wextra)
+target_compile_options(hrisim PRIVATE ${HRISIM_WARNINGS})
 
 # The example planner plugin (examples/planners/, docs/external-planners.md): plain C against
 # include/hrisim_planner.h alone; the tests and scenarios/compare-your-planner.yaml load it.
@@ -118,7 +158,7 @@ find_package(GTest REQUIRED)
 file(GLOB TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/*.cpp ${CMAKE_SOURCE_DIR}/tests/plugins/*.cpp)
 add_executable(hrisim_tests ${TEST_SOURCES})
 target_link_libraries(hrisim_tests PRIVATE hrisim_core GTest::gtest GTest::gtest_main)
-target_compile_definitions(hrisim_tests PRIVATE HRISIM_BINARY="$<TARGET_FILE:hrisim>")
+target_compile_definitions(hrisim_tests PRIVATE HRISIM_BINARY="$<TARGET_FILE:hrisim>" HRISIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 set_source_files_properties(${CMAKE_SOURCE_DIR}/tests/test_external_planner.cpp ${CMAKE_SOURCE_DIR}/tests/bench/bench_external_planner.cpp
   PROPERTIES COMPILE_DEFINITIONS HRISIM_EXAMPLE_PLUGIN="$<TARGET_FILE:straight_to_goal_planner>")
 add_dependencies(hrisim_tests hrisim straight_to_goal_planner)
@@ -144,6 +184,7 @@ if(HRISIM_FUZZ)
   add_executable(fuzz_parsers ${CMAKE_SOURCE_DIR}/tests/fuzz/fuzz_parsers.cpp)
   target_include_directories(fuzz_parsers PRIVATE ${CMAKE_SOURCE_DIR}/tests)
   target_link_libraries(fuzz_parsers PRIVATE hrisim_core)
+  target_compile_definitions(fuzz_parsers PRIVATE HRISIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   target_link_options(fuzz_parsers PRIVATE -fsanitize=fuzzer)
 endif()
 
@@ -152,3 +193,12 @@ file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/bench/*.cpp)
 add_executable(hrisim_bench ${BENCH_SOURCES})
 target_link_libraries(hrisim_bench PRIVATE hrisim_core benchmark::benchmark)
 add_dependencies(hrisim_bench straight_to_goal_planner)
+target_compile_definitions(hrisim_bench PRIVATE HRISIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+include(scripts/cmake/install.cmake)
+
+# The install tree and the extension built against it (examples/extension/), and the .deb.
+add_test(NAME install_and_extension COMMAND bash ${CMAKE_SOURCE_DIR}/tests/test_install.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+set_tests_properties(install_and_extension PROPERTIES TIMEOUT 600)
+add_test(NAME debian_package COMMAND bash ${CMAKE_SOURCE_DIR}/tests/test_package.sh ${CMAKE_BINARY_DIR})
+set_tests_properties(debian_package PROPERTIES TIMEOUT 300)

@@ -11,6 +11,7 @@
 #include <fmt/core.h>
 #include <mujoco/mujoco.h>
 
+#include "common/build_info.h"
 #include "common/config.h"
 #include "common/io.h"
 #include "common/json.h"
@@ -264,9 +265,9 @@ std::string FormatReproductionJson(const ReproduceOptions& o, const Reproduction
   s += fmt::format("  \"jobs\": {},\n", o.jobs);
   s += fmt::format("  \"experiments_file\": {},\n",
                    JsonString(fs::absolute(ExperimentsFile(o.scenarios_dir)).lexically_normal().string()));
-  s += fmt::format("  \"hrisim_version\": {},\n", JsonString(HRISIM_VERSION));
+  s += fmt::format("  \"hrisim_version\": {},\n", JsonString(HrisimVersion()));
   s += fmt::format("  \"mujoco_version\": {},\n", JsonString(mj_versionString()));
-  s += fmt::format("  \"git_revision\": {},\n", JsonString(GitRevision()));
+  s += fmt::format("  \"git_revision\": {},\n", JsonString(HrisimGitRevision()));
   s += fmt::format("  \"host\": {},\n", JsonString(HostName()));
   s += fmt::format("  \"end_utc\": {},\n", JsonString(UtcNow()));
   s += fmt::format("  \"wall_s\": {:.1f},\n", report.wall_s);

@@ -15,6 +15,12 @@
 #include "results/csv_table.h"
 #include "sim/scenario.h"
 
+// GCC 12's -Wrestrict false positive in std::string's operator+ (see results/trials_csv.cpp);
+// CI builds with -Werror.
+#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ == 12
+#pragma GCC diagnostic ignored "-Wrestrict"
+#endif
+
 namespace fs = std::filesystem;
 
 namespace hrisim {

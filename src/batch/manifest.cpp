@@ -9,6 +9,7 @@
 #include <fmt/core.h>
 #include <mujoco/mujoco.h>
 
+#include "common/build_info.h"
 #include "common/config.h"
 
 namespace hrisim {
@@ -17,18 +18,6 @@ namespace {
 std::string Str(const YAML::Node& n) { return n.IsScalar() ? n.Scalar() : ""; }
 
 }  // namespace
-
-std::string GitRevision() {
-  const std::string cmd = fmt::format("git -C '{}' rev-parse HEAD 2>/dev/null", HRISIM_SOURCE_DIR);
-  FILE* pipe = popen(cmd.c_str(), "r");
-  if (!pipe) return "unknown";
-  char buf[128] = "";
-  const bool got = std::fgets(buf, sizeof buf, pipe) != nullptr;
-  const int status = pclose(pipe);
-  std::string rev = got ? buf : "";
-  while (!rev.empty() && (rev.back() == '\n' || rev.back() == '\r')) rev.pop_back();
-  return status == 0 && rev.size() == 40 ? rev : "unknown";
-}
 
 std::string UtcNow() {
   const std::time_t now = std::time(nullptr);
@@ -53,8 +42,8 @@ Manifest MakeManifest(const Sweep& sweep) {
   m.parameter_names = sweep.parameter_names;
   for (const SweepConfiguration& c : sweep.configurations)
     m.configurations.push_back({c.variant, c.point, c.parameters, c.resolved_yaml});
-  m.hrisim_version = HRISIM_VERSION;
-  m.git_revision = GitRevision();
+  m.hrisim_version = HrisimVersion();
+  m.git_revision = HrisimGitRevision();
   m.mujoco_version = mj_versionString();
   m.host = HostName();
   return m;

@@ -41,8 +41,6 @@ std::string FormatManifest(const Manifest& manifest);
 // Throws ConfigError naming the file when it is missing or malformed.
 Manifest ReadManifest(const std::string& path);
 
-// `git rev-parse HEAD` of the source tree hrisim was built from; "unknown" when that fails.
-std::string GitRevision();
 // Now, UTC, ISO 8601 to the second ("2024-05-01T12:00:00Z").
 std::string UtcNow();
 std::string HostName();

@@ -18,6 +18,7 @@
 
 #include "cli/commands.h"
 #include "common/config.h"
+#include "common/data_dir.h"
 #include "analysis/reproduce.h"
 
 namespace fs = std::filesystem;
@@ -47,10 +48,11 @@ std::atomic<bool> g_interrupted{false};
 void OnInterrupt(int) { g_interrupted.store(true); }
 
 // A folder relative to the working directory (the repository root, as in the README), else
-// the one in the source tree hrisim was built from.
+// the one in hrisim's data (common/data_dir.h: the install prefix's share/hrisim, or the
+// source tree of a build-tree binary).
 std::string DefaultDir(const std::string& relative) {
   if (fs::is_directory(relative)) return relative;
-  return (fs::path(HRISIM_SOURCE_DIR) / relative).string();
+  return (fs::path(DataDir()) / relative).string();
 }
 
 // Runs argv without a shell; its exit status, or -1 if it could not be started.

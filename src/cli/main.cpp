@@ -1,41 +1,4 @@
-// hrisim command-line front end. Exit status: 0 success, 1 a trial failed to run, 2 bad input.
-#include <cstdio>
-#include <string>
-#include <utility>
-#include <vector>
+// The stock hrisim command: the command line of cli/app.h with the built-in components.
+#include "cli/app.h"
 
-#include "cli/commands.h"
-#include "common/config.h"
-#include "world/mujoco_errors.h"
-
-int main(int argc, char** argv) {
-  using namespace hrisim;
-  InstallMujocoHandlers();
-  CLI::App app{"hrisim: batch experiments for human-aware robot planning on MuJoCo"};
-  app.require_subcommand(1);
-  app.set_version_flag("--version", std::string("hrisim ") + HRISIM_VERSION + " (MuJoCo " + mj_versionString() + ")");
-
-  std::vector<std::pair<CLI::App*, CommandAction>> commands;
-  for (auto add : {AddRunCommand, AddRenderCommand, AddValidateCommand, AddMergeCommand, AddCostmapCommand, AddReproduceCommand, AddCheckCommand, AddListCommand, AddViewCommand}) {
-    const std::size_t before = app.get_subcommands({}).size();
-    CommandAction action = add(app);
-    commands.emplace_back(app.get_subcommands({})[before], std::move(action));
-  }
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
-    return code == 0 ? 0 : kExitBadInput;
-  }
-  try {
-    for (auto& [sub, action] : commands)
-      if (sub->parsed()) return action();
-  } catch (const ConfigError& e) {
-    std::fprintf(stderr, "error: %s\n", e.what());
-    return kExitBadInput;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "error: %s\n", e.what());
-    return 1;
-  }
-  return 0;
-}
+int main(int argc, char** argv) { return hrisim::RunCli(argc, argv); }

@@ -11,6 +11,13 @@
 
 #include <fmt/core.h>
 
+// GCC 12 warns -Wrestrict inside std::string's operator+ (the inlined char_traits::copy of
+// `"," + field`), a known false positive of that compiler (GCC bug 105651); CI builds with
+// -Werror, so it is silenced here, the one file where it fires.
+#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ == 12
+#pragma GCC diagnostic ignored "-Wrestrict"
+#endif
+
 namespace hrisim {
 namespace {
 

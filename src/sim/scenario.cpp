@@ -9,6 +9,7 @@
 #include <fmt/core.h>
 
 #include "agents/registry.h"
+#include "common/data_dir.h"
 #include "nav/grid.h"
 
 namespace hrisim {
@@ -258,6 +259,17 @@ Scenario ParseScenario(const ConfigNode& root, const std::string& base_dir, Worl
   // Non-throwing filesystem calls on every path from input: a name too long for the system is
   // bad input (exit 2), not an exception from std::filesystem.
   std::error_code ec;
+  // `world: models/worlds/lab.xml` in a scenario outside the tree names hrisim's own worlds
+  // (docs/scenario-format.md#world): a relative path found nowhere beside the file is looked
+  // up in hrisim's data, the install prefix's share/hrisim (common/data_dir.h).
+  if (!fs::exists(wc.world_file, ec) && !ec && fs::path(world_node.AsString()).is_relative()) {
+    try {
+      const std::string in_data = (fs::path(DataDir()) / world_node.AsString()).lexically_normal().string();
+      if (fs::exists(in_data, ec) && !ec) wc.world_file = in_data;
+    } catch (const ConfigError&) {
+      // no data folder either: the error below names the path beside the scenario
+    }
+  }
   if (!fs::exists(wc.world_file, ec))
     world_node.Fail(fmt::format("world file '{}' {}", wc.world_file, ec ? ec.message() : "does not exist"));
   // models/worlds/x.xml → models/ holds the agents/ and items/ templates.

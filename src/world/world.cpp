@@ -170,8 +170,6 @@ ModelPtr LoadMjcfString(const std::string& xml, const std::string& name) {
   return ModelPtr(m);
 }
 
-std::string DefaultModelsDir() { return std::string(HRISIM_SOURCE_DIR) + "/models"; }
-
 std::shared_ptr<const World> WorldCache::Find(const std::string& key) const {
   auto it = worlds_.find(key);
   return it == worlds_.end() ? nullptr : it->second;

@@ -131,8 +131,6 @@ void CommandBaseVelocity(const AgentHandle& agent, mjData* d, double v_mps, doub
 // Kinematic: places the mocap body.
 void SetMocapPose(const AgentHandle& agent, mjData* d, const Pose2& pose);
 
-std::string DefaultModelsDir();
-
 struct ModelDeleter {
   void operator()(mjModel* m) const { mj_deleteModel(m); }
 };

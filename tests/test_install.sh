@@ -1,0 +1,49 @@
+#!/usr/bin/env bash
+# Installs the build tree into a staging prefix, runs the installed hrisim from another
+# directory, then builds examples/extension against the staged install (find_package(hrisim))
+# and runs a sweep with the extension's own cost model and controller.
+# Usage: test_install.sh SOURCE_DIR BUILD_DIR
+set -euo pipefail
+src=$1
+build=$2
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+stage=$work/prefix
+
+cmake --install "$build" --prefix "$stage" >/dev/null
+for f in bin/hrisim lib/cmake/hrisim/hrisimConfig.cmake lib/cmake/hrisim/hrisimTargets.cmake \
+         lib/libhrisim_common.a lib/libhrisim_cli.a include/hrisim/cli/app.h include/hrisim/nav/cost_model.h \
+         share/hrisim/models/worlds/crossing_room.xml share/hrisim/scenarios/experiments.yaml \
+         share/hrisim/scripts/plots/report.py share/hrisim/baselines/ci.yaml; do
+  [ -e "$stage/$f" ] || { echo "test_install: $f missing from the install tree" >&2; exit 1; }
+done
+if grep -rq "$src" "$stage/lib/cmake/hrisim"; then
+  echo "test_install: the installed CMake package names the source tree $src" >&2
+  exit 1
+fi
+
+# The installed binary finds its data beside its prefix, from any directory, and names its
+# revision.
+cd "$work"
+"$stage/bin/hrisim" --version | grep -Eq "^hrisim [0-9.]+ \(git ([0-9a-f]{40}(-dirty)?|unknown), MuJoCo"
+"$stage/bin/hrisim" run "$stage/share/hrisim/scenarios/go-to-goal/crossing.yaml" --trials 1 --out "$work/run" -q
+grep -q "success" "$work/run/trials.csv"
+
+# The extension: a separate CMake project against the staged install only.
+cmake -S "$src/examples/extension" -B "$work/ext-build" -DCMAKE_PREFIX_PATH="$stage" >/dev/null
+cmake --build "$work/ext-build" -j2 >/dev/null
+ext=$work/ext-build/my-hrisim
+"$ext" list cost_models | grep -q keep_right
+"$ext" list robot_controllers | grep -q cautious
+"$ext" run "$src/examples/extension/scenario.yaml" --trials 2 --out "$work/ext" -q
+rows=$(tail -n +2 "$work/ext/trials.csv" | wc -l)
+[ "$rows" -eq 6 ] || { echo "test_install: expected 6 trials (3 variants x 2), got $rows" >&2; exit 1; }
+for v in context keep_right cautious; do
+  grep -q ",$v," "$work/ext/trials.csv" || { echo "test_install: no trial of variant $v" >&2; exit 1; }
+done
+if grep -q ",error," "$work/ext/trials.csv"; then
+  echo "test_install: a trial of the extension errored:" >&2
+  cat "$work/ext/trials.csv" >&2
+  exit 1
+fi
+echo "test_install: install tree, installed hrisim and the extension's sweep ok"

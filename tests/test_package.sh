@@ -1,0 +1,27 @@
+#!/usr/bin/env bash
+# The Debian package: built with CPack, its metadata and dependencies, and the hrisim it holds
+# run from a directory unpacked with dpkg -x (the whole reproduction from the package runs in
+# .ci/run, scripts/package-check.sh).
+# Usage: test_package.sh BUILD_DIR
+set -euo pipefail
+build=$1
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+cpack --config "$build/CPackConfig.cmake" -B "$work/out" >/dev/null
+deb=$(ls "$work"/out/hrisim_*_amd64.deb)
+dpkg-deb -f "$deb" Package | grep -qx hrisim
+depends=$(dpkg-deb -f "$deb" Depends)
+for p in libmujoco2.2.2 libyaml-cpp0.7 libfmt9 libosmesa6 python3-matplotlib; do
+  grep -q "$p" <<<"$depends" || { echo "test_package: Depends lacks $p: $depends" >&2; exit 1; }
+done
+if grep -q -- "-dev" <<<"$depends"; then
+  echo "test_package: Depends names a -dev package: $depends" >&2
+  exit 1
+fi
+dpkg-deb -x "$deb" "$work/root"
+cd "$work"
+"$work/root/usr/bin/hrisim" --version
+"$work/root/usr/bin/hrisim" list cost_models | grep -q context
+"$work/root/usr/bin/hrisim" run "$work/root/usr/share/hrisim/scenarios/go-to-goal/crossing.yaml" --trials 1 --out "$work/run" -q
+grep -q success "$work/run/trials.csv"
+echo "test_package: $(basename "$deb") ($(du -k "$deb" | cut -f1) kB) ok; Depends: $depends"
