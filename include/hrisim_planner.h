@@ -52,8 +52,8 @@ typedef struct hrisim_map {
 /* At each trial's start. */
 typedef struct hrisim_trial {
   const char* scenario;
-  const char* robot;   /* the robot's name in the scenario */
-  uint64_t seed;       /* the trial's seed: seed your own randomness from it */
+  const char* robot; /* the robot's name in the scenario */
+  uint64_t seed;     /* the trial's seed: seed your own randomness from it */
   hrisim_pose start;
   const hrisim_pose* goals; /* visited in order */
   int32_t num_goals;

@@ -74,14 +74,15 @@ scenarios:
     - {median: A.a.time_to_goal_s + b.time_to_goal_s, where: {timing.timeout_s: 90}, within: [40, 40]}
     - {rate: A.outcome = deadlock, within: [0.33, 0.34]}
     - {order: C.a.time_to_goal_s + b.time_to_goal_s < A.a.time_to_goal_s + b.time_to_goal_s}
-)", dir, &b);
+)",
+                          dir, &b);
   ASSERT_EQ(r.size(), 14u);
   for (const CheckResult& c : r) EXPECT_TRUE(c.pass) << c.check->Text() << ": " << c.measured;
-  EXPECT_EQ(r[0].measured, "42 (n 3)");          // the deadlock has no time to goal
+  EXPECT_EQ(r[0].measured, "42 (n 3)");  // the deadlock has no time to goal
   EXPECT_EQ(r[3].measured, "0.25 (1/4)");
   EXPECT_EQ(r[4].measured, "0.1429 (1/7)");
   EXPECT_EQ(r[7].measured, "26 < 42 (n 3, 3)");
-  EXPECT_EQ(r[10].measured, "35 (n 2)");        // sums only where both robots have a value
+  EXPECT_EQ(r[10].measured, "35 (n 2)");  // sums only where both robots have a value
   EXPECT_EQ(r[0].check->Text(), "median static.robot.time_to_goal_s");
   EXPECT_EQ(r[10].check->Text(), "median A.a.time_to_goal_s + b.time_to_goal_s");
   const std::string table = FormatCheckReport(r);
@@ -102,7 +103,8 @@ TEST(Check, FailuresAreNamedWithWhereTheyWereStated) {
     - {median: static.robot.time_to_goal_s, where: {outcome: timeout}, at_most: 1}
   e3-kitchen:
     - {median: R.R.task_done_s, at_most: 1}
-)", dir, &b);
+)",
+                          dir, &b);
   ASSERT_EQ(r.size(), 8u);
   for (const CheckResult& c : r) EXPECT_FALSE(c.pass) << c.check->Text();
   EXPECT_EQ(r[0].measured, "26 (n 3)");
@@ -110,7 +112,8 @@ TEST(Check, FailuresAreNamedWithWhereTheyWereStated) {
   EXPECT_EQ(r[3].measured, "no trials of variant 'planner' (have: static, context)");
   EXPECT_NE(r[4].measured.find("no column 'robot.no_such_metric_s'"), std::string::npos) << r[4].measured;
   EXPECT_NE(r[5].measured.find("column 'robot.task_class' is not numeric (trial static/0/0: 'B-G-A-G')"),
-            std::string::npos) << r[5].measured;
+            std::string::npos)
+      << r[5].measured;
   EXPECT_EQ(r[6].measured, "no trials match `where`");
   EXPECT_NE(r[7].measured.find("no results:"), std::string::npos);
   EXPECT_NE(r[7].measured.find("e3-kitchen/trials.csv not found"), std::string::npos);
@@ -150,8 +153,9 @@ TEST(Check, BadBaselinesAreLocatedConfigErrors) {
               R"(^b\.yaml:3:7: a check is one statistic, rate or order; found both 'median' and 'mean')");
   ExpectError("scenarios:\n  e1:\n    - {median: time_to_goal_s, at_most: 1}\n",
               R"(^b\.yaml:3:16: 'time_to_goal_s': expected VARIANT\.COLUMN)");
-  ExpectError("scenarios:\n  e1:\n    - {rate: static.outcome = dedlock, at_most: 1}\n",
-              R"(^b\.yaml:3:14: 'static\.outcome = dedlock': 'dedlock' is not a trial outcome; known: success, timeout, deadlock, no_path, error)");
+  ExpectError(
+      "scenarios:\n  e1:\n    - {rate: static.outcome = dedlock, at_most: 1}\n",
+      R"(^b\.yaml:3:14: 'static\.outcome = dedlock': 'dedlock' is not a trial outcome; known: success, timeout, deadlock, no_path, error)");
   ExpectError("scenarios:\n  e1:\n    - {rate: static.outcome deadlock, at_most: 1}\n",
               R"(^b\.yaml:3:14: 'static\.outcome deadlock': expected a comparison)");
   ExpectError("scenarios:\n  e1:\n    - {rate: static.outcome < deadlock, at_most: 1}\n",
@@ -159,10 +163,10 @@ TEST(Check, BadBaselinesAreLocatedConfigErrors) {
   ExpectError("scenarios:\n  e1:\n    - {rate: static.outcome = deadlock, at_most: 5}\n",
               R"(^b\.yaml:3:7: a rate's bounds are fractions in \[0, 1\])");
   ExpectError("scenarios:\n  e1:\n    - {order: a.t = b.t}\n", R"(^b\.yaml:3:15: 'a\.t = b\.t': an order is one of)");
-  ExpectError("scenarios:\n  e1:\n    - {order: a.t < b.t, at_most: 3}\n",
-              R"(^b\.yaml:3:7: an `order` has no bounds)");
+  ExpectError("scenarios:\n  e1:\n    - {order: a.t < b.t, at_most: 3}\n", R"(^b\.yaml:3:7: an `order` has no bounds)");
   ExpectError("scenarios:\n  e1:\n    - {order: a.t < b.t, by: mode}\n", R"(^b\.yaml:3:30: `by` is one of median)");
-  ExpectError("scenarios:\n  e1:\n    - {median: s.t, at_most: lots}\n", R"(^b\.yaml:3:30: expected a number, found 'lots')");
+  ExpectError("scenarios:\n  e1:\n    - {median: s.t, at_most: lots}\n",
+              R"(^b\.yaml:3:30: expected a number, found 'lots')");
   ExpectError("scenarios:\n  e1:\n    - {median: s.t +, at_most: 1}\n", R"(^b\.yaml:3:16: 's\.t \+': empty term)");
   ExpectError("scenarios:\n  e1:\n    - {median: s.t, where: [outcome], at_most: 1}\n",
               R"(^b\.yaml:3:28: `where` is a map of column: value)");
@@ -182,17 +186,19 @@ TEST(Check, CommandExitsOneOnFailureAndTwoOnABadBaseline) {
   const std::string dir = ResultsDir();
   const std::string bdir = test::TempDir();
   const std::string good = test::WriteFile(
-      bdir, "good.yaml", "scenarios:\n  e1-crossing:\n    - {order: context.robot.time_to_goal_s < static.robot.time_to_goal_s}\n");
+      bdir, "good.yaml",
+      "scenarios:\n  e1-crossing:\n    - {order: context.robot.time_to_goal_s < static.robot.time_to_goal_s}\n");
   const std::string bad = test::WriteFile(
       bdir, "bad.yaml", "scenarios:\n  e1-crossing:\n    - {median: context.robot.time_to_goal_s, at_most: 20}\n");
-  const std::string broken = test::WriteFile(bdir, "broken.yaml", "scenarios:\n  e1-crossing:\n    - {median: x, at_most: 1}\n");
+  const std::string broken =
+      test::WriteFile(bdir, "broken.yaml", "scenarios:\n  e1-crossing:\n    - {median: x, at_most: 1}\n");
   std::string out;
   EXPECT_EQ(RunCli("check " + dir + " --baseline " + good, &out), 0) << out;
   EXPECT_NE(out.find("1 checks: 1 passed, 0 failed"), std::string::npos) << out;
   EXPECT_EQ(RunCli("check " + dir + " --baseline " + bad, &out), 1) << out;
-  EXPECT_NE(out.find("FAILED e1-crossing: median context.robot.time_to_goal_s: 26 (n 3), expected <= 20 (" + bad +
-                     ":3:7)"),
-            std::string::npos)
+  EXPECT_NE(
+      out.find("FAILED e1-crossing: median context.robot.time_to_goal_s: 26 (n 3), expected <= 20 (" + bad + ":3:7)"),
+      std::string::npos)
       << out;
   EXPECT_EQ(RunCli("check " + dir + " --baseline " + broken, &out), 2) << out;
   EXPECT_NE(out.find("error: " + broken + ":3:16: 'x': expected VARIANT.COLUMN"), std::string::npos) << out;

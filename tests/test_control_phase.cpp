@@ -38,11 +38,13 @@ TEST(ControlPhase, SameSeedSameTrialAndThePhasesMatter) {
 
 TEST(ControlPhase, NotABooleanIsRefusedWithItsPlace) {
   const std::string dir = test::TempDir();
-  const std::string file = test::WriteFile(dir, "phase.yaml",
-                                           "world: " + test::SourceDir() + "/models/worlds/crossing_room.xml\n"
-                                           "timing: {control_phase_jitter: often}\n"
-                                           "agents:\n"
-                                           "  - {name: robot, kind: robot, start: robot_start, goal: robot_goal}\n");
+  const std::string file =
+      test::WriteFile(dir, "phase.yaml",
+                      "world: " + test::SourceDir() +
+                          "/models/worlds/crossing_room.xml\n"
+                          "timing: {control_phase_jitter: often}\n"
+                          "agents:\n"
+                          "  - {name: robot, kind: robot, start: robot_start, goal: robot_goal}\n");
   try {
     LoadSweep(file);
     FAIL() << "accepted control_phase_jitter: often";

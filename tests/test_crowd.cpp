@@ -87,8 +87,8 @@ TEST(Orca, CircleSwapArrivesWithoutCollision) {
     const double a = 2 * kPi * k / n + 0.1 * std::sin(12.9898 * k);
     const double radius = 3.5 + 0.2 * std::cos(7.3 * k);
     const Vec2 p = c + radius * Heading(a), g = c - radius * Heading(a);
-    yaml += fmt::format("  - {{name: p{}, kind: human, start: [{}, {}], behaviour: {{type: orca, goal: [{}, {}]}}}}\n", k,
-                        p.x(), p.y(), g.x(), g.y());
+    yaml += fmt::format("  - {{name: p{}, kind: human, start: [{}, {}], behaviour: {{type: orca, goal: [{}, {}]}}}}\n",
+                        k, p.x(), p.y(), g.x(), g.y());
   }
   const TrialResult r = RunCrowd(yaml);
   EXPECT_EQ(r.outcome, TrialOutcome::kSuccess);
@@ -107,15 +107,18 @@ TEST(Orca, CircleSwapArrivesWithoutCollision) {
 std::string CorridorWithRobot(bool with_robot, double strength) {
   std::string yaml = "world: $WORLDS/crowd_corridor.xml\ntiming: {timeout_s: 25}\nagents:\n";
   if (with_robot)
-    yaml += "  - {name: robot, kind: robot, start: robot_west, goal: robot_east, limits: {max_speed_mps: 0.6},\n"
-            "     controller: {type: go_to_goal}}\n";
+    yaml +=
+        "  - {name: robot, kind: robot, start: robot_west, goal: robot_east, limits: {max_speed_mps: 0.6},\n"
+        "     controller: {type: go_to_goal}}\n";
   for (int k = 0; k < 3; ++k) {
-    yaml += fmt::format("  - {{name: e{}, kind: human, start: [-1, {}], behaviour: {{type: social_force, goal: [21, {}], "
-                        "robot_strength_m2ps2: {}, start_jitter_s: 2}}}}\n",
-                        k, -1.0 + k, -1.0 + k, strength);
-    yaml += fmt::format("  - {{name: w{}, kind: human, start: [21, {}], behaviour: {{type: social_force, goal: [-1, {}], "
-                        "robot_strength_m2ps2: {}, start_jitter_s: 2}}}}\n",
-                        k, -0.8 + k, -0.8 + k, strength);
+    yaml += fmt::format(
+        "  - {{name: e{}, kind: human, start: [-1, {}], behaviour: {{type: social_force, goal: [21, {}], "
+        "robot_strength_m2ps2: {}, start_jitter_s: 2}}}}\n",
+        k, -1.0 + k, -1.0 + k, strength);
+    yaml += fmt::format(
+        "  - {{name: w{}, kind: human, start: [21, {}], behaviour: {{type: social_force, goal: [-1, {}], "
+        "robot_strength_m2ps2: {}, start_jitter_s: 2}}}}\n",
+        k, -0.8 + k, -0.8 + k, strength);
   }
   return yaml;
 }
@@ -152,8 +155,8 @@ agents:
   - {{name: robot, kind: robot, start: [11, {0}, 180], goal: [0, {0}], limits: {{max_speed_mps: 0.5}}, controller: {{type: go_to_goal}}}}
   - {{name: p, kind: human, start: [0.5, -3.5], behaviour: {{type: social_force, goal: [11.5, -3.5], speed_sd_mps: 0, reaction: {1}}}}}
 )",
-                         -3.5 + offset_m, reaction),
-             seed, true);
+                              -3.5 + offset_m, reaction),
+                  seed, true);
 }
 
 TEST(Reactions, EachShowsItsEffect) {
@@ -166,19 +169,20 @@ TEST(Reactions, EachShowsItsEffect) {
   const TrialResult threatening = Encounter("threatening", 3.0);
   auto dist = [](const TrialResult& r) { return ByName(r, "p").min_distance_m[0]; };
   auto time = [](const TrialResult& r) { return ByName(r, "p").time_to_goal_s; };
-  std::printf("[ min distance to the robot: regular %.2f, scared %.2f, surprised %.2f, impassive %.2f; passing 3 m "
-              "away: regular %.2f, curious %.2f, threatening %.2f ]\n",
-              dist(regular), dist(scared), dist(surprised), dist(impassive), dist(regular_far), dist(curious),
-              dist(threatening));
-  std::printf("[ time to goal: regular %.2f, scared %.2f, surprised %.2f, impassive %.2f, curious %.2f ]\n", time(regular),
-              time(scared), time(surprised), time(impassive), time(curious));
-  EXPECT_GT(dist(scared), dist(regular) + 0.1);       // keeps away
-  EXPECT_GT(time(scared), time(regular) + 1.0);       // and slows down
-  EXPECT_GT(time(surprised), time(regular) + 2.0);    // stops and looks
+  std::printf(
+      "[ min distance to the robot: regular %.2f, scared %.2f, surprised %.2f, impassive %.2f; passing 3 m "
+      "away: regular %.2f, curious %.2f, threatening %.2f ]\n",
+      dist(regular), dist(scared), dist(surprised), dist(impassive), dist(regular_far), dist(curious),
+      dist(threatening));
+  std::printf("[ time to goal: regular %.2f, scared %.2f, surprised %.2f, impassive %.2f, curious %.2f ]\n",
+              time(regular), time(scared), time(surprised), time(impassive), time(curious));
+  EXPECT_GT(dist(scared), dist(regular) + 0.1);     // keeps away
+  EXPECT_GT(time(scared), time(regular) + 1.0);     // and slows down
+  EXPECT_GT(time(surprised), time(regular) + 2.0);  // stops and looks
   EXPECT_GT(Extra(ByName(surprised, "p"), "reaction_s"), 1.0);
-  EXPECT_LT(dist(curious), dist(regular_far) - 0.8);  // comes closer
+  EXPECT_LT(dist(curious), dist(regular_far) - 0.8);      // comes closer
   EXPECT_LT(dist(threatening), dist(regular_far) - 1.5);  // steps into its path
-  EXPECT_NE(dist(impassive), dist(regular));          // the robot as a static obstacle
+  EXPECT_NE(dist(impassive), dist(regular));              // the robot as a static obstacle
   EXPECT_EQ(Extra(ByName(regular, "p"), "reaction_s"), 0.0);
 }
 
@@ -188,9 +192,10 @@ TEST(SocialForce, WalksAtItsPreferredSpeed) {
 agents:
   - {name: p, kind: human, start: [0.5, -3.5], behaviour: {type: social_force, goal: [11.5, -3.5]}}
 )",
-                            7);
+                                 7);
   const AgentResult& p = ByName(r, "p");
-  EXPECT_NEAR(Extra(p, "mean_walking_speed_mps"), Extra(p, "preferred_speed_mps"), 0.08 * Extra(p, "preferred_speed_mps"));
+  EXPECT_NEAR(Extra(p, "mean_walking_speed_mps"), Extra(p, "preferred_speed_mps"),
+              0.08 * Extra(p, "preferred_speed_mps"));
   // Over trials, preferred speeds average ≈ 1.3 m/s (1.34 ± 0.26, Helbing & Molnár 1995).
   double sum = 0;
   const int n = 40;
@@ -218,7 +223,7 @@ agents:
   - {name: interferer, kind: human, start: [6, 0.5], behaviour: {type: script, start_jitter_s: 0.6, steps: [{move_to: [6, -8], speed_mps: 1.3}]}}
   - {name: subject, kind: human, start: [1.5, -3.5], behaviour: {type: social_force, goal: [10.5, -3.5], speed_sd_mps: 0.1}}
 )",
-                              s + 1);
+                                   s + 1);
     sum += ByName(r, "subject").min_distance_m[0];
   }
   const double mean = sum / n;
@@ -236,7 +241,7 @@ agents:
   - {name: alone, kind: human, start: [0.5, -6.0], behaviour: {type: social_force, goal: [11.5, -6.0]}}
   - {name: alone2, kind: human, start: [0.5, -7.0], behaviour: {type: social_force, goal: [11.5, -7.0]}}
 )",
-                            5, true);
+                                 5, true);
   EXPECT_EQ(r.outcome, TrialOutcome::kSuccess);
   double max_apart = 0, max_apart_alone = 0;
   for (const TrajectorySample& s : r.trajectory)
@@ -263,9 +268,10 @@ TEST(Crowd, CorridorTrialsAreIdenticalForAnyNumberOfJobs) {
   // The crowd corridor's three configurations, 20 s each, two trials: 1 worker against 2.
   const std::string dir = test::TempDir();
   for (int jobs : {1, 2}) {
-    const std::string cmd = fmt::format("{} run {}/scenarios/crowd-corridor.yaml --trials 2 --jobs {} --set timing.timeout_s=20 "
-                                        "-q --out {}/j{} > {}/log{}.txt 2>&1",
-                                        HRISIM_BINARY, test::SourceDir(), jobs, dir, jobs, dir, jobs);
+    const std::string cmd = fmt::format(
+        "{} run {}/scenarios/crowd-corridor.yaml --trials 2 --jobs {} --set timing.timeout_s=20 "
+        "-q --out {}/j{} > {}/log{}.txt 2>&1",
+        HRISIM_BINARY, test::SourceDir(), jobs, dir, jobs, dir, jobs);
     ASSERT_EQ(std::system(cmd.c_str()), 0) << ReadAll(fmt::format("{}/log{}.txt", dir, jobs));
   }
   const std::string a = ReadAll(dir + "/j1/trials.csv");
@@ -279,9 +285,9 @@ TEST(Crowd, ManyPeopleGetAggregateColumnsInsteadOfPairs) {
   std::vector<std::string> names;
   for (const MetricValue& m : FlattenMetrics(s, TrialResult{})) names.push_back(m.name);
   auto has = [&](const std::string& n) { return std::find(names.begin(), names.end(), n) != names.end(); };
-  for (const char* n : {"robot.min_distance_to_humans_m", "robot.share_intimate", "robot.share_personal", "robot.share_social",
-                        "robot.person_on_robot_personal_violations", "crowd.people", "crowd.mean_speed_mps", "crowd.mean_extra_time_s",
-                        "crowd.collisions", "crowd.legs"})
+  for (const char* n : {"robot.min_distance_to_humans_m", "robot.share_intimate", "robot.share_personal",
+                        "robot.share_social", "robot.person_on_robot_personal_violations", "crowd.people",
+                        "crowd.mean_speed_mps", "crowd.mean_extra_time_s", "crowd.collisions", "crowd.legs"})
     EXPECT_TRUE(has(n)) << n;
   EXPECT_FALSE(has("robot.min_distance_e00_m"));
   EXPECT_FALSE(has("e00.outcome"));
@@ -301,15 +307,19 @@ TEST(Crowd, ManyPeopleGetAggregateColumnsInsteadOfPairs) {
 TEST(Crowd, BadParametersNameTheirPlace) {
   auto error = [](const std::string& behaviour) {
     return test::ConfigErrorOf([&] {
-      test::ScenarioFromYaml("world: $WORLDS/lab.xml\nagents:\n  - {name: p, kind: human, start: [1, -3], behaviour: " + behaviour + "}\n");
+      test::ScenarioFromYaml("world: $WORLDS/lab.xml\nagents:\n  - {name: p, kind: human, start: [1, -3], behaviour: " +
+                             behaviour + "}\n");
     });
   };
-  EXPECT_NE(error("{type: social_force, goal: [5, -3], reaction: angry}").find("unknown reaction 'angry'"), std::string::npos);
+  EXPECT_NE(error("{type: social_force, goal: [5, -3], reaction: angry}").find("unknown reaction 'angry'"),
+            std::string::npos);
   EXPECT_NE(error("{type: social_force, goal: [5, -3], reaction: angry}").find("scenario.yaml:3:"), std::string::npos);
-  EXPECT_NE(error("{type: orca, goal: [5, -3], group: g}").find("groups need the social_force model"), std::string::npos);
+  EXPECT_NE(error("{type: orca, goal: [5, -3], group: g}").find("groups need the social_force model"),
+            std::string::npos);
   EXPECT_NE(error("{type: social_force}").find("needs a 'goal' or 'goals'"), std::string::npos);
   EXPECT_NE(error("{type: social_force, goal: [5, -3], wait_s: [3, 1]}").find("max below min"), std::string::npos);
-  EXPECT_NE(error("{type: orca, goal: [5, -3], relaxation_s: 0.5}").find("unknown key 'relaxation_s'"), std::string::npos);
+  EXPECT_NE(error("{type: orca, goal: [5, -3], relaxation_s: 0.5}").find("unknown key 'relaxation_s'"),
+            std::string::npos);
 }
 
 TEST(SpatialGrid, FindsExactlyThePointsWithinTheRadius) {

@@ -42,7 +42,8 @@ agents:
     start: robot_start
     goal: robot_goal
     limits: {max_speed_mps: 0.5, max_accel_mps2: 0.5}
-    controller: )" + controller + R"(
+    controller: )" +
+         controller + R"(
   - name: interferer
     kind: human
     start: human_start
@@ -101,8 +102,8 @@ TEST(ExternalPlanner, ThePythonExampleDrivesAnE1TrialToTheGoal) {
 // The C example is the Python example's twin (same rule, same defaults), and both see the same
 // numbers (JSON doubles round-trip exactly): the trials are identical to the bit.
 TEST(PluginPlanner, TheCExampleBuiltByCMakeDrivesTheSameTrialAsThePythonExample) {
-  const Scenario c = test::ScenarioFromYaml(
-      CrossingYaml(std::string("{type: plugin, library: ") + HRISIM_EXAMPLE_PLUGIN + "}"));
+  const Scenario c =
+      test::ScenarioFromYaml(CrossingYaml(std::string("{type: plugin, library: ") + HRISIM_EXAMPLE_PLUGIN + "}"));
   const Scenario py = test::ScenarioFromYaml(CrossingYaml(ExternalController(Example())));
   const TrialResult rc = RunTrial(c, 7), rp = RunTrial(py, 7);
   EXPECT_EQ(rc.outcome, TrialOutcome::kSuccess) << rc.message;
@@ -115,7 +116,8 @@ TEST(PluginPlanner, TheCExampleBuiltByCMakeDrivesTheSameTrialAsThePythonExample)
 // With slowing down switched off (ahead_rad < 0: nobody is ahead) the Python example is the
 // built-in go_to_goal, over the protocol: the same trial to the bit.
 TEST(ExternalPlanner, ThePythonExampleWithoutSlowingDownIsGoToGoal) {
-  const Scenario py = test::ScenarioFromYaml(CrossingYaml(ExternalController(Example(), "", ", config: {ahead_rad: -1}")));
+  const Scenario py =
+      test::ScenarioFromYaml(CrossingYaml(ExternalController(Example(), "", ", config: {ahead_rad: -1}")));
   const Scenario built_in = test::ScenarioFromYaml(CrossingYaml("{type: go_to_goal}"));
   const TrialResult rp = RunTrial(py, 7), rb = RunTrial(built_in, 7);
   EXPECT_EQ(rp.outcome, TrialOutcome::kSuccess) << rp.message;
@@ -145,8 +147,7 @@ class ExternalFailure : public ::testing::TestWithParam<FailureCase> {};
 
 TEST_P(ExternalFailure, EndsTheTrialAsErrorNamingTheTrialTheStepAndTheCause) {
   const FailureCase& f = GetParam();
-  const Scenario s =
-      test::ScenarioFromYaml(CrossingYaml(ExternalController(Misbehaving(), f.mode, f.args)));
+  const Scenario s = test::ScenarioFromYaml(CrossingYaml(ExternalController(Misbehaving(), f.mode, f.args)));
   const TrialResult r = RunTrial(s, 7);
   EXPECT_EQ(r.outcome, TrialOutcome::kError);
   EXPECT_NE(r.message.find("trial external-crossing seed 7, step "), std::string::npos) << r.message;
@@ -166,12 +167,18 @@ INSTANTIATE_TEST_SUITE_P(
         FailureCase{"nan", "", "NaN and Infinity are not JSON numbers", "control step 2"},
         FailureCase{"inf", "", "holds a number that is not a finite double", "control step 2"},
         FailureCase{"wrong_type", "", "'v_mps' must be a number, got \"fast\"", "control step 2"},
-        FailureCase{"version", "", "the planner speaks protocol version 2, hrisim speaks version 1", "at the trial's start"},
-        FailureCase{"slow", ", step_timeout_s: 0.2", "no answer to step 2 within step_timeout_s = 0.2 s", "control step 2"},
-        FailureCase{"silent", ", start_timeout_s: 0.3", "no answer to the hello within start_timeout_s = 0.3 s", "at the trial's start"},
-        FailureCase{"crash", "", "exited with status 3; its stderr ends: planner exploded: division by zero in the policy", "control step 2"},
+        FailureCase{"version", "", "the planner speaks protocol version 2, hrisim speaks version 1",
+                    "at the trial's start"},
+        FailureCase{"slow", ", step_timeout_s: 0.2", "no answer to step 2 within step_timeout_s = 0.2 s",
+                    "control step 2"},
+        FailureCase{"silent", ", start_timeout_s: 0.3", "no answer to the hello within start_timeout_s = 0.3 s",
+                    "at the trial's start"},
+        FailureCase{"crash", "",
+                    "exited with status 3; its stderr ends: planner exploded: division by zero in the policy",
+                    "control step 2"},
         FailureCase{"exit_at_reset", "", "its stderr ends: cannot load my policy weights", "at the trial's start"},
-        FailureCase{"error", "", "the planner reported an error in answer to step 2: my policy has no answer here", "control step 2"}),
+        FailureCase{"error", "", "the planner reported an error in answer to step 2: my policy has no answer here",
+                    "control step 2"}),
     [](const ::testing::TestParamInfo<FailureCase>& info) { return info.param.mode; });
 
 TEST(ExternalPlanner, AProcessThatNeverStartsIsTheTrialsError) {
@@ -204,7 +211,8 @@ TEST(ExternalPlanner, BadParametersAreRefusedAtLoadWithTheirPlace) {
   EXPECT_NE(load("{type: external}").find("command"), std::string::npos);
   EXPECT_NE(load("{type: external, command: []}").find("non-empty list"), std::string::npos);
   EXPECT_NE(load("{type: external, command: [python3], step_timeout_s: 0}").find("positive"), std::string::npos);
-  EXPECT_NE(load("{type: external, command: [python3], config: [1, 2]}").find("config must be a map"), std::string::npos);
+  EXPECT_NE(load("{type: external, command: [python3], config: [1, 2]}").find("config must be a map"),
+            std::string::npos);
   EXPECT_NE(load("{type: external, command: [python3], speed: 1}").find("speed"), std::string::npos);
   EXPECT_NE(load("{type: plugin, library: /nonexistent/libx.so}").find("not found"), std::string::npos);
   EXPECT_NE(load("{type: plugin}").find("library"), std::string::npos);
@@ -250,8 +258,10 @@ TEST(ExternalPlanner, FailingTrialsAreErrorsAndTheSweepGoesOn) {
   const std::string yaml = SweepYaml(R"(trials: 2
 variants:
   good: {}
-  crash: {agents.robot.controller.command: [python3, )" + Misbehaving() + R"(, crash]}
-  malformed: {agents.robot.controller.command: [python3, )" + Misbehaving() + R"(, malformed]}
+  crash: {agents.robot.controller.command: [python3, )" +
+                                     Misbehaving() + R"(, crash]}
+  malformed: {agents.robot.controller.command: [python3, )" +
+                                     Misbehaving() + R"(, malformed]}
 )");
   const std::string csv = RunToDir(yaml, 2);
   const CsvTable table = ParseCsv(csv, "trials.csv");
@@ -320,7 +330,8 @@ TEST(ExternalPlanner, EveryMessageOfATrialIsValidAgainstTheSchema) {
     return test::ScenarioFromYaml(yaml);
   };
   const TrialResult r = RunTrial(
-      short_trial(CrossingYaml("{type: external, command: [" + relay + Example() + "], config: {slow_gap_m: 1.2}}")), 7);
+      short_trial(CrossingYaml("{type: external, command: [" + relay + Example() + "], config: {slow_gap_m: 1.2}}")),
+      7);
   ASSERT_EQ(r.outcome, TrialOutcome::kTimeout) << r.message;
   const TrialResult path =
       RunTrial(short_trial(CrossingYaml("{type: external, command: [" + relay + Misbehaving() + ", path, 0]}")), 7);

@@ -53,9 +53,9 @@ std::vector<Seed> Seeds() {
     out.push_back({Target::kSweepFile, text});
   }
   out.push_back({Target::kSweepFile, Slurp(test::SourceDir() + "/tests/data/sweep-crossing.yaml")});
-  for (const char* set : {"agents.robot.limits.max_speed_mps=0.3", "timing={timeout_s: 2, deadlock_window_s: 1}",
-                          "agents.0.goal=[1, 2]", "seed=42", "trials=3", "variants={a: {seed: 1}, b: {}}",
-                          "sweep={timing.timeout_s: [1, 2]}"})
+  for (const char* set :
+       {"agents.robot.limits.max_speed_mps=0.3", "timing={timeout_s: 2, deadlock_window_s: 1}", "agents.0.goal=[1, 2]",
+        "seed=42", "trials=3", "variants={a: {seed: 1}, b: {}}", "sweep={timing.timeout_s: [1, 2]}"})
     out.push_back({Target::kOverride, set});
   for (const auto& e : fs::directory_iterator(test::SourceDir() + "/baselines"))
     if (e.path().extension() == ".yaml") out.push_back({Target::kBaseline, Slurp(e.path())});
@@ -69,9 +69,37 @@ std::vector<Seed> Seeds() {
 
 // Byte flips, insertions of YAML/CSV syntax, deletions, duplicated and swapped lines.
 std::string Mutate(const std::string& in, std::mt19937_64& rng) {
-  static const std::vector<std::string> kTokens = {
-      "&a ", "*a", "[", "]", "{", "}", ":", ": ", ",", "\"", "'", "\n", "  ", "- ", "#", "!!", "? ", "|", ">",
-      ".nan", "-1", "1e308", "99999999999999999999", "~", "null", "\t", "\r", std::string(1, '\0'), "<<: *a", "%YAML 1.2\n", "---\n"};
+  static const std::vector<std::string> kTokens = {"&a ",
+                                                   "*a",
+                                                   "[",
+                                                   "]",
+                                                   "{",
+                                                   "}",
+                                                   ":",
+                                                   ": ",
+                                                   ",",
+                                                   "\"",
+                                                   "'",
+                                                   "\n",
+                                                   "  ",
+                                                   "- ",
+                                                   "#",
+                                                   "!!",
+                                                   "? ",
+                                                   "|",
+                                                   ">",
+                                                   ".nan",
+                                                   "-1",
+                                                   "1e308",
+                                                   "99999999999999999999",
+                                                   "~",
+                                                   "null",
+                                                   "\t",
+                                                   "\r",
+                                                   std::string(1, '\0'),
+                                                   "<<: *a",
+                                                   "%YAML 1.2\n",
+                                                   "---\n"};
   std::string s = in;
   const int edits = 1 + static_cast<int>(rng() % 8);
   for (int e = 0; e < edits; ++e) {
@@ -80,8 +108,12 @@ std::string Mutate(const std::string& in, std::mt19937_64& rng) {
       case 0:
         if (!s.empty() && at < s.size()) s[at] = static_cast<char>(rng());
         break;
-      case 1: s.insert(at, kTokens[rng() % kTokens.size()]); break;
-      case 2: s.erase(at, std::min<std::size_t>(s.size() - std::min(at, s.size()), rng() % 16)); break;
+      case 1:
+        s.insert(at, kTokens[rng() % kTokens.size()]);
+        break;
+      case 2:
+        s.erase(at, std::min<std::size_t>(s.size() - std::min(at, s.size()), rng() % 16));
+        break;
       case 3: {  // a line duplicated: repeated keys
         const std::size_t b = s.rfind('\n', at == 0 ? 0 : at - 1);
         const std::size_t begin = b == std::string::npos ? 0 : b + 1;
@@ -119,7 +151,7 @@ TEST(FuzzParsers, SeededMutationsParseOrThrowConfigError) {
     // The memory cap: an alias bomb or a count allocated up front ends here as bad_alloc.
     const rlimit cap{2ull << 30, 2ull << 30};
     if (!std::getenv("HRISIM_SANITIZED")) setrlimit(RLIMIT_AS, &cap);  // ASan reserves terabytes of address space
-    alarm(static_cast<unsigned>(budget_s) + 120);  // a hang inside one input ends as SIGALRM
+    alarm(static_cast<unsigned>(budget_s) + 120);                      // a hang inside one input ends as SIGALRM
     std::mt19937_64 rng(20261215);
     const auto t0 = std::chrono::steady_clock::now();
     long runs = 0;
@@ -141,8 +173,10 @@ TEST(FuzzParsers, SeededMutationsParseOrThrowConfigError) {
   int status = 0;
   ASSERT_EQ(waitpid(child, &status, 0), child);
   EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0)
-      << (WIFSIGNALED(status) ? "signal " + std::to_string(WTERMSIG(status)) : "exit " + std::to_string(WEXITSTATUS(status)))
-      << "; the input was:\n" << Slurp(failure);
+      << (WIFSIGNALED(status) ? "signal " + std::to_string(WTERMSIG(status))
+                              : "exit " + std::to_string(WEXITSTATUS(status)))
+      << "; the input was:\n"
+      << Slurp(failure);
   fs::remove_all(dir);
 }
 

@@ -51,13 +51,21 @@ std::string Scenario(const std::string& robot_name = "robot", const std::string&
                      const std::string& world = "$W/crossing_room.xml", const std::string& start = "robot_start",
                      const std::string& goal = "robot_goal") {
   return "name: t\n"
-         "world: " + world + "\n"
+         "world: " +
+         world +
+         "\n"
          "timing: {timeout_s: 1}\n"
          "agents:\n"
-         "  - name: " + robot_name + "\n"
+         "  - name: " +
+         robot_name +
+         "\n"
          "    kind: robot\n"
-         "    start: " + start + "\n"
-         "    goal: " + goal + "\n"
+         "    start: " +
+         start +
+         "\n"
+         "    goal: " +
+         goal +
+         "\n"
          "    controller: {type: go_to_goal}\n"
          "  - name: human\n"
          "    kind: human\n"
@@ -86,8 +94,10 @@ std::string RoomWith(const std::string& geometry) {
   return xml;
 }
 const std::string kBoxAroundGoal =
-    "<geom type=\"box\" pos=\"3.5 1.9 0.5\" size=\"0.6 0.05 0.5\"/><geom type=\"box\" pos=\"3.5 2.9 0.5\" size=\"0.6 0.05 0.5\"/>"
-    "<geom type=\"box\" pos=\"2.9 2.4 0.5\" size=\"0.05 0.6 0.5\"/><geom type=\"box\" pos=\"4.1 2.4 0.5\" size=\"0.05 0.6 0.5\"/>";
+    "<geom type=\"box\" pos=\"3.5 1.9 0.5\" size=\"0.6 0.05 0.5\"/><geom type=\"box\" pos=\"3.5 2.9 0.5\" size=\"0.6 "
+    "0.05 0.5\"/>"
+    "<geom type=\"box\" pos=\"2.9 2.4 0.5\" size=\"0.05 0.6 0.5\"/><geom type=\"box\" pos=\"4.1 2.4 0.5\" size=\"0.05 "
+    "0.6 0.5\"/>";
 
 struct CliRun {
   int status = -1;
@@ -97,7 +107,8 @@ struct CliRun {
 CliRun Hrisim(const std::string& args, const std::string& dir) {
   const std::string log = dir + "/.output.txt";
   // `timeout`: a case that hangs (a FIFO, an exponential expansion) fails instead of blocking ctest.
-  const std::string cmd = "cd " + dir + " && timeout 120 " + std::string(HRISIM_BINARY) + " " + args + " >" + log + " 2>&1";
+  const std::string cmd =
+      "cd " + dir + " && timeout 120 " + std::string(HRISIM_BINARY) + " " + args + " >" + log + " 2>&1";
   const int st = std::system(cmd.c_str());
   CliRun r{WIFEXITED(st) ? WEXITSTATUS(st) : -1, Slurp(log)};
   fs::remove(log);
@@ -109,10 +120,14 @@ std::map<std::string, std::string> Snapshot(const std::string& dir) {
   std::map<std::string, std::string> out;
   for (const auto& e : fs::recursive_directory_iterator(dir)) {
     const std::string rel = fs::relative(e.path(), dir).string();
-    if (e.is_symlink() || e.is_fifo() || e.is_character_file()) out[rel] = "special";
-    else if (e.is_directory()) out[rel] = "dir";
-    else if (e.file_size() > (1u << 20)) out[rel] = "size " + std::to_string(e.file_size());
-    else out[rel] = Slurp(e.path().string());
+    if (e.is_symlink() || e.is_fifo() || e.is_character_file())
+      out[rel] = "special";
+    else if (e.is_directory())
+      out[rel] = "dir";
+    else if (e.file_size() > (1u << 20))
+      out[rel] = "size " + std::to_string(e.file_size());
+    else
+      out[rel] = Slurp(e.path().string());
   }
   return out;
 }
@@ -121,7 +136,8 @@ std::map<std::string, std::string> Snapshot(const std::string& dir) {
 int PythonCsvRows(const std::string& path) {
   const std::string cmd =
       "python3 -c \"import csv,sys; rows=list(csv.reader(open(sys.argv[1], newline=''))); "
-      "assert all(len(r)==len(rows[0]) for r in rows); print(len(rows)-1)\" " + path;
+      "assert all(len(r)==len(rows[0]) for r in rows); print(len(rows)-1)\" " +
+      path;
   FILE* p = popen(cmd.c_str(), "r");
   if (!p) return -1;
   char buf[64] = "";
@@ -147,8 +163,8 @@ using Step = std::function<void(const std::string& dir)>;
 
 struct Case {
   std::string name;
-  Files files;          // relative path → text (expanded)
-  std::string args;     // expanded; run in the case's folder
+  Files files;       // relative path → text (expanded)
+  std::string args;  // expanded; run in the case's folder
   int status = 2;
   std::string message;  // regex searched in stdout + stderr
   Step setup;           // before the run (after the files)
@@ -174,57 +190,169 @@ std::vector<Case> Cases() {
   auto add = [&](Case k) { c.push_back(std::move(k)); };
 
   // --- one reader: non-regular files, size cap ---
-  add({"scenario_dev_zero", {}, "run /dev/zero -q --out $D/out", 2, "/dev/zero: cannot read scenario file: not a regular file"});
-  add({"scenario_fifo", {}, "run fifo.yaml -q --out $D/out", 2, "fifo.yaml: cannot read scenario file: not a regular file",
+  add({"scenario_dev_zero",
+       {},
+       "run /dev/zero -q --out $D/out",
+       2,
+       "/dev/zero: cannot read scenario file: not a regular file"});
+  add({"scenario_fifo",
+       {},
+       "run fifo.yaml -q --out $D/out",
+       2,
+       "fifo.yaml: cannot read scenario file: not a regular file",
        [](const std::string& d) { MakeFifo(d + "/fifo.yaml"); }});
   add({"scenario_directory", {}, "run . -q --out $D/out", 2, "cannot read scenario file: it is a directory"});
-  add({"scenario_missing", {}, "run nope.yaml -q --out $D/out", 2, "nope.yaml: cannot read scenario file: No such file"});
-  add({"scenario_too_large", {}, "run big.yaml -q --out $D/out", 2, "big.yaml: cannot read scenario file: .* more than the limit",
-       [](const std::string& d) { std::ofstream(d + "/big.yaml").close(), fs::resize_file(d + "/big.yaml", 100u << 20); }});
-  add({"world_dev_zero", {{"s.yaml", Scenario("robot", "", "/dev/zero")}}, kRun, 2, "/dev/zero: cannot read world file: not a regular file"});
-  add({"world_fifo", {{"s.yaml", Scenario("robot", "", "w.xml")}}, kRun, 2, "w.xml: cannot read world file: not a regular file",
+  add({"scenario_missing",
+       {},
+       "run nope.yaml -q --out $D/out",
+       2,
+       "nope.yaml: cannot read scenario file: No such file"});
+  add({"scenario_too_large",
+       {},
+       "run big.yaml -q --out $D/out",
+       2,
+       "big.yaml: cannot read scenario file: .* more than the limit",
+       [](const std::string& d) {
+         std::ofstream(d + "/big.yaml").close(), fs::resize_file(d + "/big.yaml", 100u << 20);
+       }});
+  add({"world_dev_zero",
+       {{"s.yaml", Scenario("robot", "", "/dev/zero")}},
+       kRun,
+       2,
+       "/dev/zero: cannot read world file: not a regular file"});
+  add({"world_fifo",
+       {{"s.yaml", Scenario("robot", "", "w.xml")}},
+       kRun,
+       2,
+       "w.xml: cannot read world file: not a regular file",
        [](const std::string& d) { MakeFifo(d + "/w.xml"); }});
-  add({"world_path_too_long", {{"s.yaml", Scenario("robot", "", std::string(5000, 'w') + ".xml")}}, kRun, 2,
+  add({"world_path_too_long",
+       {{"s.yaml", Scenario("robot", "", std::string(5000, 'w') + ".xml")}},
+       kRun,
+       2,
        "s.yaml:2:8: world file '.*' File name too long"});
-  add({"scenario_path_too_long", {}, "run " + std::string(5000, 's') + ".yaml -q --out $D/out", 2, "cannot read scenario file: File name too long"});
-  add({"world_directory", {{"s.yaml", Scenario("robot", "", "$W")}}, kRun, 2, "cannot read world file: it is a directory"});
+  add({"scenario_path_too_long",
+       {},
+       "run " + std::string(5000, 's') + ".yaml -q --out $D/out",
+       2,
+       "cannot read scenario file: File name too long"});
+  add({"world_directory",
+       {{"s.yaml", Scenario("robot", "", "$W")}},
+       kRun,
+       2,
+       "cannot read world file: it is a directory"});
   add({"validate_dev_zero", {}, "validate /dev/zero", 2, "not a regular file"});
-  add({"render_fifo", {}, "render fifo.yaml --out $D/x.png", 2, "not a regular file",
-       [](const std::string& d) { MakeFifo(d + "/fifo.yaml"); }});
-  add({"baseline_dev_zero", {}, "check $D --baseline /dev/zero", 2, "/dev/zero: cannot read YAML file: not a regular file"});
-  add({"baseline_fifo", {}, "check $D --baseline b.yaml", 2, "b.yaml: cannot read YAML file: not a regular file",
+  add({"render_fifo", {}, "render fifo.yaml --out $D/x.png", 2, "not a regular file", [](const std::string& d) {
+         MakeFifo(d + "/fifo.yaml");
+       }});
+  add({"baseline_dev_zero",
+       {},
+       "check $D --baseline /dev/zero",
+       2,
+       "/dev/zero: cannot read YAML file: not a regular file"});
+  add({"baseline_fifo",
+       {},
+       "check $D --baseline b.yaml",
+       2,
+       "b.yaml: cannot read YAML file: not a regular file",
        [](const std::string& d) { MakeFifo(d + "/b.yaml"); }});
-  add({"check_trials_fifo", {{"b.yaml", "scenarios:\n  t:\n    - {median: default.sim_time_s, within: [0, 5]}\n"}},
-       "check $D --baseline b.yaml", 2, "t/trials.csv: cannot read trials.csv: not a regular file",
+  add({"check_trials_fifo",
+       {{"b.yaml", "scenarios:\n  t:\n    - {median: default.sim_time_s, within: [0, 5]}\n"}},
+       "check $D --baseline b.yaml",
+       2,
+       "t/trials.csv: cannot read trials.csv: not a regular file",
        [](const std::string& d) { fs::create_directories(d + "/t"), MakeFifo(d + "/t/trials.csv"); }});
-  add({"resume_trials_directory", {{"s.yaml", ok}}, kRun + " --resume", 2, "trials.csv: cannot read trials.csv: it is a directory",
-       [](const std::string& d) { RunFirst(d, kRun), fs::remove(d + "/out/trials.csv"), fs::create_directories(d + "/out/trials.csv"); }});
-  add({"merge_manifest_fifo", {}, "merge a --out $D/m", 2, "not a regular file",
-       [](const std::string& d) { fs::create_directories(d + "/a"), MakeFifo(d + "/a/manifest.yaml"); }});
+  add({"resume_trials_directory",
+       {{"s.yaml", ok}},
+       kRun + " --resume",
+       2,
+       "trials.csv: cannot read trials.csv: it is a directory",
+       [](const std::string& d) {
+         RunFirst(d, kRun), fs::remove(d + "/out/trials.csv"), fs::create_directories(d + "/out/trials.csv");
+       }});
+  add({"merge_manifest_fifo", {}, "merge a --out $D/m", 2, "not a regular file", [](const std::string& d) {
+         fs::create_directories(d + "/a"), MakeFifo(d + "/a/manifest.yaml");
+       }});
 
   // --- YAML: repeated keys, alias expansion, depth ---
   add({"duplicate_top_key", {{"s.yaml", ok + "seed: 1\nseed: 2\n"}}, kRun, 2, "s.yaml:15:1: key 'seed' is repeated"});
-  add({"duplicate_nested_key", {{"s.yaml", "name: t\ntiming: {timeout_s: 1, timeout_s: 2}\n"}}, kRun, 2,
+  add({"duplicate_nested_key",
+       {{"s.yaml", "name: t\ntiming: {timeout_s: 1, timeout_s: 2}\n"}},
+       kRun,
+       2,
        "s.yaml:2:[0-9]+: key 'timeout_s' is repeated"});
-  add({"duplicate_agent_key", {{"s.yaml", Scenario("robot\n    kind: human")}}, kRun, 2, "s.yaml:7:5: key 'kind' is repeated"});
-  add({"duplicate_variant", {{"s.yaml", ok + "variants:\n  a: {}\n  a: {}\n"}}, kRun, 2, "s.yaml:16:3: key 'a' is repeated"});
-  add({"duplicate_override_key", {{"s.yaml", ok + "variants:\n  a: {timing.timeout_s: 1, timing.timeout_s: 2}\n"}}, kRun, 2,
+  add({"duplicate_agent_key",
+       {{"s.yaml", Scenario("robot\n    kind: human")}},
+       kRun,
+       2,
+       "s.yaml:7:5: key 'kind' is repeated"});
+  add({"duplicate_variant",
+       {{"s.yaml", ok + "variants:\n  a: {}\n  a: {}\n"}},
+       kRun,
+       2,
+       "s.yaml:16:3: key 'a' is repeated"});
+  add({"duplicate_override_key",
+       {{"s.yaml", ok + "variants:\n  a: {timing.timeout_s: 1, timing.timeout_s: 2}\n"}},
+       kRun,
+       2,
        "s.yaml:15:[0-9]+: key 'timing.timeout_s' is repeated"});
-  add({"duplicate_sweep_path", {{"s.yaml", ok + "sweep:\n  seed: [1]\n  seed: [2]\n"}}, kRun, 2, "key 'seed' is repeated"});
-  add({"duplicate_baseline_key", {{"b.yaml", "scenarios:\n  t: []\n  t: []\n"}}, "check $D --baseline b.yaml", 2,
+  add({"duplicate_sweep_path",
+       {{"s.yaml", ok + "sweep:\n  seed: [1]\n  seed: [2]\n"}},
+       kRun,
+       2,
+       "key 'seed' is repeated"});
+  add({"duplicate_baseline_key",
+       {{"b.yaml", "scenarios:\n  t: []\n  t: []\n"}},
+       "check $D --baseline b.yaml",
+       2,
        "b.yaml:3:3: key 't' is repeated"});
-  add({"duplicate_in_set", {{"s.yaml", ok}}, kRun + " --set 'timing={timeout_s: 1, timeout_s: 2}'", 2, "--set timing:1:.*key 'timeout_s' is repeated"});
+  add({"duplicate_in_set",
+       {{"s.yaml", ok}},
+       kRun + " --set 'timing={timeout_s: 1, timeout_s: 2}'",
+       2,
+       "--set timing:1:.*key 'timeout_s' is repeated"});
   add({"alias_chain_file", {{"s.yaml", AliasChain(40)}}, kRun, 2, "s.yaml:[0-9]+:[0-9]+: more than 100000 YAML nodes"});
-  add({"alias_chain_set", {{"s.yaml", ok}}, kRun + " --set 'timing=" + AliasChain(40, true) + "'", 2, "--set timing:1:[0-9]+: more than 100000 YAML nodes"});
-  add({"alias_chain_baseline", {{"b.yaml", AliasChain(40)}}, "check $D --baseline b.yaml", 2, "b.yaml:[0-9]+:[0-9]+: more than 100000"});
+  add({"alias_chain_set",
+       {{"s.yaml", ok}},
+       kRun + " --set 'timing=" + AliasChain(40, true) + "'",
+       2,
+       "--set timing:1:[0-9]+: more than 100000 YAML nodes"});
+  add({"alias_chain_baseline",
+       {{"b.yaml", AliasChain(40)}},
+       "check $D --baseline b.yaml",
+       2,
+       "b.yaml:[0-9]+:[0-9]+: more than 100000"});
   add({"alias_chain_validate", {{"s.yaml", AliasChain(30)}}, "validate s.yaml", 2, "more than 100000 YAML nodes"});
-  add({"deep_nesting_file", {{"s.yaml", "a: " + Nested(300) + "\n"}}, kRun, 2, "s.yaml:1:[0-9]+: nested more than 64 levels deep"});
-  add({"deep_nesting_set", {{"s.yaml", ok}}, kRun + " --set 'timing=" + Nested(300) + "'", 2, "nested more than 64 levels deep"});
-  add({"deep_nesting_baseline", {{"b.yaml", "scenarios: " + Nested(100) + "\n"}}, "check $D --baseline b.yaml", 2, "nested more than 64"});
-  add({"deep_block_nesting", {{"s.yaml", [] { std::string s; for (int i = 0; i < 80; ++i) s += std::string(2 * i, ' ') + "k:\n"; return s; }()}},
-       kRun, 2, "nested more than 64 levels deep"});
-  add({"yaml_list_as_key", {{"b.yaml", "scenarios:\n  t:\n    - {median: default.x, within: [0, 1], where: {[a]: 1}}\n"}},
-       "check $D --baseline b.yaml", 2, "b.yaml:3:[0-9]+: a map key must be plain text, not a list or a map"});
+  add({"deep_nesting_file",
+       {{"s.yaml", "a: " + Nested(300) + "\n"}},
+       kRun,
+       2,
+       "s.yaml:1:[0-9]+: nested more than 64 levels deep"});
+  add({"deep_nesting_set",
+       {{"s.yaml", ok}},
+       kRun + " --set 'timing=" + Nested(300) + "'",
+       2,
+       "nested more than 64 levels deep"});
+  add({"deep_nesting_baseline",
+       {{"b.yaml", "scenarios: " + Nested(100) + "\n"}},
+       "check $D --baseline b.yaml",
+       2,
+       "nested more than 64"});
+  add({"deep_block_nesting",
+       {{"s.yaml",
+         [] {
+           std::string s;
+           for (int i = 0; i < 80; ++i) s += std::string(2 * i, ' ') + "k:\n";
+           return s;
+         }()}},
+       kRun,
+       2,
+       "nested more than 64 levels deep"});
+  add({"yaml_list_as_key",
+       {{"b.yaml", "scenarios:\n  t:\n    - {median: default.x, within: [0, 1], where: {[a]: 1}}\n"}},
+       "check $D --baseline b.yaml",
+       2,
+       "b.yaml:3:[0-9]+: a map key must be plain text, not a list or a map"});
   add({"yaml_null_key", {{"s.yaml", ok + "~: 1\n"}}, kRun, 2, "s.yaml:14:1: a map key must be plain text, not null"});
   add({"yaml_alias_key", {{"s.yaml", "name: &n t\n*n : 1\n"}}, kRun, 2, "s.yaml:2:1: a map key must be plain text"});
   add({"yaml_syntax_error", {{"s.yaml", "name: [t\n"}}, kRun, 2, "s.yaml:[0-9]+:[0-9]+: invalid YAML"});
@@ -234,180 +362,435 @@ std::vector<Case> Cases() {
   add({"yaml_binary_junk", {{"s.yaml", std::string("\x01\x02\xff\xfe\x00 junk", 11)}}, kRun, 2, "s.yaml"});
 
   // --- names: one character set, checked at parse time ---
-  add({"agent_name_comma", {{"s.yaml", Scenario("'a,b'")}}, kRun, 2, "s.yaml:5:11: agent name 'a,b' must be 1 to 64 characters"});
-  add({"agent_name_newline", {{"s.yaml", Scenario("\"a\\nb\"")}}, kRun, 2, "s.yaml:5:11: agent name 'a\\\\x0ab' must be"});
+  add({"agent_name_comma",
+       {{"s.yaml", Scenario("'a,b'")}},
+       kRun,
+       2,
+       "s.yaml:5:11: agent name 'a,b' must be 1 to 64 characters"});
+  add({"agent_name_newline",
+       {{"s.yaml", Scenario("\"a\\nb\"")}},
+       kRun,
+       2,
+       "s.yaml:5:11: agent name 'a\\\\x0ab' must be"});
   add({"agent_name_quote", {{"s.yaml", Scenario("'a\"b'")}}, kRun, 2, "s.yaml:5:11: agent name 'a\"b' must be"});
   add({"agent_name_xml", {{"s.yaml", Scenario("'<body name=\"x\"/>'")}}, kRun, 2, "s.yaml:5:11: agent name '<body"});
-  add({"agent_name_too_long", {{"s.yaml", Scenario(std::string(65, 'r'))}}, kRun, 2, "s.yaml:5:11: agent name 'r+' must be 1 to 64"});
+  add({"agent_name_too_long",
+       {{"s.yaml", Scenario(std::string(65, 'r'))}},
+       kRun,
+       2,
+       "s.yaml:5:11: agent name 'r+' must be 1 to 64"});
   add({"agent_name_empty", {{"s.yaml", Scenario("''")}}, kRun, 2, "s.yaml:5:11: agent name '' must be"});
   add({"agent_name_dot", {{"s.yaml", Scenario("r.x")}}, kRun, 2, "agent name 'r.x' must be"});
   add({"agent_name_unicode", {{"s.yaml", Scenario("robøt")}}, kRun, 2, "agent name 'robøt' must be"});
   add({"agent_name_space", {{"s.yaml", Scenario("'my robot'")}}, kRun, 2, "agent name 'my robot' must be"});
   add({"agent_name_slash", {{"s.yaml", Scenario("a/b")}}, kRun, 2, "agent name 'a/b' must be"});
   add({"agent_name_list", {{"s.yaml", Scenario("[a]")}}, kRun, 2, "s.yaml:5:11: expected a string"});
-  add({"agent_model_path", {{"s.yaml", Scenario("robot\n    model: ../../etc/passwd")}}, kRun, 2, "s.yaml:6:12: agent model '../../etc/passwd' must be"});
-  add({"item_name_comma", {{"s.yaml", ok + "items:\n  - {name: 'k,1', kind: knife, position: [1, 1, 0]}\n"}}, kRun, 2,
+  add({"agent_model_path",
+       {{"s.yaml", Scenario("robot\n    model: ../../etc/passwd")}},
+       kRun,
+       2,
+       "s.yaml:6:12: agent model '../../etc/passwd' must be"});
+  add({"item_name_comma",
+       {{"s.yaml", ok + "items:\n  - {name: 'k,1', kind: knife, position: [1, 1, 0]}\n"}},
+       kRun,
+       2,
        "s.yaml:15:[0-9]+: item name 'k,1' must be"});
-  add({"item_kind_path", {{"s.yaml", ok + "items:\n  - {name: k, kind: ../agents/b21, position: [1, 1, 0]}\n"}}, kRun, 2,
+  add({"item_kind_path",
+       {{"s.yaml", ok + "items:\n  - {name: k, kind: ../agents/b21, position: [1, 1, 0]}\n"}},
+       kRun,
+       2,
        "item kind '../agents/b21' must be"});
-  add({"item_name_is_agent", {{"s.yaml", ok + "items:\n  - {name: robot, kind: knife, position: [1, 1, 0]}\n"}}, kRun, 2,
+  add({"item_name_is_agent",
+       {{"s.yaml", ok + "items:\n  - {name: robot, kind: knife, position: [1, 1, 0]}\n"}},
+       kRun,
+       2,
        "item name 'robot' is also an agent's name"});
-  add({"item_name_twice", {{"s.yaml", ok + "items:\n  - {name: k, kind: knife, position: [1, 1, 0]}\n  - {name: k, kind: fork, position: [2, 1, 0]}\n"}},
-       kRun, 2, "s.yaml:16:[0-9]+: duplicate item name 'k'"});
+  add({"item_name_twice",
+       {{"s.yaml", ok + "items:\n  - {name: k, kind: knife, position: [1, 1, 0]}\n  - {name: k, kind: fork, position: "
+                        "[2, 1, 0]}\n"}},
+       kRun,
+       2,
+       "s.yaml:16:[0-9]+: duplicate item name 'k'"});
   add({"agent_name_twice", {{"s.yaml", Scenario("human")}}, kRun, 2, "s.yaml:10:[0-9]+: duplicate agent name 'human'"});
-  add({"variant_name_long", {{"s.yaml", ok + "variants:\n  " + std::string(300, 'v') + ": {}\n"}}, kRun + " --timeseries", 2,
+  add({"variant_name_long",
+       {{"s.yaml", ok + "variants:\n  " + std::string(300, 'v') + ": {}\n"}},
+       kRun + " --timeseries",
+       2,
        "s.yaml:15:3: variant name 'v+' must be 1 to 64"});
-  add({"variant_name_slash", {{"s.yaml", ok + "variants:\n  'a/b': {}\n"}}, kRun, 2, "s.yaml:15:3: variant name 'a/b' must be"});
+  add({"variant_name_slash",
+       {{"s.yaml", ok + "variants:\n  'a/b': {}\n"}},
+       kRun,
+       2,
+       "s.yaml:15:3: variant name 'a/b' must be"});
   add({"variant_name_comma", {{"s.yaml", ok + "variants:\n  'a,b': {}\n"}}, kRun, 2, "variant name 'a,b' must be"});
 
   // --- counts validated before allocation ---
-  add({"trials_two_billion", {{"s.yaml", ok + "trials: 2000000000\n"}}, kRun, 2, "s.yaml:14:9: .*more than 1000000 trials"});
-  add({"trials_option_two_billion", {{"s.yaml", ok}}, kRun + " --trials 2000000000", 2, "--trials: .*more than 1000000 trials"});
+  add({"trials_two_billion",
+       {{"s.yaml", ok + "trials: 2000000000\n"}},
+       kRun,
+       2,
+       "s.yaml:14:9: .*more than 1000000 trials"});
+  add({"trials_option_two_billion",
+       {{"s.yaml", ok}},
+       kRun + " --trials 2000000000",
+       2,
+       "--trials: .*more than 1000000 trials"});
   add({"trials_set_two_billion", {{"s.yaml", ok}}, kRun + " --set trials=2000000000", 2, "more than 1000000 trials"});
-  add({"trials_times_configurations", {{"s.yaml", ok + "trials: 600000\nvariants: {a: {}, b: {}}\n"}}, kRun, 2,
+  add({"trials_times_configurations",
+       {{"s.yaml", ok + "trials: 600000\nvariants: {a: {}, b: {}}\n"}},
+       kRun,
+       2,
        "2 configuration\\(s\\) x 600000 trials is more than 1000000"});
   add({"trials_zero", {{"s.yaml", ok + "trials: 0\n"}}, kRun, 2, "s.yaml:14:9: trials must be >= 1"});
   add({"trials_negative", {{"s.yaml", ok}}, kRun + " --trials=-3", 2, "--trials: must be >= 1"});
   add({"trials_not_integer", {{"s.yaml", ok + "trials: 1.5\n"}}, kRun, 2, "s.yaml:14:9: expected an integer"});
-  add({"trials_huge_integer", {{"s.yaml", ok + "trials: 99999999999999999999\n"}}, kRun, 2, "s.yaml:14:9: expected an integer"});
-  add({"sweep_too_many_configurations", {{"s.yaml", ok + "sweep:\n  seed: [" + [] { std::string s; for (int i = 0; i < 400; ++i) s += (i ? "," : "") + std::to_string(i); return s; }() +
-       "]\n  timing.timeout_s: [" + [] { std::string s; for (int i = 1; i <= 300; ++i) s += (i > 1 ? "," : "") + std::to_string(i); return s; }() + "]\n"}},
-       kRun, 2, "s.yaml:16:3: the sweep has more than 100000 configurations"});
+  add({"trials_huge_integer",
+       {{"s.yaml", ok + "trials: 99999999999999999999\n"}},
+       kRun,
+       2,
+       "s.yaml:14:9: expected an integer"});
+  add({"sweep_too_many_configurations",
+       {{"s.yaml", ok + "sweep:\n  seed: [" +
+                       [] {
+                         std::string s;
+                         for (int i = 0; i < 400; ++i) s += (i ? "," : "") + std::to_string(i);
+                         return s;
+                       }() +
+                       "]\n  timing.timeout_s: [" +
+                       [] {
+                         std::string s;
+                         for (int i = 1; i <= 300; ++i) s += (i > 1 ? "," : "") + std::to_string(i);
+                         return s;
+                       }() +
+                       "]\n"}},
+       kRun,
+       2,
+       "s.yaml:16:3: the sweep has more than 100000 configurations"});
   add({"jobs_zero", {{"s.yaml", ok}}, "run s.yaml -q --jobs 0 --out $D/out", 2, "--jobs: must be >= 1"});
   add({"shard_out_of_range", {{"s.yaml", ok}}, kRun + " --shard 3/2", 2, "--shard: '3/2' is out of range"});
 
   // --- numbers: 64-bit seeds, NaN everywhere ---
-  add({"seed_above_32_bits", {{"s.yaml", ok + "seed: 4294967296\n"}}, kRun, 0, "",
-       nullptr, [](const std::string& d) { EXPECT_EQ(Column(d + "/out/trials.csv", "seed"), "4294967296"); }});
-  add({"seed_max_uint64", {{"s.yaml", ok + "seed: 18446744073709551615\n"}}, kRun, 0, "",
-       nullptr, [](const std::string& d) { EXPECT_EQ(Column(d + "/out/trials.csv", "seed"), "18446744073709551615"); }});
-  add({"seed_option_above_32_bits", {{"s.yaml", ok}}, kRun + " --seed 4294967296", 0, "",
-       nullptr, [](const std::string& d) { EXPECT_EQ(Column(d + "/out/trials.csv", "seed"), "4294967296"); }});
-  add({"seed_past_uint64", {{"s.yaml", ok + "seed: 18446744073709551616\n"}}, kRun, 2, "s.yaml:14:7: expected an integer from 0 to 18446744073709551615"});
+  add({"seed_above_32_bits", {{"s.yaml", ok + "seed: 4294967296\n"}}, kRun, 0, "", nullptr, [](const std::string& d) {
+         EXPECT_EQ(Column(d + "/out/trials.csv", "seed"), "4294967296");
+       }});
+  add({"seed_max_uint64",
+       {{"s.yaml", ok + "seed: 18446744073709551615\n"}},
+       kRun,
+       0,
+       "",
+       nullptr,
+       [](const std::string& d) { EXPECT_EQ(Column(d + "/out/trials.csv", "seed"), "18446744073709551615"); }});
+  add({"seed_option_above_32_bits",
+       {{"s.yaml", ok}},
+       kRun + " --seed 4294967296",
+       0,
+       "",
+       nullptr,
+       [](const std::string& d) { EXPECT_EQ(Column(d + "/out/trials.csv", "seed"), "4294967296"); }});
+  add({"seed_past_uint64",
+       {{"s.yaml", ok + "seed: 18446744073709551616\n"}},
+       kRun,
+       2,
+       "s.yaml:14:7: expected an integer from 0 to 18446744073709551615"});
   add({"seed_negative", {{"s.yaml", ok + "seed: -1\n"}}, kRun, 2, "s.yaml:14:7: expected an integer from 0"});
-  add({"timeout_nan", {{"s.yaml", "name: t\ntiming: {timeout_s: .nan}\n"}}, kRun, 2, "s.yaml:2:21: expected a number, found '.nan'"});
+  add({"timeout_nan",
+       {{"s.yaml", "name: t\ntiming: {timeout_s: .nan}\n"}},
+       kRun,
+       2,
+       "s.yaml:2:21: expected a number, found '.nan'"});
   add({"timeout_inf", {{"s.yaml", "name: t\ntiming: {timeout_s: .inf}\n"}}, kRun, 2, "s.yaml:2:21: expected a number"});
-  add({"render_at_nan", {{"s.yaml", ok}}, "render s.yaml --out $D/x.png --at nan", 2, "--at: expected a number from 0"});
+  add({"render_at_nan",
+       {{"s.yaml", ok}},
+       "render s.yaml --out $D/x.png --at nan",
+       2,
+       "--at: expected a number from 0"});
   add({"render_at_negative", {{"s.yaml", ok}}, "render s.yaml --out $D/x.png --at -1", 2, "--at"});
-  add({"render_fps_nan", {{"s.yaml", ok}}, "render s.yaml --out $D --frames-fps nan", 2, "--frames-fps: expected a number from 0"});
-  add({"render_fps_inf", {{"s.yaml", ok}}, "render s.yaml --out $D --frames-fps inf", 2, "--frames-fps: expected a number"});
-  add({"costmap_at_nan", {{"s.yaml", ok}}, "costmap s.yaml --agent robot --out $D/c.png --at nan", 2, "--at: expected a number from 0"});
-  add({"costmap_cell_zero", {{"s.yaml", ok}}, "costmap s.yaml --agent robot --out $D/c.png --cell-size 0", 2, "--cell-size: expected a number from 0.01"});
-  add({"costmap_cell_tiny", {{"s.yaml", ok}}, "costmap s.yaml --agent robot --out $D/c.png --cell-size 0.0001", 2, "--cell-size: expected a number from 0.01"});
-  add({"costmap_cell_nan", {{"s.yaml", ok}}, "costmap s.yaml --agent robot --out $D/c.png --cell-size nan", 2, "--cell-size: expected a number"});
+  add({"render_fps_nan",
+       {{"s.yaml", ok}},
+       "render s.yaml --out $D --frames-fps nan",
+       2,
+       "--frames-fps: expected a number from 0"});
+  add({"render_fps_inf",
+       {{"s.yaml", ok}},
+       "render s.yaml --out $D --frames-fps inf",
+       2,
+       "--frames-fps: expected a number"});
+  add({"costmap_at_nan",
+       {{"s.yaml", ok}},
+       "costmap s.yaml --agent robot --out $D/c.png --at nan",
+       2,
+       "--at: expected a number from 0"});
+  add({"costmap_cell_zero",
+       {{"s.yaml", ok}},
+       "costmap s.yaml --agent robot --out $D/c.png --cell-size 0",
+       2,
+       "--cell-size: expected a number from 0.01"});
+  add({"costmap_cell_tiny",
+       {{"s.yaml", ok}},
+       "costmap s.yaml --agent robot --out $D/c.png --cell-size 0.0001",
+       2,
+       "--cell-size: expected a number from 0.01"});
+  add({"costmap_cell_nan",
+       {{"s.yaml", ok}},
+       "costmap s.yaml --agent robot --out $D/c.png --cell-size nan",
+       2,
+       "--cell-size: expected a number"});
 
   // --- output directories: finished trials need --resume or --overwrite ---
-  add({"rerun_without_flags", {{"s.yaml", ok}}, kRun, 2, "out/trials.csv already holds 1 finished trial\\(s\\); continue them with --resume or replace them with --overwrite",
+  add({"rerun_without_flags",
+       {{"s.yaml", ok}},
+       kRun,
+       2,
+       "out/trials.csv already holds 1 finished trial\\(s\\); continue them with --resume or replace them with "
+       "--overwrite",
        [](const std::string& d) { RunFirst(d, kRun); }});
-  add({"rerun_with_overwrite", {{"s.yaml", ok}}, kRun + " --overwrite --set timing.timeout_s=2", 0, "",
+  add({"rerun_with_overwrite",
+       {{"s.yaml", ok}},
+       kRun + " --overwrite --set timing.timeout_s=2",
+       0,
+       "",
        [](const std::string& d) { RunFirst(d, kRun + " --timeseries"); },
        [](const std::string& d) {
          ExpectRows(d + "/out/trials.csv", 1);
          EXPECT_FALSE(fs::exists(d + "/out/timeseries")) << "stale time series of the replaced run";
          EXPECT_EQ(Column(d + "/out/trials.csv", "sim_time_s"), "2");
        }});
-  add({"rerun_with_resume", {{"s.yaml", ok}}, kRun + " --resume", 0, "1 resumed",
+  add({"rerun_with_resume",
+       {{"s.yaml", ok}},
+       kRun + " --resume",
+       0,
+       "1 resumed",
        [](const std::string& d) { RunFirst(d, kRun), fs::copy_file(d + "/out/trials.csv", d + "/first.csv"); },
        [](const std::string& d) { EXPECT_EQ(Slurp(d + "/out/trials.csv"), Slurp(d + "/first.csv")); }});
-  add({"resume_and_overwrite", {{"s.yaml", ok}}, kRun + " --resume --overwrite", 2, "--resume and --overwrite: choose one"});
+  add({"resume_and_overwrite",
+       {{"s.yaml", ok}},
+       kRun + " --resume --overwrite",
+       2,
+       "--resume and --overwrite: choose one"});
   add({"out_is_a_file", {{"s.yaml", ok}, {"out", "keep me\n"}}, kRun, 2, "--out: .*out exists and is not a directory"});
   add({"merge_out_is_a_file", {{"f", "keep\n"}}, "merge $D --out $D/f", 2, "--out: .*f exists and is not a directory"});
-  add({"reproduce_out_is_a_file", {{"f", "keep\n"}}, "reproduce --ci --no-plots -q --out $D/f", 2, "--out: .*f exists and is not a directory"});
-  add({"reproduce_twice_resumes", {}, kReproduce + "1", 0, "e5-lab-crossing: 2 trials",
-       [](const std::string& d) { RunFirst(d, kReproduce + "1"), fs::copy_file(d + "/r/e5-lab-crossing/trials.csv", d + "/first.csv"); },
+  add({"reproduce_out_is_a_file",
+       {{"f", "keep\n"}},
+       "reproduce --ci --no-plots -q --out $D/f",
+       2,
+       "--out: .*f exists and is not a directory"});
+  add({"reproduce_twice_resumes",
+       {},
+       kReproduce + "1",
+       0,
+       "e5-lab-crossing: 2 trials",
+       [](const std::string& d) {
+         RunFirst(d, kReproduce + "1"), fs::copy_file(d + "/r/e5-lab-crossing/trials.csv", d + "/first.csv");
+       },
        [](const std::string& d) { EXPECT_EQ(Slurp(d + "/r/e5-lab-crossing/trials.csv"), Slurp(d + "/first.csv")); }});
-  add({"reproduce_other_counts_refused", {}, kReproduce + "2", 2,
-       "r/e5-lab-crossing/manifest.yaml: configuration hash [0-9a-f]{16} differs from this run's [0-9a-f]{16} .*--overwrite",
+  add({"reproduce_other_counts_refused",
+       {},
+       kReproduce + "2",
+       2,
+       "r/e5-lab-crossing/manifest.yaml: configuration hash [0-9a-f]{16} differs from this run's [0-9a-f]{16} "
+       ".*--overwrite",
        [](const std::string& d) { RunFirst(d, kReproduce + "1"); }});
-  add({"reproduce_other_counts_overwrite", {}, kReproduce + "2 --overwrite", 0, "e5-lab-crossing: 4 trials",
+  add({"reproduce_other_counts_overwrite",
+       {},
+       kReproduce + "2 --overwrite",
+       0,
+       "e5-lab-crossing: 4 trials",
        [](const std::string& d) { RunFirst(d, kReproduce + "1"); },
        [](const std::string& d) { ExpectRows(d + "/r/e5-lab-crossing/trials.csv", 4); }});
-  add({"run_into_empty_directory", {{"s.yaml", ok}}, kRun, 0, "", [](const std::string& d) { fs::create_directories(d + "/out"); },
+  add({"run_into_empty_directory",
+       {{"s.yaml", ok}},
+       kRun,
+       0,
+       "",
+       [](const std::string& d) { fs::create_directories(d + "/out"); },
        [](const std::string& d) { ExpectRows(d + "/out/trials.csv", 1); }});
-  add({"rerun_damaged_trials", {{"s.yaml", ok}}, kRun, 2, "already holds",
-       [](const std::string& d) { RunFirst(d, kRun), std::ofstream(d + "/out/trials.csv", std::ios::app) << "half a ro"; }});
-  add({"resume_after_world_edit", {{"s.yaml", Scenario("robot", "models_dir: $M\n", "w.xml")}, {"w.xml", RoomWith("")}}, kRun + " --resume", 2,
+  add({"rerun_damaged_trials", {{"s.yaml", ok}}, kRun, 2, "already holds", [](const std::string& d) {
+         RunFirst(d, kRun), std::ofstream(d + "/out/trials.csv", std::ios::app) << "half a ro";
+       }});
+  add({"resume_after_world_edit",
+       {{"s.yaml", Scenario("robot", "models_dir: $M\n", "w.xml")}, {"w.xml", RoomWith("")}},
+       kRun + " --resume",
+       2,
        "--resume: configuration hash [0-9a-f]{16} of this run differs from [0-9a-f]{16}",
-       [](const std::string& d) { RunFirst(d, kRun), std::ofstream(d + "/w.xml") << RoomWith("<geom type=\"box\" pos=\"1 1 0.5\" size=\"0.1 0.1 0.5\"/>"); }});
-  add({"resume_after_template_edit", {{"s.yaml", Scenario("robot", "models_dir: m\n")}}, kRun + " --resume", 2, "--resume: configuration hash",
+       [](const std::string& d) {
+         RunFirst(d, kRun), std::ofstream(d + "/w.xml")
+                                << RoomWith("<geom type=\"box\" pos=\"1 1 0.5\" size=\"0.1 0.1 0.5\"/>");
+       }});
+  add({"resume_after_template_edit",
+       {{"s.yaml", Scenario("robot", "models_dir: m\n")}},
+       kRun + " --resume",
+       2,
+       "--resume: configuration hash",
        [](const std::string& d) {
          fs::copy(test::SourceDir() + "/models", d + "/m", fs::copy_options::recursive);
          RunFirst(d, kRun);
          std::ofstream(d + "/m/agents/human.xml", std::ios::app) << "<!-- edited -->\n";
        }});
-  add({"resume_after_include_edit", {{"s.yaml", Scenario("robot", "models_dir: $M\n", "w.xml")},
-                                     {"w.xml", RoomWith("<include file=\"inc.xml\"/>")},
-                                     {"inc.xml", "<mujoco><geom type=\"box\" pos=\"1 1 0.5\" size=\"0.1 0.1 0.5\"/></mujoco>"}},
-       kRun + " --resume", 2, "--resume: configuration hash",
-       [](const std::string& d) { RunFirst(d, kRun), std::ofstream(d + "/inc.xml") << "<mujoco><geom type=\"box\" pos=\"1 1.2 0.5\" size=\"0.1 0.1 0.5\"/></mujoco>"; }});
+  add({"resume_after_include_edit",
+       {{"s.yaml", Scenario("robot", "models_dir: $M\n", "w.xml")},
+        {"w.xml", RoomWith("<include file=\"inc.xml\"/>")},
+        {"inc.xml", "<mujoco><geom type=\"box\" pos=\"1 1 0.5\" size=\"0.1 0.1 0.5\"/></mujoco>"}},
+       kRun + " --resume",
+       2,
+       "--resume: configuration hash",
+       [](const std::string& d) {
+         RunFirst(d, kRun), std::ofstream(d + "/inc.xml")
+                                << "<mujoco><geom type=\"box\" pos=\"1 1.2 0.5\" size=\"0.1 0.1 0.5\"/></mujoco>";
+       }});
 
   // --- overrides ---
-  add({"variant_adds_unknown_key", {{"s.yaml", ok + "variants:\n  a: {timing.bogus: 1}\n"}}, kRun, 2,
+  add({"variant_adds_unknown_key",
+       {{"s.yaml", ok + "variants:\n  a: {timing.bogus: 1}\n"}},
+       kRun,
+       2,
        "s.yaml:15:[0-9]+: unknown key 'bogus'; expected one of: .* \\[variant 'a'\\]"});
-  add({"set_unknown_path", {{"s.yaml", ok}}, kRun + " --set agents.robt.goal=robot_start", 2, "--set 'agents.robt.goal': no element named 'robt'"});
-  add({"set_empty_segment", {{"s.yaml", ok}}, kRun + " --set timing..timeout_s=1", 2, "empty segment in the dotted path"});
+  add({"set_unknown_path",
+       {{"s.yaml", ok}},
+       kRun + " --set agents.robt.goal=robot_start",
+       2,
+       "--set 'agents.robt.goal': no element named 'robt'"});
+  add({"set_empty_segment",
+       {{"s.yaml", ok}},
+       kRun + " --set timing..timeout_s=1",
+       2,
+       "empty segment in the dotted path"});
   add({"set_without_value", {{"s.yaml", ok}}, kRun + " --set timing.timeout_s", 2, "expected path=value"});
-  add({"set_overlaps_sweep", {{"s.yaml", ok + "sweep:\n  timing.timeout_s: [1, 2]\n"}}, kRun + " --set timing.timeout_s=3", 2, "overlaps the sweep parameter"});
+  add({"set_overlaps_sweep",
+       {{"s.yaml", ok + "sweep:\n  timing.timeout_s: [1, 2]\n"}},
+       kRun + " --set timing.timeout_s=3",
+       2,
+       "overlaps the sweep parameter"});
 
   // --- worlds ---
-  add({"include_beside_world", {{"s.yaml", Scenario("robot", "models_dir: $M\n", "worlds/w.xml")},
-                                {"worlds/w.xml", RoomWith("<include file=\"inc.xml\"/>")},
-                                {"worlds/inc.xml", "<mujoco><geom type=\"box\" pos=\"1 1 0.5\" size=\"0.1 0.1 0.5\"/></mujoco>"}},
-       kRun, 0, "", nullptr, [](const std::string& d) { ExpectRows(d + "/out/trials.csv", 1); }});
-  add({"include_missing", {{"s.yaml", Scenario("robot", "models_dir: $M\n", "w.xml")}, {"w.xml", RoomWith("<include file=\"nope.xml\"/>")}},
-       kRun, 2, "nope.xml: cannot read included MJCF file: No such file"});
-  add({"include_twice", {{"s.yaml", Scenario("robot", "models_dir: $M\n", "w.xml")},
-                         {"w.xml", RoomWith("<include file=\"inc.xml\"/><include file=\"inc.xml\"/>")},
-                         {"inc.xml", "<mujoco></mujoco>"}},
-       kRun, 2, "inc.xml' is included more than once"});
-  add({"include_no_root", {{"s.yaml", Scenario("robot", "models_dir: $M\n", "w.xml")}, {"w.xml", RoomWith("<include file=\"inc.xml\"/>")}, {"inc.xml", "<geom/>"}},
-       kRun, 2, "included file '.*inc.xml' has no <mujoco>"});
-  add({"world_no_worldbody", {{"s.yaml", Scenario("robot", "models_dir: $M\n", "w.xml")}, {"w.xml", "<mujoco/>"}}, kRun, 2, "w.xml: no <worldbody> section"});
-  add({"world_bad_xml", {{"s.yaml", Scenario("robot", "models_dir: $M\n", "w.xml")}, {"w.xml", RoomWith("<geom type=\"box\"")}}, kRun, 2, "MJCF error"});
-  add({"robot_start_in_wall", {{"s.yaml", Scenario("robot", "", "$W/crossing_room.xml", "[-1.05, 2.25]")}}, kRun, 2,
+  add({"include_beside_world",
+       {{"s.yaml", Scenario("robot", "models_dir: $M\n", "worlds/w.xml")},
+        {"worlds/w.xml", RoomWith("<include file=\"inc.xml\"/>")},
+        {"worlds/inc.xml", "<mujoco><geom type=\"box\" pos=\"1 1 0.5\" size=\"0.1 0.1 0.5\"/></mujoco>"}},
+       kRun,
+       0,
+       "",
+       nullptr,
+       [](const std::string& d) { ExpectRows(d + "/out/trials.csv", 1); }});
+  add({"include_missing",
+       {{"s.yaml", Scenario("robot", "models_dir: $M\n", "w.xml")},
+        {"w.xml", RoomWith("<include file=\"nope.xml\"/>")}},
+       kRun,
+       2,
+       "nope.xml: cannot read included MJCF file: No such file"});
+  add({"include_twice",
+       {{"s.yaml", Scenario("robot", "models_dir: $M\n", "w.xml")},
+        {"w.xml", RoomWith("<include file=\"inc.xml\"/><include file=\"inc.xml\"/>")},
+        {"inc.xml", "<mujoco></mujoco>"}},
+       kRun,
+       2,
+       "inc.xml' is included more than once"});
+  add({"include_no_root",
+       {{"s.yaml", Scenario("robot", "models_dir: $M\n", "w.xml")},
+        {"w.xml", RoomWith("<include file=\"inc.xml\"/>")},
+        {"inc.xml", "<geom/>"}},
+       kRun,
+       2,
+       "included file '.*inc.xml' has no <mujoco>"});
+  add({"world_no_worldbody",
+       {{"s.yaml", Scenario("robot", "models_dir: $M\n", "w.xml")}, {"w.xml", "<mujoco/>"}},
+       kRun,
+       2,
+       "w.xml: no <worldbody> section"});
+  add({"world_bad_xml",
+       {{"s.yaml", Scenario("robot", "models_dir: $M\n", "w.xml")}, {"w.xml", RoomWith("<geom type=\"box\"")}},
+       kRun,
+       2,
+       "MJCF error"});
+  add({"robot_start_in_wall",
+       {{"s.yaml", Scenario("robot", "", "$W/crossing_room.xml", "[-1.05, 2.25]")}},
+       kRun,
+       2,
        "s.yaml:7:12: the start \\(-1.05, 2.25\\) of robot 'robot' is inside static geometry"});
-  add({"goal_enclosed_by_walls", {{"s.yaml", Scenario("robot", "models_dir: $M\n", "w.xml")}, {"w.xml", RoomWith(kBoxAroundGoal)}}, kRun, 0, "1 no_path",
-       nullptr, [](const std::string& d) {
+  add({"goal_enclosed_by_walls",
+       {{"s.yaml", Scenario("robot", "models_dir: $M\n", "w.xml")}, {"w.xml", RoomWith(kBoxAroundGoal)}},
+       kRun,
+       0,
+       "1 no_path",
+       nullptr,
+       [](const std::string& d) {
          const std::string csv = d + "/out/trials.csv";
          ExpectRows(csv, 1);
          EXPECT_EQ(Column(csv, "outcome"), "no_path");
          EXPECT_EQ(Column(csv, "sim_time_s"), "0");
-         EXPECT_EQ(Column(csv, "message"), "robot 'robot' cannot reach goal 0 'robot_goal' (3.50, 2.40): static geometry encloses it or its start (0.00, 2.40)");
+         EXPECT_EQ(Column(csv, "message"),
+                   "robot 'robot' cannot reach goal 0 'robot_goal' (3.50, 2.40): static geometry encloses it or its "
+                   "start (0.00, 2.40)");
        }});
-  add({"start_enclosed_by_walls", {{"s.yaml", Scenario("robot", "models_dir: $M\n", "w.xml", "[3.5, 2.4]", "[0, 2.4]")}, {"w.xml", RoomWith(kBoxAroundGoal)}}, kRun, 0, "1 no_path",
-       nullptr, [](const std::string& d) { EXPECT_EQ(Column(d + "/out/trials.csv", "outcome"), "no_path"); }});
+  add({"start_enclosed_by_walls",
+       {{"s.yaml", Scenario("robot", "models_dir: $M\n", "w.xml", "[3.5, 2.4]", "[0, 2.4]")},
+        {"w.xml", RoomWith(kBoxAroundGoal)}},
+       kRun,
+       0,
+       "1 no_path",
+       nullptr,
+       [](const std::string& d) { EXPECT_EQ(Column(d + "/out/trials.csv", "outcome"), "no_path"); }});
 
   // --- check ---
-  add({"check_order_double_operator", {{"b.yaml", "scenarios:\n  t:\n    - {order: a.x << b.x}\n"}}, "check $D --baseline b.yaml", 2,
+  add({"check_order_double_operator",
+       {{"b.yaml", "scenarios:\n  t:\n    - {order: a.x << b.x}\n"}},
+       "check $D --baseline b.yaml",
+       2,
        "b.yaml:3:[0-9]+: 'a.x << b.x': one comparison per check"});
-  add({"check_variant_name", {{"b.yaml", "scenarios:\n  t:\n    - {median: 'a b.x', within: [0, 1]}\n"}}, "check $D --baseline b.yaml", 2,
+  add({"check_variant_name",
+       {{"b.yaml", "scenarios:\n  t:\n    - {median: 'a b.x', within: [0, 1]}\n"}},
+       "check $D --baseline b.yaml",
+       2,
        "b.yaml:3:[0-9]+: .*variant 'a b' is not a variant name"});
-  add({"check_column_chars", {{"b.yaml", "scenarios:\n  t:\n    - {median: 'a.x\"y', within: [0, 1]}\n"}}, "check $D --baseline b.yaml", 2,
+  add({"check_column_chars",
+       {{"b.yaml", "scenarios:\n  t:\n    - {median: 'a.x\"y', within: [0, 1]}\n"}},
+       "check $D --baseline b.yaml",
+       2,
        "a column name is made of"});
 
   // --- faults: a failed write ends the run with exit 1, finished trials kept ---
-  add({"timeseries_write_fails", {{"s.yaml", ok + "trials: 3\n"}}, kRun + " --timeseries", 1,
-       "timeseries/default_0_1.csv.tmp: cannot open for writing: Is a directory; 2 of 2 finished trial\\(s\\) are in .*trials.csv",
+  add({"timeseries_write_fails",
+       {{"s.yaml", ok + "trials: 3\n"}},
+       kRun + " --timeseries",
+       1,
+       "timeseries/default_0_1.csv.tmp: cannot open for writing: Is a directory; 2 of 2 finished trial\\(s\\) are in "
+       ".*trials.csv",
        [](const std::string& d) { fs::create_directories(d + "/out/timeseries/default_0_1.csv.tmp/x"); },
        [](const std::string& d) {
          const int rows = PythonCsvRows(d + "/out/trials.csv");
          EXPECT_GE(rows, 2) << "the trial whose time series failed is recorded";
          EXPECT_TRUE(fs::exists(d + "/out/timeseries/default_0_0.csv"));
        }});
-  add({"render_write_fails", {{"s.yaml", ok}}, kRun + " --render", 1, "default_0_0.png",
+  add({"render_write_fails",
+       {{"s.yaml", ok}},
+       kRun + " --render",
+       1,
+       "default_0_0.png",
        [](const std::string& d) { fs::create_directories(d + "/out/renders/default_0_0.png.tmp/x"); },
        [](const std::string& d) {
          ExpectRows(d + "/out/trials.csv", 1);
          EXPECT_FALSE(fs::exists(d + "/out/renders/default_0_0.png")) << "no PNG under its final name";
        }});
-  add({"summary_write_fails", {{"s.yaml", ok + "trials: 2\n"}}, kRun, 1, "summary.csv.tmp: cannot open for writing",
+  add({"summary_write_fails",
+       {{"s.yaml", ok + "trials: 2\n"}},
+       kRun,
+       1,
+       "summary.csv.tmp: cannot open for writing",
        [](const std::string& d) { fs::create_directories(d + "/out/summary.csv.tmp/x"); },
        [](const std::string& d) { ExpectRows(d + "/out/trials.csv", 2); }});
-  add({"trials_write_fails_at_start", {{"s.yaml", ok}}, kRun, 1, "trials.csv.tmp: cannot open for writing",
+  add({"trials_write_fails_at_start",
+       {{"s.yaml", ok}},
+       kRun,
+       1,
+       "trials.csv.tmp: cannot open for writing",
        [](const std::string& d) { fs::create_directories(d + "/out/trials.csv.tmp/x"); },
        [](const std::string& d) { EXPECT_FALSE(fs::exists(d + "/out/trials.csv")); }});
-  add({"manifest_write_fails", {{"s.yaml", ok}}, kRun, 1, "manifest.yaml.tmp: cannot open for writing",
-       [](const std::string& d) { fs::create_directories(d + "/out/manifest.yaml.tmp/x"); }, nullptr});
+  add({"manifest_write_fails",
+       {{"s.yaml", ok}},
+       kRun,
+       1,
+       "manifest.yaml.tmp: cannot open for writing",
+       [](const std::string& d) { fs::create_directories(d + "/out/manifest.yaml.tmp/x"); },
+       nullptr});
   return c;
 }
 
@@ -424,7 +807,9 @@ TEST_P(Hostile, ExitStatusMessageAndDisk) {
   const auto before = Snapshot(dir);
   const CliRun r = Hrisim(Expand(k.args, dir), dir);
   EXPECT_EQ(r.status, k.status) << k.args << "\n" << r.output;
-  if (!k.message.empty()) EXPECT_TRUE(std::regex_search(r.output, std::regex(k.message))) << "expected /" << k.message << "/ in:\n" << r.output;
+  if (!k.message.empty())
+    EXPECT_TRUE(std::regex_search(r.output, std::regex(k.message))) << "expected /" << k.message << "/ in:\n"
+                                                                    << r.output;
   EXPECT_EQ(r.output.find("terminate called"), std::string::npos) << r.output;
   if (k.status == 2) EXPECT_EQ(Snapshot(dir), before) << "bad input must write nothing";
   if (k.check) k.check(dir);

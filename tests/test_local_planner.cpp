@@ -37,10 +37,10 @@ TEST(Conflict, ImmediateOccupancyPathHasLengthL) {
 
 TEST(Conflict, DiscIntersectsAreaOfConflict) {
   const std::vector<Vec2> t = ImmediateOccupancyPath(kLine, 1.2);
-  EXPECT_TRUE(InConflict(t, 0.26, {1.0, 0.5}, 0.25));    // 0.5 < 0.26 + 0.25
+  EXPECT_TRUE(InConflict(t, 0.26, {1.0, 0.5}, 0.25));  // 0.5 < 0.26 + 0.25
   EXPECT_FALSE(InConflict(t, 0.26, {1.0, 0.52}, 0.25));
-  EXPECT_FALSE(InConflict(t, 0.26, {2.0, 0.0}, 0.25));   // beyond l = 1.2 (+ radii)
-  EXPECT_TRUE(InConflict(t, 0.26, {1.6, 0.0}, 0.25));    // 0.4 from the end of T_l
+  EXPECT_FALSE(InConflict(t, 0.26, {2.0, 0.0}, 0.25));  // beyond l = 1.2 (+ radii)
+  EXPECT_TRUE(InConflict(t, 0.26, {1.6, 0.0}, 0.25));   // 0.4 from the end of T_l
 }
 
 TEST(Conflict, ClassifiesGoalPathAndPotentialFuture) {
@@ -95,7 +95,7 @@ TEST(VelocityModes, StopInFrontStopsOnlyForHumansAhead) {
   EXPECT_EQ(mode->SpeedLimit(in), 0.0);
   h[0].position_m = {-0.9, 0.0};  // behind
   EXPECT_EQ(mode->SpeedLimit(in), 0.5);
-  h[0].position_m = {1.1, 0.0};   // beyond 1 m
+  h[0].position_m = {1.1, 0.0};  // beyond 1 m
   EXPECT_EQ(mode->SpeedLimit(in), 0.5);
 }
 

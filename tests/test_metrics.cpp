@@ -103,7 +103,7 @@ TEST(StandardMetrics, ClosestApproachAndTimeToCollisionHeadOn) {
   EXPECT_NEAR(TimeToCollision({6, 0.3}, {-2, 0}, 0.5), 2.8, 1e-12);
   EXPECT_TRUE(std::isnan(TimeToCollision({6, 0.6}, {-2, 0}, 0.5)));  // passes by
   EXPECT_TRUE(std::isnan(TimeToCollision({6, 0}, {2, 0}, 0.5)));     // moving apart
-  EXPECT_EQ(TimeToCollision({0.3, 0}, {2, 0}, 0.5), 0.0);             // already touching
+  EXPECT_EQ(TimeToCollision({0.3, 0}, {2, 0}, 0.5), 0.0);            // already touching
 }
 
 TEST(StandardMetrics, PersonWalkingIntoAStandingRobotIsThePersonsIntrusion) {
@@ -144,13 +144,14 @@ TEST(StandardMetrics, FailureToProgressCountsEachStallOnce) {
 TEST(StandardMetrics, MinimumWalkingSpeedIgnoresTheStartAndTheLastMetres) {
   // Accelerates for 1 s, walks 1.5 m/s, slows to 0.5 m/s between t = 4 and 6, walks on.
   Track h{[](double t) {
-    if (t < 1) return Vec2(0.75 * t * t, 0);
-    double x = 0.75;
-    x += 1.5 * (std::min(t, 4.0) - 1);
-    if (t > 4) x += 0.5 * (std::min(t, 6.0) - 4);
-    if (t > 6) x += 1.5 * (t - 6);
-    return Vec2(x, 0);
-  }, true, true};
+            if (t < 1) return Vec2(0.75 * t * t, 0);
+            double x = 0.75;
+            x += 1.5 * (std::min(t, 4.0) - 1);
+            if (t > 4) x += 0.5 * (std::min(t, 6.0) - 4);
+            if (t > 6) x += 1.5 * (t - 6);
+            return Vec2(x, 0);
+          },
+          true, true};
   h.goal_open = [](double) { return true; };
   const auto s = Sample({h}, 10.0);
   EXPECT_NEAR(s[0].min_walking_speed_mps, 0.5, 1e-9);
@@ -311,11 +312,13 @@ agents:
       test::ConfigErrorOf([&] { test::ScenarioFromYaml(base + "counterfactual: {remove: [Q]}\n"); });
   EXPECT_NE(unknown.find("scenario.yaml:7:"), std::string::npos) << unknown;
   EXPECT_NE(unknown.find("no agent 'Q' to remove; agents: R, H"), std::string::npos) << unknown;
-  EXPECT_NE(test::ConfigErrorOf([&] { test::ScenarioFromYaml(base + "counterfactual: true\n"); })
-                .find("removing every agent leaves nobody"),
+  EXPECT_NE(test::ConfigErrorOf([&] {
+              test::ScenarioFromYaml(base + "counterfactual: true\n");
+            }).find("removing every agent leaves nobody"),
             std::string::npos);
-  EXPECT_NE(test::ConfigErrorOf([&] { test::ScenarioFromYaml(base + "counterfactual: [R]\n"); })
-                .find("expected true, false or {remove"),
+  EXPECT_NE(test::ConfigErrorOf([&] {
+              test::ScenarioFromYaml(base + "counterfactual: [R]\n");
+            }).find("expected true, false or {remove"),
             std::string::npos);
 }
 

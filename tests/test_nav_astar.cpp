@@ -16,8 +16,8 @@ namespace {
 // Reference: textbook Dijkstra over (cell, incoming direction) states, with the neighbour rules
 // written out independently of the planner: diagonals may not cut a blocked corner, knight moves
 // may not cross a blocked cell; forward-restricted moves turn at most 90° except from the start.
-double ReferenceCost(const OccupancyGrid& grid, const CostLayer& costs, Cell start, Cell goal,
-                     Neighborhood hood, const PlannerConfig& cfg) {
+double ReferenceCost(const OccupancyGrid& grid, const CostLayer& costs, Cell start, Cell goal, Neighborhood hood,
+                     const PlannerConfig& cfg) {
   const int n = grid.num_cells();
   auto free_cell = [&](int x, int y) {
     if (x < 0 || y < 0 || x >= grid.width || y >= grid.height) return false;
@@ -124,8 +124,7 @@ TEST(NavAstar, CostEqualsReferenceDijkstraOnRandomGrids) {
     // The returned cell sequence really costs what it claims and respects the neighbourhood.
     if (hood == Neighborhood::kForwardSixteen) {
       for (double t : TurnsDeg(r)) EXPECT_LE(t, 90.0 + 1e-9) << "trial " << trial;
-      restriction_mattered +=
-          reference > ReferenceCost(g, c, start, goal, Neighborhood::kSixteen, cfg) + 1e-9;
+      restriction_mattered += reference > ReferenceCost(g, c, start, goal, Neighborhood::kSixteen, cfg) + 1e-9;
     }
     if (hood == Neighborhood::kEight) {
       for (size_t i = 1; i < r.cells.size(); ++i) {
@@ -190,8 +189,7 @@ TEST(NavAstar, ClosedRoomOffMapAndBlockedEndsFailClearly) {
   EXPECT_FALSE(off.found);
   EXPECT_NE(off.failure.find("start (-0.200, 1.000) is off the map"), std::string::npos) << off.failure;
   const PlanResult goal_off = planner.Plan(grid, costs, {0.3, 0.3}, {0.3, 3.01});
-  EXPECT_NE(goal_off.failure.find("goal (0.300, 3.010) is off the map"), std::string::npos)
-      << goal_off.failure;
+  EXPECT_NE(goal_off.failure.find("goal (0.300, 3.010) is off the map"), std::string::npos) << goal_off.failure;
   const PlanResult in_wall = planner.Plan(grid, costs, {0.3, 0.3}, CellCenter(grid, {5, 9}));
   EXPECT_NE(in_wall.failure.find("goal"), std::string::npos);
   EXPECT_NE(in_wall.failure.find("obstacle"), std::string::npos) << in_wall.failure;

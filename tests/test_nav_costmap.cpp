@@ -14,8 +14,7 @@ namespace {
 
 TEST(NavCostmapImage, DrawsCostsHumanPathAndWritesAtomically) {
   OccupancyGrid grid = MakeEmptyGrid({-1.0, -0.5}, {4.5, 5.0}, 0.15);
-  for (int y = 0; y < grid.height; ++y)
-    grid.occupied[grid.Index({0, y})] = grid.obstacle[grid.Index({0, y})] = 1;
+  for (int y = 0; y < grid.height; ++y) grid.occupied[grid.Index({0, y})] = grid.obstacle[grid.Index({0, y})] = 1;
   HumanEstimate h;
   h.position_m = {1.5, 3.0};
   h.velocity_mps = {0.0, -0.2};
@@ -27,14 +26,12 @@ TEST(NavCostmapImage, DrawsCostsHumanPathAndWritesAtomically) {
   ASSERT_FALSE(planner.expanded_cells().empty());
 
   constexpr int kPpc = 5;
-  const RgbImage image =
-      DrawCostmap(grid, planner.cost_layer(), humans, &plan, planner.expanded_cells(), kPpc);
+  const RgbImage image = DrawCostmap(grid, planner.cost_layer(), humans, &plan, planner.expanded_cells(), kPpc);
   ASSERT_EQ(image.width_px, grid.width * kPpc);
   ASSERT_EQ(image.height_px, grid.height * kPpc);
   auto pixel = [&](Vec2 p_m) {
     const int x = static_cast<int>((p_m.x() - grid.origin_m.x()) / grid.cell_size_m * kPpc);
-    const int y =
-        image.height_px - 1 - static_cast<int>((p_m.y() - grid.origin_m.y()) / grid.cell_size_m * kPpc);
+    const int y = image.height_px - 1 - static_cast<int>((p_m.y() - grid.origin_m.y()) / grid.cell_size_m * kPpc);
     const uint8_t* px = &image.rgb[(static_cast<size_t>(y) * image.width_px + x) * 3];
     return std::array<int, 3>{px[0], px[1], px[2]};
   };
@@ -50,8 +47,7 @@ TEST(NavCostmapImage, DrawsCostsHumanPathAndWritesAtomically) {
   EXPECT_LT(costly[2], 200) << "social cost is drawn warm";
 
   const std::string out =
-      (std::filesystem::temp_directory_path() / ("hrisim_nav_costmap_" + std::to_string(::getpid()) + ".png"))
-          .string();
+      (std::filesystem::temp_directory_path() / ("hrisim_nav_costmap_" + std::to_string(::getpid()) + ".png")).string();
   WriteCostmapPng(out, grid, planner.cost_layer(), humans, &plan, planner.expanded_cells(), kPpc);
   EXPECT_FALSE(std::filesystem::exists(out + ".tmp"));
   std::vector<unsigned char> decoded;

@@ -71,9 +71,8 @@ TEST(NavGrid, RasterizesBoxCylinderAndRotatedBoxExactly) {
     for (int x = 0; x < grid.width; ++x) {
       const Vec2 p = CellCenter(grid, {x, y});
       const Vec2 r = p - Vec2(2, 3);
-      const double d =
-          std::min({RectDistance(p - Vec2(1, 1), 0.3, 0.2), (p - Vec2(3, 1)).norm() - 0.25,
-                    RectDistance({c30 * r.x() + s30 * r.y(), -s30 * r.x() + c30 * r.y()}, 0.6, 0.1)});
+      const double d = std::min({RectDistance(p - Vec2(1, 1), 0.3, 0.2), (p - Vec2(3, 1)).norm() - 0.25,
+                                 RectDistance({c30 * r.x() + s30 * r.y(), -s30 * r.x() + c30 * r.y()}, 0.6, 0.1)});
       if (std::abs(d - cfg.inflation_m) < 1e-6) continue;  // on the boundary: either is exact
       ++checked;
       const bool expected = d < cfg.inflation_m;

@@ -89,14 +89,15 @@ TEST(NavPlanner, RegistryListsTheModelsAndRejectsUnknownNames) {
     MakeCostModel("contxt");
     FAIL() << "expected std::invalid_argument";
   } catch (const std::invalid_argument& e) {
-    EXPECT_STREQ(
-        e.what(),
-        ("unknown cost model 'contxt'; known: none, static, optimistic, optimistic_predictive, context" +
-         std::string(names.size() > 5 ? ", " : "") + [&] {
-           std::string more;
-           for (std::size_t i = 5; i < names.size(); ++i) more += (i > 5 ? ", " : "") + names[i];
-           return more;
-         }()).c_str());
+    EXPECT_STREQ(e.what(),
+                 ("unknown cost model 'contxt'; known: none, static, optimistic, optimistic_predictive, context" +
+                  std::string(names.size() > 5 ? ", " : "") +
+                  [&] {
+                    std::string more;
+                    for (std::size_t i = 5; i < names.size(); ++i) more += (i > 5 ? ", " : "") + names[i];
+                    return more;
+                  }())
+                     .c_str());
   }
 }
 

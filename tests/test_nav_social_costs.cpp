@@ -39,8 +39,7 @@ TEST(NavSocialCosts, SafetyPeaksAtTheHumanDecaysAndVanishes) {
   EXPECT_EQ(SafetyCost(h, h.position_m + Vec2(params.cutoff_m, 0.0), params), 0.0);
   EXPECT_EQ(SafetyCost(h, h.position_m + Vec2(5.0, 5.0), params), 0.0);
   // Isotropic: the same at the same distance in any direction.
-  EXPECT_NEAR(SafetyCost(h, h.position_m + Vec2(0.6, 0.0)), SafetyCost(h, h.position_m + Vec2(0.0, -0.6)),
-              1e-12);
+  EXPECT_NEAR(SafetyCost(h, h.position_m + Vec2(0.6, 0.0)), SafetyCost(h, h.position_m + Vec2(0.0, -0.6)), 1e-12);
 }
 
 TEST(NavSocialCosts, VisibilityIsHigherBehindAStandingHumanThanInFront) {
@@ -178,9 +177,9 @@ TEST(NavSocialCosts, StaticSocialCostIsTheMaxOfItsFunctions) {
   const HumanEstimate h = Standing({2.0, 2.0}, 0.0);
   const StaticCostParams params;
   for (const Vec2 p : {Vec2(2.3, 2.0), Vec2(1.2, 2.1), Vec2(2.8, 2.5), Vec2(3.0, 1.0), Vec2(0.2, 0.2)}) {
-    double expected = std::max({SafetyCost(h, p, params.safety),
-                                params.visibility_weight * VisibilityCost(h, p, params.visibility),
-                                params.hidden_weight * HiddenZoneCost(h, p, grid, params.hidden)});
+    double expected =
+        std::max({SafetyCost(h, p, params.safety), params.visibility_weight * VisibilityCost(h, p, params.visibility),
+                  params.hidden_weight * HiddenZoneCost(h, p, grid, params.hidden)});
     if (expected < params.zero_below) expected = 0.0;
     EXPECT_DOUBLE_EQ(StaticSocialCost(h, p, grid, params), expected) << p.transpose();
   }

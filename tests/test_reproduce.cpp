@@ -108,7 +108,8 @@ TEST(AddCostModel, RegisteredModelRunsInASweepAndIsCompared) {
     ADD_FAILURE() << "an unknown name must throw";
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("known: none, static, optimistic, optimistic_predictive, context"),
-              std::string::npos) << e.what();
+              std::string::npos)
+        << e.what();
     EXPECT_NE(std::string(e.what()).find("wide_berth"), std::string::npos) << e.what();
   }
 
@@ -138,7 +139,8 @@ TEST(AddCostModel, RegisteredModelRunsInASweepAndIsCompared) {
   e1-crossing:
     - {rate: wide_berth.outcome = success, at_least: 1}
     - {order: wide_berth.robot.min_distance_interferer_m > static.robot.min_distance_interferer_m}
-)", "baseline.yaml"));
+)",
+                                                   "baseline.yaml"));
   const auto results = EvaluateBaseline(b, dir + "/results");
   for (const CheckResult& c : results) EXPECT_TRUE(c.pass) << c.check->Text() << ": " << c.measured;
 
@@ -218,15 +220,17 @@ TEST(Reproduce, CiOnE1WritesResultsTimeSeriesAndReport) {
   EXPECT_TRUE(fs::exists(out + "/index.html"));
   const std::string index = Read(out + "/view/index.js");
   EXPECT_NE(index.find("\"id\":\"e1-crossing\""), std::string::npos);
-  EXPECT_NE(index.find("\"series\":[\"context_0_0\",\"context_0_1\",\"context_0_2\",\"static_0_0\""), std::string::npos);
+  EXPECT_NE(index.find("\"series\":[\"context_0_0\",\"context_0_1\",\"context_0_2\",\"static_0_0\""),
+            std::string::npos);
   EXPECT_TRUE(fs::exists(out + "/view/series/e1-crossing/static_0_2.js"));
   EXPECT_EQ(index.find("\"report_md\":null"), plots ? std::string::npos : index.find("\"report_md\""));
   // The benchmark: 8 trials run now, their simulated seconds and the real-time factor.
   EXPECT_NE(json.find("\"ran\": 8,"), std::string::npos) << json;
   const std::smatch rtf = [&] {
     std::smatch m;
-    std::regex_search(json, m, std::regex("\"sim_s\": ([0-9.]+), \"sweep_wall_s\": ([0-9.]+), \"trials_per_s\": "
-                                          "([0-9.]+), \"realtime_factor\": ([0-9.]+)"));
+    std::regex_search(json, m,
+                      std::regex("\"sim_s\": ([0-9.]+), \"sweep_wall_s\": ([0-9.]+), \"trials_per_s\": "
+                                 "([0-9.]+), \"realtime_factor\": ([0-9.]+)"));
     return m;
   }();
   ASSERT_EQ(rtf.size(), 5u) << json;
@@ -240,7 +244,8 @@ TEST(Reproduce, CiOnE1WritesResultsTimeSeriesAndReport) {
   EXPECT_NE(report.find("| time to goal, Static [s] | ≈ 40 (Fig 3.23) |"), std::string::npos) << report;
   EXPECT_NE(report.find("![fig3_23_crossing.png](plots/fig3_23_crossing.png)"), std::string::npos) << report;
   EXPECT_NE(report.find("![fig3_17_e1_paths.png](plots/fig3_17_e1_paths.png)"), std::string::npos) << report;
-  for (const char* f : {"fig3_23_crossing.png", "fig3_23_crossing.svg", "fig3_17_e1_paths.png", "fig3_22_e1_alpha_speed.svg"})
+  for (const char* f :
+       {"fig3_23_crossing.png", "fig3_23_crossing.svg", "fig3_17_e1_paths.png", "fig3_22_e1_alpha_speed.svg"})
     EXPECT_TRUE(fs::exists(out + "/plots/" + f)) << f;
   // Fig 3.18 in every mode: three moments of one Static trial, front, front, behind.
   for (const char* f : {"fig3_18_1.png", "fig3_18_2.png", "fig3_18_3.png", "fig3_18.csv"})
@@ -257,8 +262,9 @@ TEST(Reproduce, CiOnE1WritesResultsTimeSeriesAndReport) {
 TEST(Reproduce, E3AndE4OnCheaperPhysicsStayInTheirCiBands) {
   const std::string out = test::TempDir() + "/results";
   std::string log;
-  ASSERT_EQ(Shell(std::string(HRISIM_BINARY) + " reproduce --ci --only e3-kitchen --only e4-opportunism -j2 -q --no-plots --out " +
-                      out + " --scenarios " + test::SourceDir() + "/scenarios",
+  ASSERT_EQ(Shell(std::string(HRISIM_BINARY) +
+                      " reproduce --ci --only e3-kitchen --only e4-opportunism -j2 -q --no-plots --out " + out +
+                      " --scenarios " + test::SourceDir() + "/scenarios",
                   &log),
             0)
       << log;
@@ -292,8 +298,9 @@ TEST(Reproduce, ReportBuildsWithMissingColumns) {
   }
   test::WriteFile(dir + "/e2a-corridor", "trials.csv", e2);
   fs::create_directories(dir + "/e4-opportunism");
-  std::string e4 = "trial_id,scenario,variant,seed,outcome,sim_time_s,R.outcome,R.plans,R.task_distance_m,R.task_class,"
-                   "H.outcome,message\n";
+  std::string e4 =
+      "trial_id,scenario,variant,seed,outcome,sim_time_s,R.outcome,R.plans,R.task_distance_m,R.task_class,"
+      "H.outcome,message\n";
   const char* cells[] = {"S-W80", "S-W30", "S-W5", "A-W80", "A-W30", "A-W5"};
   const char* classes[] = {"B-G-A-G", "B-G-A-G", "B-G-A-G", "B-G-A-G", "B-A-G", "A-B-G"};
   for (int c = 0; c < 6; ++c)
@@ -307,13 +314,16 @@ TEST(Reproduce, ReportBuildsWithMissingColumns) {
   const std::string report = Read(dir + "/REPORT.md");
   EXPECT_NE(report.find("| deadlocks with A | frequent (Fig 3.12a) | 1/4 |"), std::string::npos) << report;
   EXPECT_NE(report.find("metric 'sum stopped time [s] (no deadlock)' left out: no column <robot>.stopped_time_s"),
-            std::string::npos) << report;
+            std::string::npos)
+      << report;
   EXPECT_NE(report.find("plot fig_3_12 skipped"), std::string::npos) << report;
   EXPECT_NE(report.find("| A-5 | 0 (0) | 0 (0) | 3 (46) | 0 | 3 / 3 |"), std::string::npos) << report;
   EXPECT_NE(report.find("| adaptive A-30 | 47 B-A-G (all successful) | 3/3 B-A-G | holds (95 % interval of ours "
                         "[0.44, 1.00] at n = 3, thesis 1.00) |"),
-            std::string::npos) << report;
-  EXPECT_NE(report.find("| deadlocks with A | frequent (Fig 3.12a) | 1/4 | direction only |"), std::string::npos) << report;
+            std::string::npos)
+      << report;
+  EXPECT_NE(report.find("| deadlocks with A | frequent (Fig 3.12a) | 1/4 | direction only |"), std::string::npos)
+      << report;
   EXPECT_EQ(BareHolds(report), "");
   EXPECT_NE(report.find("![fig4_9_distance.png](plots/fig4_9_distance.png)"), std::string::npos) << report;
   EXPECT_NE(report.find("No results: e1-crossing/trials.csv not found."), std::string::npos) << report;

@@ -150,7 +150,8 @@ TEST(ResultsView, ViewOfARunHasEveryTrialAndItsSeries) {
   EXPECT_EQ(page.find("https://"), std::string::npos) << "the page loads nothing from the network";
   const std::string index = Read(dir + "/view/index.js");
   ASSERT_TRUE(index.starts_with("HRISIM_INDEX({"));
-  for (const char* id : {"slow/0/0", "slow/1/0", "fast/0/0", "fast/1/0"}) EXPECT_NE(index.find(id), std::string::npos) << id;
+  for (const char* id : {"slow/0/0", "slow/1/0", "fast/0/0", "fast/1/0"})
+    EXPECT_NE(index.find(id), std::string::npos) << id;
   EXPECT_NE(index.find("\"slow/1\":{\"world\":0"), std::string::npos);
   EXPECT_NE(index.find("\"name\":\"interferer\",\"kind\":\"human\",\"radius_m\":"), std::string::npos);
   EXPECT_EQ(index.find("\"report_md\":null"), index.find("\"report_md\""));

@@ -148,9 +148,11 @@ TEST(Runner, ResumeRunsOnlyTheMissingTrialsAndReproducesTheFile) {
   EXPECT_NE(manifest.find("trials_run: 5\n"), std::string::npos) << manifest;
 
   // Another configuration: refused, naming both hashes, and the directory is left alone.
-  const CliResult changed = Hrisim("run " + kSweep + " --trials 2 -q --resume --set timing.timeout_s=5 --out " + dir + "/part");
+  const CliResult changed =
+      Hrisim("run " + kSweep + " --trials 2 -q --resume --set timing.timeout_s=5 --out " + dir + "/part");
   EXPECT_EQ(changed.status, 2);
-  EXPECT_TRUE(std::regex_search(changed.output, std::regex("configuration hash [0-9a-f]{16} of this run differs from [0-9a-f]{16}")))
+  EXPECT_TRUE(std::regex_search(changed.output,
+                                std::regex("configuration hash [0-9a-f]{16} of this run differs from [0-9a-f]{16}")))
       << changed.output;
   EXPECT_EQ(Read(dir + "/part/trials.csv"), full);
 }
@@ -158,7 +160,8 @@ TEST(Runner, ResumeRunsOnlyTheMissingTrialsAndReproducesTheFile) {
 TEST(Runner, AnErroringTrialIsRecordedAndTheSweepGoesOn) {
   // Point 1 starts the robot beyond MuJoCo's position limit (1e10): bad qpos at the first step.
   const std::string dir = test::TempDir();
-  const std::string file = test::WriteFile(dir, "sweep.yaml", "world: " + test::SourceDir() + R"(/models/worlds/crossing_room.xml
+  const std::string file =
+      test::WriteFile(dir, "sweep.yaml", "world: " + test::SourceDir() + R"(/models/worlds/crossing_room.xml
 trials: 2
 sweep:
   agents.robot.start: [robot_start, [2.0e10, 2.4]]
@@ -209,7 +212,8 @@ void WaitForRows(const std::string& dir, std::size_t rows, pid_t pid) {
 
 TEST(Runner, AnInterruptedRunKeepsEveryWrittenTrialReadable) {
   const std::string dir = test::TempDir();
-  const std::vector<std::string> run = {HRISIM_BINARY, "run", kSweep, "--trials", "15", "--set", "timing.timeout_s=4", "-j2", "-q"};
+  const std::vector<std::string> run = {HRISIM_BINARY,        "run", kSweep, "--trials", "15", "--set",
+                                        "timing.timeout_s=4", "-j2", "-q"};
   auto with_out = [&](const std::string& out) {
     std::vector<std::string> a = run;
     a.insert(a.end(), {"--out", out});
@@ -275,14 +279,16 @@ TEST(Runner, BadInputExitsWith2AndWritesNothing) {
     EXPECT_FALSE(fs::exists(dir + "/out")) << args;
   }
   const CliResult r = Hrisim("run " + kSweep + " --set agents.robt.goal=robot_start --out " + dir + "/out");
-  EXPECT_NE(r.output.find("--set 'agents.robt.goal': no element named 'robt' in 'agents'"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("--set 'agents.robt.goal': no element named 'robt' in 'agents'"), std::string::npos)
+      << r.output;
 }
 
 TEST(Validate, ChecksEveryConfigurationWithTheRunsMessages) {
   const CliResult ok = Hrisim("validate " + kSweep);
   EXPECT_EQ(ok.status, 0) << ok.output;
   EXPECT_NE(ok.output.find("4 configurations × 3 trials = 12 trials"), std::string::npos) << ok.output;
-  EXPECT_NE(ok.output.find("fast/1  agents.interferer.behaviour.steps.0.speed_mps=0.5"), std::string::npos) << ok.output;
+  EXPECT_NE(ok.output.find("fast/1  agents.interferer.behaviour.steps.0.speed_mps=0.5"), std::string::npos)
+      << ok.output;
   const CliResult bad = Hrisim("validate " + kSweep + " --set timing.timeout_s=-2");
   EXPECT_EQ(bad.status, 2);
   EXPECT_NE(bad.output.find("timeout_s must be positive"), std::string::npos) << bad.output;

@@ -43,7 +43,9 @@ agents:
 
 std::string WithAgents(const std::string& head) { return head + kAgents; }
 
-bool Matches(const std::string& text, const std::string& pattern) { return std::regex_search(text, std::regex(pattern)); }
+bool Matches(const std::string& text, const std::string& pattern) {
+  return std::regex_search(text, std::regex(pattern));
+}
 
 TEST(Fnv1a64, KnownValues) {
   EXPECT_EQ(Fnv1a64(""), 0xcbf29ce484222325ULL);
@@ -121,15 +123,20 @@ variants:
     agents.robt.limits.max_speed_mps: 0.1
 )"));
   const std::string msg = test::ConfigErrorOf([&] { LoadSweep(path); });
-  EXPECT_TRUE(Matches(msg, R"(sweep\.yaml:5:5: override 'agents\.robt\.limits\.max_speed_mps': no element named 'robt' in 'agents' \(names: robot, walker)"))
+  EXPECT_TRUE(Matches(
+      msg,
+      R"(sweep\.yaml:5:5: override 'agents\.robt\.limits\.max_speed_mps': no element named 'robt' in 'agents' \(names: robot, walker)"))
       << msg;
 
   const std::string clean = SweepFile(WithAgents("world: $WORLDS/crossing_room.xml\n"));
   const std::string set_msg = test::ConfigErrorOf([&] { LoadSweep(clean, {{"timing.nope.x=1"}}); });
-  EXPECT_TRUE(Matches(set_msg, R"(sweep\.yaml: --set 'timing\.nope\.x': no key 'nope' in 'timing' \(keys: timeout_s;)")) << set_msg;
+  EXPECT_TRUE(Matches(set_msg, R"(sweep\.yaml: --set 'timing\.nope\.x': no key 'nope' in 'timing' \(keys: timeout_s;)"))
+      << set_msg;
 
-  const std::string index_msg = test::ConfigErrorOf([&] { LoadSweep(clean, {{"agents.walker.behaviour.steps.4.speed_mps=1"}}); });
-  EXPECT_NE(index_msg.find("index 4 is past the end of 'agents.walker.behaviour.steps' (1 elements)"), std::string::npos)
+  const std::string index_msg =
+      test::ConfigErrorOf([&] { LoadSweep(clean, {{"agents.walker.behaviour.steps.4.speed_mps=1"}}); });
+  EXPECT_NE(index_msg.find("index 4 is past the end of 'agents.walker.behaviour.steps' (1 elements)"),
+            std::string::npos)
       << index_msg;
 }
 
@@ -148,7 +155,8 @@ sweep:
   timing.timeout_s: [10, -1]
 )"));
   const std::string msg = test::ConfigErrorOf([&] { LoadSweep(path); });
-  EXPECT_TRUE(Matches(msg, R"(sweep\.yaml:4:26: timeout_s must be positive .*\[sweep point 1: timing\.timeout_s=-1\])")) << msg;
+  EXPECT_TRUE(Matches(msg, R"(sweep\.yaml:4:26: timeout_s must be positive .*\[sweep point 1: timing\.timeout_s=-1\])"))
+      << msg;
 }
 
 TEST(LoadSweep, RejectsMalformedSweepsWithTheirPlace) {
@@ -158,7 +166,8 @@ TEST(LoadSweep, RejectsMalformedSweepsWithTheirPlace) {
   };
   const std::string w = "world: $WORLDS/crossing_room.xml\n";
   EXPECT_TRUE(Matches(error_of(w + "trials: 0\n"), R"(sweep\.yaml:2:9: trials must be >= 1)"));
-  EXPECT_TRUE(Matches(error_of(w + "sweep: {timing.timeout_s: []}\n"), R"(sweep\.yaml:2:27: expected a non-empty list)"));
+  EXPECT_TRUE(
+      Matches(error_of(w + "sweep: {timing.timeout_s: []}\n"), R"(sweep\.yaml:2:27: expected a non-empty list)"));
   EXPECT_TRUE(Matches(error_of(w + "sweep: {timing: [{timeout_s: 5}], timing.timeout_s: [1]}\n"),
                       "sweep parameter 'timing.timeout_s' overlaps 'timing'"));
   EXPECT_TRUE(Matches(error_of(w + "variants: {a/b: {}}\n"), R"(sweep\.yaml:2:12: variant name 'a/b' must be)"));

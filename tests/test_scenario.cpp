@@ -14,7 +14,8 @@ namespace {
 using test::ConfigErrorOf;
 using test::ScenarioFromYaml;
 
-const char* kRobot = "  - {name: robot, kind: robot, start: robot_start, goal: robot_goal, controller: {type: go_to_goal}}\n";
+const char* kRobot =
+    "  - {name: robot, kind: robot, start: robot_start, goal: robot_goal, controller: {type: go_to_goal}}\n";
 
 std::string ErrorOf(const std::string& yaml) {
   return ConfigErrorOf([&] { ScenarioFromYaml(yaml); });
@@ -33,7 +34,8 @@ TEST(ScenarioErrors, UnknownTopLevelKey) {
 }
 
 TEST(ScenarioErrors, WrongType) {
-  const std::string msg = ErrorOf(std::string("world: $WORLDS/crossing_room.xml\ntiming:\n  timeout_s: soon\nagents:\n") + kRobot);
+  const std::string msg =
+      ErrorOf(std::string("world: $WORLDS/crossing_room.xml\ntiming:\n  timeout_s: soon\nagents:\n") + kRobot);
   ExpectAt(msg, 3, "expected a number, found 'soon'");
 }
 
@@ -84,19 +86,22 @@ TEST(ScenarioErrors, DuplicateAgentName) {
 
 TEST(ScenarioErrors, UnknownParameterOfAController) {
   const std::string msg = ErrorOf(
-      "world: $WORLDS/crossing_room.xml\nagents:\n  - {name: robot, kind: robot, start: robot_start, goal: robot_goal,\n"
+      "world: $WORLDS/crossing_room.xml\nagents:\n  - {name: robot, kind: robot, start: robot_start, goal: "
+      "robot_goal,\n"
       "     controller: {type: go_to_goal, max_sped: 3}}\n");
   ExpectAt(msg, 4, "unknown key 'max_sped'");
 }
 
 TEST(ScenarioErrors, ImpossibleTiming) {
   const std::string msg = ErrorOf(std::string("world: $WORLDS/crossing_room.xml\ntiming: {physics_dt_s: 0.01, "
-                                              "control_rate_hz: 500}\nagents:\n") + kRobot);
+                                              "control_rate_hz: 500}\nagents:\n") +
+                                  kRobot);
   ExpectAt(msg, 2, "control_rate_hz must be in (0, 100]");
 }
 
 TEST(Scenario, ParsesAValidFile) {
-  const Scenario s = ScenarioFromYaml(std::string("name: ok\nseed: 42\nworld: $WORLDS/crossing_room.xml\nagents:\n") + kRobot);
+  const Scenario s =
+      ScenarioFromYaml(std::string("name: ok\nseed: 42\nworld: $WORLDS/crossing_room.xml\nagents:\n") + kRobot);
   EXPECT_EQ(s.name, "ok");
   EXPECT_EQ(s.seed, 42u);
   ASSERT_EQ(s.agents.size(), 1u);

@@ -20,8 +20,8 @@ WorldConfig Counter() {
   c.world_file = test::WorldFile("kitchen");
   c.models_dir = test::SourceDir() + "/models";
   c.agents = {AgentPlacement{"H", "human", {2.0, 2.0, 0.0}, 0.3, false}};
-  c.items = {ItemPlacement{"plate", "plate", {3.0, 4.6}, 0.9, 0.0}, ItemPlacement{"knife", "knife", {3.0, 4.6}, 0.92, 0.0},
-             ItemPlacement{"cup", "cup", {6.0, 4.6}, 0.9, 0.0}};
+  c.items = {ItemPlacement{"plate", "plate", {3.0, 4.6}, 0.9, 0.0},
+             ItemPlacement{"knife", "knife", {3.0, 4.6}, 0.92, 0.0}, ItemPlacement{"cup", "cup", {6.0, 4.6}, 0.9, 0.0}};
   return c;
 }
 

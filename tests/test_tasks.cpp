@@ -35,7 +35,8 @@ TaskGoal Goal(int id, int item, const std::string& from, const std::string& to, 
 
 std::vector<std::string> Describe(const std::vector<TaskAction>& actions) {
   std::vector<std::string> out;
-  for (const TaskAction& a : actions) out.push_back(std::string(ActionKindName(a.kind)) + " " + std::to_string(a.item) + "@" + a.location);
+  for (const TaskAction& a : actions)
+    out.push_back(std::string(ActionKindName(a.kind)) + " " + std::to_string(a.item) + "@" + a.location);
   return out;
 }
 
@@ -122,18 +123,27 @@ TEST(ActionSelector, SpareHandCostPrefersFillingTheSecondHand) {
   h.Take(10, false);
   const std::vector<TaskAction> actions = GenerateActions(goals, h);
   std::map<std::string, double> costs = {{"A", 15.0}, {"G", 14.5}};
-  EXPECT_EQ(CostActionSelector({.hysteresis = 5.0}).Select(actions, std::nullopt, h, goals, CostByLocation(&costs))->action.location, "G");
-  EXPECT_EQ(CostActionSelector({.hysteresis = 5.0, .spare_hand_place_cost = 10.0}).Select(actions, std::nullopt, h, goals, CostByLocation(&costs))->action.location, "A");
+  EXPECT_EQ(CostActionSelector({.hysteresis = 5.0})
+                .Select(actions, std::nullopt, h, goals, CostByLocation(&costs))
+                ->action.location,
+            "G");
+  EXPECT_EQ(CostActionSelector({.hysteresis = 5.0, .spare_hand_place_cost = 10.0})
+                .Select(actions, std::nullopt, h, goals, CostByLocation(&costs))
+                ->action.location,
+            "A");
 }
 
 TEST(ActionSelector, FixedOrderFollowsThePlan) {
   const std::vector<TaskGoal> goals = {Goal(0, 10, "B", "G"), Goal(1, 11, "A", "G")};
   FixedOrderSelector fixed;
   std::map<std::string, double> costs = {{"A", 1.0}, {"B", 100.0}, {"G", 50.0}};
-  EXPECT_EQ(fixed.Select(GenerateActions(goals, Hands{}), std::nullopt, Hands{}, goals, CostByLocation(&costs))->action.location, "B");
+  EXPECT_EQ(fixed.Select(GenerateActions(goals, Hands{}), std::nullopt, Hands{}, goals, CostByLocation(&costs))
+                ->action.location,
+            "B");
   Hands h;
   h.Take(10, false);
-  EXPECT_EQ(fixed.Select(GenerateActions(goals, h), std::nullopt, h, goals, CostByLocation(&costs))->action.location, "G");
+  EXPECT_EQ(fixed.Select(GenerateActions(goals, h), std::nullopt, h, goals, CostByLocation(&costs))->action.location,
+            "G");
 }
 
 // E4's kitchen in miniature (docs/action-selection.md): approach poses A and B on the counter
@@ -188,7 +198,9 @@ TEST(ActionSelector, CompletionFillsTheSpareHandWhereListing41PlacesFirst) {
   Hands h;
   ASSERT_TRUE(h.Take(10, false));
   const std::vector<TaskAction> actions = GenerateActions(goals, h);
-  EXPECT_EQ(CostActionSelector({.hysteresis = 1.5}).Select(actions, std::nullopt, h, goals, FromRobot(kB))->action.location, "G");
+  EXPECT_EQ(
+      CostActionSelector({.hysteresis = 1.5}).Select(actions, std::nullopt, h, goals, FromRobot(kB))->action.location,
+      "G");
   CostActionSelector next_only({.hysteresis = 1.5, .rating = ActionRating::kNextAction}, kStraightLegs);
   EXPECT_EQ(next_only.Select(actions, std::nullopt, h, goals, FromRobot(kB))->action.location, "G");
   const auto choice = Completion().Select(actions, std::nullopt, h, goals, FromRobot(kB));
@@ -206,7 +218,8 @@ TEST(ActionSelector, ABusyHumanAtAMakesTheRobotPlaceFirst) {
   EXPECT_EQ(Completion().Select(actions, std::nullopt, h, goals, FromRobot(kB, {"A"}))->action.location, "G");
   Hands none;
   const std::vector<TaskGoal> a_only = {goals[1]};
-  const auto wait = Completion().Select(GenerateActions(a_only, none), std::nullopt, none, a_only, FromRobot(kG, {"A"}));
+  const auto wait =
+      Completion().Select(GenerateActions(a_only, none), std::nullopt, none, a_only, FromRobot(kG, {"A"}));
   EXPECT_EQ(wait->action.location, "A");  // the only action left: waited for
   EXPECT_TRUE(std::isinf(wait->cost));
 }
@@ -260,7 +273,7 @@ TEST(Sequencer, StatesCompletionAndFailure) {
   EXPECT_EQ(seq.Cycle(Hands{}, cost).kind, SequencerDecision::Kind::kNone);  // remains until reset
   seq.Reset();
   EXPECT_EQ(seq.Cycle(Hands{}, cost).kind, SequencerDecision::Kind::kStart);  // retries the pick
-  seq.ActionSucceeded();  // a pick does not achieve the goal
+  seq.ActionSucceeded();                                                      // a pick does not achieve the goal
   EXPECT_TRUE(completed.empty());
   Hands h;
   h.Take(11, false);
@@ -295,7 +308,8 @@ TEST(Sequencer, FixedOrderNeverPreempts) {
   seq.AddGoal(Goal(0, 10, "B", "G"));
   seq.AddGoal(Goal(1, 11, "A", "G"));
   EXPECT_EQ(seq.Cycle(Hands{}, CostByLocation(&costs)).choice->action.location, "B");
-  for (int k = 0; k < 5; ++k) EXPECT_EQ(seq.Cycle(Hands{}, CostByLocation(&costs)).kind, SequencerDecision::Kind::kContinue);
+  for (int k = 0; k < 5; ++k)
+    EXPECT_EQ(seq.Cycle(Hands{}, CostByLocation(&costs)).kind, SequencerDecision::Kind::kContinue);
   EXPECT_EQ(seq.preemptions(), 0);
 }
 
@@ -350,7 +364,8 @@ agents:
     limits: {max_speed_mps: 0.5}
     controller:
       type: task
-      action_selector: )" + selector + R"(
+      action_selector: )" +
+         selector + R"(
       pick_duration_s: 1
       place_duration_s: 1
       sequence_classes: [B-G-A-G, B-A-G, A-B-G]
@@ -358,13 +373,15 @@ agents:
         - {item: knife_B, from: B, to: G, place_offset_m: [-0.06, 0]}
         - {item: knife_A, from: A, to: G, place_offset_m: [0.06, 0]}
       navigation: {cost_model: static}
-)" + extra + R"(
+)" + extra +
+         R"(
   - name: H
     kind: human
     start: human_start
     behaviour:
       type: script
-      steps: [{wait_s: )" + std::to_string(human_wait_s) + R"(}, {move_to: P, speed_mps: 1.0}]
+      steps: [{wait_s: )" +
+         std::to_string(human_wait_s) + R"(}, {move_to: P, speed_mps: 1.0}]
 items:
   - {name: knife_B, kind: knife, at: item_B}
   - {name: knife_A, kind: knife, at: item_A}
@@ -423,8 +440,8 @@ TEST(TaskTrial, OpportunisticRobotSwitchesToAWhenTheHumanLeavesEarly) {
 // Fig 4.8 A-30 in the kitchen: H leaves A while R picks at B. From B, G is 5 cm nearer than A:
 // Listing 4.1's next-leg rating places first (B-G-A-G); the completion fetches A (B-A-G).
 TEST(TaskTrial, CompletionFetchesTheSecondKnifeBeforePlacing) {
-  for (const auto& [rating, expected] : {std::pair<std::string, std::string>{"completion", "B-A-G"},
-                                         {"next_action", "B-G-A-G"}}) {
+  for (const auto& [rating, expected] :
+       {std::pair<std::string, std::string>{"completion", "B-A-G"}, {"next_action", "B-G-A-G"}}) {
     std::string yaml = KitchenTask("{type: opportunistic, rating: " + rating + "}", 12);
     yaml.replace(yaml.find("pick_duration_s: 1"), 18, "pick_duration_s: 8");
     const Scenario s = test::ScenarioFromYaml(yaml);
@@ -436,7 +453,8 @@ TEST(TaskTrial, CompletionFetchesTheSecondKnifeBeforePlacing) {
 
 TEST(TaskTrial, FailedGraspsAreRetriedAfterRecovery) {
   std::string yaml = KitchenTask("fixed_order", 0);
-  yaml.replace(yaml.find("      pick_duration_s: 1"), 0, "      grasp_failure_probability: 0.5\n      failure_recovery_s: 0.5\n");
+  yaml.replace(yaml.find("      pick_duration_s: 1"), 0,
+               "      grasp_failure_probability: 0.5\n      failure_recovery_s: 0.5\n");
   const Scenario s = test::ScenarioFromYaml(yaml);
   const TrialResult r = RunTrial(s, 3);
   ASSERT_EQ(r.outcome, TrialOutcome::kSuccess) << r.message;
@@ -452,8 +470,8 @@ TEST(TaskTrial, SleepingItemsGiveTheTaskResultsOfATrialWithoutThem) {
   std::vector<std::vector<double>> items_xyz;
   for (bool sleeping : {true, false}) {
     std::string yaml = KitchenTask("fixed_order", 5);
-    yaml.replace(yaml.find("deadlock_window_s: 60}"), 22, std::string("deadlock_window_s: 60, sleeping_items: ") +
-                                                            (sleeping ? "true}" : "false}"));
+    yaml.replace(yaml.find("deadlock_window_s: 60}"), 22,
+                 std::string("deadlock_window_s: 60, sleeping_items: ") + (sleeping ? "true}" : "false}"));
     const Scenario s = test::ScenarioFromYaml(yaml);
     Trial trial(s, 1);
     trial.RunUntil(1.0);
@@ -489,9 +507,12 @@ TEST(TaskTrial, ConfigErrorsNameTheirPlace) {
             std::string::npos);
   yaml = KitchenTask("opportunistic", 5);
   yaml.replace(yaml.find("from: A,"), 8, "from: {site: A, offset_m: [0.2]},");
-  EXPECT_NE(test::ConfigErrorOf([&] { test::ScenarioFromYaml(yaml); }).find("expected [dx_m, dy_m]"), std::string::npos);
+  EXPECT_NE(test::ConfigErrorOf([&] { test::ScenarioFromYaml(yaml); }).find("expected [dx_m, dy_m]"),
+            std::string::npos);
   yaml = KitchenTask("sometimes", 5);
-  EXPECT_NE(test::ConfigErrorOf([&] { test::ScenarioFromYaml(yaml); }).find("unknown action selector 'sometimes'; known: opportunistic, fixed_order"),
+  EXPECT_NE(test::ConfigErrorOf([&] {
+              test::ScenarioFromYaml(yaml);
+            }).find("unknown action selector 'sometimes'; known: opportunistic, fixed_order"),
             std::string::npos);
 }
 

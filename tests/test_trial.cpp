@@ -111,11 +111,10 @@ TEST(TrialsCsv, HasStableColumnsAndOneRowPerTrial) {
   failed.message = "boom, \"quoted\"";
   const std::string csv = FormatTrialsCsv(s, {{"t0", "default", {}, r}, {"t1", "default", {}, failed}});
   const std::string header = csv.substr(0, csv.find('\n'));
-  EXPECT_EQ(header.rfind(
-                "trial_id,scenario,variant,seed,outcome,sim_time_s,robot.outcome,robot.time_to_goal_s,"
-                "robot.path_length_m,robot.stopped_time_s,robot.collisions,robot.min_distance_interferer_m,"
-                "robot.total_rotation_rad,robot.heading_reversals,robot.alpha_mean_deg",
-                0),
+  EXPECT_EQ(header.rfind("trial_id,scenario,variant,seed,outcome,sim_time_s,robot.outcome,robot.time_to_goal_s,"
+                         "robot.path_length_m,robot.stopped_time_s,robot.collisions,robot.min_distance_interferer_m,"
+                         "robot.total_rotation_rad,robot.heading_reversals,robot.alpha_mean_deg",
+                         0),
             0u)
       << header;
   for (const char* column : {",interferer.outcome,", ",robot.passed_first_interferer,", ",robot.reaccelerations,"})
@@ -130,7 +129,8 @@ TEST(TrialsCsv, HasStableColumnsAndOneRowPerTrial) {
 
 TEST(Cli, RunWritesTrialsCsv) {
   const std::string out = test::TempDir() + "/run";
-  const std::string cmd = std::string(HRISIM_BINARY) + " run " + Scenario_("crossing") + " --seed 5 --out " + out + " >/dev/null";
+  const std::string cmd =
+      std::string(HRISIM_BINARY) + " run " + Scenario_("crossing") + " --seed 5 --out " + out + " >/dev/null";
   ASSERT_EQ(std::system(cmd.c_str()), 0);
   std::ifstream in(out + "/trials.csv");
   std::string header, row;
@@ -157,8 +157,8 @@ TEST(Cli, RenderWritesAPngOfTheRequestedSize) {
 }
 
 TEST(Cli, RenderRejectsAnUnknownCamera) {
-  const std::string cmd = std::string(HRISIM_BINARY) + " render " + Scenario_("kitchen") +
-                          " --out /tmp/x.png --camera fisheye 2>/dev/null";
+  const std::string cmd =
+      std::string(HRISIM_BINARY) + " render " + Scenario_("kitchen") + " --out /tmp/x.png --camera fisheye 2>/dev/null";
   const int status = std::system(cmd.c_str());
   EXPECT_EQ(WEXITSTATUS(status), 2);
 }

@@ -19,8 +19,8 @@ struct Scripted {  // the other agent: position and yaw at time t
 
 struct Outcome {
   double min_distance_m = 1e9;
-  double max_lateral_m = 0.0;   // signed: the largest |y|, with its sign
-  double min_speed_mps = 1e9;   // after reaching the preferred speed, away from the goal
+  double max_lateral_m = 0.0;    // signed: the largest |y|, with its sign
+  double min_speed_mps = 1e9;    // after reaching the preferred speed, away from the goal
   double t_person_cross_s = -1;  // the person's centre passes the other's line x = cross_x
   double t_other_cross_s = -1;   // the other's centre passes y = 0
   WalkingHuman::Role first_role = WalkingHuman::Role::kNone;
@@ -185,7 +185,7 @@ TEST(WalkingHuman, TwoWalkersKeepStraightAndAdaptSpeed) {
   const Outcome o = Cross(Config(), other, 8.5);
   EXPECT_EQ(o.first_role, WalkingHuman::Role::kBehind);
   EXPECT_GT(o.t_person_cross_s, o.t_other_cross_s);
-  EXPECT_LT(std::abs(o.max_lateral_m), 0.01);        // a straight path between people
+  EXPECT_LT(std::abs(o.max_lateral_m), 0.01);  // a straight path between people
   EXPECT_LT(o.min_speed_mps, Config().preferred_speed_mps - 0.2);
   EXPECT_GT(o.min_distance_m, 0.5);
   EXPECT_LT(o.min_distance_m, 0.8);

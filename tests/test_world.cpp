@@ -17,7 +17,8 @@ world: $WORLDS/lab.xml
 agents:
   - name: robot
     kind: robot
-    model: )" + model + R"(
+    model: )" +
+         model + R"(
     start: [2.0, -3.0, 0]
     controller: {type: go_to_goal}
     goal: [9, -3]
@@ -55,7 +56,7 @@ TEST_P(BaseModels, TurnsInPlaceWithLittleScrub) {
   const Scenario s = ScenarioFromYaml(OneRobot(GetParam()));
   mjData* d = mj_makeData(s.world->model());
   const Pose2 settled = Drive(s, d, 0.0, 0.5, 1.0);
-  const Pose2 p = Drive(s, d, 0.0, 0.5, 2.0);       // 1 rad more
+  const Pose2 p = Drive(s, d, 0.0, 0.5, 2.0);           // 1 rad more
   EXPECT_NEAR(p.yaw_rad - settled.yaw_rad, 1.0, 0.01);  // ≤ 1 % scrub
   EXPECT_LT(std::hypot(p.x_m - 2.0, p.y_m + 3.0), 0.005);
   test::ExpectNoWarnings(d);
@@ -63,10 +64,12 @@ TEST_P(BaseModels, TurnsInPlaceWithLittleScrub) {
 }
 
 TEST_P(BaseModels, StartsAtItsStartPose) {
-  const Scenario s = ScenarioFromYaml(R"(
+  const Scenario s =
+      ScenarioFromYaml(R"(
 world: $WORLDS/lab.xml
 agents:
-  - {name: robot, kind: robot, model: )" + GetParam() + R"(, start: [3.0, -2.0, 90], goal: [3, 0], controller: {type: go_to_goal}}
+  - {name: robot, kind: robot, model: )" +
+                       GetParam() + R"(, start: [3.0, -2.0, 90], goal: [3, 0], controller: {type: go_to_goal}}
 )");
   mjData* d = mj_makeData(s.world->model());
   const Pose2 p = ReadAgentPose(s.world->agents()[0], d);
@@ -109,10 +112,12 @@ agents:
 )");
   Trial trial(s, 1);
   const AgentHandle& h = s.world->agents()[1];
-  struct Check { double t, x, y; };
+  struct Check {
+    double t, x, y;
+  };
   // delay 1 s; 2 m at 0.5 m/s until t = 5; wait until 7; 2 m at 1 m/s until 9.
-  for (const Check c : {Check{0.5, 1.5, 4.0}, Check{3.0, 1.5, 3.0}, Check{6.0, 1.5, 2.0}, Check{8.0, 2.5, 2.0},
-                        Check{9.5, 3.5, 2.0}}) {
+  for (const Check c :
+       {Check{0.5, 1.5, 4.0}, Check{3.0, 1.5, 3.0}, Check{6.0, 1.5, 2.0}, Check{8.0, 2.5, 2.0}, Check{9.5, 3.5, 2.0}}) {
     trial.RunUntil(c.t);
     const Pose2 p = ReadAgentPose(h, trial.data());
     EXPECT_NEAR(p.x_m, c.x, 1e-9) << "t=" << c.t;
@@ -168,7 +173,9 @@ agents:
 
 TEST(WorldErrors, MissingWorldFile) {
   const std::string msg = test::ConfigErrorOf([] {
-    ScenarioFromYaml("world: /nonexistent/room.xml\nagents: [{name: r, kind: robot, start: [0,0], controller: {type: go_to_goal}}]\n");
+    ScenarioFromYaml(
+        "world: /nonexistent/room.xml\nagents: [{name: r, kind: robot, start: [0,0], controller: {type: "
+        "go_to_goal}}]\n");
   });
   EXPECT_NE(msg.find("/nonexistent/room.xml"), std::string::npos) << msg;
   EXPECT_NE(msg.find("does not exist"), std::string::npos) << msg;
@@ -178,10 +185,12 @@ TEST(WorldErrors, MissingWorldFile) {
 TEST(WorldErrors, MalformedMjcfNamesTheFile) {
   const std::string dir = test::TempDir();
   std::filesystem::create_directories(dir + "/worlds");
-  test::WriteFile(dir + "/worlds", "bad.xml", "<mujoco><worldbody><geom type=\"box\" size=\"1\"/></worldbody></mujoco>");
+  test::WriteFile(dir + "/worlds", "bad.xml",
+                  "<mujoco><worldbody><geom type=\"box\" size=\"1\"/></worldbody></mujoco>");
   std::filesystem::copy(test::SourceDir() + "/models/agents", dir + "/agents");
-  const std::string path = test::WriteFile(
-      dir, "s.yaml", "world: worlds/bad.xml\nagents: [{name: r, kind: robot, start: [0,0], goal: [1,0], controller: {type: go_to_goal}}]\n");
+  const std::string path = test::WriteFile(dir, "s.yaml",
+                                           "world: worlds/bad.xml\nagents: [{name: r, kind: robot, start: [0,0], goal: "
+                                           "[1,0], controller: {type: go_to_goal}}]\n");
   const std::string msg = test::ConfigErrorOf([&] { LoadScenario(path); });
   EXPECT_NE(msg.find("bad.xml"), std::string::npos) << msg;
   EXPECT_NE(msg.find("MJCF error"), std::string::npos) << msg;
@@ -193,14 +202,17 @@ TEST(WorldErrors, WorldWithoutWorldbody) {
   test::WriteFile(dir + "/worlds", "empty.xml", "<mujoco/>");
   std::filesystem::copy(test::SourceDir() + "/models/agents", dir + "/agents");
   const std::string path = test::WriteFile(
-      dir, "s.yaml", "world: worlds/empty.xml\nagents: [{name: r, kind: robot, start: [0,0], controller: {type: go_to_goal}}]\n");
+      dir, "s.yaml",
+      "world: worlds/empty.xml\nagents: [{name: r, kind: robot, start: [0,0], controller: {type: go_to_goal}}]\n");
   const std::string msg = test::ConfigErrorOf([&] { LoadScenario(path); });
   EXPECT_NE(msg.find("empty.xml: no <worldbody>"), std::string::npos) << msg;
 }
 
 TEST(WorldErrors, UnknownAgentModelListsTheKnownOnes) {
   const std::string msg = test::ConfigErrorOf([] {
-    ScenarioFromYaml("world: $WORLDS/lab.xml\nagents: [{name: r, kind: robot, model: pr3, start: [0,0], controller: {type: go_to_goal}}]\n");
+    ScenarioFromYaml(
+        "world: $WORLDS/lab.xml\nagents: [{name: r, kind: robot, model: pr3, start: [0,0], controller: {type: "
+        "go_to_goal}}]\n");
   });
   EXPECT_NE(msg.find("pr3.xml: no such agent model"), std::string::npos) << msg;
   EXPECT_NE(msg.find("b21_planar"), std::string::npos) << msg;
@@ -208,18 +220,24 @@ TEST(WorldErrors, UnknownAgentModelListsTheKnownOnes) {
 
 TEST(WorldErrors, HumanWithRobotModel) {
   const std::string msg = test::ConfigErrorOf([] {
-    ScenarioFromYaml("world: $WORLDS/lab.xml\nagents: [{name: h, kind: human, model: b21, start: [0,0], behaviour: {type: script}}]\n");
+    ScenarioFromYaml(
+        "world: $WORLDS/lab.xml\nagents: [{name: h, kind: human, model: b21, start: [0,0], behaviour: {type: "
+        "script}}]\n");
   });
   EXPECT_NE(msg.find("needs a kinematic (mocap) model"), std::string::npos) << msg;
 }
 
 TEST(World, EveryWorldHasItsNamedSites) {
-  struct Sites { const char* world; std::vector<const char*> names; };
-  for (const Sites& s : {Sites{"crossing_room", {"robot_start", "robot_goal", "human_start", "human_goal"}},
-                         Sites{"corridor", {"west_end", "east_end"}},
-                         Sites{"curved_room", {"corner_sw", "corner_ne", "corner_nw", "corner_se"}},
-                         Sites{"kitchen", {"A", "B", "G", "P", "item_A", "item_B", "item_G", "robot_start", "human_start"}},
-                         Sites{"lab", {"robot_north", "robot_south", "human_start", "human_goal"}}}) {
+  struct Sites {
+    const char* world;
+    std::vector<const char*> names;
+  };
+  for (const Sites& s :
+       {Sites{"crossing_room", {"robot_start", "robot_goal", "human_start", "human_goal"}},
+        Sites{"corridor", {"west_end", "east_end"}},
+        Sites{"curved_room", {"corner_sw", "corner_ne", "corner_nw", "corner_se"}},
+        Sites{"kitchen", {"A", "B", "G", "P", "item_A", "item_B", "item_G", "robot_start", "human_start"}},
+        Sites{"lab", {"robot_north", "robot_south", "human_start", "human_goal"}}}) {
     WorldConfig wc;
     wc.world_file = test::WorldFile(s.world);
     wc.models_dir = test::SourceDir() + "/models";

@@ -13,10 +13,10 @@ namespace {
 using namespace hrisim;
 
 struct CautiousParams {
-  double stop_distance_m = 1.2;     // Hall's personal zone: stop before entering it
-  double half_angle_rad = 1.0;      // "ahead": within ±57° of the heading
+  double stop_distance_m = 1.2;  // Hall's personal zone: stop before entering it
+  double half_angle_rad = 1.0;   // "ahead": within ±57° of the heading
   double goal_tolerance_m = 0.05;
-  double heading_gain = 2.0;        // ω = gain · heading error [1/s]
+  double heading_gain = 2.0;  // ω = gain · heading error [1/s]
 };
 
 class Cautious final : public RobotController {

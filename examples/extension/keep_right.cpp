@@ -14,9 +14,9 @@ namespace {
 using namespace hrisim;
 
 struct KeepRightParams {
-  double width_m = 0.8;        // σ of the cost's fall-off around a person
-  double side_cost = 10.0;     // peak cost on a walking person's left, in σ units
-  double bubble_cost = 3.0;    // peak cost all around (standing people get only this)
+  double width_m = 0.8;      // σ of the cost's fall-off around a person
+  double side_cost = 10.0;   // peak cost on a walking person's left, in σ units
+  double bubble_cost = 3.0;  // peak cost all around (standing people get only this)
   double robot_radius_m = kB21Radius_m;
 };
 
@@ -39,7 +39,8 @@ class KeepRight final : public CostModel {
           const double left = dir.x() * rel.y() - dir.y() * rel.x();  // > 0: on the person's left
           if (left > 0) peak += p_.side_cost;
         }
-        out->social[i] = std::max(out->social[i], static_cast<float>(peak * std::exp(-d * d / (2 * p_.width_m * p_.width_m))));
+        out->social[i] =
+            std::max(out->social[i], static_cast<float>(peak * std::exp(-d * d / (2 * p_.width_m * p_.width_m))));
       }
     }
   }

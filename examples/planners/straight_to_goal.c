@@ -56,10 +56,15 @@ static hrisim_planner* create(const char* config_json, char* error, size_t error
   p->slow_gap_m = 1.0;
   p->stop_gap_m = 0.3;
   p->ahead_rad = 1.5708;
-  const struct { const char* key; double* value; } keys[] = {
-      {"heading_gain", &p->heading_gain},       {"align_threshold_rad", &p->align_threshold_rad},
-      {"approach_gain_per_s", &p->approach_gain_per_s}, {"slow_gap_m", &p->slow_gap_m},
-      {"stop_gap_m", &p->stop_gap_m},           {"ahead_rad", &p->ahead_rad}};
+  const struct {
+    const char* key;
+    double* value;
+  } keys[] = {{"heading_gain", &p->heading_gain},
+              {"align_threshold_rad", &p->align_threshold_rad},
+              {"approach_gain_per_s", &p->approach_gain_per_s},
+              {"slow_gap_m", &p->slow_gap_m},
+              {"stop_gap_m", &p->stop_gap_m},
+              {"ahead_rad", &p->ahead_rad}};
   for (size_t k = 0; k < sizeof keys / sizeof keys[0]; ++k) {
     if (read_number(config_json, keys[k].key, keys[k].value) < 0) {
       snprintf(error, error_size, "config: %s must be a number", keys[k].key);

@@ -30,8 +30,8 @@ struct AgentView {
 
 struct Perception {
   double t_s = 0.0;
-  int self = -1;                 // index of the perceiving agent in `agents`
-  std::vector<AgentView> agents; // all agents, in the world's order
+  int self = -1;                  // index of the perceiving agent in `agents`
+  std::vector<AgentView> agents;  // all agents, in the world's order
 };
 
 // Which trial is starting, for controllers that tell an outside planner (agents/foreign_controller.h).
@@ -61,7 +61,7 @@ class Agent {
   virtual void Actuate(mjData* d, double t_s, double dt_s) = 0;
   virtual double control_period_s() const = 0;
   virtual bool has_goal() const = 0;
-  virtual bool done() const = 0;  // reached its last goal / finished its script
+  virtual bool done() const = 0;                 // reached its last goal / finished its script
   virtual bool failed() const { return false; }  // gave up: no path to its goal (trial outcome no_path)
   // Behaviour-specific metrics (replans, plan changes, ...): the same names in every trial.
   virtual void AppendMetrics(std::vector<std::pair<std::string, double>>* /*out*/) const {}
@@ -79,14 +79,14 @@ class Agent {
 // What a factory needs to build an agent; goals and points already resolved from sites.
 struct AgentContext {
   const World* world = nullptr;
-  int index = -1;                 // this agent's index in world->agents()
+  int index = -1;  // this agent's index in world->agents()
   Pose2 start;
   std::vector<Pose2> goals;
-  double control_rate_hz = 20.0;  // the scenario's default, overridable per agent
-  double radius_m = kB21Radius_m;         // the agent's footprint
-  double max_speed_mps = kDefaultMaxSpeed_mps;     // robots: from their limits
+  double control_rate_hz = 20.0;                // the scenario's default, overridable per agent
+  double radius_m = kB21Radius_m;               // the agent's footprint
+  double max_speed_mps = kDefaultMaxSpeed_mps;  // robots: from their limits
   double max_accel_mps2 = kDefaultMaxAccel_mps2;
-  double max_turn_rate_radps = 1.0;        // robots: RobotLimits' defaults unless the scenario sets them
+  double max_turn_rate_radps = 1.0;  // robots: RobotLimits' defaults unless the scenario sets them
   double max_turn_accel_radps2 = 2.0;
   // Turns a scenario point ([x, y] or a site name) into world coordinates.
   std::function<Vec2(const ConfigNode&)> resolve_point;

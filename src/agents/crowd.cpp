@@ -12,12 +12,18 @@ constexpr double kMinTurnSpeedMps = 0.1;  // slower: the body keeps its heading
 
 const char* ReactionName(Reaction r) {
   switch (r) {
-    case Reaction::kRegular: return "regular";
-    case Reaction::kImpassive: return "impassive";
-    case Reaction::kSurprised: return "surprised";
-    case Reaction::kCurious: return "curious";
-    case Reaction::kScared: return "scared";
-    case Reaction::kThreatening: return "threatening";
+    case Reaction::kRegular:
+      return "regular";
+    case Reaction::kImpassive:
+      return "impassive";
+    case Reaction::kSurprised:
+      return "surprised";
+    case Reaction::kCurious:
+      return "curious";
+    case Reaction::kScared:
+      return "scared";
+    case Reaction::kThreatening:
+      return "threatening";
   }
   return "regular";
 }
@@ -147,7 +153,8 @@ void Crowd::Transitions() {
       }
       m.goal = last ? 0 : m.goal + 1;
       m.phase = Phase::kWaiting;
-      m.wait_until_s = t_k_ + (m.c.wait_max_s > m.c.wait_min_s ? m.rng.Uniform(m.c.wait_min_s, m.c.wait_max_s) : m.c.wait_min_s);
+      m.wait_until_s =
+          t_k_ + (m.c.wait_max_s > m.c.wait_min_s ? m.rng.Uniform(m.c.wait_min_s, m.c.wait_max_s) : m.c.wait_min_s);
     }
   }
   for (std::size_t i = 0; i < members_.size(); ++i) {
@@ -199,7 +206,8 @@ Vec2 Crowd::Desired(int i, const Other* robot, bool* face_robot) {
       case Reaction::kThreatening:
         target = robot->p + r.threat_distance_m * Heading(robot->yaw);
         break;
-      default: break;
+      default:
+        break;
     }
     if (r.kind != Reaction::kScared || walking) return towards(target, speed);
   }
@@ -212,19 +220,23 @@ Vec2 Crowd::SocialForceVelocity(int i, Vec2 desired, const std::vector<Other>& o
   const Vec2 e = desired.norm() > 1e-9 ? Vec2(desired.normalized()) : Heading(m.yaw);
   const double cos_fov = std::cos(0.5 * s.fov_deg * kPi / 180.0);
   Vec2 f = DrivingForce(m.v, desired, s.relaxation_s);
-  auto gap = [&](Vec2 r, double other_radius_m) { return s.from_body_surface ? SurfaceGap(r, m.c.radius_m + other_radius_m) : r; };
+  auto gap = [&](Vec2 r, double other_radius_m) {
+    return s.from_body_surface ? SurfaceGap(r, m.c.radius_m + other_radius_m) : r;
+  };
   grid_.Query(m.p, m.c.interaction_range_m, &near_);
   for (int j : near_) {
     if (j == i) continue;
     const Vec2 r = m.p - members_[j].p;
-    f += ViewWeight(e, -r, cos_fov, s.out_of_view_weight) *
-         PedestrianRepulsion(gap(r, members_[j].c.radius_m), members_[j].v, s.step_s, s.ped_strength_m2ps2, s.ped_range_m);
+    f += ViewWeight(e, -r, cos_fov, s.out_of_view_weight) * PedestrianRepulsion(gap(r, members_[j].c.radius_m),
+                                                                                members_[j].v, s.step_s,
+                                                                                s.ped_strength_m2ps2, s.ped_range_m);
   }
   for (const Other& o : others) {
     const Vec2 r = m.p - o.p;
     if (r.norm() > m.c.interaction_range_m) continue;
     if (o.is_human) {
-      f += ViewWeight(e, -r, cos_fov, s.out_of_view_weight) * PedestrianRepulsion(gap(r, o.radius_m), o.v, s.step_s, s.ped_strength_m2ps2, s.ped_range_m);
+      f += ViewWeight(e, -r, cos_fov, s.out_of_view_weight) *
+           PedestrianRepulsion(gap(r, o.radius_m), o.v, s.step_s, s.ped_strength_m2ps2, s.ped_range_m);
       continue;
     }
     if (m.c.robot_strength_m2ps2 <= 0) continue;  // invisible robot
@@ -234,8 +246,11 @@ Vec2 Crowd::SocialForceVelocity(int i, Vec2 desired, const std::vector<Other>& o
       if (d > 1e-9) f += WallRepulsion(r / d * std::max(0.01, d - o.radius_m), s.wall_strength_m2ps2, s.wall_range_m);
       continue;
     }
-    const double strength = m.c.robot_strength_m2ps2 * (m.reacting && m.c.reaction.kind == Reaction::kScared ? m.c.reaction.repulsion_factor : 1.0);
-    f += ViewWeight(e, -r, cos_fov, s.out_of_view_weight) * PedestrianRepulsion(gap(r, o.radius_m), o.v, s.step_s, strength, s.ped_range_m);
+    const double strength =
+        m.c.robot_strength_m2ps2 *
+        (m.reacting && m.c.reaction.kind == Reaction::kScared ? m.c.reaction.repulsion_factor : 1.0);
+    f += ViewWeight(e, -r, cos_fov, s.out_of_view_weight) *
+         PedestrianRepulsion(gap(r, o.radius_m), o.v, s.step_s, strength, s.ped_range_m);
   }
   if (m.c.walls) {
     m.c.walls->Near(m.p, m.c.interaction_range_m, &wall_points_);
@@ -267,8 +282,7 @@ Vec2 Crowd::OrcaVelocity(int i, Vec2 desired, const std::vector<Other>& others) 
   Member& m = members_[i];
   const OrcaParams& o = m.c.orca;
   Vec2 perturbation = Vec2::Zero();
-  if (o.perturbation_mps > 0)
-    perturbation = m.rng.Uniform(0.0, o.perturbation_mps) * Heading(m.rng.Uniform(-kPi, kPi));
+  if (o.perturbation_mps > 0) perturbation = m.rng.Uniform(0.0, o.perturbation_mps) * Heading(m.rng.Uniform(-kPi, kPi));
   lines_.clear();
   // Walls first: hard constraints (τ_obst), each nearby wall point a static obstacle.
   int hard = 0;
@@ -276,7 +290,8 @@ Vec2 Crowd::OrcaVelocity(int i, Vec2 desired, const std::vector<Other>& others) 
     const double reach = o.time_horizon_obst_s * m.c.sf.max_speed_factor * m.v0_mps + m.c.radius_m;
     m.c.walls->Near(m.p, reach, &wall_points_);
     for (const Vec2& q : wall_points_) {
-      lines_.push_back(OrcaAgentLine(m.v, q - m.p, m.v, m.c.radius_m + o.safety_space_m, o.time_horizon_obst_s, h_, 1.0));
+      lines_.push_back(
+          OrcaAgentLine(m.v, q - m.p, m.v, m.c.radius_m + o.safety_space_m, o.time_horizon_obst_s, h_, 1.0));
       ++hard;
     }
   }
@@ -301,7 +316,8 @@ Vec2 Crowd::OrcaVelocity(int i, Vec2 desired, const std::vector<Other>& others) 
     double gap = o.safety_space_m;
     if (!a.is_human && m.reacting && m.c.reaction.kind == Reaction::kScared)
       gap += m.c.reaction.repulsion_factor * m.c.sf.ped_range_m;  // keeps a wider berth
-    lines_.push_back(OrcaAgentLine(m.v, a.p - m.p, m.v - va, m.c.radius_m + a.radius_m + gap, o.time_horizon_s, h_, 1.0));
+    lines_.push_back(
+        OrcaAgentLine(m.v, a.p - m.p, m.v - va, m.c.radius_m + a.radius_m + gap, o.time_horizon_s, h_, 1.0));
   }
   return SolveOrca(lines_, hard, m.c.sf.max_speed_factor * m.v0_mps, desired + perturbation);
 }
@@ -364,9 +380,12 @@ const char* Crowd::state(int i) const {
   const Member& m = members_[i];
   if (m.reacting) return ReactionName(m.c.reaction.kind);
   switch (m.phase) {
-    case Phase::kWaiting: return "waiting";
-    case Phase::kWalking: return "walking";
-    case Phase::kDone: return "done";
+    case Phase::kWaiting:
+      return "waiting";
+    case Phase::kWalking:
+      return "walking";
+    case Phase::kDone:
+      return "done";
   }
   return "";
 }

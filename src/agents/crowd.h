@@ -38,8 +38,8 @@ struct ReactionParams {
   // scared: the robot's repulsion strength × this (HuNavSim: other_force_factor 20 against
   // social_force_factor 5).
   double repulsion_factor = 4.0;
-  double curious_distance_m = 1.5;    // curious approaches the robot to this distance
-  double threat_distance_m = 1.0;     // threatening aims this far ahead of the robot
+  double curious_distance_m = 1.5;  // curious approaches the robot to this distance
+  double threat_distance_m = 1.0;   // threatening aims this far ahead of the robot
 };
 
 struct OrcaParams {
@@ -70,15 +70,15 @@ struct CrowdMemberConfig {
   // invisible robot). ORCA: any value > 0 makes robots a non-reciprocating neighbour.
   double robot_strength_m2ps2 = 2.1;
   std::vector<Vec2> goals_m;
-  bool cycle = false;                 // walk the goals forever (enter and leave, the pool)
-  Vec2 goal_jitter_m = Vec2::Zero();  // each leg's target: goal + U[−j, j] per axis
+  bool cycle = false;                         // walk the goals forever (enter and leave, the pool)
+  Vec2 goal_jitter_m = Vec2::Zero();          // each leg's target: goal + U[−j, j] per axis
   double wait_min_s = 0.0, wait_max_s = 0.0;  // at each goal before the next leg
   double start_delay_s = 0.0, start_jitter_s = 0.0;
-  double goal_tolerance_m = 0.3;      // HuNavSim's goal_radius
-  std::string group;                  // members with the same name walk as a group
-  double group_spacing_m = 0.7;       // lateral slots of the group's targets
-  double step_s = 0.02;               // crowd integration step (the crowd uses the smallest)
-  double interaction_range_m = 3.0;   // neighbours farther than this are ignored (social force)
+  double goal_tolerance_m = 0.3;     // HuNavSim's goal_radius
+  std::string group;                 // members with the same name walk as a group
+  double group_spacing_m = 0.7;      // lateral slots of the group's targets
+  double step_s = 0.02;              // crowd integration step (the crowd uses the smallest)
+  double interaction_range_m = 3.0;  // neighbours farther than this are ignored (social force)
   // Set by the factory:
   int agent_index = -1;
   Pose2 start;
@@ -104,8 +104,8 @@ class Crowd {
     CrowdMemberConfig c;
     Rng rng{0};
     double v0_mps = 1.34;
-    int group = -1;       // index into groups_
-    int slot = 0;         // position within its group
+    int group = -1;  // index into groups_
+    int slot = 0;    // position within its group
     Phase phase = Phase::kWaiting;
     double wait_until_s = 0;
     std::size_t goal = 0;  // index of the goal walked to (or waited for)

@@ -13,17 +13,23 @@ std::vector<Param<C>> CommonParams() {
   return {
       ParamComponent<C>("goal", "(goal or goals)", "where to walk: a site or [x_m, y_m]"),
       ParamComponent<C>("goals", "[]", "goals walked in order (sites or points)"),
-      ParamField("cycle", &C::cycle, "", "walk the goals forever (a pool entering and leaving; no goal for the trial's end)"),
+      ParamField("cycle", &C::cycle, "",
+                 "walk the goals forever (a pool entering and leaving; no goal for the trial's end)"),
       ParamComponent<C>("goal_jitter_m", "[0, 0]", "each leg's target: goal + U[−j, j] per axis"),
       ParamComponent<C>("wait_s", "[0, 0]", "wait U[min, max] at each goal before the next leg"),
       ParamField("start_delay_s", &C::start_delay_s, "s", "stand before the first leg"),
       ParamField("start_jitter_s", &C::start_jitter_s, "s", "plus U[0, jitter) per trial"),
       ParamField("goal_tolerance_m", &C::goal_tolerance_m, "m", "a goal is reached within this (HuNavSim goal_radius)"),
-      ParamField("preferred_speed_mps", &C::preferred_speed_mps, "m/s", "mean preferred speed (1.34: Helbing & Molnár 1995)"),
+      ParamField("preferred_speed_mps", &C::preferred_speed_mps, "m/s",
+                 "mean preferred speed (1.34: Helbing & Molnár 1995)"),
       ParamField("speed_sd_mps", &C::speed_sd_mps, "m/s", "per-trial sd, truncated to [0.5, 2] (0.26)"),
-      ParamAt<C>("max_speed_factor", [](C& c) -> double& { return c.sf.max_speed_factor; }, "", "v_max = this · v⁰ (1.3)"),
-      ParamField("robot_strength_m2ps2", &C::robot_strength_m2ps2, "m²/s²", "robots' V⁰ on me; 0 = robots invisible (CrowdNav)"),
-      ParamComponent<C>("reaction", "regular", "HuNavSim reaction to robots: regular, impassive, surprised, curious, scared, threatening, or {type: …, …}"),
+      ParamAt<C>(
+          "max_speed_factor", [](C& c) -> double& { return c.sf.max_speed_factor; }, "", "v_max = this · v⁰ (1.3)"),
+      ParamField("robot_strength_m2ps2", &C::robot_strength_m2ps2, "m²/s²",
+                 "robots' V⁰ on me; 0 = robots invisible (CrowdNav)"),
+      ParamComponent<C>(
+          "reaction", "regular",
+          "HuNavSim reaction to robots: regular, impassive, surprised, curious, scared, threatening, or {type: …, …}"),
       ParamField("group", &C::group, "", "walk with the members of this group (Moussaïd et al. 2010)"),
       ParamField("group_spacing_m", &C::group_spacing_m, "m", "lateral slots of a group's targets"),
       ParamField("step_s", &C::step_s, "s", "crowd integration step (the trial's crowd takes the smallest)"),
@@ -34,7 +40,8 @@ std::vector<Param<C>> CommonParams() {
 std::vector<Param<C>> SocialForceParamList() {
   std::vector<Param<C>> p = CommonParams();
   auto sf = [&](const char* name, double SocialForceParams::*m, const char* unit, const char* d) {
-    p.push_back(ParamAt<C>(name, [m](C& c) -> double& { return c.sf.*m; }, unit, d));
+    p.push_back(ParamAt<C>(
+        name, [m](C& c) -> double& { return c.sf.*m; }, unit, d));
   };
   sf("relaxation_s", &SocialForceParams::relaxation_s, "s", "τ (Helbing & Molnár 1995: 0.5)");
   sf("ped_strength_m2ps2", &SocialForceParams::ped_strength_m2ps2, "m²/s²", "V⁰_αβ (2.1)");
@@ -44,10 +51,12 @@ std::vector<Param<C>> SocialForceParamList() {
   sf("wall_range_m", &SocialForceParams::wall_range_m, "m", "R (0.2)");
   sf("fov_deg", &SocialForceParams::fov_deg, "deg", "field of view 2φ (200)");
   sf("out_of_view_weight", &SocialForceParams::out_of_view_weight, "", "c, weight behind (0.5)");
-  p.push_back(ParamAt<C>("from_body_surface", [](C& c) -> bool& { return c.sf.from_body_surface; }, "",
-                         "pedestrian potential at the bodies' gap (Helbing et al. 2000), not centre to centre"));
+  p.push_back(ParamAt<C>(
+      "from_body_surface", [](C& c) -> bool& { return c.sf.from_body_surface; }, "",
+      "pedestrian potential at the bodies' gap (Helbing et al. 2000), not centre to centre"));
   auto g = [&](const char* name, double GroupForceParams::*m, const char* unit, const char* d) {
-    p.push_back(ParamAt<C>(name, [m](C& c) -> double& { return c.group_forces.*m; }, unit, d));
+    p.push_back(ParamAt<C>(
+        name, [m](C& c) -> double& { return c.group_forces.*m; }, unit, d));
   };
   g("group_gaze", &GroupForceParams::gaze_strength, "1/s", "β1 (Moussaïd et al. 2010: 4)");
   g("group_coherence", &GroupForceParams::coherence_strength, "m/s²", "β2 (3)");
@@ -59,12 +68,20 @@ std::vector<Param<C>> SocialForceParamList() {
 
 std::vector<Param<C>> OrcaParamsList() {
   std::vector<Param<C>> p = CommonParams();
-  p.push_back(ParamAt<C>("neighbor_dist_m", [](C& c) -> double& { return c.orca.neighbor_dist_m; }, "m", "neighbours considered within (CrowdNav: 10)"));
-  p.push_back(ParamAt<C>("max_neighbors", [](C& c) -> int& { return c.orca.max_neighbors; }, "", "at most this many, nearest first (10)"));
-  p.push_back(ParamAt<C>("time_horizon_s", [](C& c) -> double& { return c.orca.time_horizon_s; }, "s", "τ against agents (5)"));
-  p.push_back(ParamAt<C>("time_horizon_obst_s", [](C& c) -> double& { return c.orca.time_horizon_obst_s; }, "s", "τ against walls (5)"));
-  p.push_back(ParamAt<C>("perturbation_mps", [](C& c) -> double& { return c.orca.perturbation_mps; }, "m/s", "random preferred-velocity perturbation per step, breaks symmetric equilibria (RVO2's examples: 1e-4)"));
-  p.push_back(ParamAt<C>("safety_space_m", [](C& c) -> double& { return c.orca.safety_space_m; }, "m", "added to the radii (0)"));
+  p.push_back(ParamAt<C>(
+      "neighbor_dist_m", [](C& c) -> double& { return c.orca.neighbor_dist_m; }, "m",
+      "neighbours considered within (CrowdNav: 10)"));
+  p.push_back(ParamAt<C>(
+      "max_neighbors", [](C& c) -> int& { return c.orca.max_neighbors; }, "", "at most this many, nearest first (10)"));
+  p.push_back(ParamAt<C>(
+      "time_horizon_s", [](C& c) -> double& { return c.orca.time_horizon_s; }, "s", "τ against agents (5)"));
+  p.push_back(ParamAt<C>(
+      "time_horizon_obst_s", [](C& c) -> double& { return c.orca.time_horizon_obst_s; }, "s", "τ against walls (5)"));
+  p.push_back(ParamAt<C>(
+      "perturbation_mps", [](C& c) -> double& { return c.orca.perturbation_mps; }, "m/s",
+      "random preferred-velocity perturbation per step, breaks symmetric equilibria (RVO2's examples: 1e-4)"));
+  p.push_back(ParamAt<C>(
+      "safety_space_m", [](C& c) -> double& { return c.orca.safety_space_m; }, "m", "added to the radii (0)"));
   return p;
 }
 
@@ -82,10 +99,11 @@ const ParamTable<ReactionParams>& ReactionParamTable() {
 
 Reaction ParseReactionKind(const ConfigNode& n) {
   const std::string name = n.AsString();
-  for (Reaction r : {Reaction::kRegular, Reaction::kImpassive, Reaction::kSurprised, Reaction::kCurious, Reaction::kScared,
-                     Reaction::kThreatening})
+  for (Reaction r : {Reaction::kRegular, Reaction::kImpassive, Reaction::kSurprised, Reaction::kCurious,
+                     Reaction::kScared, Reaction::kThreatening})
     if (name == ReactionName(r)) return r;
-  n.Fail(fmt::format("unknown reaction '{}'; expected regular, impassive, surprised, curious, scared or threatening", name));
+  n.Fail(fmt::format("unknown reaction '{}'; expected regular, impassive, surprised, curious, scared or threatening",
+                     name));
   return Reaction::kRegular;
 }
 
@@ -127,13 +145,16 @@ std::function<std::unique_ptr<HumanBehaviour>()> Prepare(const ParamTable<C>& ta
   if (c.preferred_speed_mps <= 0 || c.speed_sd_mps < 0 || c.sf.max_speed_factor < 1)
     params.Fail("preferred_speed_mps must be positive, speed_sd_mps >= 0, max_speed_factor >= 1");
   if (c.step_s <= 0 || c.step_s > 0.2) params.Fail("step_s must be in (0, 0.2]");
-  if (c.interaction_range_m <= 0 || c.goal_tolerance_m <= 0) params.Fail("interaction_range_m and goal_tolerance_m must be positive");
+  if (c.interaction_range_m <= 0 || c.goal_tolerance_m <= 0)
+    params.Fail("interaction_range_m and goal_tolerance_m must be positive");
   if (c.sf.relaxation_s <= 0 || c.sf.ped_range_m <= 0 || c.sf.wall_range_m <= 0)
     params.Fail("relaxation_s, ped_range_m and wall_range_m must be positive");
-  if (c.orca.time_horizon_s <= 0 || c.orca.time_horizon_obst_s <= 0 || c.orca.max_neighbors < 0 || c.orca.neighbor_dist_m <= 0)
+  if (c.orca.time_horizon_s <= 0 || c.orca.time_horizon_obst_s <= 0 || c.orca.max_neighbors < 0 ||
+      c.orca.neighbor_dist_m <= 0)
     params.Fail("time horizons and neighbor_dist_m must be positive, max_neighbors >= 0");
   if (c.robot_strength_m2ps2 < 0) params.Fail("robot_strength_m2ps2 must be >= 0");
-  if (model == CrowdModel::kOrca && !c.group.empty()) params.Fail("groups need the social_force model (Moussaïd et al. 2010 forces)");
+  if (model == CrowdModel::kOrca && !c.group.empty())
+    params.Fail("groups need the social_force model (Moussaïd et al. 2010 forces)");
   c.agent_index = context.index;
   c.start = context.start;
   c.radius_m = context.radius_m;
@@ -141,8 +162,11 @@ std::function<std::unique_ptr<HumanBehaviour>()> Prepare(const ParamTable<C>& ta
   if (context.world) {
     const mjModel* m = context.world->model();
     const double range = std::max(c.interaction_range_m, c.orca.time_horizon_obst_s * 2.6 + 0.5);
-    auto build = [m, range] { return new ObstacleSegments(ObstacleSegments::FromWorld(m, 0.05, std::min(range, 6.0))); };
-    c.walls = context.prepared ? std::shared_ptr<const ObstacleSegments>(context.prepared->GetOrMake<ObstacleSegments>("crowd/walls", build))
+    auto build = [m, range] {
+      return new ObstacleSegments(ObstacleSegments::FromWorld(m, 0.05, std::min(range, 6.0)));
+    };
+    c.walls = context.prepared ? std::shared_ptr<const ObstacleSegments>(
+                                     context.prepared->GetOrMake<ObstacleSegments>("crowd/walls", build))
                                : std::shared_ptr<const ObstacleSegments>(build());
   }
   return [c] { return std::make_unique<CrowdHuman>(c); };
@@ -190,11 +214,13 @@ const ParamTable<C>& OrcaParamTable() {
   return table;
 }
 
-std::function<std::unique_ptr<HumanBehaviour>()> PrepareSocialForceHuman(const ConfigNode& params, const AgentContext& context) {
+std::function<std::unique_ptr<HumanBehaviour>()> PrepareSocialForceHuman(const ConfigNode& params,
+                                                                         const AgentContext& context) {
   return Prepare(SocialForceParamTable(), CrowdModel::kSocialForce, params, context);
 }
 
-std::function<std::unique_ptr<HumanBehaviour>()> PrepareOrcaHuman(const ConfigNode& params, const AgentContext& context) {
+std::function<std::unique_ptr<HumanBehaviour>()> PrepareOrcaHuman(const ConfigNode& params,
+                                                                  const AgentContext& context) {
   return Prepare(OrcaParamTable(), CrowdModel::kOrca, params, context);
 }
 

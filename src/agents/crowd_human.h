@@ -33,7 +33,9 @@ class CrowdHuman : public HumanBehaviour {
 
 const ParamTable<CrowdMemberConfig>& SocialForceParamTable();
 const ParamTable<CrowdMemberConfig>& OrcaParamTable();
-std::function<std::unique_ptr<HumanBehaviour>()> PrepareSocialForceHuman(const ConfigNode& params, const AgentContext& context);
-std::function<std::unique_ptr<HumanBehaviour>()> PrepareOrcaHuman(const ConfigNode& params, const AgentContext& context);
+std::function<std::unique_ptr<HumanBehaviour>()> PrepareSocialForceHuman(const ConfigNode& params,
+                                                                         const AgentContext& context);
+std::function<std::unique_ptr<HumanBehaviour>()> PrepareOrcaHuman(const ConfigNode& params,
+                                                                  const AgentContext& context);
 
 }  // namespace hrisim

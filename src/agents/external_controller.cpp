@@ -74,9 +74,9 @@ std::string CellString(const std::vector<uint8_t>& cells) {
 
 json MapJson(const OccupancyGrid* g) {
   if (!g) return nullptr;
-  return {{"cell_size_m", g->cell_size_m},  {"origin", VecJson(g->origin_m)},  {"width", g->width},
-          {"height", g->height},            {"occupied", CellString(g->occupied)},
-          {"obstacle", CellString(g->obstacle)}};
+  return {
+      {"cell_size_m", g->cell_size_m}, {"origin", VecJson(g->origin_m)},      {"width", g->width},
+      {"height", g->height},           {"occupied", CellString(g->occupied)}, {"obstacle", CellString(g->obstacle)}};
 }
 
 // One planner process and whether it has said hello.
@@ -95,9 +95,9 @@ std::map<std::string, std::vector<std::unique_ptr<Session>>>& IdleSessions() {
 struct ExternalShared {
   std::vector<std::string> command;
   std::string working_directory;
-  std::string display;   // the command as written, for messages
-  std::string hello;     // the hello line (with config)
-  std::string key;       // IdleSessions' key
+  std::string display;  // the command as written, for messages
+  std::string hello;    // the hello line (with config)
+  std::string key;      // IdleSessions' key
   double step_timeout_s = 0, start_timeout_s = 0;
 };
 
@@ -113,68 +113,74 @@ class ExternalPlanner : public ForeignPlanner {
       session_ = std::move(idle.back());
       idle.pop_back();
     }
-    Guard([&] {
-      if (!session_) {
-        session_ = std::make_unique<Session>();
-        session_->process = std::make_unique<ChildProcess>(shared_->command, shared_->working_directory);
-      }
-      const auto deadline = Clock::now() + Seconds(shared_->start_timeout_s);
-      if (!session_->greeted) {
-        session_->process->Write(shared_->hello, deadline);
-        const json hello = Receive("hello", deadline, "the hello");
-        CheckVersion(hello);
-        session_->greeted = true;
-      }
-      json reset = {{"type", "reset"},
-                    {"trial", {{"scenario", t.scenario}, {"seed", t.seed}}},
-                    {"robot",
-                     {{"name", t.robot},
-                      {"radius_m", t.radius_m},
-                      {"start", PoseJson(t.start)},
-                      {"goals", json::array()},
-                      {"limits", LimitsJson(t.limits)},
-                      {"control_period_s", t.control_period_s}}},
-                    {"map", MapJson(t.map)}};
-      for (const Pose2& g : t.goals) reset["robot"]["goals"].push_back(PoseJson(g));
-      session_->process->Write(reset.dump() + "\n", deadline);
-      Receive("ready", deadline, "the reset");
-    }, "at the trial's start");
+    Guard(
+        [&] {
+          if (!session_) {
+            session_ = std::make_unique<Session>();
+            session_->process = std::make_unique<ChildProcess>(shared_->command, shared_->working_directory);
+          }
+          const auto deadline = Clock::now() + Seconds(shared_->start_timeout_s);
+          if (!session_->greeted) {
+            session_->process->Write(shared_->hello, deadline);
+            const json hello = Receive("hello", deadline, "the hello");
+            CheckVersion(hello);
+            session_->greeted = true;
+          }
+          json reset = {{"type", "reset"},
+                        {"trial", {{"scenario", t.scenario}, {"seed", t.seed}}},
+                        {"robot",
+                         {{"name", t.robot},
+                          {"radius_m", t.radius_m},
+                          {"start", PoseJson(t.start)},
+                          {"goals", json::array()},
+                          {"limits", LimitsJson(t.limits)},
+                          {"control_period_s", t.control_period_s}}},
+                        {"map", MapJson(t.map)}};
+          for (const Pose2& g : t.goals) reset["robot"]["goals"].push_back(PoseJson(g));
+          session_->process->Write(reset.dump() + "\n", deadline);
+          Receive("ready", deadline, "the reset");
+        },
+        "at the trial's start");
   }
 
   ForeignReply Step(const ForeignTrial& t, const ForeignState& s) override {
     ForeignReply r;
     if (!session_) throw std::runtime_error("external planner: no process (the trial did not start)");
-    Guard([&] {
-      const std::string step = StepLine(t, s);
-      const auto deadline = Clock::now() + Seconds(shared_->step_timeout_s);
-      session_->process->Write(step, deadline);
-      const json reply = Receive("", deadline, "step " + std::to_string(s.step));
-      const std::string type = reply["type"].get<std::string>();
-      if (type == "command") {
-        r.v_mps = Number(reply, "v_mps");
-        r.omega_radps = Number(reply, "omega_radps");
-      } else if (type == "path") {
-        const auto it = reply.find("path");
-        if (it == reply.end() || !it->is_array()) Malformed("a path reply needs 'path', a list of [x, y]");
-        r.has_path = true;
-        for (const json& q : *it) {
-          if (!q.is_array() || q.size() != 2 || !q[0].is_number() || !q[1].is_number())
-            Malformed(fmt::format("a path point must be [x, y] (numbers), got {}", q.dump()));
-          r.path_m.emplace_back(q[0].get<double>(), q[1].get<double>());
-        }
-      } else {
-        Malformed(fmt::format("expected a reply of type 'command' or 'path', got '{}'", type));
-      }
-    }, fmt::format("at control step {}", s.step));
+    Guard(
+        [&] {
+          const std::string step = StepLine(t, s);
+          const auto deadline = Clock::now() + Seconds(shared_->step_timeout_s);
+          session_->process->Write(step, deadline);
+          const json reply = Receive("", deadline, "step " + std::to_string(s.step));
+          const std::string type = reply["type"].get<std::string>();
+          if (type == "command") {
+            r.v_mps = Number(reply, "v_mps");
+            r.omega_radps = Number(reply, "omega_radps");
+          } else if (type == "path") {
+            const auto it = reply.find("path");
+            if (it == reply.end() || !it->is_array()) Malformed("a path reply needs 'path', a list of [x, y]");
+            r.has_path = true;
+            for (const json& q : *it) {
+              if (!q.is_array() || q.size() != 2 || !q[0].is_number() || !q[1].is_number())
+                Malformed(fmt::format("a path point must be [x, y] (numbers), got {}", q.dump()));
+              r.path_m.emplace_back(q[0].get<double>(), q[1].get<double>());
+            }
+          } else {
+            Malformed(fmt::format("expected a reply of type 'command' or 'path', got '{}'", type));
+          }
+        },
+        fmt::format("at control step {}", s.step));
     return r;
   }
 
   void End(std::string_view outcome) override {
     if (!session_) return;
-    Guard([&] {
-      const json end = {{"type", "end"}, {"outcome", outcome}};
-      session_->process->Write(end.dump() + "\n", Clock::now() + Seconds(shared_->step_timeout_s));
-    }, "at the trial's end");
+    Guard(
+        [&] {
+          const json end = {{"type", "end"}, {"outcome", outcome}};
+          session_->process->Write(end.dump() + "\n", Clock::now() + Seconds(shared_->step_timeout_s));
+        },
+        "at the trial's end");
     Release();
   }
 
@@ -198,12 +204,13 @@ class ExternalPlanner : public ForeignPlanner {
       return v;
     };
     const Pose2& g = t.goals[s.goal_index];
-    fmt::format_to(it,
-                   R"({{"type":"step","step":{},"t_s":{},"robot":{{"pose":[{},{},{}],"velocity":[{},{}],"speed_mps":{}}},)"
-                   R"("goal_index":{},"goal":[{},{},{}],"limits":{},"others":[)",
-                   s.step, finite(s.t_s), finite(s.pose.x_m), finite(s.pose.y_m), finite(s.pose.yaw_rad),
-                   finite(s.velocity_mps.x()), finite(s.velocity_mps.y()), finite(s.speed_mps), s.goal_index, g.x_m,
-                   g.y_m, g.yaw_rad, limits_);
+    fmt::format_to(
+        it,
+        R"({{"type":"step","step":{},"t_s":{},"robot":{{"pose":[{},{},{}],"velocity":[{},{}],"speed_mps":{}}},)"
+        R"("goal_index":{},"goal":[{},{},{}],"limits":{},"others":[)",
+        s.step, finite(s.t_s), finite(s.pose.x_m), finite(s.pose.y_m), finite(s.pose.yaw_rad),
+        finite(s.velocity_mps.x()), finite(s.velocity_mps.y()), finite(s.speed_mps), s.goal_index, g.x_m, g.y_m,
+        g.yaw_rad, limits_);
     for (std::size_t k = 0; k < s.others.size(); ++k) {
       const ForeignOther& o = s.others[k];
       fmt::format_to(it, R"({}{{"name":"{}","pose":[{},{},{}],"velocity":[{},{}],"radius_m":{},"is_human":{}}})",
@@ -224,8 +231,8 @@ class ExternalPlanner : public ForeignPlanner {
   void CheckVersion(const json& hello) {
     const auto v = hello.find("version");
     if (hello.value("protocol", "") != kProtocolName || v == hello.end() || !v->is_number_integer())
-      Malformed(fmt::format("the hello must say protocol '{}' and its integer version; got {}", kProtocolName,
-                            hello.dump()));
+      Malformed(
+          fmt::format("the hello must say protocol '{}' and its integer version; got {}", kProtocolName, hello.dump()));
     if (v->get<long long>() != kProtocolVersion)
       throw std::runtime_error(fmt::format("the planner speaks protocol version {}, hrisim speaks version {}",
                                            v->get<long long>(), kProtocolVersion));
@@ -258,8 +265,8 @@ class ExternalPlanner : public ForeignPlanner {
                             e.what(), line.substr(0, 200)));
     }
     if (!j.is_object() || !j.contains("type") || !j["type"].is_string())
-      Malformed(fmt::format("the answer to {} must be an object with a string 'type'; got {}", what,
-                            line.substr(0, 200)));
+      Malformed(
+          fmt::format("the answer to {} must be an object with a string 'type'; got {}", what, line.substr(0, 200)));
     const std::string type = j["type"].get<std::string>();
     if (type == "error")
       throw std::runtime_error(fmt::format("the planner reported an error in answer to {}: {}", what,
@@ -307,7 +314,8 @@ RobotControllerMaker PrepareExternal(const ConfigNode& params, const AgentContex
     params.Fail("step_timeout_s and start_timeout_s must be positive");
   fs::path dir;
   std::error_code ec;
-  if (params.file && fs::is_regular_file(*params.file, ec)) dir = fs::absolute(fs::path(*params.file), ec).parent_path();
+  if (params.file && fs::is_regular_file(*params.file, ec))
+    dir = fs::absolute(fs::path(*params.file), ec).parent_path();
   if (!c.working_directory.empty()) dir = dir / c.working_directory;
   if (!dir.empty() && !fs::is_directory(dir, ec))
     params.Fail(fmt::format("working directory {} does not exist", dir.string()));
@@ -315,16 +323,15 @@ RobotControllerMaker PrepareExternal(const ConfigNode& params, const AgentContex
   for (const std::string& a : ext->command) ext->display += (ext->display.empty() ? "[" : ", ") + a;
   ext->display += "]";
   const json config = json::parse(ConfigJson(params));
-  const json hello = {{"type", "hello"}, {"protocol", kProtocolName}, {"version", kProtocolVersion}, {"config", config}};
+  const json hello = {
+      {"type", "hello"}, {"protocol", kProtocolName}, {"version", kProtocolVersion}, {"config", config}};
   ext->hello = hello.dump() + "\n";
   for (const std::string& a : ext->command) ext->key += a + '\0';
   ext->key += ext->working_directory + '\0' + ext->hello;
   ext->step_timeout_s = c.step_timeout_s;
   ext->start_timeout_s = c.start_timeout_s;
   std::shared_ptr<const ForeignShared> shared = PrepareForeignShared(params, context, c.foreign, "external");
-  return [shared, ext] {
-    return std::make_unique<ForeignController>(shared, std::make_unique<ExternalPlanner>(ext));
-  };
+  return [shared, ext] { return std::make_unique<ForeignController>(shared, std::make_unique<ExternalPlanner>(ext)); };
 }
 
 }  // namespace

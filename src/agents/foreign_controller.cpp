@@ -58,13 +58,16 @@ std::vector<Param<ForeignConfig>> ForeignParams() {
                  "cell size of the static map sent once per trial (0: no map)"),
       ParamField("perception_noise_m", &C::perception_noise_m, "m",
                  "sd of Gaussian noise on the others' observed positions"),
-      ParamAt<C>("tracker_window_s", [](C& c) -> double& { return c.tracker.window_s; }, "s",
-                 "the others' velocities: linear fit over this window (§3.3.3)"),
+      ParamAt<C>(
+          "tracker_window_s", [](C& c) -> double& { return c.tracker.window_s; }, "s",
+          "the others' velocities: linear fit over this window (§3.3.3)"),
       ParamComponent<C>("velocity_mode", "none", "velocity adaptation along a path reply (hrisim list velocity_modes)"),
-      ParamAt<C>("waypoint_tolerance_m", [](C& c) -> double& { return c.follower.waypoint_tolerance_m; }, "m",
-                 "path replies: waypoint tolerance of the follower (5 cm, §3.3.1)"),
-      ParamAt<C>("lookahead_m", [](C& c) -> double& { return c.follower.lookahead_m; }, "m",
-                 "path replies: pure-pursuit look-ahead distance"),
+      ParamAt<C>(
+          "waypoint_tolerance_m", [](C& c) -> double& { return c.follower.waypoint_tolerance_m; }, "m",
+          "path replies: waypoint tolerance of the follower (5 cm, §3.3.1)"),
+      ParamAt<C>(
+          "lookahead_m", [](C& c) -> double& { return c.follower.lookahead_m; }, "m",
+          "path replies: pure-pursuit look-ahead distance"),
   };
 }
 
@@ -85,7 +88,8 @@ std::shared_ptr<ForeignShared> PrepareForeignShared(const ConfigNode& params, co
   t.goals = context.goals;
   t.radius_m = context.radius_m;
   t.control_period_s = 1.0 / context.control_rate_hz;
-  t.limits = {context.max_speed_mps, context.max_accel_mps2, context.max_turn_rate_radps, context.max_turn_accel_radps2};
+  t.limits = {context.max_speed_mps, context.max_accel_mps2, context.max_turn_rate_radps,
+              context.max_turn_accel_radps2};
   if (config.map_cell_size_m > 0) {
     GridConfig grid;
     grid.cell_size_m = config.map_cell_size_m;
@@ -97,7 +101,8 @@ std::shared_ptr<ForeignShared> PrepareForeignShared(const ConfigNode& params, co
   return shared;
 }
 
-ForeignController::ForeignController(std::shared_ptr<const ForeignShared> shared, std::unique_ptr<ForeignPlanner> planner)
+ForeignController::ForeignController(std::shared_ptr<const ForeignShared> shared,
+                                     std::unique_ptr<ForeignPlanner> planner)
     : shared_(std::move(shared)),
       planner_(std::move(planner)),
       trial_(shared_->trial),
@@ -144,7 +149,8 @@ BaseCommand ForeignController::Compute(const Perception& p) {
   const AgentView& me = p.agents[shared_->self];
   const std::vector<HumanEstimate>& others = tracker_.Observe(p, shared_->self, rng_);
   const std::vector<Pose2>& goals = trial_.goals;
-  while (goal_ < goals.size() && (goals[goal_].position() - me.pose.position()).norm() < shared_->config.goal_tolerance_m)
+  while (goal_ < goals.size() &&
+         (goals[goal_].position() - me.pose.position()).norm() < shared_->config.goal_tolerance_m)
     ++goal_;
   if (done()) {
     state_ = "done";
@@ -161,8 +167,8 @@ BaseCommand ForeignController::Compute(const Perception& p) {
   for (std::size_t j = 0, k = 0; j < p.agents.size(); ++j) {
     if (static_cast<int>(j) == shared_->self) continue;
     const HumanEstimate& e = others[k++];
-    s.others.push_back({shared_->names[j], e.position_m, e.velocity_mps, e.yaw_rad, p.agents[j].radius_m,
-                        p.agents[j].is_human});
+    s.others.push_back(
+        {shared_->names[j], e.position_m, e.velocity_mps, e.yaw_rad, p.agents[j].radius_m, p.agents[j].is_human});
   }
   ForeignReply r = planner_->Step(trial_, s);
   if (!r.has_path) {

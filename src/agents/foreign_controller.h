@@ -142,7 +142,7 @@ class ForeignController : public RobotController {
   std::unique_ptr<VelocityMode> velocity_;
   std::size_t goal_ = 0;
   long step_ = 0;
-  int paths_ = 0;           // path replies that changed the path being followed
+  int paths_ = 0;  // path replies that changed the path being followed
   int velocity_replies_ = 0;
   double last_limit_mps_ = 0.0;
   bool begun_ = false, ended_ = false;

@@ -22,13 +22,15 @@ const ParamTable<GoToGoalConfig>& GoToGoalParamTable() {
   using C = GoToGoalConfig;
   static const ParamTable<C> table{
       ParamField("goal_tolerance_m", &C::goal_tolerance_m, "m", "a goal counts as reached within this"),
-      ParamField("align_threshold_rad", &C::align_threshold_rad, "rad", "drive only when the heading error is below this"),
+      ParamField("align_threshold_rad", &C::align_threshold_rad, "rad",
+                 "drive only when the heading error is below this"),
       ParamField("heading_gain", &C::heading_gain, "1/s", "ω = gain · heading error"),
       ParamField("approach_gain_per_s", &C::approach_gain_per_s, "1/s", "v = gain · distance, capped by the limits")};
   return table;
 }
 
-std::function<std::unique_ptr<RobotController>()> PrepareGoToGoal(const ConfigNode& params, const AgentContext& context) {
+std::function<std::unique_ptr<RobotController>()> PrepareGoToGoal(const ConfigNode& params,
+                                                                  const AgentContext& context) {
   if (context.goals.empty()) params.Fail("controller go_to_goal needs a 'goal' or 'goals'");
   GoToGoalConfig c;
   GoToGoalParamTable().Parse(params, &c);

@@ -1,5 +1,5 @@
-// Minimal controller that proves the loop end to end (not from the thesis; docs/models.md#go_to_goal): turn towards the next goal, then drive
-// while steering on the heading error; the real planners come behind the same interface.
+// Minimal controller that proves the loop end to end (not from the thesis; docs/models.md#go_to_goal): turn towards the
+// next goal, then drive while steering on the heading error; the real planners come behind the same interface.
 #pragma once
 
 #include <functional>
@@ -31,6 +31,7 @@ class GoToGoal : public RobotController {
   std::size_t next_ = 0;
 };
 
-std::function<std::unique_ptr<RobotController>()> PrepareGoToGoal(const ConfigNode& params, const AgentContext& context);
+std::function<std::unique_ptr<RobotController>()> PrepareGoToGoal(const ConfigNode& params,
+                                                                  const AgentContext& context);
 
 }  // namespace hrisim

@@ -46,8 +46,8 @@ BaseCommand HanpController::Compute(const Perception& p) {
   if (done() || failed_) return {};
   const std::vector<HumanEstimate>& others = tracker_.Observe(p, self_, rng_);
   if (p.t_s < start_s_) return {};
-  FollowCommand f = executor_.Step(
-      MakeExecutionInput(shared_->config, p.agents[self_], p.t_s, last_v_mps_, max_speed_mps_, others));
+  FollowCommand f =
+      executor_.Step(MakeExecutionInput(shared_->config, p.agents[self_], p.t_s, last_v_mps_, max_speed_mps_, others));
   if (executor_.state() == ExecutionState::kFailed) failed_ = true;
   if (executor_.state() == ExecutionState::kDone) {
     total_ += executor_.stats();
@@ -73,18 +73,22 @@ void HanpController::AppendMetrics(std::vector<std::pair<std::string, double>>* 
   out->emplace_back("last_plan_behind", is(all.last_side, PassingSide::kBehind));
   out->emplace_back("plans_front", all.plans_front);
   out->emplace_back("plans_behind", all.plans_behind);
-  out->emplace_back("first_behind_s", all.first_behind_s >= 0 ? all.first_behind_s
-                                                              : std::numeric_limits<double>::quiet_NaN());
+  out->emplace_back("first_behind_s",
+                    all.first_behind_s >= 0 ? all.first_behind_s : std::numeric_limits<double>::quiet_NaN());
 }
 
 const ParamTable<HanpConfig>& HanpParamTable() {
   using C = HanpConfig;
-  auto e = [](auto get) { return [get](C& c) -> auto& { return get(c.execution); }; };
+  auto e = [](auto get) {
+    return [get](C & c) -> auto& { return get(c.execution); };
+  };
   static const ParamTable<C> table{
       ParamComponent<C>("cost_model", "optimistic", "the cost model of periodic planning (hrisim list cost_models)"),
-      ParamComponent<C>("safe_cost_model", "static", "the cost model after a wait timeout: the blocker is a long-term obstacle (Fig 3.9)"),
+      ParamComponent<C>("safe_cost_model", "static",
+                        "the cost model after a wait timeout: the blocker is a long-term obstacle (Fig 3.9)"),
       ParamComponent<C>("planner", "astar", "the global planner (hrisim list global_planners)"),
-      ParamComponent<C>("velocity_mode", "projection", "velocity adaptation along the path (hrisim list velocity_modes)"),
+      ParamComponent<C>("velocity_mode", "projection",
+                        "velocity adaptation along the path (hrisim list velocity_modes)"),
       ParamField("cell_size_m", &C::cell_size_m, "m", "ε of the planning grid (§3.3.1: 15 cm)"),
       ParamRate<C>("replan_rate_hz", e([](ExecutionConfig& x) -> double& { return x.replan_period_s; }),
                    "periodic replanning (1 Hz in E1, 10 Hz in E5, §3.3.1, §3.4)"),
@@ -98,28 +102,33 @@ const ParamTable<HanpConfig>& HanpParamTable() {
                  "how long a safe plan is kept before planning optimistically again"),
       ParamAt<C>("fail_timeout_s", e([](ExecutionConfig& x) -> double& { return x.fail_timeout_s; }), "s",
                  "give up when no plan is found for this long"),
-      ParamAt<C>("wait_on_potential_conflict", e([](ExecutionConfig& x) -> bool& { return x.wait_on_potential_conflict; }), "",
+      ParamAt<C>("wait_on_potential_conflict",
+                 e([](ExecutionConfig& x) -> bool& { return x.wait_on_potential_conflict; }), "",
                  "E2 strategy B: also wait on a potential future conflict (§3.2.5)"),
       ParamAt<C>("plan_change_m", e([](ExecutionConfig& x) -> double& { return x.plan_change_m; }), "m",
                  "a new plan leaving the old one by more than this counts as a plan change"),
-      ParamAt<C>("occupancy_length_m", e([](ExecutionConfig& x) -> double& { return x.conflict.occupancy_length_m; }), "m",
-                 "l of the immediate occupancy path T_l (Eq. 3.1; 1.2 m in E2)"),
+      ParamAt<C>("occupancy_length_m", e([](ExecutionConfig& x) -> double& { return x.conflict.occupancy_length_m; }),
+                 "m", "l of the immediate occupancy path T_l (Eq. 3.1; 1.2 m in E2)"),
       ParamAt<C>("conflict_horizon_s", e([](ExecutionConfig& x) -> double& { return x.conflict.horizon_s; }), "s",
                  "linear projection of the others for potential conflicts (Fig 3.8)"),
-      ParamAt<C>("waypoint_tolerance_m", e([](ExecutionConfig& x) -> double& { return x.follower.waypoint_tolerance_m; }), "m",
+      ParamAt<C>("waypoint_tolerance_m",
+                 e([](ExecutionConfig& x) -> double& { return x.follower.waypoint_tolerance_m; }), "m",
                  "waypoint tolerance of the follower (5 cm, §3.3.1)"),
       ParamAt<C>("lookahead_m", e([](ExecutionConfig& x) -> double& { return x.follower.lookahead_m; }), "m",
                  "pure-pursuit look-ahead distance"),
-      ParamDegrees<C>("turn_in_place_deg", e([](ExecutionConfig& x) -> double& { return x.follower.turn_in_place_rad; }),
+      ParamDegrees<C>("turn_in_place_deg",
+                      e([](ExecutionConfig& x) -> double& { return x.follower.turn_in_place_rad; }),
                       "heading error above which the robot stops and turns"),
       ParamAt<C>("heading_kp", e([](ExecutionConfig& x) -> double& { return x.follower.heading_kp; }), "1/s",
                  "turning gain in place and at very low speed"),
-      ParamField("perception_noise_m", &C::perception_noise_m, "m", "sd of Gaussian noise on observed positions (natural dithering)"),
+      ParamField("perception_noise_m", &C::perception_noise_m, "m",
+                 "sd of Gaussian noise on observed positions (natural dithering)"),
       ParamField("speed_jitter", &C::speed_jitter, "", "per-trial max speed factor uniform in [1 − j, 1 + j]"),
       ParamField("start_jitter_s", &C::start_jitter_s, "s",
                  "the navigation process starts uniform [0, j) s late: dithering of process start times (§3.3.1)"),
-      ParamAt<C>("tracker_window_s", [](C& c) -> double& { return c.tracker.window_s; }, "s",
-                 "human velocity: linear fit over this window (§3.3.3)"),
+      ParamAt<C>(
+          "tracker_window_s", [](C& c) -> double& { return c.tracker.window_s; }, "s",
+          "human velocity: linear fit over this window (§3.3.3)"),
   };
   return table;
 }
@@ -160,13 +169,12 @@ std::function<std::unique_ptr<RobotController>()> PrepareHanp(const ConfigNode& 
     Cell cell;
     const Vec2 g = context.goals[k].position();
     if (!WorldToCell(*shared->grid, g, &cell) || shared->grid->occupied[shared->grid->Index(cell)])
-      params.Fail(fmt::format("goal {} ({:.2f}, {:.2f}) is off the map or inside an inflated obstacle", k, g.x(), g.y()));
+      params.Fail(
+          fmt::format("goal {} ({:.2f}, {:.2f}) is off the map or inside an inflated obstacle", k, g.x(), g.y()));
   }
   const int self = context.index;
   std::vector<Pose2> goals = context.goals;
-  return [shared, self, goals] {
-    return std::make_unique<HanpController>(shared, self, goals);
-  };
+  return [shared, self, goals] { return std::make_unique<HanpController>(shared, self, goals); };
 }
 
 }  // namespace hrisim

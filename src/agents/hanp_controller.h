@@ -16,13 +16,15 @@ namespace hrisim {
 
 struct HanpConfig {
   ExecutionConfig execution;
-  double perception_noise_m = 0.0;  // sd of Gaussian noise on observed positions (docs/models.md#dithering; the thesis used ground truth, §4.2)
-  double speed_jitter = 0.0;        // per-trial max speed factor uniform in [1 - j, 1 + j] (§3.3.1 natural dithering; docs/models.md#dithering)
+  double perception_noise_m =
+      0.0;  // sd of Gaussian noise on observed positions (docs/models.md#dithering; the thesis used ground truth, §4.2)
+  double speed_jitter =
+      0.0;  // per-trial max speed factor uniform in [1 - j, 1 + j] (§3.3.1 natural dithering; docs/models.md#dithering)
   // The navigation process starts a uniform [0, j) s late (no plan, no motion before): "natural
   // dithering in the process starting times" (§3.3.1), of the robot as of the scripted agents.
   double start_jitter_s = 0.0;
   double robot_radius_m = kB21Radius_m;
-  double max_speed_mps = kDefaultMaxSpeed_mps;       // from the agent's limits
+  double max_speed_mps = kDefaultMaxSpeed_mps;  // from the agent's limits
   double max_accel_mps2 = kDefaultMaxAccel_mps2;
   HumanTrackerConfig tracker;
   double cell_size_m = GridConfig{}.cell_size_m;  // ε of the planning grid (§3.3.1: 15 cm in E1)

@@ -55,7 +55,8 @@ const ParamTable<HumanScriptConfig>& HumanScriptParamTable() {
   return table;
 }
 
-std::function<std::unique_ptr<HumanBehaviour>()> PrepareHumanScript(const ConfigNode& params, const AgentContext& context) {
+std::function<std::unique_ptr<HumanBehaviour>()> PrepareHumanScript(const ConfigNode& params,
+                                                                    const AgentContext& context) {
   HumanScriptConfig c;
   HumanScriptParamTable().Parse(params, &c);
   if (c.start_delay_s < 0 || c.start_jitter_s < 0) params.Fail("start_delay_s and start_jitter_s must be >= 0");

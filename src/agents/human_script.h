@@ -1,6 +1,6 @@
-// Scripted human (thesis §4.2, Listing 4.2; docs/models.md#human-script): a sequence of `move_to` (straight line at a speed)
-// and `wait_s` steps after an optional start delay; a pure function of time, so the human is
-// exactly where its script says, whatever the robot does.
+// Scripted human (thesis §4.2, Listing 4.2; docs/models.md#human-script): a sequence of `move_to` (straight line at a
+// speed) and `wait_s` steps after an optional start delay; a pure function of time, so the human is exactly where its
+// script says, whatever the robot does.
 #pragma once
 
 #include <functional>
@@ -46,6 +46,7 @@ class HumanScript : public HumanBehaviour {
 };
 
 const ParamTable<HumanScriptConfig>& HumanScriptParamTable();
-std::function<std::unique_ptr<HumanBehaviour>()> PrepareHumanScript(const ConfigNode& params, const AgentContext& context);
+std::function<std::unique_ptr<HumanBehaviour>()> PrepareHumanScript(const ConfigNode& params,
+                                                                    const AgentContext& context);
 
 }  // namespace hrisim

@@ -1,7 +1,7 @@
 // What a planning robot knows of the other agents: their perceived positions (with optional
-// Gaussian perception noise, docs/models.md#dithering) fed to one HumanTracker each (linear fit, §4.2; docs/models.md#human-tracking). Every
-// other agent is a "human" to the planner, as in the thesis (E2's and E3's robots stand in for
-// people). Shared by the hanp and task controllers.
+// Gaussian perception noise, docs/models.md#dithering) fed to one HumanTracker each (linear fit, §4.2;
+// docs/models.md#human-tracking). Every other agent is a "human" to the planner, as in the thesis (E2's and E3's robots
+// stand in for people). Shared by the hanp and task controllers.
 #pragma once
 
 #include <vector>
@@ -13,8 +13,7 @@ namespace hrisim {
 
 class OthersTracker {
  public:
-  OthersTracker(HumanTrackerConfig config, double perception_noise_m)
-      : config_(config), noise_m_(perception_noise_m) {}
+  OthersTracker(HumanTrackerConfig config, double perception_noise_m) : config_(config), noise_m_(perception_noise_m) {}
   void Reset() {
     trackers_.clear();
     others_.clear();

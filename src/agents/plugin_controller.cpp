@@ -62,8 +62,8 @@ class PluginPlanner : public ForeignPlanner {
     goals_.clear();
     for (const Pose2& g : t.goals) goals_.push_back({g.x_m, g.y_m, g.yaw_rad});
     if (t.map) {
-      map_ = {t.map->origin_m.x(), t.map->origin_m.y(), t.map->cell_size_m, t.map->width, t.map->height,
-              t.map->occupied.data(), t.map->obstacle.data()};
+      map_ = {t.map->origin_m.x(), t.map->origin_m.y(),    t.map->cell_size_m,    t.map->width,
+              t.map->height,       t.map->occupied.data(), t.map->obstacle.data()};
     }
     trial_ = {};
     trial_.scenario = t.scenario.c_str();
@@ -85,8 +85,9 @@ class PluginPlanner : public ForeignPlanner {
     others_.resize(s.others.size());
     for (std::size_t k = 0; k < s.others.size(); ++k) {
       const ForeignOther& o = s.others[k];
-      others_[k] = {o.name.c_str(), {o.position_m.x(), o.position_m.y(), o.yaw_rad}, o.velocity_mps.x(),
-                    o.velocity_mps.y(), o.radius_m, o.is_human ? 1 : 0};
+      others_[k] = {o.name.c_str(),     {o.position_m.x(), o.position_m.y(), o.yaw_rad},
+                    o.velocity_mps.x(), o.velocity_mps.y(),
+                    o.radius_m,         o.is_human ? 1 : 0};
     }
     const Pose2& g = t.goals[s.goal_index];
     const hrisim_state state{s.step,
@@ -108,11 +109,13 @@ class PluginPlanner : public ForeignPlanner {
       r.omega_radps = c.omega_radps;
     } else if (c.kind == HRISIM_COMMAND_PATH) {
       if (c.num_path_points < 1 || !c.path_xy)
-        throw std::runtime_error(fmt::format("plugin {} at step {}: a path command without points", lib_->path, s.step));
+        throw std::runtime_error(
+            fmt::format("plugin {} at step {}: a path command without points", lib_->path, s.step));
       r.has_path = true;
       for (int32_t k = 0; k < c.num_path_points; ++k) r.path_m.emplace_back(c.path_xy[2 * k], c.path_xy[2 * k + 1]);
     } else {
-      throw std::runtime_error(fmt::format("plugin {} at step {}: unknown command kind {}", lib_->path, s.step, c.kind));
+      throw std::runtime_error(
+          fmt::format("plugin {} at step {}: unknown command kind {}", lib_->path, s.step, c.kind));
     }
     return r;
   }
@@ -122,8 +125,8 @@ class PluginPlanner : public ForeignPlanner {
  private:
   [[noreturn]] void Throw(const std::string& call) {
     error_[sizeof error_ - 1] = '\0';
-    throw std::runtime_error(fmt::format("plugin {}: {} failed: {}", lib_->path, call,
-                                         error_[0] ? error_ : "(no message)"));
+    throw std::runtime_error(
+        fmt::format("plugin {}: {} failed: {}", lib_->path, call, error_[0] ? error_ : "(no message)"));
   }
 
   std::shared_ptr<const PluginLibrary> lib_;
@@ -150,7 +153,8 @@ RobotControllerMaker PreparePlugin(const ConfigNode& params, const AgentContext&
   lib->handle = dlopen(lib->path.c_str(), RTLD_NOW | RTLD_LOCAL);
   if (!lib->handle) where.Fail(fmt::format("cannot load plugin {}: {}", lib->path, dlerror()));
   auto get = reinterpret_cast<hrisim_planner_get_api_fn>(dlsym(lib->handle, HRISIM_PLANNER_ENTRY));
-  if (!get) where.Fail(fmt::format("plugin {} does not export {} (include/hrisim_planner.h)", lib->path, HRISIM_PLANNER_ENTRY));
+  if (!get)
+    where.Fail(fmt::format("plugin {} does not export {} (include/hrisim_planner.h)", lib->path, HRISIM_PLANNER_ENTRY));
   lib->api = get();
   if (!lib->api) where.Fail(fmt::format("plugin {}: {} returned NULL", lib->path, HRISIM_PLANNER_ENTRY));
   if (lib->api->abi_version != HRISIM_PLANNER_ABI_VERSION)

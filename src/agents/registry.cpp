@@ -35,7 +35,8 @@ Registry<HumanBehaviourFactory>* MakeBuiltInBehaviours() {
           HumanScriptParamTable().Describe(), PrepareHumanScript});
   r->Add({"walking", "walks to its goal at its preferred speed and resolves crossings (§3.3.2, §3.4)",
           WalkingHumanParamTable().Describe(), PrepareWalkingHuman});
-  r->Add({"social_force", "Helbing & Molnár (1995) social forces, groups (Moussaïd et al. 2010), HuNavSim reactions (docs/crowds.md)",
+  r->Add({"social_force",
+          "Helbing & Molnár (1995) social forces, groups (Moussaïd et al. 2010), HuNavSim reactions (docs/crowds.md)",
           SocialForceParamTable().Describe(), PrepareSocialForceHuman});
   r->Add({"orca", "ORCA (van den Berg et al. 2011), the robot not reciprocating, HuNavSim reactions (docs/crowds.md)",
           OrcaParamTable().Describe(), PrepareOrcaHuman});

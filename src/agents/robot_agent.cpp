@@ -35,7 +35,9 @@ void RobotAgent::Reset(Rng& rng) {
 
 void RobotAgent::Control(const Perception& perception) {
   const BaseCommand c = controller_->Compute(perception);
-  target_.v_mps = std::clamp(c.v_mps, 0.0, limits_.max_speed_mps);  // no backward motion (§3.3.1: the B21 has no sideways or backward motion; docs/models.md#path-follower)
+  target_.v_mps =
+      std::clamp(c.v_mps, 0.0, limits_.max_speed_mps);  // no backward motion (§3.3.1: the B21 has no sideways or
+                                                        // backward motion; docs/models.md#path-follower)
   target_.omega_radps = std::clamp(c.omega_radps, -limits_.max_turn_rate_radps, limits_.max_turn_rate_radps);
 }
 

@@ -10,8 +10,8 @@ class RobotController {
  public:
   virtual ~RobotController() = default;
   virtual void Reset(Rng& /*rng*/) {}
-  virtual void Begin(const TrialInfo& /*trial*/) {}    // Agent::Begin
-  virtual void End(std::string_view /*outcome*/) {}    // Agent::End
+  virtual void Begin(const TrialInfo& /*trial*/) {}  // Agent::Begin
+  virtual void End(std::string_view /*outcome*/) {}  // Agent::End
   virtual BaseCommand Compute(const Perception& perception) = 0;
   // Before each physics step, after the base command is written: controllers that move things
   // in the world (grippers holding items, src/tasks/grippers.h) write them here.
@@ -31,10 +31,11 @@ class RobotController {
 };
 
 struct RobotLimits {
-  double max_speed_mps = kDefaultMaxSpeed_mps;         // §3.3.1: 0.2 m/s in E1 (also E2); §4.3: 0.5 m/s, used in E3/E4 (docs/models.md#b21)
-  double max_accel_mps2 = kDefaultMaxAccel_mps2;        // not in the thesis; a B21-like gentle ramp
-  double max_turn_rate_radps = 1.0;   // not in the thesis; about 57 deg/s
-  double max_turn_accel_radps2 = 2.0; // not in the thesis
+  double max_speed_mps =
+      kDefaultMaxSpeed_mps;  // §3.3.1: 0.2 m/s in E1 (also E2); §4.3: 0.5 m/s, used in E3/E4 (docs/models.md#b21)
+  double max_accel_mps2 = kDefaultMaxAccel_mps2;  // not in the thesis; a B21-like gentle ramp
+  double max_turn_rate_radps = 1.0;               // not in the thesis; about 57 deg/s
+  double max_turn_accel_radps2 = 2.0;             // not in the thesis
 };
 
 RobotLimits ParseRobotLimits(const ConfigNode& params, RobotLimits defaults = {});

@@ -36,9 +36,8 @@ TaskRobotController::TaskRobotController(std::shared_ptr<const TaskRobotShared> 
 
 void TaskRobotController::Reset(Rng& rng) {
   rng_ = Rng(rng.Next());  // own stream: latency and manipulation draws never shift the others'
-  sequencer_ = MakeSequencer(*shared_, [this](const Pose2& from, const Pose2& to) {
-    return legs_.Cost(from.position(), to.position());
-  });
+  sequencer_ = MakeSequencer(
+      *shared_, [this](const Pose2& from, const Pose2& to) { return legs_.Cost(from.position(), to.position()); });
   for (const TaskGoal& g : shared_->goals) sequencer_.AddGoal(g);
   // The reactive plan above is the only monitor (§4.1.6): it records when each goal is done.
   sequencer_.set_monitor({[this](const TaskGoal& g) { log_.GoalDone(g.id, last_t_s_); }, nullptr});
@@ -103,8 +102,10 @@ void TaskRobotController::Select(const Perception& p) {
   if (d.kind == Kind::kStart || d.kind == Kind::kPreempt) {
     // A pre-empted drive is abandoned where it is (Listing 5.2's better-opportunity-failure).
     action_ = d.choice->action;
-    if (reachable) StartDriving(action_->pose);
-    else phase_ = Phase::kBlocked;
+    if (reachable)
+      StartDriving(action_->pose);
+    else
+      phase_ = Phase::kBlocked;
   } else if (phase_ == Phase::kBlocked && reachable) {
     StartDriving(action_->pose);
   } else if (phase_ == Phase::kDriving && !reachable) {
@@ -185,10 +186,11 @@ BaseCommand TaskRobotController::Compute(const Perception& p) {
   // E3's "where R waits": blocked by the selector, or stopped by plan execution (a conflict, or
   // no plan to a goal a human stands on), at this distance from the action's pose.
   const ExecutionState es = executor_.state();
-  const bool waiting = action_ && (phase_ == Phase::kBlocked ||
-                                   (phase_ == Phase::kDriving &&
-                                    (es == ExecutionState::kWaiting ||
-                                     (es == ExecutionState::kIdle && executor_.stats().plan_failures > 0))));
+  const bool waiting =
+      action_ &&
+      (phase_ == Phase::kBlocked ||
+       (phase_ == Phase::kDriving &&
+        (es == ExecutionState::kWaiting || (es == ExecutionState::kIdle && executor_.stats().plan_failures > 0))));
   if (waiting) log_.Waited(dt, (me.pose.position() - action_->pose.position()).norm());
   if (waiting && !was_waiting_) ++wait_episodes_;
   was_waiting_ = waiting;
@@ -228,13 +230,20 @@ void TaskRobotController::Actuate(mjData* d, double /*t_s*/, double /*dt_s*/) {
 
 const char* TaskRobotController::state() const {
   switch (phase_) {
-    case Phase::kIdle: return "idle";
-    case Phase::kDriving: return ExecutionStateName(executor_.state());
-    case Phase::kBlocked: return "blocked";
-    case Phase::kAligning: return "aligning";
-    case Phase::kManipulating: return action_ && action_->kind == ActionKind::kPick ? "picking" : "placing";
-    case Phase::kRecovering: return "recovering";
-    case Phase::kDone: return "done";
+    case Phase::kIdle:
+      return "idle";
+    case Phase::kDriving:
+      return ExecutionStateName(executor_.state());
+    case Phase::kBlocked:
+      return "blocked";
+    case Phase::kAligning:
+      return "aligning";
+    case Phase::kManipulating:
+      return action_ && action_->kind == ActionKind::kPick ? "picking" : "placing";
+    case Phase::kRecovering:
+      return "recovering";
+    case Phase::kDone:
+      return "done";
   }
   return "?";
 }
@@ -314,20 +323,26 @@ std::vector<std::string> ParseStrings(const ConfigNode& n) {
 const ParamTable<TaskRobotConfig>& TaskRobotParamTable() {
   using C = TaskRobotConfig;
   static const ParamTable<C> table{
-      ParamComponent<C>("goals", "(required)", "the plan: [{item, from, to, place_at, place_offset_m}], AT(item, location) (§4.1.5)"),
+      ParamComponent<C>("goals", "(required)",
+                        "the plan: [{item, from, to, place_at, place_offset_m}], AT(item, location) (§4.1.5)"),
       ParamComponent<C>("action_selector", "opportunistic", "which action next (hrisim list action_selectors)"),
       ParamComponent<C>("navigation", "{}", "the hanp stack's parameters (hrisim list robot_controllers: hanp)"),
-      ParamComponent<C>("action_cost_model", "(navigation's cost_model)", "the cost model that rates actions by γ (§4.1.6)"),
-      ParamRate<C>("selection_rate_hz", [](C& c) -> double& { return c.selection_period_s; },
-                   "re-selection while moving (Listing 5.2: \"wait-time 1\")"),
+      ParamComponent<C>("action_cost_model", "(navigation's cost_model)",
+                        "the cost model that rates actions by γ (§4.1.6)"),
+      ParamRate<C>(
+          "selection_rate_hz", [](C& c) -> double& { return c.selection_period_s; },
+          "re-selection while moving (Listing 5.2: \"wait-time 1\")"),
       ParamField("pick_duration_s", &C::pick_duration_s, "s", "a pick takes this long (not in the thesis)"),
       ParamField("place_duration_s", &C::place_duration_s, "s", "a place takes this long (not in the thesis)"),
       ParamField("duration_jitter_s", &C::duration_jitter_s, "s", "each pick/place lasts uniform [d, d + jitter)"),
       ParamField("grasp_failure_probability", &C::grasp_failure_probability, "", "per pick, from the trial's seed"),
-      ParamField("failure_recovery_s", &C::failure_recovery_s, "s", "FAILURE → reset after this long (Listing 5.2 :retry)"),
-      ParamDegrees<C>("align_tolerance_deg", [](C& c) -> double& { return c.align_tolerance_rad; },
-                      "facing the surface within this before manipulating"),
-      ParamAt<C>("reach_m", [](C& c) -> double& { return c.grippers.reach_m; }, "m", "how far a hand reaches"),
+      ParamField("failure_recovery_s", &C::failure_recovery_s, "s",
+                 "FAILURE → reset after this long (Listing 5.2 :retry)"),
+      ParamDegrees<C>(
+          "align_tolerance_deg", [](C& c) -> double& { return c.align_tolerance_rad; },
+          "facing the surface within this before manipulating"),
+      ParamAt<C>(
+          "reach_m", [](C& c) -> double& { return c.grippers.reach_m; }, "m", "how far a hand reaches"),
       ParamComponent<C>("two_handed_kinds", "[plate]", "item kinds that need both hands (§4.1.5)"),
       ParamComponent<C>("sequence_classes", "[]", "sequence classes to report, e.g. [B-G-A-G, B-A-G, A-B-G] (Fig 4.8)"),
   };
@@ -337,7 +352,8 @@ const ParamTable<TaskRobotConfig>& TaskRobotParamTable() {
 std::function<std::unique_ptr<RobotController>()> PrepareTaskRobot(const ConfigNode& params,
                                                                    const AgentContext& context) {
   if (!context.goals.empty())
-    params.Fail("controller task takes its goals from its own 'goals' list (AT(item, location)), not the agent's goal(s)");
+    params.Fail(
+        "controller task takes its goals from its own 'goals' list (AT(item, location)), not the agent's goal(s)");
   auto shared = std::make_shared<TaskRobotShared>();
   shared->world = context.world;
   TaskRobotConfig& c = shared->config;
@@ -358,8 +374,8 @@ std::function<std::unique_ptr<RobotController>()> PrepareTaskRobot(const ConfigN
   if (!nav.IsMap()) nav.Fail("expected a map of navigation parameters (those of controller hanp)");
   shared->navigation = PrepareHanpShared(nav, context);
   if (params.Has("action_cost_model")) {
-    shared->make_action_planner = PrepareSocialPlanner(params["action_cost_model"], ChildOrDefault(nav, "planner", "astar"),
-                                                       CostModelContext{context.radius_m});
+    shared->make_action_planner = PrepareSocialPlanner(
+        params["action_cost_model"], ChildOrDefault(nav, "planner", "astar"), CostModelContext{context.radius_m});
   } else {
     shared->make_action_planner = shared->navigation->make_optimistic;  // the robot's own cost model and planner
   }
@@ -378,8 +394,8 @@ std::function<std::unique_ptr<RobotController>()> PrepareTaskRobot(const ConfigN
     if (goal.item < 0) {
       std::string known;
       for (const ItemHandle& it : world.items()) known += (known.empty() ? "" : ", ") + it.name;
-      g["item"].Fail(fmt::format("no item '{}' in the scenario; items: {}", goal.item_name,
-                                 known.empty() ? "(none)" : known));
+      g["item"].Fail(
+          fmt::format("no item '{}' in the scenario; items: {}", goal.item_name, known.empty() ? "(none)" : known));
     }
     for (const TaskGoal& other : shared->goals)
       if (other.item == goal.item) g["item"].Fail(fmt::format("item '{}' already has a goal", goal.item_name));
@@ -390,8 +406,8 @@ std::function<std::unique_ptr<RobotController>()> PrepareTaskRobot(const ConfigN
     // The kitchen names the surface spot in front of approach pose X "item_X".
     const std::string place_site = g.GetString("place_at", "item_" + goal.to.name);
     if (!world.HasSite(place_site))
-      (g.Has("place_at") ? g["place_at"] : g).Fail(fmt::format(
-          "no site '{}' to put {} on; give 'place_at: SITE'", place_site, goal.item_name));
+      (g.Has("place_at") ? g["place_at"] : g)
+          .Fail(fmt::format("no site '{}' to put {} on; give 'place_at: SITE'", place_site, goal.item_name));
     const Pose2 spot = world.SitePose(place_site);
     goal.place.position_m = spot.position();
     goal.place.z_m = world.SiteHeight(place_site);

@@ -28,7 +28,8 @@ struct TaskRobotConfig {
   // still "in the process of picking up the item at location B").
   double pick_duration_s = 10.0;
   double place_duration_s = 10.0;
-  double duration_jitter_s = 0.0;  // each pick/place lasts uniform [d, d + jitter) (§3.3.1 natural dithering; docs/models.md#dithering)
+  double duration_jitter_s =
+      0.0;  // each pick/place lasts uniform [d, d + jitter) (§3.3.1 natural dithering; docs/models.md#dithering)
   double grasp_failure_probability = 0.0;  // per pick, from the trial's seed (docs/models.md#task-layer: only if asked)
   double failure_recovery_s = 2.0;         // FAILURE → reset after this long (Listing 5.2 :retry)
   double align_tolerance_rad = 0.1;        // facing the surface within this before manipulating
@@ -40,9 +41,9 @@ struct TaskRobotConfig {
 struct TaskRobotShared {
   TaskRobotConfig config;
   std::shared_ptr<const HanpShared> navigation;
-  ActionSelectorMaker make_selector;    // `action_selector` (tasks/action_selector.h)
+  ActionSelectorMaker make_selector;       // `action_selector` (tasks/action_selector.h)
   SocialPlannerMaker make_action_planner;  // rates actions by γ (Listing 4.1 line 17)
-  std::vector<TaskGoal> goals;  // in the plan's order
+  std::vector<TaskGoal> goals;             // in the plan's order
   const World* world = nullptr;
 };
 

@@ -112,7 +112,8 @@ WalkingHuman::Conflict WalkingHuman::Assess(const Perception& p, int j, bool com
   // turned lately (a robot that rotates is less predictable, §3.4.4).
   double turned = 0.0;
   for (std::size_t i = 1; i < h.size(); ++i)
-    if (h.back().t_s - h[i].t_s <= config_.rotation_window_s + 1e-9) turned += std::abs(WrapAngle(h[i].yaw - h[i - 1].yaw));
+    if (h.back().t_s - h[i].t_s <= config_.rotation_window_s + 1e-9)
+      turned += std::abs(WrapAngle(h[i].yaw - h[i - 1].yaw));
   const double spread = std::min(kPi / 2, config_.heading_uncertainty_deg * kPi / 180.0 + turned);
   const double beta = std::acos(std::clamp(std::abs(un) / speed, 0.0, 1.0));
   const double towards = speed * std::cos(std::max(0.0, beta - spread));
@@ -299,9 +300,12 @@ Pose2 WalkingHuman::PoseAt(double t_s, double dt_s) {
 
 const char* WalkingHuman::state() const {
   switch (role_) {
-    case Role::kFirst: return "going_first";
-    case Role::kBehind: return "yielding";
-    default: return "walking";
+    case Role::kFirst:
+      return "going_first";
+    case Role::kBehind:
+      return "yielding";
+    default:
+      return "walking";
   }
 }
 
@@ -323,21 +327,30 @@ const ParamTable<WalkingHumanConfig>& WalkingHumanParamTable() {
       ParamComponent<C>("goal", "(required)", "where the person walks to: a site or [x_m, y_m]"),
       ParamField("preferred_speed_mps", &C::preferred_speed_mps, "m/s", "walking speed (§3.4.3: 1.5–1.7 m/s)"),
       ParamField("speed_jitter", &C::speed_jitter, "", "per-trial preferred speed factor in [1 − j, 1 + j]"),
-      ParamField("max_speed_factor", &C::max_speed_factor, "", "may speed up to this · preferred to pass in front (Olivier et al. 2013)"),
+      ParamField("max_speed_factor", &C::max_speed_factor, "",
+                 "may speed up to this · preferred to pass in front (Olivier et al. 2013)"),
       ParamField("max_accel_mps2", &C::max_accel_mps2, "m/s²", "speed changes within about 1 s (§3.3.2)"),
       ParamField("start_delay_s", &C::start_delay_s, "s", "wait before walking"),
       ParamField("start_jitter_s", &C::start_jitter_s, "s", "uniform [0, jitter) extra delay per trial"),
-      ParamField("conflict_margin_m", &C::conflict_margin_m, "m", "reacts when the predicted distance is below contact + this (Olivier et al. 2012)"),
-      ParamField("decision_horizon_s", &C::decision_horizon_s, "s", "reacts to conflicts within this time (Karamouzas et al. 2014)"),
-      ParamField("margin_mean_m", &C::margin_mean_m, "m", "against a robot: goes first when passing in front by contact + margin (docs/human-model.md)"),
+      ParamField("conflict_margin_m", &C::conflict_margin_m, "m",
+                 "reacts when the predicted distance is below contact + this (Olivier et al. 2012)"),
+      ParamField("decision_horizon_s", &C::decision_horizon_s, "s",
+                 "reacts to conflicts within this time (Karamouzas et al. 2014)"),
+      ParamField("margin_mean_m", &C::margin_mean_m, "m",
+                 "against a robot: goes first when passing in front by contact + margin (docs/human-model.md)"),
       ParamField("margin_sd_m", &C::margin_sd_m, "m", "per-trial sd of that margin"),
-      ParamField("hysteresis_m", &C::hysteresis_m, "m", "a decision is kept until the passing distance crosses the bar by this"),
-      ParamField("heading_uncertainty_deg", &C::heading_uncertainty_deg, "deg", "heading range allowed a straight-driving robot"),
-      ParamField("rotation_window_s", &C::rotation_window_s, "s", "a robot's observed rotation over this widens that range (§3.4.4)"),
-      ParamField("min_braking_mps2", &C::min_braking_mps2, "m/s²", "decelerations below this are not read as giving way"),
+      ParamField("hysteresis_m", &C::hysteresis_m, "m",
+                 "a decision is kept until the passing distance crosses the bar by this"),
+      ParamField("heading_uncertainty_deg", &C::heading_uncertainty_deg, "deg",
+                 "heading range allowed a straight-driving robot"),
+      ParamField("rotation_window_s", &C::rotation_window_s, "s",
+                 "a robot's observed rotation over this widens that range (§3.4.4)"),
+      ParamField("min_braking_mps2", &C::min_braking_mps2, "m/s²",
+                 "decelerations below this are not read as giving way"),
       ParamField("behind_gap_m", &C::behind_gap_m, "m", "body gap passing behind (§3.4.4: \"almost touching\")"),
       ParamField("front_gap_m", &C::front_gap_m, "m", "extra body gap crossing in front"),
-      ParamField("max_offset_m", &C::max_offset_m, "m", "per-trial lateral aim offset max · u² (§3.4.4: few curved away)"),
+      ParamField("max_offset_m", &C::max_offset_m, "m",
+                 "per-trial lateral aim offset max · u² (§3.4.4: few curved away)"),
       ParamField("steer_b", &C::steer_b, "1/s", "Fajen & Warren (2003) damping b"),
       ParamField("steer_kg", &C::steer_kg, "1/s²", "Fajen & Warren (2003) goal stiffness k_g"),
       ParamField("steer_c1", &C::steer_c1, "1/m", "Fajen & Warren (2003) c1"),
@@ -346,7 +359,7 @@ const ParamTable<WalkingHumanConfig>& WalkingHumanParamTable() {
 }
 
 std::function<std::unique_ptr<HumanBehaviour>()> PrepareWalkingHuman(const ConfigNode& params,
-                                                                      const AgentContext& context) {
+                                                                     const AgentContext& context) {
   WalkingHumanConfig c;
   WalkingHumanParamTable().Parse(params, &c);
   c.goal_m = context.resolve_point(params["goal"]);

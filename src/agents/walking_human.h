@@ -57,7 +57,7 @@ struct WalkingHumanConfig {
   // in the gaps they accept (gap-acceptance models draw a critical gap per person).
   double margin_mean_m = 0.0;
   double margin_sd_m = 0.2;
-  double hysteresis_m = 0.3;         // how far the passing distance must cross the bar the other way
+  double hysteresis_m = 0.3;  // how far the passing distance must cross the bar the other way
   // Heading range a person allows a robot that drives straight (perception of a heading is
   // about this precise); a robot's observed heading changes over rotation_window_s add to it.
   double heading_uncertainty_deg = 5.0;
@@ -66,8 +66,8 @@ struct WalkingHumanConfig {
   // below this are not read as braking (speed noise).
   double min_braking_mps2 = 0.1;
   // -- steering and clearances
-  double behind_gap_m = 0.1;         // §3.4.4: participants passed behind "almost touching"
-  double front_gap_m = 0.2;          // extra body gap kept when crossing in front
+  double behind_gap_m = 0.1;  // §3.4.4: participants passed behind "almost touching"
+  double front_gap_m = 0.2;   // extra body gap kept when crossing in front
   // Lateral offset of the aim point at the crossing against a robot, per trial
   // max_offset_m · u², u ~ U[0, 1): §3.4.4 most participants walked straight, very few
   // consistently curved away from the robot's approach.
@@ -107,16 +107,16 @@ class WalkingHuman : public HumanBehaviour {
   };
   struct Conflict {  // the other agent's crossing of my line, from my current position
     bool exists = false;
-    bool passed = false;     // committed: the crossing is over
-    Vec2 c = Vec2::Zero();   // crossing point on my line
-    Vec2 u = Vec2::Zero();   // the other's unit direction of motion
-    double clear_m = 0;      // contact distance of the two discs
-    double along_c_m = 0;    // c along my line from my start
-    double t_me_s = 0;       // I reach c (centre) at my preferred speed
-    double t_in_s = 0;       // its earliest arrival within clear_m of my line (∞: gives way)
-    double lead_s = 0;       // its earliest arrival at c minus mine (∞: it gives way)
-    double pass_m = 0;       // signed predicted passing distance, > 0 in front of it (∞: gives way)
-    double t_out_s = 0;      // its centre has left my lane by clear_m + behind_gap_m
+    bool passed = false;    // committed: the crossing is over
+    Vec2 c = Vec2::Zero();  // crossing point on my line
+    Vec2 u = Vec2::Zero();  // the other's unit direction of motion
+    double clear_m = 0;     // contact distance of the two discs
+    double along_c_m = 0;   // c along my line from my start
+    double t_me_s = 0;      // I reach c (centre) at my preferred speed
+    double t_in_s = 0;      // its earliest arrival within clear_m of my line (∞: gives way)
+    double lead_s = 0;      // its earliest arrival at c minus mine (∞: it gives way)
+    double pass_m = 0;      // signed predicted passing distance, > 0 in front of it (∞: gives way)
+    double t_out_s = 0;     // its centre has left my lane by clear_m + behind_gap_m
     bool robot = false;
   };
   // committed: about the agent already decided on (no distance test; standing = giving way).
@@ -128,7 +128,7 @@ class WalkingHuman : public HumanBehaviour {
   double radius_m_;
   int self_;
   WalkingHumanConfig config_;
-  Vec2 dir_ = Vec2::UnitX();   // my line, start → goal
+  Vec2 dir_ = Vec2::UnitX();  // my line, start → goal
   double preferred_mps_ = 1.5;
   double start_s_ = 0.0;
   double margin_m_ = 0.0;
@@ -140,11 +140,11 @@ class WalkingHuman : public HumanBehaviour {
   Vec2 aim_ = Vec2::Zero();
   bool done_ = false;
   Role role_ = Role::kNone;
-  int other_ = -1;             // the agent the decision is about
-  Conflict last_;              // its last assessment
-  double side_ = 1.0;          // the side of my line it came from
+  int other_ = -1;     // the agent the decision is about
+  Conflict last_;      // its last assessment
+  double side_ = 1.0;  // the side of my line it came from
   double pass_m_ = std::numeric_limits<double>::quiet_NaN();
-  int decisions_ = 0;          // 1 + changes of mind
+  int decisions_ = 0;              // 1 + changes of mind
   Role first_role_ = Role::kNone;  // the first decision of the trial (metrics)
   double first_pass_m_ = std::numeric_limits<double>::quiet_NaN();
   std::vector<std::deque<Seen>> seen_;
@@ -154,6 +154,6 @@ class WalkingHuman : public HumanBehaviour {
 
 const ParamTable<WalkingHumanConfig>& WalkingHumanParamTable();
 std::function<std::unique_ptr<HumanBehaviour>()> PrepareWalkingHuman(const ConfigNode& params,
-                                                                      const AgentContext& context);
+                                                                     const AgentContext& context);
 
 }  // namespace hrisim

@@ -49,8 +49,10 @@ MetricSelector ParseSelector(const ConfigNode& at, const std::string& text, cons
   MetricSelector s;
   std::vector<std::string> terms(1);
   for (const char ch : text) {
-    if (ch == '+') terms.emplace_back();
-    else terms.back() += ch;
+    if (ch == '+')
+      terms.emplace_back();
+    else
+      terms.back() += ch;
   }
   for (std::string term : terms) {
     term = Trim(term);
@@ -58,15 +60,16 @@ MetricSelector ParseSelector(const ConfigNode& at, const std::string& text, cons
     if (s.columns.empty() && !variant) {
       const std::size_t dot = term.find('.');
       if (dot == std::string::npos || dot == 0 || dot + 1 == term.size())
-        at.Fail(fmt::format("'{}': expected VARIANT.COLUMN (e.g. context.robot.time_to_goal_s), or give `variant:`",
-                            term));
+        at.Fail(
+            fmt::format("'{}': expected VARIANT.COLUMN (e.g. context.robot.time_to_goal_s), or give `variant:`", term));
       s.variant = term.substr(0, dot);
       term = term.substr(dot + 1);
     }
     if (term.find_first_of(" \t") != std::string::npos)
       at.Fail(fmt::format("'{}': a column name has no spaces (sums are written a + b)", term));
     // Columns are agent names and metric names joined by '.' (README "trials.csv").
-    const bool column_chars = std::all_of(term.begin(), term.end(), [](char c) { return c == '.' || IsValidName(std::string(1, c)); });
+    const bool column_chars =
+        std::all_of(term.begin(), term.end(), [](char c) { return c == '.' || IsValidName(std::string(1, c)); });
     if (!column_chars) at.Fail(fmt::format("'{}': a column name is made of A-Z, a-z, 0-9, '_', '-' and '.'", term));
     s.columns.push_back(term);
   }
@@ -81,8 +84,7 @@ MetricSelector ParseSelector(const ConfigNode& at, const std::string& text, cons
 void SplitComparison(const ConfigNode& at, const std::string& text, std::string* left, std::string* op,
                      std::string* right) {
   const std::size_t p = text.find_first_of("!<>=");
-  if (p == std::string::npos)
-    at.Fail(fmt::format("'{}': expected a comparison (one of = != < <= > >=)", text));
+  if (p == std::string::npos) at.Fail(fmt::format("'{}': expected a comparison (one of = != < <= > >=)", text));
   std::string o(1, text[p]);
   if (p + 1 < text.size() && text[p + 1] == '=') o += '=';
   if (o == "!") at.Fail(fmt::format("'{}': '!' must be '!='", text));
@@ -114,7 +116,8 @@ BaselineCheck ParseCheck(const ConfigNode& n, const std::string& scenario) {
   std::string kind;
   for (const std::string& k : kinds) {
     if (!n.Has(k)) continue;
-    if (!kind.empty()) n.Fail(fmt::format("a check is one statistic, rate or order; found both '{}' and '{}'", kind, k));
+    if (!kind.empty())
+      n.Fail(fmt::format("a check is one statistic, rate or order; found both '{}' and '{}'", kind, k));
     kind = k;
   }
   if (kind.empty()) n.Fail("a check needs one of: median, mean, q1, q3, min, max, rate, order");
@@ -146,7 +149,8 @@ BaselineCheck ParseCheck(const ConfigNode& n, const std::string& scenario) {
     c.kind = BaselineCheck::Kind::kOrder;
     if (c.at_least || c.at_most) n.Fail("an `order` has no bounds (within, at_least, at_most)");
     c.statistic = n.GetString("by", "median");
-    if (!IsStatistic(c.statistic)) n["by"].Fail(fmt::format("`by` is one of median, mean, q1, q3, min, max; found '{}'", c.statistic));
+    if (!IsStatistic(c.statistic))
+      n["by"].Fail(fmt::format("`by` is one of median, mean, q1, q3, min, max; found '{}'", c.statistic));
     std::string left, right;
     SplitComparison(body, text, &left, &c.op, &right);
     if (c.op == "=" || c.op == "!=") body.Fail(fmt::format("'{}': an order is one of < <= > >=", text));
@@ -155,7 +159,8 @@ BaselineCheck ParseCheck(const ConfigNode& n, const std::string& scenario) {
     return c;
   }
   if (n.Has("by")) n["by"].Fail("`by` belongs to an `order`");
-  if (!c.at_least && !c.at_most) n.Fail(fmt::format("a `{}` check needs `within: [a, b]`, `at_least` or `at_most`", kind));
+  if (!c.at_least && !c.at_most)
+    n.Fail(fmt::format("a `{}` check needs `within: [a, b]`, `at_least` or `at_most`", kind));
   if (kind == "rate") {
     c.kind = BaselineCheck::Kind::kRate;
     std::string left;
@@ -216,9 +221,12 @@ class Evaluator {
         for (std::size_t i : rows) {
           const std::string& cell = t.table->rows[i].fields[col];
           const std::optional<double> a = ParseNumber(cell);
-          if (a && b) hits += Compare(*a, c.op, *b);
-          else if (c.op == "=") hits += cell == c.value;
-          else if (c.op == "!=") hits += cell != c.value;
+          if (a && b)
+            hits += Compare(*a, c.op, *b);
+          else if (c.op == "=")
+            hits += cell == c.value;
+          else if (c.op == "!=")
+            hits += cell != c.value;
         }
         const double rate = static_cast<double>(hits) / static_cast<double>(rows.size());
         r.measured = fmt::format("{} ({}/{})", Num(rate), hits, rows.size());
@@ -363,8 +371,12 @@ std::string MetricSelector::Text() const {
 std::string BaselineCheck::Text() const {
   std::string s;
   switch (kind) {
-    case Kind::kStatistic: s = statistic + " " + metric.Text(); break;
-    case Kind::kRate: s = fmt::format("rate {} {} {}", metric.Text(), op, value); break;
+    case Kind::kStatistic:
+      s = statistic + " " + metric.Text();
+      break;
+    case Kind::kRate:
+      s = fmt::format("rate {} {} {}", metric.Text(), op, value);
+      break;
     case Kind::kOrder:
       s = fmt::format("{}{} {} {}", statistic == "median" ? "" : statistic + " ", metric.Text(), op, right.Text());
       break;
@@ -413,8 +425,7 @@ std::string FormatCheckReport(const std::vector<CheckResult>& results) {
     for (std::size_t k = 0; k < 5; ++k) width[k] = std::max(width[k], row[k].size());
   std::string out;
   for (const auto& row : rows) {
-    for (std::size_t k = 0; k < 5; ++k)
-      out += k + 1 < 5 ? fmt::format("{:<{}}  ", row[k], width[k]) : row[k] + "\n";
+    for (std::size_t k = 0; k < 5; ++k) out += k + 1 < 5 ? fmt::format("{:<{}}  ", row[k], width[k]) : row[k] + "\n";
   }
   std::size_t failed = 0;
   for (const CheckResult& r : results) failed += !r.pass;

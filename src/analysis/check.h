@@ -34,16 +34,16 @@ struct BaselineCheck {
   enum class Kind { kStatistic, kRate, kOrder };
   Kind kind = Kind::kStatistic;
   std::string scenario;
-  std::string where;      // file:line:col of the check, for messages
-  std::string statistic;  // median mean q1 q3 min max (kStatistic, kOrder)
-  MetricSelector metric;  // kStatistic; the left side of kOrder; the condition's column for kRate
-  MetricSelector right;   // kOrder
-  std::string op;         // kRate: = != < <= > >=; kOrder: < <= > >=
-  std::string value;      // kRate: the condition's right side
+  std::string where;                        // file:line:col of the check, for messages
+  std::string statistic;                    // median mean q1 q3 min max (kStatistic, kOrder)
+  MetricSelector metric;                    // kStatistic; the left side of kOrder; the condition's column for kRate
+  MetricSelector right;                     // kOrder
+  std::string op;                           // kRate: = != < <= > >=; kOrder: < <= > >=
+  std::string value;                        // kRate: the condition's right side
   std::optional<double> at_least, at_most;  // kStatistic, kRate (rate in [0, 1])
   std::vector<std::pair<std::string, std::string>> filters;  // `where`
-  std::string Text() const;  // e.g. "median context.robot.time_to_goal_s"
-  std::string Expected() const;  // e.g. "in [22, 30]"
+  std::string Text() const;                                  // e.g. "median context.robot.time_to_goal_s"
+  std::string Expected() const;                              // e.g. "in [22, 30]"
 };
 
 struct Baseline {

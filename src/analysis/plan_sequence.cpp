@@ -43,8 +43,10 @@ PlanSequence FindPlanSequence(const Sweep& sweep, const PlanSequenceConfig& conf
         if (trial.finished()) break;
         PlannerView v = viewer.Look(trial);
         if (v.side == PassingSide::kFront) {
-          if (!first) first = std::move(v);
-          else if (!longest || v.plan.length_m > longest->plan.length_m) longest = std::move(v);
+          if (!first)
+            first = std::move(v);
+          else if (!longest || v.plan.length_m > longest->plan.length_m)
+            longest = std::move(v);
         } else if (v.side == PassingSide::kBehind && longest) {
           behind = std::move(v);
         }
@@ -67,9 +69,10 @@ PlanSequence FindPlanSequence(const Sweep& sweep, const PlanSequenceConfig& conf
       out.moments.push_back({v->t_s, v->side, v->plan.length_m, v->plan.cost, viewer.Draw(*v, config.pixels_per_cell)});
     return out;
   }
-  out.note = fmt::format("none of the first {} trials of variant '{}' showed a plan in front, a longer one in front, "
-                         "then one behind (looks every {:.2f} s) with its own record agreeing{}{}",
-                         config.max_trials, config.variant, out.period_s, out.note.empty() ? "" : "; ", out.note);
+  out.note = fmt::format(
+      "none of the first {} trials of variant '{}' showed a plan in front, a longer one in front, "
+      "then one behind (looks every {:.2f} s) with its own record agreeing{}{}",
+      config.max_trials, config.variant, out.period_s, out.note.empty() ? "" : "; ", out.note);
   return out;
 }
 
@@ -83,10 +86,11 @@ void WritePlanSequence(const std::string& dir, const PlanSequence& sequence) {
     const PlanMoment& m = sequence.moments[i];
     const std::string png = PngName(static_cast<int>(i) + 1);
     WritePng((fs::path(dir) / png).string(), m.image);
-    csv += fmt::format("{},{:.3f},{},{:.3f},{:.4f},{},{},{},{:.3f},{}\n", i + 1, m.t_s, PassingSideName(m.side),
-                       m.path_length_m, m.plan_cost, png, sequence.trial_id, sequence.seed, sequence.period_s,
-                       std::isnan(sequence.record_first_behind_s) ? std::string("nan")
-                                                                  : fmt::format("{:.3f}", sequence.record_first_behind_s));
+    csv +=
+        fmt::format("{},{:.3f},{},{:.3f},{:.4f},{},{},{},{:.3f},{}\n", i + 1, m.t_s, PassingSideName(m.side),
+                    m.path_length_m, m.plan_cost, png, sequence.trial_id, sequence.seed, sequence.period_s,
+                    std::isnan(sequence.record_first_behind_s) ? std::string("nan")
+                                                               : fmt::format("{:.3f}", sequence.record_first_behind_s));
   }
   WriteFileAtomic((fs::path(dir) / "fig3_18.csv").string(), csv);
 }

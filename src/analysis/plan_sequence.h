@@ -38,10 +38,10 @@ struct PlanMoment {
 
 struct PlanSequence {
   bool found = false;
-  std::string note;          // why not found
-  std::string trial_id;      // as in trials.csv: <variant>/<point>/<repetition>
+  std::string note;      // why not found
+  std::string trial_id;  // as in trials.csv: <variant>/<point>/<repetition>
   uint64_t seed = 0;
-  double period_s = 0.0;     // between looks
+  double period_s = 0.0;  // between looks
   // The trial's own record (trials.csv): adoption time of its first plan behind after one in front.
   double record_first_behind_s = std::numeric_limits<double>::quiet_NaN();
   std::vector<PlanMoment> moments;  // the three above, in time order, when found

@@ -38,10 +38,10 @@ PlannerViewer::PlannerViewer(const Scenario& s, int agent, const PlannerViewConf
   const double replan_hz = nav.GetDouble("replan_rate_hz", 0.0);  // checked where the controller is parsed
   replan_period_s_ = replan_hz > 0 ? 1.0 / replan_hz : ExecutionConfig{}.replan_period_s;
   if (config.cell_size_m > 0) grid_config.cell_size_m = config.cell_size_m;
-  const ConfigNode model_node =
-      config.cost_model.empty()
-          ? ChildOrDefault(nav, "cost_model", "static")
-          : ConfigNode{YAML::Node(config.cost_model), std::make_shared<const std::string>("--cost-model"), "cost_model"};
+  const ConfigNode model_node = config.cost_model.empty()
+                                    ? ChildOrDefault(nav, "cost_model", "static")
+                                    : ConfigNode{YAML::Node(config.cost_model),
+                                                 std::make_shared<const std::string>("--cost-model"), "cost_model"};
   cost_model_ = model_node.IsScalar() ? model_node.AsString() : model_node["type"].AsString();
   planner_.emplace(PrepareSocialPlanner(model_node, ChildOrDefault(nav, "planner", "astar"), model_context)());
   grid_ = RasterizeStatic(s.world->model(), grid_config);
@@ -55,8 +55,8 @@ PlannerView PlannerViewer::Look(Trial& trial) {
     if (static_cast<int>(i) == self_) continue;
     HumanEstimate h;
     h.position_m = p.agents[i].pose.position();
-    h.velocity_mps = p.agents[i].velocity_mps.norm() > HumanTrackerConfig{}.min_speed_mps ? p.agents[i].velocity_mps
-                                                                                          : Vec2::Zero();
+    h.velocity_mps =
+        p.agents[i].velocity_mps.norm() > HumanTrackerConfig{}.min_speed_mps ? p.agents[i].velocity_mps : Vec2::Zero();
     h.yaw_rad = p.agents[i].pose.yaw_rad;
     h.radius_m = p.agents[i].radius_m;
     v.others.push_back(h);

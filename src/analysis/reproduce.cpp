@@ -44,9 +44,12 @@ std::size_t CountDifferingRows(const std::string& main_csv, const std::string& s
 
 const char* ModeName(ReproductionMode mode) {
   switch (mode) {
-    case ReproductionMode::kCi: return "ci";
-    case ReproductionMode::kQuick: return "quick";
-    case ReproductionMode::kFull: return "full";
+    case ReproductionMode::kCi:
+      return "ci";
+    case ReproductionMode::kQuick:
+      return "quick";
+    case ReproductionMode::kFull:
+      return "full";
   }
   return "?";
 }
@@ -123,7 +126,7 @@ ReproductionReport RunReproduction(const ReproduceOptions& o) {
   if (fs::exists(o.out_dir, ec) && !fs::is_directory(o.out_dir, ec))
     throw ConfigError(fmt::format("--out: {} exists and is not a directory", o.out_dir));
   std::map<std::string, bool> resume;  // by experiment id
-  WorldCache worlds;                    // one compiled world per distinct model, over every experiment
+  WorldCache worlds;                   // one compiled world per distinct model, over every experiment
   for (const ExperimentPlan& plan : plans) {
     if (!o.only.empty() && std::find(o.only.begin(), o.only.end(), plan.id) == o.only.end()) continue;
     const std::string file = (fs::path(o.scenarios_dir) / (plan.id + ".yaml")).string();
@@ -134,11 +137,13 @@ ReproductionReport RunReproduction(const ReproduceOptions& o) {
     overrides.counterfactual = o.counterfactual;
     const std::string hash = LoadSweep(file, overrides, &worlds).configuration_hash;
     const std::string old = ReadManifest(manifest.string()).configuration_hash;
-    if (hash == old) resume[plan.id] = true;
+    if (hash == old)
+      resume[plan.id] = true;
     else if (!o.overwrite)
-      throw ConfigError(fmt::format("{}: configuration hash {} differs from this run's {} ({} mode, the scenario or "
-                                    "its world changed); choose another --out or pass --overwrite",
-                                    manifest.string(), old, hash, ModeName(o.mode)));
+      throw ConfigError(
+          fmt::format("{}: configuration hash {} differs from this run's {} ({} mode, the scenario or "
+                      "its world changed); choose another --out or pass --overwrite",
+                      manifest.string(), old, hash, ModeName(o.mode)));
   }
 
   const auto t0 = std::chrono::steady_clock::now();
@@ -155,8 +160,9 @@ ReproductionReport RunReproduction(const ReproduceOptions& o) {
     run.file = (fs::path(o.scenarios_dir) / (plan.id + ".yaml")).string();
     const ModeCounts counts = plan.For(o.mode);
     run.trials_per_configuration = o.trials.value_or(counts.trials);
-    run.timeseries_trials = counts.timeseries_trials < 0 ? run.trials_per_configuration
-                                                         : std::min(counts.timeseries_trials, run.trials_per_configuration);
+    run.timeseries_trials = counts.timeseries_trials < 0
+                                ? run.trials_per_configuration
+                                : std::min(counts.timeseries_trials, run.trials_per_configuration);
     if (!fs::exists(run.file, ec)) {
       run.status = "skipped";
       run.note = fmt::format("{} not found", run.file);
@@ -214,7 +220,8 @@ ReproductionReport RunReproduction(const ReproduceOptions& o) {
           const std::size_t differing =
               CountDifferingRows((fs::path(dir) / "trials.csv").string(), (tmp / "trials.csv").string());
           if (differing > 0)
-            run.note = fmt::format("warning: {} recorded trial(s) differ from trials.csv (non-deterministic?)", differing);
+            run.note =
+                fmt::format("warning: {} recorded trial(s) differ from trials.csv (non-deterministic?)", differing);
           fs::remove_all(fs::path(dir) / "timeseries");
           fs::rename(tmp / "timeseries", fs::path(dir) / "timeseries");
         }
@@ -244,11 +251,14 @@ ReproductionReport RunReproduction(const ReproduceOptions& o) {
     }
     run.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - e0).count();
     std::string counts_text;
-    for (const auto& [outcome, n] : run.outcomes) counts_text += fmt::format("{}{} {}", counts_text.empty() ? "" : ", ", n, outcome);
+    for (const auto& [outcome, n] : run.outcomes)
+      counts_text += fmt::format("{}{} {}", counts_text.empty() ? "" : ", ", n, outcome);
     if (run.status != "failed" || !run.outcomes.empty())
       fmt::print("{}: {} trials in {:.1f} s{}: {}; {:.2f} trials/s, real-time factor {:.1f} ({:.0f} simulated s)\n",
                  plan.id, run.trials, run.wall_s,
-                 run.counterfactual_wall_s > 0 ? fmt::format(" (counterfactual runs {:.1f} s of it)", run.counterfactual_wall_s) : "",
+                 run.counterfactual_wall_s > 0
+                     ? fmt::format(" (counterfactual runs {:.1f} s of it)", run.counterfactual_wall_s)
+                     : "",
                  counts_text.empty() ? "none" : counts_text, run.trials_per_s(), run.realtime_factor(), run.sim_s);
     std::fflush(stdout);
     report.experiments.push_back(std::move(run));
@@ -276,15 +286,17 @@ std::string FormatReproductionJson(const ReproduceOptions& o, const Reproduction
   for (std::size_t i = 0; i < report.experiments.size(); ++i) {
     const ExperimentRun& e = report.experiments[i];
     std::string outcomes;
-    for (const auto& [k, n] : e.outcomes) outcomes += fmt::format("{}{}: {}", outcomes.empty() ? "" : ", ", JsonString(k), n);
+    for (const auto& [k, n] : e.outcomes)
+      outcomes += fmt::format("{}{}: {}", outcomes.empty() ? "" : ", ", JsonString(k), n);
     s += fmt::format(
         "{}\n    {{\"id\": {}, \"file\": {}, \"status\": {}, \"note\": {}, \"trials_per_configuration\": {}, "
-        "\"configurations\": {}, \"trials\": {}, \"timeseries_trials\": {}, \"wall_s\": {:.1f}, \"counterfactual_wall_s\": {:.1f}, \"ran\": {}, "
+        "\"configurations\": {}, \"trials\": {}, \"timeseries_trials\": {}, \"wall_s\": {:.1f}, "
+        "\"counterfactual_wall_s\": {:.1f}, \"ran\": {}, "
         "\"sim_s\": {:.1f}, \"sweep_wall_s\": {:.2f}, \"trials_per_s\": {:.3f}, \"realtime_factor\": {:.2f}, "
         "\"outcomes\": {{{}}}}}",
         i ? "," : "", JsonString(e.id), JsonString(e.file), JsonString(e.status), JsonString(e.note),
-        e.trials_per_configuration, e.configurations, e.trials, e.timeseries_trials, e.wall_s, e.counterfactual_wall_s, e.ran, e.sim_s,
-        e.sweep_wall_s, e.trials_per_s(), e.realtime_factor(), outcomes);
+        e.trials_per_configuration, e.configurations, e.trials, e.timeseries_trials, e.wall_s, e.counterfactual_wall_s,
+        e.ran, e.sim_s, e.sweep_wall_s, e.trials_per_s(), e.realtime_factor(), outcomes);
   }
   s += "\n  ]\n}\n";
   return s;

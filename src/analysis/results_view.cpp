@@ -34,13 +34,20 @@ namespace {
 
 const char* GeomTypeName(int type) {
   switch (type) {
-    case mjGEOM_SPHERE: return "sphere";
-    case mjGEOM_CAPSULE: return "capsule";
-    case mjGEOM_ELLIPSOID: return "ellipsoid";
-    case mjGEOM_CYLINDER: return "cylinder";
-    case mjGEOM_BOX: return "box";
-    case mjGEOM_MESH: return "mesh";
-    default: return "other";
+    case mjGEOM_SPHERE:
+      return "sphere";
+    case mjGEOM_CAPSULE:
+      return "capsule";
+    case mjGEOM_ELLIPSOID:
+      return "ellipsoid";
+    case mjGEOM_CYLINDER:
+      return "cylinder";
+    case mjGEOM_BOX:
+      return "box";
+    case mjGEOM_MESH:
+      return "mesh";
+    default:
+      return "other";
   }
 }
 
@@ -91,16 +98,18 @@ std::string ExperimentJson(const fs::path& root, const fs::path& dir, const std:
           const AgentConfig& a = s.agents[i];
           std::string goals;
           for (const Pose2& g : a.goals) goals += (goals.empty() ? "" : ",") + Point(g.position());
-          agents += fmt::format("{}{{\"name\":{},\"kind\":\"{}\",\"radius_m\":{},\"goals\":[{}]}}", agents.empty() ? "" : ",",
-                                JsonString(a.name), a.kind == AgentKind::kRobot ? "robot" : "human",
-                                JsonNumber(s.world->agents()[i].radius_m), goals);
+          agents +=
+              fmt::format("{}{{\"name\":{},\"kind\":\"{}\",\"radius_m\":{},\"goals\":[{}]}}", agents.empty() ? "" : ",",
+                          JsonString(a.name), a.kind == AgentKind::kRobot ? "robot" : "human",
+                          JsonNumber(s.world->agents()[i].radius_m), goals);
         }
-        configurations += fmt::format("{}{}:{{\"world\":{},\"scenario\":{},\"agents\":[{}]}}",
-                                      configurations.empty() ? "" : ",", JsonString(fmt::format("{}/{}", c.variant, c.point)),
-                                      worlds->index[m], JsonString(s.name), agents);
+        configurations += fmt::format(
+            "{}{}:{{\"world\":{},\"scenario\":{},\"agents\":[{}]}}", configurations.empty() ? "" : ",",
+            JsonString(fmt::format("{}/{}", c.variant, c.point)), worlds->index[m], JsonString(s.name), agents);
       }
     } catch (const std::exception& e) {
-      report->warnings.push_back(fmt::format("{}: no map or agent sizes: {}", (dir / "manifest.yaml").string(), e.what()));
+      report->warnings.push_back(
+          fmt::format("{}: no map or agent sizes: {}", (dir / "manifest.yaml").string(), e.what()));
     }
   }
   std::vector<std::string> stems;
@@ -150,14 +159,15 @@ std::string FormatWorldJson(const mjModel* m, const std::string& name) {
       hi = hi.cwiseMax(v + Vec2::Constant(f.radius_m));
     }
     const char* geom_name = mj_id2name(m, mjOBJ_GEOM, g.geom);
-    geoms += fmt::format("{}{{\"name\":{},\"type\":\"{}\",\"hull\":[{}],\"radius_m\":{:.4g},\"z_min_m\":{:.4g},"
-                         "\"z_max_m\":{:.4g},\"visual_only\":{}}}",
-                         geoms.empty() ? "" : ",\n", JsonString(geom_name ? geom_name : ""), GeomTypeName(m->geom_type[g.geom]),
-                         hull, f.radius_m, f.z_min_m, f.z_max_m, g.visual_only ? "true" : "false");
+    geoms += fmt::format(
+        "{}{{\"name\":{},\"type\":\"{}\",\"hull\":[{}],\"radius_m\":{:.4g},\"z_min_m\":{:.4g},"
+        "\"z_max_m\":{:.4g},\"visual_only\":{}}}",
+        geoms.empty() ? "" : ",\n", JsonString(geom_name ? geom_name : ""), GeomTypeName(m->geom_type[g.geom]), hull,
+        f.radius_m, f.z_min_m, f.z_max_m, g.visual_only ? "true" : "false");
   }
   if (geoms.empty()) lo = hi = Vec2::Zero();
-  return fmt::format("{{\"name\":{},\"bounds\":[{:.4g},{:.4g},{:.4g},{:.4g}],\"geoms\":[\n{}]}}", JsonString(name), lo.x(),
-                     lo.y(), hi.x(), hi.y(), geoms);
+  return fmt::format("{{\"name\":{},\"bounds\":[{:.4g},{:.4g},{:.4g},{:.4g}],\"geoms\":[\n{}]}}", JsonString(name),
+                     lo.x(), lo.y(), hi.x(), hi.y(), geoms);
 }
 
 ResultsViewReport WriteResultsView(const std::string& dir_text) {
@@ -189,13 +199,14 @@ ResultsViewReport WriteResultsView(const std::string& dir_text) {
   if (title.filename().empty()) title = title.parent_path();
   const std::string index = fmt::format(
       "HRISIM_INDEX({{\"title\":{},\"report_md\":{},\"warnings\":[{}],\"worlds\":[\n{}],\n\"experiments\":[\n{}]}});\n",
-      JsonString(title.filename().string()), report_md.empty() ? "null" : JsonString(report_md),
-      warnings, world_list, entries);
+      JsonString(title.filename().string()), report_md.empty() ? "null" : JsonString(report_md), warnings, world_list,
+      entries);
   MakeDirectories((dir / "view").string());
   WriteFileAtomic((dir / "view" / "worlds.json").string(), "[" + world_list + "]\n");
   WriteFileAtomic((dir / "view" / "index.js").string(), index);
-  const std::string page = ReplaceOnce(ReplaceOnce(Asset(kResultsPageHtml), "/*@CSS@*/", InlineSafe(Asset(kResultsPageCss))),
-                                       "/*@JS@*/", InlineSafe(Asset(kResultsPageJs)));
+  const std::string page =
+      ReplaceOnce(ReplaceOnce(Asset(kResultsPageHtml), "/*@CSS@*/", InlineSafe(Asset(kResultsPageCss))), "/*@JS@*/",
+                  InlineSafe(Asset(kResultsPageJs)));
   WriteFileAtomic((dir / "index.html").string(), page);
   report.page_bytes = page.size() + index.size();
   return report;

@@ -14,10 +14,10 @@
 namespace hrisim {
 
 struct ResultsViewReport {
-  std::size_t experiments = 0;  // results directories (DIR itself, or DIR/<experiment>/)
-  std::size_t trials = 0;       // rows of their trials.csv
-  std::size_t series = 0;       // time series copied into view/series/
-  std::size_t page_bytes = 0;   // index.html + view/index.js: what opening the page loads
+  std::size_t experiments = 0;        // results directories (DIR itself, or DIR/<experiment>/)
+  std::size_t trials = 0;             // rows of their trials.csv
+  std::size_t series = 0;             // time series copied into view/series/
+  std::size_t page_bytes = 0;         // index.html + view/index.js: what opening the page loads
   std::vector<std::string> warnings;  // e.g. a world that could not be loaded (no map drawn)
 };
 

@@ -96,7 +96,8 @@ std::string FormatManifest(const Manifest& m) {
 
 Manifest ReadManifest(const std::string& path) {
   std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) throw ConfigError(fmt::format("{}: no manifest (not an hrisim run directory?)", path));
+  if (!std::filesystem::exists(path, ec))
+    throw ConfigError(fmt::format("{}: no manifest (not an hrisim run directory?)", path));
   const ConfigNode root = LoadYamlFile(path);
   Manifest m;
   try {

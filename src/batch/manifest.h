@@ -24,13 +24,13 @@ struct Manifest {
   int trials = 1;  // repetitions per configuration
   std::vector<std::string> parameter_names;
   std::vector<ManifestConfiguration> configurations;
-  std::string shard = "0/1";      // I/N, 0-based; "merged" for merge output
+  std::string shard = "0/1";  // I/N, 0-based; "merged" for merge output
   int jobs = 1;
-  std::size_t trials_total = 0;   // in this shard
-  std::size_t trials_resumed = 0; // kept from an earlier run (--resume)
-  std::size_t trials_run = 0;     // run by this invocation
-  std::size_t errors = 0;         // rows with outcome "error"
-  bool complete = false;          // every trial of the shard is in trials.csv
+  std::size_t trials_total = 0;    // in this shard
+  std::size_t trials_resumed = 0;  // kept from an earlier run (--resume)
+  std::size_t trials_run = 0;      // run by this invocation
+  std::size_t errors = 0;          // rows with outcome "error"
+  bool complete = false;           // every trial of the shard is in trials.csv
   std::string hrisim_version, git_revision, mujoco_version, host, start_utc, end_utc;
   std::vector<std::string> merged_from;  // merge: the shard directories, in the order given
 };

@@ -16,10 +16,7 @@
 #include "results/trials_csv.h"
 
 namespace hrisim {
-namespace {
-
-
-}  // namespace
+namespace {}  // namespace
 
 MergeReport MergeRuns(const std::vector<std::string>& dirs, const std::string& out_dir) {
   std::error_code ec;
@@ -32,11 +29,13 @@ MergeReport MergeRuns(const std::vector<std::string>& dirs, const std::string& o
     manifests.push_back(ReadManifest(d + "/manifest.yaml"));
     const Manifest& m = manifests.back();
     if (m.configuration_hash != manifests.front().configuration_hash)
-      throw ConfigError(fmt::format("merge: {} has configuration hash {}, {} has {}: they are not shards of the same sweep",
-                                    dirs.front(), manifests.front().configuration_hash, d, m.configuration_hash));
+      throw ConfigError(
+          fmt::format("merge: {} has configuration hash {}, {} has {}: they are not shards of the same sweep",
+                      dirs.front(), manifests.front().configuration_hash, d, m.configuration_hash));
     if (!m.complete)
-      throw ConfigError(fmt::format("merge: {} (shard {}) is incomplete; finish it with `hrisim run ... --shard {} --resume`",
-                                    d, m.shard, m.shard));
+      throw ConfigError(
+          fmt::format("merge: {} (shard {}) is incomplete; finish it with `hrisim run ... --shard {} --resume`", d,
+                      m.shard, m.shard));
     if (m.git_revision != manifests.front().git_revision || m.hrisim_version != manifests.front().hrisim_version)
       report.warnings.push_back(fmt::format("{} was run by hrisim {} ({}), {} by hrisim {} ({})", dirs.front(),
                                             manifests.front().hrisim_version, manifests.front().git_revision, d,
@@ -74,10 +73,12 @@ MergeReport MergeRuns(const std::vector<std::string>& dirs, const std::string& o
       if (it == order.end())
         throw ConfigError(fmt::format("merge: {}: trial '{}' is not part of the sweep", path, r.fields[id_col]));
       if (!source[it->second].empty())
-        throw ConfigError(fmt::format("merge: trial '{}' is in both {} and {}", r.fields[id_col], source[it->second], dirs[i]));
+        throw ConfigError(
+            fmt::format("merge: trial '{}' is in both {} and {}", r.fields[id_col], source[it->second], dirs[i]));
       source[it->second] = dirs[i];
       rows[it->second] = r.text;
-      outcome_error[it->second] = outcome_col < r.fields.size() && r.fields[outcome_col] == TrialOutcomeName(TrialOutcome::kError);
+      outcome_error[it->second] =
+          outcome_col < r.fields.size() && r.fields[outcome_col] == TrialOutcomeName(TrialOutcome::kError);
     }
   }
   std::size_t missing = 0;

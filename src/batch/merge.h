@@ -10,7 +10,7 @@ namespace hrisim {
 
 struct MergeReport {
   std::size_t trials = 0;
-  std::size_t errors = 0;  // rows with outcome "error"
+  std::size_t errors = 0;             // rows with outcome "error"
   std::vector<std::string> warnings;  // e.g. shards built from different git revisions
 };
 

@@ -34,7 +34,6 @@ using Clock = std::chrono::steady_clock;
 
 double Seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
 
-
 std::string FormatDuration(double s) {
   if (!std::isfinite(s)) return "?";
   const long t = std::lround(s);
@@ -46,8 +45,11 @@ std::string FormatDuration(double s) {
 class Progress {
  public:
   Progress(bool enabled, std::size_t total)
-      : enabled_(enabled && total > 0), tty_(isatty(2) == 1), total_(total),
-        every_(std::max<std::size_t>(1, total / 20)), start_(Clock::now()) {}
+      : enabled_(enabled && total > 0),
+        tty_(isatty(2) == 1),
+        total_(total),
+        every_(std::max<std::size_t>(1, total / 20)),
+        start_(Clock::now()) {}
 
   void Update(std::size_t done, std::size_t failures, bool final_update) {
     if (!enabled_ || (done == last_done_ && !final_update)) return;
@@ -57,8 +59,8 @@ class Progress {
       last_draw_ = now;
       constexpr int kWidth = 24;
       const int filled = static_cast<int>(kWidth * done / total_);
-      std::fprintf(stderr, "\r[%s%s] %s   ", std::string(filled, '#').c_str(), std::string(kWidth - filled, '-').c_str(),
-                   Status(done, failures, now).c_str());
+      std::fprintf(stderr, "\r[%s%s] %s   ", std::string(filled, '#').c_str(),
+                   std::string(kWidth - filled, '-').c_str(), Status(done, failures, now).c_str());
       if (final_update) std::fputc('\n', stderr);
     } else {
       const bool step = done / every_ != last_done_ / every_;
@@ -113,11 +115,13 @@ void CheckOutputDirectory(const RunnerOptions& o, const std::string& trials_path
   }
   if (finished == 0) return;
   if (!o.overwrite)
-    throw ConfigError(fmt::format("--out: {} already holds {} finished trial(s); continue them with --resume or "
-                                  "replace them with --overwrite",
-                                  trials_path, finished));
+    throw ConfigError(
+        fmt::format("--out: {} already holds {} finished trial(s); continue them with --resume or "
+                    "replace them with --overwrite",
+                    trials_path, finished));
   // Outputs of the earlier run that this one may not rewrite: never mixed with the new ones.
-  for (const char* stale : {"timeseries", "renders", "summary.csv", "index.html", "view"}) fs::remove_all(fs::path(o.out_dir) / stale, ec);
+  for (const char* stale : {"timeseries", "renders", "summary.csv", "index.html", "view"})
+    fs::remove_all(fs::path(o.out_dir) / stale, ec);
 }
 
 }  // namespace
@@ -145,7 +149,8 @@ RunnerReport RunSweep(const Sweep& sweep, const RunnerOptions& o) {
   const std::vector<TrialSpec> all = ListTrials(sweep);
   std::vector<TrialSpec> shard;
   for (const TrialSpec& t : all)
-    if (t.index % static_cast<std::size_t>(o.shard.count) == static_cast<std::size_t>(o.shard.index)) shard.push_back(t);
+    if (t.index % static_cast<std::size_t>(o.shard.count) == static_cast<std::size_t>(o.shard.index))
+      shard.push_back(t);
   report.total = shard.size();
 
   std::vector<const Scenario*> scenarios;
@@ -166,7 +171,8 @@ RunnerReport RunSweep(const Sweep& sweep, const RunnerOptions& o) {
   if (o.resume) {
     std::error_code ec;
     if (!fs::exists(manifest_path, ec))
-      throw ConfigError(fmt::format("--resume: {} not found; there is no run to resume in {}", manifest_path, o.out_dir));
+      throw ConfigError(
+          fmt::format("--resume: {} not found; there is no run to resume in {}", manifest_path, o.out_dir));
     const Manifest old = ReadManifest(manifest_path);
     if (old.configuration_hash != sweep.configuration_hash)
       throw ConfigError(fmt::format(
@@ -174,8 +180,8 @@ RunnerReport RunSweep(const Sweep& sweep, const RunnerOptions& o) {
           "number of trials changed; run into a new --out instead",
           sweep.configuration_hash, old.configuration_hash, manifest_path));
     if (old.shard != o.shard.Text())
-      throw ConfigError(fmt::format("--resume: {} was shard {}, this run is shard {}", manifest_path, old.shard,
-                                    o.shard.Text()));
+      throw ConfigError(
+          fmt::format("--resume: {} was shard {}, this run is shard {}", manifest_path, old.shard, o.shard.Text()));
     if (fs::exists(trials_path, ec)) {
       const CsvTable table = ParseCsv(ReadFile(trials_path, "trials.csv"), trials_path);
       if (table.header != ParseCsv(header, "header").header)
@@ -199,8 +205,8 @@ RunnerReport RunSweep(const Sweep& sweep, const RunnerOptions& o) {
   std::vector<std::size_t> todo;
   for (std::size_t k = 0; k < shard.size(); ++k)
     if (!have[k]) todo.push_back(k);
-  const int jobs = static_cast<int>(std::clamp<std::size_t>(static_cast<std::size_t>(std::max(1, o.jobs)), 1,
-                                                            std::max<std::size_t>(1, todo.size())));
+  const int jobs = static_cast<int>(
+      std::clamp<std::size_t>(static_cast<std::size_t>(std::max(1, o.jobs)), 1, std::max<std::size_t>(1, todo.size())));
   manifest.shard = o.shard.Text();
   manifest.jobs = jobs;
   manifest.trials_total = shard.size();
@@ -228,7 +234,8 @@ RunnerReport RunSweep(const Sweep& sweep, const RunnerOptions& o) {
     manifest.complete = complete;
     manifest.end_utc = complete ? UtcNow() : "";
     std::size_t errors = 0;
-    for (std::size_t k = 0; k < shard.size(); ++k) errors += have[k] && outcome[k] == TrialOutcomeName(TrialOutcome::kError);
+    for (std::size_t k = 0; k < shard.size(); ++k)
+      errors += have[k] && outcome[k] == TrialOutcomeName(TrialOutcome::kError);
     manifest.errors = errors;
     WriteFileAtomic(manifest_path, FormatManifest(manifest));
   };
@@ -237,7 +244,9 @@ RunnerReport RunSweep(const Sweep& sweep, const RunnerOptions& o) {
 
   TrialOptions trial_options;
   trial_options.record_trajectory = o.timeseries || o.record_trajectory;
-  auto stopping = [&] { return abort.load(std::memory_order_relaxed) || (o.stop && o.stop->load(std::memory_order_relaxed)); };
+  auto stopping = [&] {
+    return abort.load(std::memory_order_relaxed) || (o.stop && o.stop->load(std::memory_order_relaxed));
+  };
 
   // A finished trial's row, under the lock.
   auto record = [&](std::size_t k, std::string line, const std::string& result_outcome, bool r_error, double trial_s,
@@ -300,7 +309,8 @@ RunnerReport RunSweep(const Sweep& sweep, const RunnerOptions& o) {
         const std::string result_outcome(TrialOutcomeName(r.outcome));
         const bool r_error = r.outcome == TrialOutcome::kError;
         const double sim_s = r.sim_time_s;
-        std::string line = TrialsCsvLine(conf.scenario, TrialRow{spec.id, conf.variant, conf.parameters, std::move(r)}, metric_columns);
+        std::string line = TrialsCsvLine(conf.scenario, TrialRow{spec.id, conf.variant, conf.parameters, std::move(r)},
+                                         metric_columns);
         // The row first: a time series that cannot be written stops the run but keeps the trial.
         record(k, std::move(line), result_outcome, r_error, trial_s, counterfactual_s, sim_s, observer_error, spec.id);
         if (o.timeseries)
@@ -390,9 +400,10 @@ RunnerReport RunSweep(const Sweep& sweep, const RunnerOptions& o) {
     }
   }
   if (!failure.empty())
-    throw std::runtime_error(fmt::format("{}; {} of {} finished trial(s) are in {} (its last complete write); "
-                                         "free space if needed and continue with --resume",
-                                         failure, saved, report.resumed + report.ran, trials_path));
+    throw std::runtime_error(
+        fmt::format("{}; {} of {} finished trial(s) are in {} (its last complete write); "
+                    "free space if needed and continue with --resume",
+                    failure, saved, report.resumed + report.ran, trials_path));
   report.wall_s = Seconds(Clock::now() - t_start);
   return report;
 }

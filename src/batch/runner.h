@@ -37,29 +37,29 @@ using TrialObserver =
 
 struct RunnerOptions {
   std::string out_dir;
-  int jobs = 1;                  // worker threads (capped at the number of trials to run)
+  int jobs = 1;  // worker threads (capped at the number of trials to run)
   ShardSpec shard;
-  bool resume = false;           // keep the rows of out_dir/trials.csv; needs the same configuration hash
-  bool overwrite = false;        // replace the results in out_dir (without it or resume, finished trials there are refused)
-  bool timeseries = false;       // timeseries/<trial>.csv (records trajectories)
+  bool resume = false;      // keep the rows of out_dir/trials.csv; needs the same configuration hash
+  bool overwrite = false;   // replace the results in out_dir (without it or resume, finished trials there are refused)
+  bool timeseries = false;  // timeseries/<trial>.csv (records trajectories)
   bool record_trajectory = false;  // for an observer that draws trajectories
-  bool progress = true;          // progress on stderr: a bar on a terminal, else a line every total/20 trials
-  double flush_period_s = 1.0;   // trials.csv is rewritten at least this often while trials finish
+  bool progress = true;            // progress on stderr: a bar on a terminal, else a line every total/20 trials
+  double flush_period_s = 1.0;     // trials.csv is rewritten at least this often while trials finish
   std::function<TrialObserver()> make_observer;  // one observer per worker, made on its thread
   const std::atomic<bool>* stop = nullptr;       // when set (SIGINT): abandon running trials, write, return
 };
 
 struct RunnerReport {
-  std::size_t total = 0;     // trials in this shard
-  std::size_t resumed = 0;   // rows kept from an earlier run
-  std::size_t ran = 0;       // trials run now
-  std::size_t errors = 0;    // rows with outcome "error" in the final trials.csv
-  std::size_t observer_failures = 0;  // e.g. renders that could not be written (warned on stderr)
-  bool complete = false;     // every trial of the shard is in trials.csv
-  double wall_s = 0.0;       // RunSweep from start to end
-  double trial_wall_s = 0.0; // sum of the trials' own wall times (overhead = the rest)
+  std::size_t total = 0;               // trials in this shard
+  std::size_t resumed = 0;             // rows kept from an earlier run
+  std::size_t ran = 0;                 // trials run now
+  std::size_t errors = 0;              // rows with outcome "error" in the final trials.csv
+  std::size_t observer_failures = 0;   // e.g. renders that could not be written (warned on stderr)
+  bool complete = false;               // every trial of the shard is in trials.csv
+  double wall_s = 0.0;                 // RunSweep from start to end
+  double trial_wall_s = 0.0;           // sum of the trials' own wall times (overhead = the rest)
   double counterfactual_wall_s = 0.0;  // sum of the paired counterfactual trials' wall times
-  double sim_s = 0.0;        // simulated seconds of the trials run now (real-time factor = sim_s / wall_s)
+  double sim_s = 0.0;                  // simulated seconds of the trials run now (real-time factor = sim_s / wall_s)
   std::map<std::string, std::size_t> outcomes;  // over the final trials.csv
 };
 

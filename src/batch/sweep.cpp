@@ -89,8 +89,8 @@ void ApplyOverride(YAML::Node root, const OverridePath& p, const YAML::Node& val
         }
         std::string keys;
         for (const auto& kv : view) keys += (keys.empty() ? "" : ", ") + kv.first.as<std::string>();
-        fail(fmt::format("no key '{}' in {} (keys: {}; only a path's last key may be new)", seg,
-                         Joined(p.segments, i), keys));
+        fail(fmt::format("no key '{}' in {} (keys: {}; only a path's last key may be new)", seg, Joined(p.segments, i),
+                         keys));
       }
       next.reset(cur[seg]);
     } else if (cur.IsSequence()) {
@@ -212,12 +212,9 @@ struct SweepParameter {
   std::size_t size = 0;
 };
 
-
 }  // namespace
 
-
-uint64_t TrialSeed(uint64_t scenario_seed, const std::string& variant, const std::string& point_text,
-                   int repetition) {
+uint64_t TrialSeed(uint64_t scenario_seed, const std::string& variant, const std::string& point_text, int repetition) {
   uint64_t seed = scenario_seed;
   if (variant != "default") seed = MixSeed(seed, Fnv1a64(variant));
   if (!point_text.empty()) seed = MixSeed(seed, Fnv1a64(point_text));
@@ -252,8 +249,7 @@ Sweep LoadSweep(const std::string& path, const SweepOverrides& overrides, WorldC
   auto prepare = [&]() {
     ConfigNode doc = ParseYamlString(text, path);
     if (!doc.IsMap()) doc.Fail("expected a scenario map (world, agents, ...)");
-    for (const CommandLineSet& s : meta_sets)
-      ApplyOverride(doc.node, s.path, ParseSetValue(s.path.path, s.value_text));
+    for (const CommandLineSet& s : meta_sets) ApplyOverride(doc.node, s.path, ParseSetValue(s.path.path, s.value_text));
     return doc;
   };
 
@@ -273,7 +269,8 @@ Sweep LoadSweep(const std::string& path, const SweepOverrides& overrides, WorldC
   if (overrides.trials) sweep.trials = *overrides.trials;
 
   auto check_target = [](const ConfigNode& key, const OverridePath& p) {
-    if (IsSweepKey(p.segments[0])) key.Fail(fmt::format("'{}': overrides cannot change trials, variants or sweep", p.path));
+    if (IsSweepKey(p.segments[0]))
+      key.Fail(fmt::format("'{}': overrides cannot change trials, variants or sweep", p.path));
   };
 
   // Variants: name → overrides (their paths checked here, their values read per configuration).
@@ -323,8 +320,8 @@ Sweep LoadSweep(const std::string& path, const SweepOverrides& overrides, WorldC
   }
   const std::size_t configurations = points * variant_names.size();
   if (configurations * static_cast<std::size_t>(sweep.trials) > kMaxTrials) {
-    const std::string what = fmt::format("{} configuration(s) x {} trials is more than {} trials", configurations,
-                                         sweep.trials, kMaxTrials);
+    const std::string what =
+        fmt::format("{} configuration(s) x {} trials is more than {} trials", configurations, sweep.trials, kMaxTrials);
     if (overrides.trials) throw ConfigError(fmt::format("--trials: {}", what));
     if (doc.Has("trials")) doc["trials"].Fail(what);
     throw ConfigError(fmt::format("{}: {}", path, what));
@@ -350,7 +347,8 @@ Sweep LoadSweep(const std::string& path, const SweepOverrides& overrides, WorldC
         if (body.IsMap())
           for (const auto& o : body) {
             const ConfigNode okey{o.first, root.file, ""};
-            ApplyOverride(root.node, MakePath(fmt::format("{}: override '{}'", okey.Where(), okey.AsString()), okey.AsString()),
+            ApplyOverride(root.node,
+                          MakePath(fmt::format("{}: override '{}'", okey.Where(), okey.AsString()), okey.AsString()),
                           Detached(o.second, path));
           }
       }
@@ -373,8 +371,10 @@ Sweep LoadSweep(const std::string& path, const SweepOverrides& overrides, WorldC
       if (overrides.counterfactual) {
         // On, keeping the scenario's own list of agents to remove.
         const YAML::Node given = static_cast<const YAML::Node&>(root.node)["counterfactual"];
-        if (given && given.IsMap()) root.node["counterfactual"]["enabled"] = true;
-        else root.node["counterfactual"] = true;
+        if (given && given.IsMap())
+          root.node["counterfactual"]["enabled"] = true;
+        else
+          root.node["counterfactual"] = true;
       }
       c.resolved_yaml = YAML::Dump(root.node);
       try {
@@ -384,7 +384,8 @@ Sweep LoadSweep(const std::string& path, const SweepOverrides& overrides, WorldC
         std::vector<std::string> context;
         if (has_variants) context.push_back(fmt::format("variant '{}'", variant));
         if (!parameters.empty()) context.push_back(fmt::format("sweep point {}: {}", point, c.point_text));
-        for (const CommandLineSet& s : scenario_sets) context.push_back(fmt::format("--set {}={}", s.path.path, s.value_text));
+        for (const CommandLineSet& s : scenario_sets)
+          context.push_back(fmt::format("--set {}={}", s.path.path, s.value_text));
         if (context.empty()) throw;
         std::string joined;
         for (const std::string& x : context) joined += (joined.empty() ? "" : "; ") + x;

@@ -21,30 +21,28 @@
 
 namespace hrisim {
 
-
 // The seed of one trial: the scenario's seed for the first repetition of an unvaried run (so
 // `hrisim run` and `hrisim render` show the same trial), otherwise MixSeed over the seed, the
 // variant name, the sweep point's canonical text and the repetition; components that are
 // trivial (variant "default", no sweep, repetition 0) are skipped.
-uint64_t TrialSeed(uint64_t scenario_seed, const std::string& variant, const std::string& point_text,
-                   int repetition);
+uint64_t TrialSeed(uint64_t scenario_seed, const std::string& variant, const std::string& point_text, int repetition);
 
 // One resolved configuration: a variant at one sweep point.
 struct SweepConfiguration {
   std::string variant = "default";
   int point = 0;  // index in the sweep's cartesian product (first parameter varies slowest)
   std::vector<std::pair<std::string, std::string>> parameters;  // sweep path → canonical value
-  std::string point_text;     // "path=value;path=value" ("" without a sweep)
+  std::string point_text;                                       // "path=value;path=value" ("" without a sweep)
   std::string resolved_yaml;  // the scenario after every override, without trials/variants/sweep
   Scenario scenario;          // parsed; its world is compiled and shared read-only by the trials
 };
 
 struct Sweep {
   std::string file;
-  int trials = 1;  // repetitions per configuration
-  std::vector<std::string> parameter_names;       // the sweep's paths, in file order
+  int trials = 1;                                  // repetitions per configuration
+  std::vector<std::string> parameter_names;        // the sweep's paths, in file order
   std::vector<SweepConfiguration> configurations;  // variants in file order, then sweep points
-  std::string configuration_hash;  // 16 hex digits over trials and every resolved configuration
+  std::string configuration_hash;                  // 16 hex digits over trials and every resolved configuration
 };
 
 // Command-line overrides, applied on top of the file.
@@ -68,7 +66,7 @@ struct TrialSpec {
   std::size_t index = 0;          // position in that order; shards take index % N == I
   std::size_t configuration = 0;  // into Sweep::configurations
   int repetition = 0;
-  std::string id;                 // "<variant>/<point>/<repetition>"
+  std::string id;  // "<variant>/<point>/<repetition>"
   uint64_t seed = 0;
 };
 

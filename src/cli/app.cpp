@@ -17,11 +17,12 @@ int RunCli(int argc, char** argv) {
   InstallMujocoHandlers();
   CLI::App app{"hrisim: batch experiments for human-aware robot planning on MuJoCo"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", fmt::format("hrisim {} (git {}, MuJoCo {})", HrisimVersion(),
-                                                HrisimGitRevision(), mj_versionString()));
+  app.set_version_flag("--version", fmt::format("hrisim {} (git {}, MuJoCo {})", HrisimVersion(), HrisimGitRevision(),
+                                                mj_versionString()));
 
   std::vector<std::pair<CLI::App*, CommandAction>> commands;
-  for (auto add : {AddRunCommand, AddRenderCommand, AddValidateCommand, AddMergeCommand, AddCostmapCommand, AddReproduceCommand, AddCheckCommand, AddListCommand, AddViewCommand}) {
+  for (auto add : {AddRunCommand, AddRenderCommand, AddValidateCommand, AddMergeCommand, AddCostmapCommand,
+                   AddReproduceCommand, AddCheckCommand, AddListCommand, AddViewCommand}) {
     const std::size_t before = app.get_subcommands({}).size();
     CommandAction action = add(app);
     commands.emplace_back(app.get_subcommands({})[before], std::move(action));

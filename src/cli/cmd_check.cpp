@@ -30,7 +30,8 @@ int Check(const CheckCommandOptions& o) {
 
 CommandAction AddCheckCommand(CLI::App& app) {
   auto o = std::make_shared<CheckCommandOptions>();
-  CLI::App* cmd = app.add_subcommand("check", "check trial metrics of a results directory against a baseline (CI regression)");
+  CLI::App* cmd =
+      app.add_subcommand("check", "check trial metrics of a results directory against a baseline (CI regression)");
   cmd->add_option("results", o->results_dir, "results directory: <scenario>/trials.csv per scenario")->required();
   cmd->add_option("--baseline", o->baseline, "baseline YAML (bands, rates, orderings per scenario)")->required();
   return [o] { return Check(*o); };

@@ -19,8 +19,9 @@ CommandAction AddListCommand(CLI::App& app) {
     bool names_only = false;
   };
   auto o = std::make_shared<Options>();
-  CLI::App* list = app.add_subcommand("list", "registered controllers, behaviours, planners, cost models, "
-                                              "velocity modes and action selectors, with their parameters");
+  CLI::App* list = app.add_subcommand("list",
+                                      "registered controllers, behaviours, planners, cost models, "
+                                      "velocity modes and action selectors, with their parameters");
   list->add_option("families", o->families,
                    "robot_controllers, human_behaviours, global_planners, cost_models, velocity_modes, "
                    "action_selectors (default: all)");

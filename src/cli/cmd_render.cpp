@@ -58,9 +58,9 @@ int RenderFrames(const RenderCommandOptions& o, const Scenario& s, Trial& trial,
   }
   fmt::print("wrote {} frames to {} (t = 0 .. {:.2f} s at {} fps)\n", frame, o.out, trial.time_s(), o.frames_fps);
   if (std::system("command -v ffmpeg >/dev/null 2>&1") == 0) {
-    const std::string cmd = fmt::format(
-        "ffmpeg -y -loglevel error -framerate {} -i '{}/frame_%05d.png' -pix_fmt yuv420p '{}/video.mp4'", o.frames_fps,
-        o.out, o.out);
+    const std::string cmd =
+        fmt::format("ffmpeg -y -loglevel error -framerate {} -i '{}/frame_%05d.png' -pix_fmt yuv420p '{}/video.mp4'",
+                    o.frames_fps, o.out, o.out);
     if (std::system(cmd.c_str()) != 0) throw std::runtime_error(fmt::format("ffmpeg failed: {}", cmd));
     fmt::print("wrote {}/video.mp4\n", o.out);
   }
@@ -106,8 +106,9 @@ CommandAction AddRenderCommand(CLI::App& app) {
   render->add_option("--height", o->height_px, "image height [px]");
   render->add_option("--seed", o->seed, "trial seed (default: the variant's first trial)");
   render->add_option("--variant", o->variant, "variant of the scenario (default: the first)");
-  render->add_option("--frames-fps", o->frames_fps,
-                     "write a frame sequence at this rate into the directory --out (and video.mp4 with ffmpeg)")
+  render
+      ->add_option("--frames-fps", o->frames_fps,
+                   "write a frame sequence at this rate into the directory --out (and video.mp4 with ffmpeg)")
       ->check(FiniteIn(0, 120));
   return [o] { return Render(*o); };
 }

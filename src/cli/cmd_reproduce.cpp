@@ -98,7 +98,7 @@ int Reproduce(const ReproduceCommandOptions& c) {
   if (!c.no_plots && !fs::exists(report_script))
     throw ConfigError(fmt::format("--scripts: {} not found", report_script));
 
-  struct sigaction sa{};
+  struct sigaction sa {};
   sa.sa_handler = OnInterrupt;
   sa.sa_flags = SA_RESETHAND;
   sigemptyset(&sa.sa_mask);
@@ -141,7 +141,8 @@ int Reproduce(const ReproduceCommandOptions& c) {
 CommandAction AddReproduceCommand(CLI::App& app) {
   auto o = std::make_shared<ReproduceCommandOptions>();
   CLI::App* cmd = app.add_subcommand(
-      "reproduce", "run the thesis' experiments E1-E5, plot them and write REPORT.md (see README \"Reproducing the thesis\")");
+      "reproduce",
+      "run the thesis' experiments E1-E5, plot them and write REPORT.md (see README \"Reproducing the thesis\")");
   cmd->add_flag("--quick", o->quick, "small trial counts, a few minutes on 2 cores (the default)");
   cmd->add_flag("--full", o->full, "the thesis' trial counts");
   cmd->add_flag("--ci", o->ci, "the smallest counts, for CI with baselines/ci.yaml");
@@ -154,8 +155,10 @@ CommandAction AddReproduceCommand(CLI::App& app) {
   cmd->add_flag("--counterfactual", o->counterfactual,
                 "pair every trial with the same seed's run without the robots (E3: without R, as its scenario says)");
   cmd->add_flag("--no-plots", o->no_plots, "run the experiments only (no plots, no REPORT.md)");
-  cmd->add_option("--scenarios", o->scenarios_dir, "folder of the scenario files (default: ./scenarios, else the source tree's)");
-  cmd->add_option("--scripts", o->scripts_dir, "folder of report.py (default: ./scripts/plots, else the source tree's)");
+  cmd->add_option("--scenarios", o->scenarios_dir,
+                  "folder of the scenario files (default: ./scenarios, else the source tree's)");
+  cmd->add_option("--scripts", o->scripts_dir,
+                  "folder of report.py (default: ./scripts/plots, else the source tree's)");
   cmd->add_option("--python", o->python, "Python with matplotlib and numpy (default: /usr/bin/python3)");
   cmd->add_flag("--quiet,-q", o->quiet, "no progress bars on stderr");
   return [o] { return Reproduce(*o); };

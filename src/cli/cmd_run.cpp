@@ -50,7 +50,7 @@ std::atomic<bool> g_interrupted{false};
 void OnInterrupt(int) { g_interrupted.store(true); }
 
 void InstallInterruptHandlers() {
-  struct sigaction sa{};
+  struct sigaction sa {};
   sa.sa_handler = OnInterrupt;
   sa.sa_flags = SA_RESETHAND;  // a second Ctrl-C ends the process at once
   sigemptyset(&sa.sa_mask);
@@ -74,17 +74,18 @@ TrialObserver MakeRenderObserver(const std::string& dir, PngEncoder* encoder, st
   };
   auto state = std::make_shared<State>();
   state->gl_mutex = std::move(gl_mutex);
-  return [state, dir, encoder](const SweepConfiguration& c, const TrialSpec& t, const Trial& trial, const TrialResult& r) {
-    const Scenario& s = c.scenario;
-    if (!state->renderer || state->model != s.world->model()) {
-      std::lock_guard<std::mutex> lock(*state->gl_mutex);
-      state->renderer.reset();
-      state->renderer = std::make_unique<Renderer>(s.world->model(), 640, 480);
-      state->model = s.world->model();
-    }
-    encoder->Write(fmt::format("{}/{}.png", dir, TrialFileStem(t.id)),
-                   state->renderer->Render(trial.data(), CameraView::kTop, TrialOverlays(s, r)));
-  };
+  return
+      [state, dir, encoder](const SweepConfiguration& c, const TrialSpec& t, const Trial& trial, const TrialResult& r) {
+        const Scenario& s = c.scenario;
+        if (!state->renderer || state->model != s.world->model()) {
+          std::lock_guard<std::mutex> lock(*state->gl_mutex);
+          state->renderer.reset();
+          state->renderer = std::make_unique<Renderer>(s.world->model(), 640, 480);
+          state->model = s.world->model();
+        }
+        encoder->Write(fmt::format("{}/{}.png", dir, TrialFileStem(t.id)),
+                       state->renderer->Render(trial.data(), CameraView::kTop, TrialOverlays(s, r)));
+      };
 }
 
 int Run(const RunCommandOptions& o) {
@@ -121,12 +122,13 @@ int Run(const RunCommandOptions& o) {
 
   std::string counts;
   for (const auto& [outcome, n] : r.outcomes) counts += fmt::format("{}{} {}", counts.empty() ? "" : ", ", n, outcome);
-  fmt::print("{}: {} of {} trials in {}{} ({} run now, {} resumed) in {:.1f} s: {}\n", sweep.file,
-             r.resumed + r.ran, r.total, ro.out_dir, shard.count > 1 ? " (shard " + shard.Text() + ")" : "", r.ran,
-             r.resumed, r.wall_s, counts.empty() ? "none" : counts);
+  fmt::print("{}: {} of {} trials in {}{} ({} run now, {} resumed) in {:.1f} s: {}\n", sweep.file, r.resumed + r.ran,
+             r.total, ro.out_dir, shard.count > 1 ? " (shard " + shard.Text() + ")" : "", r.ran, r.resumed, r.wall_s,
+             counts.empty() ? "none" : counts);
   if (r.counterfactual_wall_s > 0)
     fmt::print("counterfactual runs: {:.1f} s of trial time next to {:.1f} s for the trials themselves ({:.0f} %)\n",
-               r.counterfactual_wall_s, r.trial_wall_s, 100.0 * r.counterfactual_wall_s / std::max(1e-9, r.trial_wall_s));
+               r.counterfactual_wall_s, r.trial_wall_s,
+               100.0 * r.counterfactual_wall_s / std::max(1e-9, r.trial_wall_s));
   fmt::print("wrote {0}/trials.csv, {0}/summary.csv, {0}/manifest.yaml\n", ro.out_dir);
   if (!r.complete) {
     std::fprintf(stderr, "interrupted: %zu of %zu trials are in %s/trials.csv; continue with --resume\n",
@@ -149,19 +151,24 @@ int Run(const RunCommandOptions& o) {
 
 CommandAction AddRunCommand(CLI::App& app) {
   auto o = std::make_shared<RunCommandOptions>();
-  CLI::App* run = app.add_subcommand("run", "run the trials of a scenario or sweep; write trials.csv, summary.csv, manifest.yaml");
+  CLI::App* run =
+      app.add_subcommand("run", "run the trials of a scenario or sweep; write trials.csv, summary.csv, manifest.yaml");
   run->add_option("scenario", o->file, "scenario or sweep YAML file")->required();
-  run->add_option("--set", o->sets, "override PATH=VALUE (dotted path, YAML value); repeatable")->allow_extra_args(false);
+  run->add_option("--set", o->sets, "override PATH=VALUE (dotted path, YAML value); repeatable")
+      ->allow_extra_args(false);
   run->add_option("--trials", o->trials, "repetitions per configuration (default: the file's `trials`, else 1)");
   run->add_option("--seed", o->seed, "the scenario's seed (same as --set seed=N)");
-  run->add_flag("--counterfactual", o->counterfactual,
-                "pair every trial with the same seed's run without the robots (or the scenario's counterfactual.remove)");
+  run->add_flag(
+      "--counterfactual", o->counterfactual,
+      "pair every trial with the same seed's run without the robots (or the scenario's counterfactual.remove)");
   run->add_option("--jobs,-j", o->jobs, "worker threads (default: the number of cores)");
   run->add_option("--out", o->out_dir, "output directory (default: results/<scenario name>)");
   run->add_option("--shard", o->shard, "run shard I of N (0-based: 0/4 ... 3/4): trials whose index % N == I");
   run->add_flag("--resume", o->resume, "keep the trials already in DIR/trials.csv (same configuration hash)");
-  run->add_flag("--overwrite", o->overwrite, "replace the results already in DIR (without it or --resume, finished trials there are refused)");
-  run->add_flag("--timeseries", o->timeseries, "write timeseries/<trial>.csv (poses, speeds, plans) and index.html (replays)");
+  run->add_flag("--overwrite", o->overwrite,
+                "replace the results already in DIR (without it or --resume, finished trials there are refused)");
+  run->add_flag("--timeseries", o->timeseries,
+                "write timeseries/<trial>.csv (poses, speeds, plans) and index.html (replays)");
   run->add_flag("--render", o->render, "write renders/<trial>.png (top-down, trajectories)");
   run->add_flag("--quiet,-q", o->quiet, "no progress on stderr");
   return [o] { return Run(*o); };

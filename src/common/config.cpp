@@ -204,7 +204,9 @@ uint64_t ConfigNode::AsUint64() const {
     ok = c >= '0' && c <= '9' && v <= (std::numeric_limits<uint64_t>::max() - d) / 10;
     v = v * 10 + d;
   }
-  if (!ok) Fail(fmt::format("expected an integer from 0 to {}, found {}", std::numeric_limits<uint64_t>::max(), Describe(node)));
+  if (!ok)
+    Fail(fmt::format("expected an integer from 0 to {}, found {}", std::numeric_limits<uint64_t>::max(),
+                     Describe(node)));
   return v;
 }
 
@@ -224,10 +226,14 @@ std::string ConfigNode::AsName(const std::string& what) const {
   const std::string name = AsString();
   if (!IsValidName(name)) {
     std::string shown;  // the name as written, control characters escaped, so the message stays one line
-    for (char c : name.substr(0, 80)) shown += (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) ? fmt::format("\\x{:02x}", static_cast<unsigned>(static_cast<unsigned char>(c))) : std::string(1, c);
-    Fail(fmt::format("{} '{}' must be 1 to {} characters from A-Z, a-z, 0-9, '_' and '-' (it names columns, "
-                     "files and model bodies; docs/scenario-format.md#names)",
-                     what, shown, kMaxNameLength));
+    for (char c : name.substr(0, 80))
+      shown += (static_cast<unsigned char>(c) < 0x20 || c == 0x7f)
+                   ? fmt::format("\\x{:02x}", static_cast<unsigned>(static_cast<unsigned char>(c)))
+                   : std::string(1, c);
+    Fail(
+        fmt::format("{} '{}' must be 1 to {} characters from A-Z, a-z, 0-9, '_' and '-' (it names columns, "
+                    "files and model bodies; docs/scenario-format.md#names)",
+                    what, shown, kMaxNameLength));
   }
   return name;
 }
@@ -277,8 +283,6 @@ ConfigNode ParseYamlString(const std::string& text, const std::string& name) {
   }
 }
 
-ConfigNode LoadYamlFile(const std::string& path) {
-  return ParseYamlString(ReadFile(path, "YAML file"), path);
-}
+ConfigNode LoadYamlFile(const std::string& path) { return ParseYamlString(ReadFile(path, "YAML file"), path); }
 
 }  // namespace hrisim

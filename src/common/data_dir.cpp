@@ -45,10 +45,10 @@ std::string DataDir() {
   }
   std::string list;
   for (const std::string& l : looked) list += "\n  " + l;
-  throw ConfigError(fmt::format(
-      "cannot find hrisim's data (models/, scenarios/, scripts/): set HRISIM_DATA_DIR to the folder "
-      "holding them; looked in:{}",
-      list));
+  throw ConfigError(
+      fmt::format("cannot find hrisim's data (models/, scenarios/, scripts/): set HRISIM_DATA_DIR to the folder "
+                  "holding them; looked in:{}",
+                  list));
 }
 
 }  // namespace hrisim

@@ -50,7 +50,7 @@ std::string ReadFile(const std::string& path, const std::string& what) {
   // O_NONBLOCK: opening a FIFO without a writer must not hang; fstat then refuses it.
   Fd fd(::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK));
   if (fd.get() < 0) return fail(Reason(errno));
-  struct stat st{};
+  struct stat st {};
   if (::fstat(fd.get(), &st) != 0) return fail(Reason(errno));
   if (S_ISDIR(st.st_mode)) return fail("it is a directory");
   if (!S_ISREG(st.st_mode)) return fail("not a regular file (a device, FIFO or socket)");

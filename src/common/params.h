@@ -50,8 +50,8 @@ Param<Config> ParamAt(std::string name, Get get, std::string unit, std::string d
 // A direct member.
 template <typename Config, typename Value>
 Param<Config> ParamField(std::string name, Value Config::*member, std::string unit, std::string description) {
-  return ParamAt<Config>(std::move(name), [member](Config& c) -> Value& { return c.*member; }, std::move(unit),
-                         std::move(description));
+  return ParamAt<Config>(
+      std::move(name), [member](Config& c) -> Value& { return c.*member; }, std::move(unit), std::move(description));
 }
 
 // An angle written in degrees and stored in radians at `get(config)`.
@@ -77,8 +77,7 @@ Param<Config> ParamRate(std::string name, Get get, std::string description) {
 // A key whose value another component parses (its default shown as given).
 template <typename Config>
 Param<Config> ParamComponent(std::string name, std::string default_text, std::string description) {
-  return {std::move(name), "", std::move(description), nullptr,
-          [default_text](const Config&) { return default_text; }};
+  return {std::move(name), "", std::move(description), nullptr, [default_text](const Config&) { return default_text; }};
 }
 
 template <typename Config>
@@ -144,7 +143,8 @@ typename Registry<Factory>::Entry FindOrFail(const Registry<Factory>& registry, 
 // registry and lets its factory parse the map (an empty one for the short form).
 template <typename Factory, typename... Args>
 auto PrepareComponent(const Registry<Factory>& registry, const ConfigNode& node, Args&&... args) {
-  if (node.IsScalar()) return FindOrFail(registry, node.AsString(), node).make(EmptyMapAt(node), std::forward<Args>(args)...);
+  if (node.IsScalar())
+    return FindOrFail(registry, node.AsString(), node).make(EmptyMapAt(node), std::forward<Args>(args)...);
   if (!node.IsMap()) node.Fail(fmt::format("expected a {} name or a map {{type: NAME, ...}}", registry.family()));
   return FindOrFail(registry, node["type"].AsString(), node["type"]).make(node, std::forward<Args>(args)...);
 }

@@ -24,8 +24,9 @@ class Rng {
   std::mt19937_64 engine_;
 };
 
-// value · U[1 − jitter, 1 + jitter]: per-trial variation of a speed (§3.3.1 natural dithering; docs/models.md#dithering). No draw when
-// jitter is 0, so adding variation to one agent does not shift another's stream.
+// value · U[1 − jitter, 1 + jitter]: per-trial variation of a speed (§3.3.1 natural dithering;
+// docs/models.md#dithering). No draw when jitter is 0, so adding variation to one agent does not shift another's
+// stream.
 inline double Jittered(double value, double jitter, Rng& rng) {
   return jitter > 0 ? value * rng.Uniform(1.0 - jitter, 1.0 + jitter) : value;
 }

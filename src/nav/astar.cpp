@@ -23,8 +23,7 @@ std::string FormatPoint(Vec2 p) {
 std::string FormatBounds(const OccupancyGrid& grid) {
   const Vec2 hi = grid.origin_m + grid.cell_size_m * Vec2(grid.width, grid.height);
   char buf[128];
-  std::snprintf(buf, sizeof(buf), "[%.3f, %.3f] x [%.3f, %.3f]", grid.origin_m.x(), hi.x(), grid.origin_m.y(),
-                hi.y());
+  std::snprintf(buf, sizeof(buf), "[%.3f, %.3f] x [%.3f, %.3f]", grid.origin_m.x(), hi.x(), grid.origin_m.y(), hi.y());
   return buf;
 }
 
@@ -71,8 +70,8 @@ PlanResult GridPlanner::Plan(const OccupancyGrid& grid, const CostLayer& costs, 
   PlanResult result;
   if (costs.width != grid.width || costs.height != grid.height) {
     throw std::invalid_argument("GridPlanner::Plan: cost layer is " + std::to_string(costs.width) + "x" +
-                                std::to_string(costs.height) + " but the grid is " +
-                                std::to_string(grid.width) + "x" + std::to_string(grid.height));
+                                std::to_string(costs.height) + " but the grid is " + std::to_string(grid.width) + "x" +
+                                std::to_string(grid.height));
   }
   const Neighborhood hood = config_.neighborhood.value_or(Neighborhood::kSixteen);
   const int n_cells = grid.num_cells();
@@ -149,8 +148,7 @@ PlanResult GridPlanner::Plan(const OccupancyGrid& grid, const CostLayer& costs, 
     }
     st.length_m = eps * std::hypot(dx, dy);
     st.social_factor =
-        config_.social_weight *
-        (config_.social_cost_length_m > 0.0 ? st.length_m / config_.social_cost_length_m : 1.0);
+        config_.social_weight * (config_.social_cost_length_m > 0.0 ? st.length_m / config_.social_cost_length_m : 1.0);
   }
 
   int slots = 1;
@@ -187,11 +185,9 @@ PlanResult GridPlanner::Plan(const OccupancyGrid& grid, const CostLayer& costs, 
   std::reverse(result.cells.begin(), result.cells.end());
   result.path_m.reserve(std::max<size_t>(2, result.cells.size()));
   result.path_m.push_back(start_m);
-  for (size_t i = 1; i + 1 < result.cells.size(); ++i)
-    result.path_m.push_back(CellCenter(grid, result.cells[i]));
+  for (size_t i = 1; i + 1 < result.cells.size(); ++i) result.path_m.push_back(CellCenter(grid, result.cells[i]));
   result.path_m.push_back(goal_m);
-  for (size_t i = 1; i < result.path_m.size(); ++i)
-    result.length_m += (result.path_m[i] - result.path_m[i - 1]).norm();
+  for (size_t i = 1; i < result.path_m.size(); ++i) result.length_m += (result.path_m[i] - result.path_m[i - 1]).norm();
   return result;
 }
 
@@ -284,21 +280,27 @@ namespace {
 
 // `neighborhood: 8 | 16 | forward16` (Fig 2.10a, 2.10b).
 Param<PlannerConfig> NeighborhoodParam() {
-  return {"neighborhood", "",
-          "8, 16 (Fig 2.10a) or forward16 (≤ 90° turns, Fig 2.10b); default: the cost model's",
+  return {"neighborhood", "", "8, 16 (Fig 2.10a) or forward16 (≤ 90° turns, Fig 2.10b); default: the cost model's",
           [](const ConfigNode& n, PlannerConfig& c) {
             const std::string v = n.AsString();
-            if (v == "8") c.neighborhood = Neighborhood::kEight;
-            else if (v == "16") c.neighborhood = Neighborhood::kSixteen;
-            else if (v == "forward16") c.neighborhood = Neighborhood::kForwardSixteen;
-            else n.Fail(fmt::format("unknown neighborhood '{}'; known: 8, 16, forward16", v));
+            if (v == "8")
+              c.neighborhood = Neighborhood::kEight;
+            else if (v == "16")
+              c.neighborhood = Neighborhood::kSixteen;
+            else if (v == "forward16")
+              c.neighborhood = Neighborhood::kForwardSixteen;
+            else
+              n.Fail(fmt::format("unknown neighborhood '{}'; known: 8, 16, forward16", v));
           },
           [](const PlannerConfig& c) -> std::string {
             if (!c.neighborhood) return "(the cost model's)";
             switch (*c.neighborhood) {
-              case Neighborhood::kEight: return "8";
-              case Neighborhood::kSixteen: return "16";
-              case Neighborhood::kForwardSixteen: return "forward16";
+              case Neighborhood::kEight:
+                return "8";
+              case Neighborhood::kSixteen:
+                return "16";
+              case Neighborhood::kForwardSixteen:
+                return "forward16";
             }
             return "?";
           }};
@@ -339,9 +341,10 @@ GlobalPlannerMaker PrepareGlobalPlanner(const ConfigNode& node, const CostModel&
   GlobalPlannerMaker make = PrepareComponent(GlobalPlanners(), node, context);
   if (!make) node.Fail("the planner returned no maker");
   if (context.directional_costs && !make()->reads_directions())
-    node.Fail(fmt::format("cost model '{}' gives direction-dependent costs (ContextCost, §3.3.3), which this planner "
-                          "ignores; choose a planner that reads them (astar) or another cost model",
-                          model.name()));
+    node.Fail(
+        fmt::format("cost model '{}' gives direction-dependent costs (ContextCost, §3.3.3), which this planner "
+                    "ignores; choose a planner that reads them (astar) or another cost model",
+                    model.name()));
   return make;
 }
 

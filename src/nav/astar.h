@@ -112,8 +112,8 @@ class GridPlanner final : public GlobalPlanner {
 
   // One A* run; states are cells (slots = 1) or (cell, incoming direction) (slots = 17). Returns
   // the goal state or −1; adds to *expansions.
-  int32_t Search(const OccupancyGrid& grid, const CostLayer& costs, int start_i, int goal_i,
-                 Neighborhood hood, int slots, int* expansions);
+  int32_t Search(const OccupancyGrid& grid, const CostLayer& costs, int start_i, int goal_i, Neighborhood hood,
+                 int slots, int* expansions);
   void NextRun();
 
   PlannerConfig config_;
@@ -142,8 +142,7 @@ class SocialPlanner {
   // With the `astar` planner and the model's neighbourhood (tests, tools).
   explicit SocialPlanner(std::unique_ptr<CostModel> model, PlannerConfig config = {});
 
-  PlanResult Plan(const OccupancyGrid& grid, std::span<const HumanEstimate> humans, Vec2 start_m,
-                  Vec2 goal_m);
+  PlanResult Plan(const OccupancyGrid& grid, std::span<const HumanEstimate> humans, Vec2 start_m, Vec2 goal_m);
 
   const CostModel& model() const { return *model_; }
   const CostLayer& cost_layer() const { return layer_; }  // of the last Plan

@@ -8,8 +8,7 @@ std::vector<Vec2> ImmediateOccupancyPath(const std::vector<Vec2>& remaining_m, d
   return SubPath(remaining_m, 0.0, length_m);
 }
 
-bool InConflict(const std::vector<Vec2>& occupancy_path_m, double robot_radius_m, Vec2 agent_m,
-                double agent_radius_m) {
+bool InConflict(const std::vector<Vec2>& occupancy_path_m, double robot_radius_m, Vec2 agent_m, double agent_radius_m) {
   return DistanceToPath(occupancy_path_m, agent_m) < robot_radius_m + agent_radius_m;
 }
 
@@ -17,8 +16,8 @@ PassingSide PlanPassingSide(const std::vector<Vec2>& path, std::span<const Human
   if (path.size() < 2) return PassingSide::kNone;
   const HumanEstimate* nearest = nullptr;
   for (const HumanEstimate& h : humans) {
-    if (h.moving() && (!nearest || (h.position_m - path.front()).squaredNorm() <
-                                       (nearest->position_m - path.front()).squaredNorm()))
+    if (h.moving() &&
+        (!nearest || (h.position_m - path.front()).squaredNorm() < (nearest->position_m - path.front()).squaredNorm()))
       nearest = &h;
   }
   if (!nearest) return PassingSide::kNone;
@@ -39,9 +38,12 @@ PassingSide PlanPassingSide(const std::vector<Vec2>& path, std::span<const Human
 
 const char* PassingSideName(PassingSide side) {
   switch (side) {
-    case PassingSide::kFront: return "front";
-    case PassingSide::kBehind: return "behind";
-    case PassingSide::kNone: return "none";
+    case PassingSide::kFront:
+      return "front";
+    case PassingSide::kBehind:
+      return "behind";
+    case PassingSide::kNone:
+      return "none";
   }
   return "?";
 }
@@ -51,10 +53,14 @@ Conflict ClassifyConflict(const std::vector<Vec2>& remaining_m, Vec2 goal_m, dou
   Conflict worst;
   const auto rank = [](ConflictKind k) {
     switch (k) {
-      case ConflictKind::kGoal: return 3;
-      case ConflictKind::kPath: return 2;
-      case ConflictKind::kPotentialFuture: return 1;
-      case ConflictKind::kNone: return 0;
+      case ConflictKind::kGoal:
+        return 3;
+      case ConflictKind::kPath:
+        return 2;
+      case ConflictKind::kPotentialFuture:
+        return 1;
+      case ConflictKind::kNone:
+        return 0;
     }
     return 0;
   };

@@ -15,8 +15,7 @@ std::vector<Vec2> ImmediateOccupancyPath(const std::vector<Vec2>& remaining_m, d
 
 // Eq. 3.2–3.3: the agent's disc D(p, r) intersects the area of conflict A_c(T_l, r_robot), i.e.
 // the agent's centre is closer than r_robot + r_agent to T_l.
-bool InConflict(const std::vector<Vec2>& occupancy_path_m, double robot_radius_m, Vec2 agent_m,
-                double agent_radius_m);
+bool InConflict(const std::vector<Vec2>& occupancy_path_m, double robot_radius_m, Vec2 agent_m, double agent_radius_m);
 
 enum class ConflictKind {
   kNone,

@@ -33,10 +33,8 @@ void ForFreeCellsNear(const OccupancyGrid& grid, Vec2 c, double range_m, Fn&& fn
   const double eps = grid.cell_size_m;
   const int x0 = std::max(0, static_cast<int>(std::floor((c.x() - range_m - grid.origin_m.x()) / eps)));
   const int y0 = std::max(0, static_cast<int>(std::floor((c.y() - range_m - grid.origin_m.y()) / eps)));
-  const int x1 =
-      std::min(grid.width - 1, static_cast<int>(std::floor((c.x() + range_m - grid.origin_m.x()) / eps)));
-  const int y1 =
-      std::min(grid.height - 1, static_cast<int>(std::floor((c.y() + range_m - grid.origin_m.y()) / eps)));
+  const int x1 = std::min(grid.width - 1, static_cast<int>(std::floor((c.x() + range_m - grid.origin_m.x()) / eps)));
+  const int y1 = std::min(grid.height - 1, static_cast<int>(std::floor((c.y() + range_m - grid.origin_m.y()) / eps)));
   const double r2 = range_m * range_m;
   for (int y = y0; y <= y1; ++y) {
     for (int x = x0; x <= x1; ++x) {
@@ -55,16 +53,15 @@ double CollisionRadius(const HumanEstimate& h, const CostModelParams& params) {
 void BlockCollisionDiscs(const OccupancyGrid& grid, std::span<const HumanEstimate> humans,
                          const CostModelParams& params, CostLayer* out) {
   for (const HumanEstimate& h : humans) {
-    ForFreeCellsNear(grid, h.position_m, CollisionRadius(h, params),
-                     [&](int i, Vec2) { out->blocked[i] = 1; });
+    ForFreeCellsNear(grid, h.position_m, CollisionRadius(h, params), [&](int i, Vec2) { out->blocked[i] = 1; });
   }
 }
 
 // σ = max over humans (Eq. 2.2) of zeta(h, p), raised to human_cell_cost inside collision discs
 // when `optimistic`.
 template <typename Zeta>
-void AccumulateSocial(const OccupancyGrid& grid, std::span<const HumanEstimate> humans,
-                      const CostModelParams& params, bool optimistic, Zeta&& zeta_and_range, CostLayer* out) {
+void AccumulateSocial(const OccupancyGrid& grid, std::span<const HumanEstimate> humans, const CostModelParams& params,
+                      bool optimistic, Zeta&& zeta_and_range, CostLayer* out) {
   for (const HumanEstimate& h : humans) {
     // Not a structured binding: Debian 12's clang 14 cannot capture one in a lambda
     // (scripts/fuzz.sh builds with it).
@@ -96,8 +93,7 @@ class StaticModel final : public CostModel {
  public:
   StaticModel(const CostModelParams& params, bool optimistic) : params_(params), optimistic_(optimistic) {}
   std::string_view name() const override { return optimistic_ ? "optimistic" : "static"; }
-  void Evaluate(const OccupancyGrid& grid, std::span<const HumanEstimate> humans,
-                CostLayer* out) const override {
+  void Evaluate(const OccupancyGrid& grid, std::span<const HumanEstimate> humans, CostLayer* out) const override {
     out->Reset(grid, false, params_.social_scale);
     if (!optimistic_) BlockCollisionDiscs(grid, humans, params_, out);
     AccumulateSocial(
@@ -120,19 +116,18 @@ class OptimisticPredictiveModel final : public CostModel {
  public:
   explicit OptimisticPredictiveModel(const CostModelParams& params) : params_(params) {}
   std::string_view name() const override { return "optimistic_predictive"; }
-  void Evaluate(const OccupancyGrid& grid, std::span<const HumanEstimate> humans,
-                CostLayer* out) const override {
+  void Evaluate(const OccupancyGrid& grid, std::span<const HumanEstimate> humans, CostLayer* out) const override {
     out->Reset(grid, false, params_.social_scale);
     AccumulateSocial(
         grid, humans, params_, true,
         [&](const HumanEstimate& h) {
           auto zeta = [&](Vec2 p) {
-            return std::max(params_.predictive.weight * PredictiveCost(h, p, params_.predictive),
-                            params_.static_costs.hidden_weight *
-                                HiddenZoneCost(h, p, grid, params_.static_costs.hidden));
+            return std::max(
+                params_.predictive.weight * PredictiveCost(h, p, params_.predictive),
+                params_.static_costs.hidden_weight * HiddenZoneCost(h, p, grid, params_.static_costs.hidden));
           };
-          return std::pair{zeta, std::max(PredictiveCostRange(h, params_.predictive),
-                                          params_.static_costs.hidden.range_m)};
+          return std::pair{zeta,
+                           std::max(PredictiveCostRange(h, params_.predictive), params_.static_costs.hidden.range_m)};
         },
         out);
   }
@@ -151,16 +146,14 @@ class ContextModel final : public CostModel {
   std::string_view name() const override { return "context"; }
   Neighborhood neighborhood() const override { return Neighborhood::kForwardSixteen; }
   bool directional() const override { return true; }
-  void Evaluate(const OccupancyGrid& grid, std::span<const HumanEstimate> humans,
-                CostLayer* out) const override {
+  void Evaluate(const OccupancyGrid& grid, std::span<const HumanEstimate> humans, CostLayer* out) const override {
     out->Reset(grid, true, params_.social_scale);
     for (const HumanEstimate& h : humans) {
       // φ = s(d_p) · a(α); α depends only on the entering direction, not on the cell.
       std::array<float, kNumDirections> angle_factor;
       for (int d = 0; d < kNumDirections; ++d) {
-        angle_factor[d] = h.moving()
-                              ? static_cast<float>(ContextAngleFactor(h, DirectionVector(d), params_.context))
-                              : 1.0f;
+        angle_factor[d] =
+            h.moving() ? static_cast<float>(ContextAngleFactor(h, DirectionVector(d), params_.context)) : 1.0f;
       }
       ForFreeCellsNear(grid, h.position_m, StaticCostRange(params_.static_costs), [&](int i, Vec2 p) {
         const double s = h.moving() ? ContextDistanceFactor(h, p, params_.context) : 1.0;
@@ -180,28 +173,36 @@ class ContextModel final : public CostModel {
 
 ParamTable<CostModelParams> PredictiveParamTable() {
   std::vector<Param<CostModelParams>> p = StaticCostModelParamTable().params();
-  p.push_back(ParamAt<CostModelParams>("predictive_sigma_m", [](CostModelParams& c) -> double& { return c.predictive.sigma_m; }, "m",
-                                       "lateral σ and the short half along the motion (§3.2.4.2, Fig 3.7)"));
-  p.push_back(ParamAt<CostModelParams>("predictive_lookahead_s", [](CostModelParams& c) -> double& { return c.predictive.lookahead_s; }, "s",
-                                       "moving human: long half σ = sigma + speed · lookahead"));
-  p.push_back(ParamAt<CostModelParams>("predictive_max_sigma_m", [](CostModelParams& c) -> double& { return c.predictive.max_sigma_m; }, "m",
-                                       "cap of the long half σ"));
-  p.push_back(ParamAt<CostModelParams>("predictive_weight", [](CostModelParams& c) -> double& { return c.predictive.weight; }, "",
-                                       "peak of the predictive shape relative to social_scale (docs/models.md#predictive)"));
-  p.push_back(ParamAt<CostModelParams>("predictive_standing_back_sigma_m",
-                                       [](CostModelParams& c) -> double& { return c.predictive.standing_back_sigma_m; }, "m",
-                                       "standing human: σ of the long half behind"));
+  p.push_back(ParamAt<CostModelParams>(
+      "predictive_sigma_m", [](CostModelParams& c) -> double& { return c.predictive.sigma_m; }, "m",
+      "lateral σ and the short half along the motion (§3.2.4.2, Fig 3.7)"));
+  p.push_back(ParamAt<CostModelParams>(
+      "predictive_lookahead_s", [](CostModelParams& c) -> double& { return c.predictive.lookahead_s; }, "s",
+      "moving human: long half σ = sigma + speed · lookahead"));
+  p.push_back(ParamAt<CostModelParams>(
+      "predictive_max_sigma_m", [](CostModelParams& c) -> double& { return c.predictive.max_sigma_m; }, "m",
+      "cap of the long half σ"));
+  p.push_back(ParamAt<CostModelParams>(
+      "predictive_weight", [](CostModelParams& c) -> double& { return c.predictive.weight; }, "",
+      "peak of the predictive shape relative to social_scale (docs/models.md#predictive)"));
+  p.push_back(ParamAt<CostModelParams>(
+      "predictive_standing_back_sigma_m",
+      [](CostModelParams& c) -> double& { return c.predictive.standing_back_sigma_m; }, "m",
+      "standing human: σ of the long half behind"));
   return p;
 }
 
 ParamTable<CostModelParams> ContextParamTable() {
   std::vector<Param<CostModelParams>> p = StaticCostModelParamTable().params();
-  p.push_back(ParamAt<CostModelParams>("d_low_m", [](CostModelParams& c) -> double& { return c.context.d_low_m; }, "m",
-                                       "d_p ≤ d_low: spatially incompatible (§3.3.3, thesis value)"));
-  p.push_back(ParamAt<CostModelParams>("d_high_m", [](CostModelParams& c) -> double& { return c.context.d_high_m; }, "m",
-                                       "d_p ≥ d_high: compatible (§3.3.3, thesis value)"));
-  p.push_back(ParamDegrees<CostModelParams>("alpha_max_deg", [](CostModelParams& c) -> double& { return c.context.alpha_max_rad; },
-                                            "α ≥ α_max: compatible (§3.3.3, thesis value)"));
+  p.push_back(ParamAt<CostModelParams>(
+      "d_low_m", [](CostModelParams& c) -> double& { return c.context.d_low_m; }, "m",
+      "d_p ≤ d_low: spatially incompatible (§3.3.3, thesis value)"));
+  p.push_back(ParamAt<CostModelParams>(
+      "d_high_m", [](CostModelParams& c) -> double& { return c.context.d_high_m; }, "m",
+      "d_p ≥ d_high: compatible (§3.3.3, thesis value)"));
+  p.push_back(ParamDegrees<CostModelParams>(
+      "alpha_max_deg", [](CostModelParams& c) -> double& { return c.context.alpha_max_rad; },
+      "α ≥ α_max: compatible (§3.3.3, thesis value)"));
   return p;
 }
 
@@ -226,11 +227,12 @@ Registry<CostModelFactory>* MakeBuiltInCostModels() {
   r->Add(Entry<StaticModel, /*optimistic=*/false>(
       "static", "HANP, safe planning: human collision discs blocked, σ = ζ_Static (§2.5, Eq. 2.1)",
       StaticCostModelParamTable()));
-  r->Add(Entry<StaticModel, /*optimistic=*/true>(
-      "optimistic", "σ = ζ_Static, collision discs allowed at human_cell_cost (§3.2.4.1)", StaticCostModelParamTable()));
-  r->Add(Entry<OptimisticPredictiveModel>(
-      "optimistic_predictive", "optimistic, σ = max(predictive, hidden zones) (§3.2.4.2, Fig 3.7)",
-      PredictiveParamTable()));
+  r->Add(Entry<StaticModel, /*optimistic=*/true>("optimistic",
+                                                 "σ = ζ_Static, collision discs allowed at human_cell_cost (§3.2.4.1)",
+                                                 StaticCostModelParamTable()));
+  r->Add(Entry<OptimisticPredictiveModel>("optimistic_predictive",
+                                          "optimistic, σ = max(predictive, hidden zones) (§3.2.4.2, Fig 3.7)",
+                                          PredictiveParamTable()));
   r->Add(Entry<ContextModel>("context", "ContextCost: σ' = ζ_Static · φ, optimistic, direction-dependent (§3.3.3)",
                              ContextParamTable()));
   return r;
@@ -241,28 +243,37 @@ Registry<CostModelFactory>* MakeBuiltInCostModels() {
 ParamTable<CostModelParams> StaticCostModelParamTable() {
   using P = CostModelParams;
   return {
-      ParamField("social_scale", &P::social_scale, "", "σ = social_scale · max_j f_j; σ's range against ω_δ (Eq. 2.3; docs/models.md#cost-models)"),
+      ParamField("social_scale", &P::social_scale, "",
+                 "σ = social_scale · max_j f_j; σ's range against ω_δ (Eq. 2.3; docs/models.md#cost-models)"),
       ParamField("human_cell_cost", &P::human_cell_cost, "",
                  "optimistic: f inside a human's collision disc (\"high social costs\", §3.2.4.1)"),
-      ParamAt<P>("safety_cutoff_m", [](P& c) -> double& { return c.static_costs.safety.cutoff_m; }, "m",
-                 "safety: R, zero beyond (HANP's safety radius, §2.5; docs/models.md#safety)"),
-      ParamAt<P>("safety_knee_m", [](P& c) -> double& { return c.static_costs.safety.knee_m; }, "m",
-                 "safety: k of the bell [cos(πd/2R)·k/(k+d)]³"),
-      ParamDegrees<P>("visibility_fov_half_angle_deg",
-                      [](P& c) -> double& { return c.static_costs.visibility.fov_half_angle_rad; },
-                      "visibility: half field of view without cost (HANP: ±45°)"),
-      ParamAt<P>("visibility_back_gain_per_rad", [](P& c) -> double& { return c.static_costs.visibility.back_gain_per_rad; },
-                 "1/rad", "visibility: growth of the cost towards the person's back"),
-      ParamAt<P>("visibility_cutoff_m", [](P& c) -> double& { return c.static_costs.visibility.cutoff_m; }, "m",
-                 "visibility: zero beyond"),
-      ParamAt<P>("visibility_weight", [](P& c) -> double& { return c.static_costs.visibility_weight; }, "",
-                 "visibility's peak relative to safety's (HANP: 158 / 2370)"),
-      ParamAt<P>("hidden_weight", [](P& c) -> double& { return c.static_costs.hidden_weight; }, "",
-                 "hidden zones' peak relative to safety's (HANP: 1000 / 2370)"),
-      ParamAt<P>("zero_below", [](P& c) -> double& { return c.static_costs.zero_below; }, "",
-                 "ζ below this counts as 0 (HANP ignores values below 10 / 2370)"),
-      ParamAt<P>("hidden_range_m", [](P& c) -> double& { return c.static_costs.hidden.range_m; }, "m",
-                 "hidden zones: range around the human (§2.5)"),
+      ParamAt<P>(
+          "safety_cutoff_m", [](P& c) -> double& { return c.static_costs.safety.cutoff_m; }, "m",
+          "safety: R, zero beyond (HANP's safety radius, §2.5; docs/models.md#safety)"),
+      ParamAt<P>(
+          "safety_knee_m", [](P& c) -> double& { return c.static_costs.safety.knee_m; }, "m",
+          "safety: k of the bell [cos(πd/2R)·k/(k+d)]³"),
+      ParamDegrees<P>(
+          "visibility_fov_half_angle_deg", [](P& c) -> double& { return c.static_costs.visibility.fov_half_angle_rad; },
+          "visibility: half field of view without cost (HANP: ±45°)"),
+      ParamAt<P>(
+          "visibility_back_gain_per_rad", [](P& c) -> double& { return c.static_costs.visibility.back_gain_per_rad; },
+          "1/rad", "visibility: growth of the cost towards the person's back"),
+      ParamAt<P>(
+          "visibility_cutoff_m", [](P& c) -> double& { return c.static_costs.visibility.cutoff_m; }, "m",
+          "visibility: zero beyond"),
+      ParamAt<P>(
+          "visibility_weight", [](P& c) -> double& { return c.static_costs.visibility_weight; }, "",
+          "visibility's peak relative to safety's (HANP: 158 / 2370)"),
+      ParamAt<P>(
+          "hidden_weight", [](P& c) -> double& { return c.static_costs.hidden_weight; }, "",
+          "hidden zones' peak relative to safety's (HANP: 1000 / 2370)"),
+      ParamAt<P>(
+          "zero_below", [](P& c) -> double& { return c.static_costs.zero_below; }, "",
+          "ζ below this counts as 0 (HANP ignores values below 10 / 2370)"),
+      ParamAt<P>(
+          "hidden_range_m", [](P& c) -> double& { return c.static_costs.hidden.range_m; }, "m",
+          "hidden zones: range around the human (§2.5)"),
   };
 }
 

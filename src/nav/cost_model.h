@@ -1,6 +1,6 @@
-// Cost models of the global planner (§2.5, §3.2.4, §3.3.3; docs/models.md#cost-models): how humans turn into blocked cells and social
-// cost σ per cell. Chosen by name; each plan first evaluates the model once into a CostLayer,
-// which the search then only reads.
+// Cost models of the global planner (§2.5, §3.2.4, §3.3.3; docs/models.md#cost-models): how humans turn into blocked
+// cells and social cost σ per cell. Chosen by name; each plan first evaluates the model once into a CostLayer, which
+// the search then only reads.
 #pragma once
 
 #include <cstdint>
@@ -29,10 +29,9 @@ struct CostLayer {
   // σ depends on the direction a cell is entered from (ContextCost): `social` holds
   // kNumDirections values per cell, indexed cell * kNumDirections + direction.
   bool directional = false;
-  std::vector<uint8_t>
-      blocked;                // 1: a human's collision disc (safe planning); static obstacles are in the grid
-  std::vector<float> social;  // σ(ℋ, w) ∈ [0, scale], Eq. 2.2 (max over humans)
-  float scale = 1.0f;         // σ's upper bound (CostModelParams::social_scale); pictures normalise by it
+  std::vector<uint8_t> blocked;  // 1: a human's collision disc (safe planning); static obstacles are in the grid
+  std::vector<float> social;     // σ(ℋ, w) ∈ [0, scale], Eq. 2.2 (max over humans)
+  float scale = 1.0f;            // σ's upper bound (CostModelParams::social_scale); pictures normalise by it
 
   float Social(int cell, int direction) const {
     return directional ? social[cell * kNumDirections + direction] : social[cell];
@@ -57,8 +56,7 @@ struct CostModelParams {
   // A human blocks (safe) or costs human_cell_cost (optimistic) where the robot's centre would be
   // within human.radius_m + robot_radius_m of the human's centre.
   double robot_radius_m = kB21Radius_m;
-  double human_cell_cost =
-      1.0;  // optimistic: f inside that disc, the maximum ("high social costs", §3.2.4.1)
+  double human_cell_cost = 1.0;   // optimistic: f inside that disc, the maximum ("high social costs", §3.2.4.1)
   StaticCostParams static_costs;  // ζ_Static: safety, visibility, hidden zones (Eq. 2.1)
   PredictiveParams predictive;    // §3.2.4.2
   ContextParams context;          // §3.3.3
@@ -75,8 +73,7 @@ class CostModel {
   virtual bool directional() const { return false; }
   // Fills *out for `humans` on `grid` (reusing its storage). Cells occupied in the grid are left
   // at cost 0: the search never enters them.
-  virtual void Evaluate(const OccupancyGrid& grid, std::span<const HumanEstimate> humans,
-                        CostLayer* out) const = 0;
+  virtual void Evaluate(const OccupancyGrid& grid, std::span<const HumanEstimate> humans, CostLayer* out) const = 0;
 };
 
 // What a cost model's parser is told by the agent that uses it.

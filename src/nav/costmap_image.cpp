@@ -23,8 +23,7 @@ Rgb Mix(const Rgb& a, const Rgb& b, double t) {
 
 // ColorBrewer YlOrRd, readable in print and distinct from the blue of paths and expansions.
 Rgb CostColor(double c) {
-  static constexpr std::array<Rgb, 4> kStops = {
-      {{255, 255, 204}, {254, 217, 118}, {253, 141, 60}, {189, 0, 38}}};
+  static constexpr std::array<Rgb, 4> kStops = {{{255, 255, 204}, {254, 217, 118}, {253, 141, 60}, {189, 0, 38}}};
   c = std::clamp(c, 0.0, 1.0) * (kStops.size() - 1);
   const int i = std::min(static_cast<int>(c), static_cast<int>(kStops.size()) - 2);
   return Mix(kStops[i], kStops[i + 1], c - i);
@@ -71,10 +70,8 @@ class Canvas {
   }
 
   void Square(Vec2 centre_px, double half_px, const Rgb& c) {
-    for (int y = static_cast<int>(centre_px.y() - half_px); y <= static_cast<int>(centre_px.y() + half_px);
-         ++y) {
-      for (int x = static_cast<int>(centre_px.x() - half_px); x <= static_cast<int>(centre_px.x() + half_px);
-           ++x) {
+    for (int y = static_cast<int>(centre_px.y() - half_px); y <= static_cast<int>(centre_px.y() + half_px); ++y) {
+      for (int x = static_cast<int>(centre_px.x() - half_px); x <= static_cast<int>(centre_px.x() + half_px); ++x) {
         Blend(x, y, c, 1.0);
       }
     }
@@ -131,8 +128,7 @@ RgbImage DrawCostmap(const OccupancyGrid& grid, const CostLayer& costs, std::spa
   }
   if (plan != nullptr && plan->found && !plan->path_m.empty()) {
     for (size_t i = 1; i < plan->path_m.size(); ++i) {
-      canvas.Line(canvas.ToPixel(plan->path_m[i - 1]), canvas.ToPixel(plan->path_m[i]), stroke_px,
-                  {0, 90, 255});
+      canvas.Line(canvas.ToPixel(plan->path_m[i - 1]), canvas.ToPixel(plan->path_m[i]), stroke_px, {0, 90, 255});
     }
     const double half = std::max(2.0, 0.6 * pixels_per_cell);
     canvas.Square(canvas.ToPixel(plan->path_m.front()), half, {0, 170, 0});
@@ -152,8 +148,8 @@ void WritePng(const std::string& path, const RgbImage& image) {
 }
 
 void WriteCostmapPng(const std::string& path, const OccupancyGrid& grid, const CostLayer& costs,
-                     std::span<const HumanEstimate> humans, const PlanResult* plan,
-                     std::span<const int> expanded_cells, int pixels_per_cell) {
+                     std::span<const HumanEstimate> humans, const PlanResult* plan, std::span<const int> expanded_cells,
+                     int pixels_per_cell) {
   WritePng(path, DrawCostmap(grid, costs, humans, plan, expanded_cells, pixels_per_cell));
 }
 

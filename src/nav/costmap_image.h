@@ -34,7 +34,7 @@ RgbImage DrawCostmap(const OccupancyGrid& grid, const CostLayer& costs, std::spa
 void WritePng(const std::string& path, const RgbImage& image);
 
 void WriteCostmapPng(const std::string& path, const OccupancyGrid& grid, const CostLayer& costs,
-                     std::span<const HumanEstimate> humans, const PlanResult* plan,
-                     std::span<const int> expanded_cells, int pixels_per_cell = 4);
+                     std::span<const HumanEstimate> humans, const PlanResult* plan, std::span<const int> expanded_cells,
+                     int pixels_per_cell = 4);
 
 }  // namespace hrisim

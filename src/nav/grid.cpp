@@ -25,10 +25,9 @@ Vec2 CellCenter(const OccupancyGrid& grid, Cell c) {
 
 OccupancyGrid MakeEmptyGrid(Vec2 min_m, Vec2 max_m, double cell_size_m) {
   if (!(cell_size_m > 0.0) || !(max_m.x() > min_m.x()) || !(max_m.y() > min_m.y())) {
-    throw std::invalid_argument("grid bounds [" + std::to_string(min_m.x()) + ", " +
-                                std::to_string(max_m.x()) + "] x [" + std::to_string(min_m.y()) + ", " +
-                                std::to_string(max_m.y()) + "] with cell size " +
-                                std::to_string(cell_size_m) + " m are empty");
+    throw std::invalid_argument("grid bounds [" + std::to_string(min_m.x()) + ", " + std::to_string(max_m.x()) +
+                                "] x [" + std::to_string(min_m.y()) + ", " + std::to_string(max_m.y()) +
+                                "] with cell size " + std::to_string(cell_size_m) + " m are empty");
   }
   OccupancyGrid grid;
   grid.origin_m = min_m;
@@ -80,16 +79,12 @@ Vec2 DirectionVector(int direction) {
 
 namespace {
 
-double Cross(Vec2 o, Vec2 a, Vec2 b) {
-  return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
-}
+double Cross(Vec2 o, Vec2 a, Vec2 b) { return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x()); }
 
 // Andrew's monotone chain; returns CCW hull without repeated end point.
 std::vector<Vec2> ConvexHull(std::vector<Vec2> pts) {
-  std::sort(pts.begin(), pts.end(),
-            [](Vec2 a, Vec2 b) { return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y()); });
-  pts.erase(std::unique(pts.begin(), pts.end(), [](Vec2 a, Vec2 b) { return (a - b).norm() < 1e-12; }),
-            pts.end());
+  std::sort(pts.begin(), pts.end(), [](Vec2 a, Vec2 b) { return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y()); });
+  pts.erase(std::unique(pts.begin(), pts.end(), [](Vec2 a, Vec2 b) { return (a - b).norm() < 1e-12; }), pts.end());
   if (pts.size() < 3) return pts;
   std::vector<Vec2> hull(2 * pts.size());
   size_t k = 0;
@@ -225,8 +220,8 @@ std::vector<StaticGeomFootprint> StaticFootprints(const mjModel* m) {
   std::vector<StaticGeomFootprint> out;
   for (int g = 0; g < m->ngeom; ++g) {
     const int type = m->geom_type[g];
-    if (type != mjGEOM_SPHERE && type != mjGEOM_CAPSULE && type != mjGEOM_CYLINDER &&
-        type != mjGEOM_ELLIPSOID && type != mjGEOM_BOX && type != mjGEOM_MESH) {
+    if (type != mjGEOM_SPHERE && type != mjGEOM_CAPSULE && type != mjGEOM_CYLINDER && type != mjGEOM_ELLIPSOID &&
+        type != mjGEOM_BOX && type != mjGEOM_MESH) {
       continue;  // planes, height fields
     }
     if (!IsStaticBody(m, m->geom_bodyid[g])) continue;
@@ -238,8 +233,7 @@ std::vector<StaticGeomFootprint> StaticFootprints(const mjModel* m) {
 OccupancyGrid RasterizeStatic(const mjModel* m, const GridConfig& cfg) {
   if (m == nullptr) throw std::invalid_argument("RasterizeStatic: model is null");
   if (!(cfg.cell_size_m > 0.0)) {
-    throw std::invalid_argument("RasterizeStatic: cell_size_m must be > 0, got " +
-                                std::to_string(cfg.cell_size_m));
+    throw std::invalid_argument("RasterizeStatic: cell_size_m must be > 0, got " + std::to_string(cfg.cell_size_m));
   }
   struct Obstacle {
     Footprint footprint;
@@ -288,10 +282,8 @@ OccupancyGrid RasterizeStatic(const mjModel* m, const GridConfig& cfg) {
     }
     const int x0 = std::max(0, static_cast<int>(std::floor((flo.x() - reach - grid.origin_m.x()) / eps)));
     const int y0 = std::max(0, static_cast<int>(std::floor((flo.y() - reach - grid.origin_m.y()) / eps)));
-    const int x1 =
-        std::min(grid.width - 1, static_cast<int>(std::floor((fhi.x() + reach - grid.origin_m.x()) / eps)));
-    const int y1 =
-        std::min(grid.height - 1, static_cast<int>(std::floor((fhi.y() + reach - grid.origin_m.y()) / eps)));
+    const int x1 = std::min(grid.width - 1, static_cast<int>(std::floor((fhi.x() + reach - grid.origin_m.x()) / eps)));
+    const int y1 = std::min(grid.height - 1, static_cast<int>(std::floor((fhi.y() + reach - grid.origin_m.y()) / eps)));
     for (int y = y0; y <= y1; ++y) {
       for (int x = x0; x <= x1; ++x) {
         const double dist = PolygonDistance(CellCenter(grid, {x, y}), f.hull) - f.radius_m;

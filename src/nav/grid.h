@@ -1,5 +1,5 @@
-// The planning grid over the floor (thesis §2.5; docs/models.md#occupancy-grid): cells of size ε marked blocked where the
-// robot base cannot be, built from the world's static MJCF geometry.
+// The planning grid over the floor (thesis §2.5; docs/models.md#occupancy-grid): cells of size ε marked blocked where
+// the robot base cannot be, built from the world's static MJCF geometry.
 #pragma once
 
 #include <mujoco/mujoco.h>
@@ -59,7 +59,7 @@ struct Bounds2 {
 };
 
 struct GridConfig {
-  double cell_size_m = 0.15;  // ε; E1 uses 15 cm (docs/models.md#occupancy-grid)
+  double cell_size_m = 0.15;          // ε; E1 uses 15 cm (docs/models.md#occupancy-grid)
   double inflation_m = kB21Radius_m;  // robot radius: B21 base diameter 0.52 m (docs/models.md#b21)
   // Geometry blocks the base when its vertical extent overlaps [min, max]: floor decals below
   // 1 cm and lamps above 2 m do not; a table top at 0.75 m does (the B21 is ≈ 1.2 m tall).

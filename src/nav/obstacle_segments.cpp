@@ -15,7 +15,9 @@ Vec2 ClosestOnSegment(Vec2 a_m, Vec2 b_m, Vec2 p_m) {
 
 ObstacleSegments::ObstacleSegments(const OccupancyGrid& g, double bucket_m, double max_range_m)
     : bucket_m_(bucket_m), max_range_m_(max_range_m) {
-  auto blocked = [&](int x, int y) { return x >= 0 && y >= 0 && x < g.width && y < g.height && g.obstacle[y * g.width + x]; };
+  auto blocked = [&](int x, int y) {
+    return x >= 0 && y >= 0 && x < g.width && y < g.height && g.obstacle[y * g.width + x];
+  };
   const double e = g.cell_size_m;
   const Vec2 o = g.origin_m;
   // Horizontal boundaries: between rows y-1 and y; a run of cells with the same facing merges.
@@ -23,7 +25,8 @@ ObstacleSegments::ObstacleSegments(const OccupancyGrid& g, double bucket_m, doub
     for (int facing : {+1, -1}) {  // +1: obstacle below, free above (normal +y)
       int run = -1;
       for (int x = 0; x <= g.width; ++x) {
-        const bool edge = x < g.width && (facing > 0 ? blocked(x, y - 1) && !blocked(x, y) : blocked(x, y) && !blocked(x, y - 1));
+        const bool edge =
+            x < g.width && (facing > 0 ? blocked(x, y - 1) && !blocked(x, y) : blocked(x, y) && !blocked(x, y - 1));
         if (edge && run < 0) run = x;
         if (!edge && run >= 0) {
           segments_.push_back({o + Vec2(run * e, y * e), o + Vec2(x * e, y * e), Vec2(0, facing)});
@@ -35,7 +38,8 @@ ObstacleSegments::ObstacleSegments(const OccupancyGrid& g, double bucket_m, doub
     for (int facing : {+1, -1}) {
       int run = -1;
       for (int y = 0; y <= g.height; ++y) {
-        const bool edge = y < g.height && (facing > 0 ? blocked(x - 1, y) && !blocked(x, y) : blocked(x, y) && !blocked(x - 1, y));
+        const bool edge =
+            y < g.height && (facing > 0 ? blocked(x - 1, y) && !blocked(x, y) : blocked(x, y) && !blocked(x - 1, y));
         if (edge && run < 0) run = y;
         if (!edge && run >= 0) {
           segments_.push_back({o + Vec2(x * e, run * e), o + Vec2(x * e, y * e), Vec2(facing, 0)});

@@ -27,8 +27,10 @@ bool OnLine(const std::vector<OrcaLine>& lines, std::size_t k, double radius, Ve
       continue;
     }
     const double t = numer / denom;
-    if (denom >= 0) t_right = std::min(t_right, t);
-    else t_left = std::max(t_left, t);
+    if (denom >= 0)
+      t_right = std::min(t_right, t);
+    else
+      t_left = std::max(t_left, t);
     if (t_left > t_right) return false;
   }
   if (direction_opt) {
@@ -42,9 +44,12 @@ bool OnLine(const std::vector<OrcaLine>& lines, std::size_t k, double radius, Ve
 
 // The 2-D program: returns the index of the first line that made it infeasible, or lines.size().
 std::size_t Program2(const std::vector<OrcaLine>& lines, double radius, Vec2 opt, bool direction_opt, Vec2* out) {
-  if (direction_opt) *out = opt * radius;  // opt is a unit direction
-  else if (opt.squaredNorm() > radius * radius) *out = opt.normalized() * radius;
-  else *out = opt;
+  if (direction_opt)
+    *out = opt * radius;  // opt is a unit direction
+  else if (opt.squaredNorm() > radius * radius)
+    *out = opt.normalized() * radius;
+  else
+    *out = opt;
   for (std::size_t i = 0; i < lines.size(); ++i) {
     if (Det(lines[i].direction, lines[i].point - *out) <= 0) continue;  // already satisfied
     const Vec2 keep = *out;
@@ -70,7 +75,8 @@ void Program3(const std::vector<OrcaLine>& lines, int num_hard, std::size_t begi
         if (lines[i].direction.dot(lines[j].direction) > 0) continue;  // same direction
         l.point = 0.5 * (lines[i].point + lines[j].point);
       } else {
-        l.point = lines[i].point + (Det(lines[j].direction, lines[i].point - lines[j].point) / det) * lines[i].direction;
+        l.point =
+            lines[i].point + (Det(lines[j].direction, lines[i].point - lines[j].point) / det) * lines[i].direction;
       }
       const Vec2 d = lines[j].direction - lines[i].direction;
       if (d.squaredNorm() < kEps * kEps) continue;
@@ -78,7 +84,8 @@ void Program3(const std::vector<OrcaLine>& lines, int num_hard, std::size_t begi
       projected.push_back(l);
     }
     const Vec2 keep = *out;
-    if (Program2(projected, radius, Vec2(-lines[i].direction.y(), lines[i].direction.x()), true, out) < projected.size())
+    if (Program2(projected, radius, Vec2(-lines[i].direction.y(), lines[i].direction.x()), true, out) <
+        projected.size())
       *out = keep;  // numerically infeasible: keep the best so far
     distance = Det(lines[i].direction, lines[i].point - *out);
   }
@@ -105,8 +112,10 @@ OrcaLine OrcaAgentLine(Vec2 my_v, Vec2 p, Vec2 v_rel, double R, double tau, doub
     } else {
       // On a leg of the cone.
       const double leg = std::sqrt(dist2 - r2);
-      if (Det(p, w) > 0) line.direction = Vec2(p.x() * leg - p.y() * R, p.x() * R + p.y() * leg) / dist2;
-      else line.direction = -Vec2(p.x() * leg + p.y() * R, -p.x() * R + p.y() * leg) / dist2;
+      if (Det(p, w) > 0)
+        line.direction = Vec2(p.x() * leg - p.y() * R, p.x() * R + p.y() * leg) / dist2;
+      else
+        line.direction = -Vec2(p.x() * leg + p.y() * R, -p.x() * R + p.y() * leg) / dist2;
       u = v_rel.dot(line.direction) * line.direction - v_rel;
     }
   } else {

@@ -23,8 +23,8 @@ struct OrcaLine {
 // rel_vel = my velocity − its velocity, combined_radius = both radii (plus any safety gap),
 // horizon_s = τ, step_s = the step length used when already overlapping, responsibility = the
 // share of the avoidance I take (½ reciprocal, 1 against a non-reciprocating agent).
-OrcaLine OrcaAgentLine(Vec2 my_velocity_mps, Vec2 rel_pos_m, Vec2 rel_vel_mps, double combined_radius_m, double horizon_s,
-                       double step_s, double responsibility);
+OrcaLine OrcaAgentLine(Vec2 my_velocity_mps, Vec2 rel_pos_m, Vec2 rel_vel_mps, double combined_radius_m,
+                       double horizon_s, double step_s, double responsibility);
 
 // The velocity closest to preferred within max_speed satisfying the lines; the first
 // num_hard lines (walls) are never relaxed when the problem is infeasible.

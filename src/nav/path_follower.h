@@ -16,8 +16,8 @@ struct PathFollowerConfig {
   // or lookahead_time_s of travel at the current speed, whichever is longer.
   double lookahead_m = 0.3;
   double lookahead_time_s = 1.2;
-  double turn_in_place_rad = 0.5;  // heading error above which the robot stops and turns
-  double heading_kp = 2.5;         // [1/s], turning in place and at very low speed
+  double turn_in_place_rad = 0.5;    // heading error above which the robot stops and turns
+  double heading_kp = 2.5;           // [1/s], turning in place and at very low speed
   double approach_gain_per_s = 1.0;  // v ≤ gain · remaining distance, to stop at the goal
 };
 

@@ -8,12 +8,18 @@ namespace hrisim {
 
 const char* ExecutionStateName(ExecutionState s) {
   switch (s) {
-    case ExecutionState::kIdle: return "idle";
-    case ExecutionState::kMoving: return "moving";
-    case ExecutionState::kWaiting: return "waiting";
-    case ExecutionState::kSafe: return "safe";
-    case ExecutionState::kDone: return "done";
-    case ExecutionState::kFailed: return "failed";
+    case ExecutionState::kIdle:
+      return "idle";
+    case ExecutionState::kMoving:
+      return "moving";
+    case ExecutionState::kWaiting:
+      return "waiting";
+    case ExecutionState::kSafe:
+      return "safe";
+    case ExecutionState::kDone:
+      return "done";
+    case ExecutionState::kFailed:
+      return "failed";
   }
   return "?";
 }
@@ -40,8 +46,8 @@ void AppendExecutionMetrics(const ExecutionStats& s, std::vector<std::pair<std::
   out->emplace_back("safe_replans", s.safe_replans);
 }
 
-PlanExecutor::PlanExecutor(ExecutionConfig config, std::shared_ptr<const OccupancyGrid> grid,
-                           SocialPlanner optimistic, SocialPlanner safe, std::unique_ptr<VelocityMode> velocity)
+PlanExecutor::PlanExecutor(ExecutionConfig config, std::shared_ptr<const OccupancyGrid> grid, SocialPlanner optimistic,
+                           SocialPlanner safe, std::unique_ptr<VelocityMode> velocity)
     : config_(config),
       grid_(std::move(grid)),
       optimistic_(std::move(optimistic)),
@@ -85,8 +91,7 @@ void PlanExecutor::Adopt(const ExecutionInput& in) {
   no_plan_since_s_ = -1.0;
   if (pending_safe_ && !safe_mode_) safe_until_s_ = in.t_s + config_.safe_hold_s;
   safe_mode_ = pending_safe_;
-  if (follower_.has_path() &&
-      MaxDeviation(pending_plan_.path_m, follower_.Remaining(in.pose)) > config_.plan_change_m)
+  if (follower_.has_path() && MaxDeviation(pending_plan_.path_m, follower_.Remaining(in.pose)) > config_.plan_change_m)
     ++stats_.plan_changes;
   if (pending_side_ != PassingSide::kNone) {
     if (stats_.first_side == PassingSide::kNone) stats_.first_side = pending_side_;

@@ -21,9 +21,9 @@
 namespace hrisim {
 
 struct ExecutionConfig {
-  double replan_period_s = 1.0;     // E1: 1 Hz (§3.3.1); E5: 0.1 s (§3.4: 10 Hz)
-  double latency_mean_s = 0.3;      // §3.3.1: "about 300 ms per global plan"
-  double latency_jitter_s = 0.05;   // sd of the latency; not in the thesis
+  double replan_period_s = 1.0;    // E1: 1 Hz (§3.3.1); E5: 0.1 s (§3.4: 10 Hz)
+  double latency_mean_s = 0.3;     // §3.3.1: "about 300 ms per global plan"
+  double latency_jitter_s = 0.05;  // sd of the latency; not in the thesis
   // Fig 3.9 "wait time-out"; not quantified in the thesis. Longer than E1's interferer needs to
   // cross the robot's area of conflict at 0.2 m/s (≈ 5 s), so waiting for a passing human does
   // not turn into a detour.
@@ -31,7 +31,7 @@ struct ExecutionConfig {
   // How long a safe plan (after a wait timeout) is kept before planning optimistically again:
   // the blocker is a "long-term obstacle" for this long.
   double safe_hold_s = 10.0;
-  double fail_timeout_s = 60.0;     // give up when no plan is found for this long
+  double fail_timeout_s = 60.0;             // give up when no plan is found for this long
   bool wait_on_potential_conflict = false;  // E2 strategy B: the yielding robot also waits (§3.2.5)
   // A new path counts as a plan change when it leaves the previous one by more than this.
   double plan_change_m = 0.15;
@@ -43,12 +43,12 @@ enum class ExecutionState { kIdle, kMoving, kWaiting, kSafe, kDone, kFailed };
 const char* ExecutionStateName(ExecutionState s);
 
 struct ExecutionStats {
-  int plans = 0;         // plans computed
-  int plan_failures = 0; // plans that found no path
-  int plan_changes = 0;  // adopted plans that differ from the one they replace
-  int waits = 0;         // conflict waits started
-  int safe_replans = 0;  // wait timeouts that led to safe planning
-  std::string failure;   // why execution failed
+  int plans = 0;          // plans computed
+  int plan_failures = 0;  // plans that found no path
+  int plan_changes = 0;   // adopted plans that differ from the one they replace
+  int waits = 0;          // conflict waits started
+  int safe_replans = 0;   // wait timeouts that led to safe planning
+  std::string failure;    // why execution failed
   // Passing side (PlanPassingSide) of the adopted plans relative to the nearest moving human at
   // request time: of the first and the last plan that crossed its line, and how many did which.
   PassingSide first_side = PassingSide::kNone;

@@ -29,14 +29,13 @@ double VisibilityCost(const HumanEstimate& h, Vec2 p_m, const VisibilityParams& 
   const double off_axis_rad = std::abs(WrapAngle(std::atan2(to_p.y(), to_p.x()) - h.yaw_rad));
   if (off_axis_rad <= params.fov_half_angle_rad) return 0.0;
   const double g = params.back_gain_per_rad;
-  const double angular = (1.0 + g * (off_axis_rad - params.fov_half_angle_rad)) /
-                         (1.0 + g * (kPi - params.fov_half_angle_rad));
+  const double angular =
+      (1.0 + g * (off_axis_rad - params.fov_half_angle_rad)) / (1.0 + g * (kPi - params.fov_half_angle_rad));
   const double c = std::cos(0.5 * kPi * d / params.cutoff_m);
   return c <= 1e-9 ? 0.0 : std::min(1.0, angular) * c * c;
 }
 
-double HiddenZoneCost(const HumanEstimate& h, Vec2 p_m, const OccupancyGrid& grid,
-                      const HiddenZoneParams& params) {
+double HiddenZoneCost(const HumanEstimate& h, Vec2 p_m, const OccupancyGrid& grid, const HiddenZoneParams& params) {
   const double d = (p_m - h.position_m).norm();
   if (d >= params.range_m) return 0.0;
   if (LineOfSight(grid, h.position_m, p_m)) return 0.0;
@@ -58,8 +57,7 @@ double PredictiveCost(const HumanEstimate& h, Vec2 p_m, const PredictiveParams& 
   const double along = rel.dot(axis);
   const double across = rel.x() * axis.y() - rel.y() * axis.x();
   const double s_along = along >= 0.0 ? sigma_long_m : params.sigma_m;
-  const double m2 =
-      (along * along) / (s_along * s_along) + (across * across) / (params.sigma_m * params.sigma_m);
+  const double m2 = (along * along) / (s_along * s_along) + (across * across) / (params.sigma_m * params.sigma_m);
   // Same truncation as TruncatedGaussian, in Mahalanobis distance.
   return TruncatedGaussian(std::sqrt(m2), 1.0, params.cutoff_sigmas);
 }
@@ -97,12 +95,11 @@ double ContextAngleFactor(const HumanEstimate& h, Vec2 robot_heading, const Cont
   return alpha >= params.alpha_max_rad ? 0.0 : 1.0 - alpha / params.alpha_max_rad;
 }
 
-double StaticSocialCost(const HumanEstimate& h, Vec2 p_m, const OccupancyGrid& grid,
-                        const StaticCostParams& params) {
+double StaticSocialCost(const HumanEstimate& h, Vec2 p_m, const OccupancyGrid& grid, const StaticCostParams& params) {
   // Eq. 2.1; hidden zones last because line of sight is the expensive one, and it cannot raise
   // the max once another function has reached its bound.
-  double c = std::max(SafetyCost(h, p_m, params.safety),
-                      params.visibility_weight * VisibilityCost(h, p_m, params.visibility));
+  double c =
+      std::max(SafetyCost(h, p_m, params.safety), params.visibility_weight * VisibilityCost(h, p_m, params.visibility));
   const double d = (p_m - h.position_m).norm();
   if (c < params.hidden_weight * (1.0 - d / params.hidden.range_m))
     c = std::max(c, params.hidden_weight * HiddenZoneCost(h, p_m, grid, params.hidden));

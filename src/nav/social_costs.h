@@ -45,8 +45,7 @@ double VisibilityCost(const HumanEstimate& h, Vec2 p_m, const VisibilityParams& 
 struct HiddenZoneParams {
   double range_m = 2.5;
 };
-double HiddenZoneCost(const HumanEstimate& h, Vec2 p_m, const OccupancyGrid& grid,
-                      const HiddenZoneParams& params = {});
+double HiddenZoneCost(const HumanEstimate& h, Vec2 p_m, const OccupancyGrid& grid, const HiddenZoneParams& params = {});
 
 // Predictive "space ahead" (§3.2.4.2, Fig 3.7): an anisotropic Gaussian around the human whose
 // long half lies ahead of a moving human (stretched with speed: the space it is about to walk

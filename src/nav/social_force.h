@@ -9,15 +9,15 @@
 namespace hrisim {
 
 struct SocialForceParams {
-  double relaxation_s = 0.5;        // τ_α (Helbing & Molnár 1995: 0.5 s)
-  double ped_strength_m2ps2 = 2.1;  // V⁰_αβ (2.1 m²/s²)
-  double ped_range_m = 0.3;         // σ (0.3 m)
-  double step_s = 0.4;              // Δt of the elliptical potential's step s_β = v_β Δt (a step's duration)
+  double relaxation_s = 0.5;          // τ_α (Helbing & Molnár 1995: 0.5 s)
+  double ped_strength_m2ps2 = 2.1;    // V⁰_αβ (2.1 m²/s²)
+  double ped_range_m = 0.3;           // σ (0.3 m)
+  double step_s = 0.4;                // Δt of the elliptical potential's step s_β = v_β Δt (a step's duration)
   double wall_strength_m2ps2 = 10.0;  // U⁰_αB (10 m²/s²)
-  double wall_range_m = 0.2;        // R (0.2 m)
-  double fov_deg = 200.0;           // 2φ, the field of view (200°)
-  double out_of_view_weight = 0.5;  // c: weight of what is behind (0.5)
-  double max_speed_factor = 1.3;    // v_max = 1.3 v⁰ (Helbing & Molnár 1995)
+  double wall_range_m = 0.2;          // R (0.2 m)
+  double fov_deg = 200.0;             // 2φ, the field of view (200°)
+  double out_of_view_weight = 0.5;    // c: weight of what is behind (0.5)
+  double max_speed_factor = 1.3;      // v_max = 1.3 v⁰ (Helbing & Molnár 1995)
   // Helbing & Molnár's pedestrians are points; hrisim's are discs (docs/models.md#human-body).
   // True: the pedestrian potential is evaluated at the gap between the two bodies (r shortened
   // by the sum of the radii), as Helbing, Farkas & Vicsek (2000) write their repulsion,

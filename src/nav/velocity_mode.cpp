@@ -41,9 +41,9 @@ struct NoneMode : VelocityMode {
 };
 
 struct ProjectionConfig {
-  double horizon_s = 5.0;        // §3.3.1: "projects its own motion and the human motion 5 s into the future"
+  double horizon_s = 5.0;  // §3.3.1: "projects its own motion and the human motion 5 s into the future"
   double step_s = 0.1;
-  double clearance_m = 0.05;     // gap between bodies that counts as a collision; not in the thesis
+  double clearance_m = 0.05;  // gap between bodies that counts as a collision; not in the thesis
   int candidates = 20;
 };
 
@@ -59,7 +59,7 @@ struct ProjectionMode : VelocityMode {
 };
 
 struct StopInFrontConfig {
-  double stop_distance_m = 1.0;        // §3.4: no forward motion while a human is within 1 m in front
+  double stop_distance_m = 1.0;           // §3.4: no forward motion while a human is within 1 m in front
   double front_half_angle_rad = kPi / 2;  // "in front": within ±90° of the heading
 };
 
@@ -85,7 +85,7 @@ struct StopInFrontMode : VelocityMode {
 };
 
 struct KeepDistanceConfig {
-  double min_distance_m = 1.3;   // §3.4: predicted robot–human distance kept ≥ 1.3 m (centre to centre)
+  double min_distance_m = 1.3;  // §3.4: predicted robot–human distance kept ≥ 1.3 m (centre to centre)
   double horizon_s = 5.0;
   double step_s = 0.1;
   // Growing uncertainty of the human's predicted position (§3.4.1, "stopping late"): the
@@ -123,7 +123,8 @@ struct KeepDistanceMode : VelocityMode {
       case VelocityPhase::kRestart: {
         const double v = BestSafe(in);
         if (v >= in.max_speed_mps - 1e-9) {
-          if (phase_ == VelocityPhase::kRestart && in.speed_mps >= in.max_speed_mps - 0.01) phase_ = VelocityPhase::kCruise;
+          if (phase_ == VelocityPhase::kRestart && in.speed_mps >= in.max_speed_mps - 0.01)
+            phase_ = VelocityPhase::kCruise;
           return v;
         }
         phase_ = VelocityPhase::kBrake;
@@ -156,10 +157,14 @@ struct KeepDistanceMode : VelocityMode {
 
 const char* VelocityPhaseName(VelocityPhase p) {
   switch (p) {
-    case VelocityPhase::kCruise: return "cruise";
-    case VelocityPhase::kBrake: return "brake";
-    case VelocityPhase::kWait: return "wait";
-    case VelocityPhase::kRestart: return "restart";
+    case VelocityPhase::kCruise:
+      return "cruise";
+    case VelocityPhase::kBrake:
+      return "brake";
+    case VelocityPhase::kWait:
+      return "wait";
+    case VelocityPhase::kRestart:
+      return "restart";
   }
   return "?";
 }
@@ -182,7 +187,8 @@ namespace {
 // Checks shared by the projecting modes.
 template <typename Config>
 void CheckProjection(const ConfigNode& node, const Config& c) {
-  if (c.horizon_s <= 0 || c.step_s <= 0 || c.candidates < 1) node.Fail("horizon_s, step_s and candidates must be positive");
+  if (c.horizon_s <= 0 || c.step_s <= 0 || c.candidates < 1)
+    node.Fail("horizon_s, step_s and candidates must be positive");
 }
 
 template <typename Mode, typename Config>
@@ -216,18 +222,21 @@ Registry<VelocityModeFactory>* MakeBuiltInVelocityModes() {
     r->Add(Entry<StopInFrontMode>(
         "stop_in_front", "E5 Static: full speed, no forward motion while a human is within 1 m in front (§3.4)",
         ParamTable<C>{ParamField("stop_distance_m", &C::stop_distance_m, "m", "centre-to-centre distance (§3.4: 1 m)"),
-                      ParamDegrees<C>("front_half_angle_deg", [](C& c) -> double& { return c.front_half_angle_rad; },
-                                      "\"in front\": within this angle of the heading")}));
+                      ParamDegrees<C>(
+                          "front_half_angle_deg", [](C& c) -> double& { return c.front_half_angle_rad; },
+                          "\"in front\": within this angle of the heading")}));
   }
   {
     using C = KeepDistanceConfig;
     r->Add(Entry<KeepDistanceMode>(
         "keep_distance",
         "E5 ContextCost: keep the predicted distance ≥ 1.3 m; brake → wait → restart (§3.4.1, Fig 3.26)",
-        ParamTable<C>{ParamField("min_distance_m", &C::min_distance_m, "m", "predicted centre-to-centre distance kept (§3.4: 1.3 m)"),
+        ParamTable<C>{ParamField("min_distance_m", &C::min_distance_m, "m",
+                                 "predicted centre-to-centre distance kept (§3.4: 1.3 m)"),
                       ParamField("horizon_s", &C::horizon_s, "s", "projection horizon"),
                       ParamField("step_s", &C::step_s, "s", "projection time step"),
-                      ParamField("spread_mps", &C::spread_mps, "m/s", "growth of the predicted human disc (§3.4.1 \"stopping late\")"),
+                      ParamField("spread_mps", &C::spread_mps, "m/s",
+                                 "growth of the predicted human disc (§3.4.1 \"stopping late\")"),
                       ParamField("stop_speed_mps", &C::stop_speed_mps, "m/s", "v_stop of Fig 3.26"),
                       ParamField("candidates", &C::candidates, "", "speeds tried between 0 and the maximum")},
         CheckProjection<C>));

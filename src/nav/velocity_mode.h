@@ -27,8 +27,8 @@ namespace hrisim {
 
 struct VelocityInput {
   Pose2 pose;
-  double speed_mps = 0.0;      // current forward speed
-  double command_mps = 0.0;    // the speed limit this mode returned last time
+  double speed_mps = 0.0;    // current forward speed
+  double command_mps = 0.0;  // the speed limit this mode returned last time
   double max_speed_mps = kDefaultMaxSpeed_mps;
   double max_accel_mps2 = kDefaultMaxAccel_mps2;
   double robot_radius_m = kB21Radius_m;

@@ -40,8 +40,7 @@ void ExtendByWorldGeom(const mjModel* m, int g, double lo[2], double hi[2]) {
     mju_quat2Mat(mat, m->geom_quat + 4 * g);
     const double hz = type == mjGEOM_BOX ? size[2] : 0.0;
     for (int i = 0; i < 2; ++i) {
-      half[i] = std::abs(mat[3 * i + 0]) * size[0] + std::abs(mat[3 * i + 1]) * size[1] +
-                std::abs(mat[3 * i + 2]) * hz;
+      half[i] = std::abs(mat[3 * i + 0]) * size[0] + std::abs(mat[3 * i + 1]) * size[1] + std::abs(mat[3 * i + 2]) * hz;
     }
   } else {
     half[0] = half[1] = m->geom_rbound[g];
@@ -66,12 +65,10 @@ bool ParseCameraView(const std::string& name, CameraView* out) {
   return false;
 }
 
-Renderer::Renderer(const mjModel* m, int width_px, int height_px)
-    : width_px_(width_px), height_px_(height_px) {
+Renderer::Renderer(const mjModel* m, int width_px, int height_px) : width_px_(width_px), height_px_(height_px) {
   if (m == nullptr) throw std::runtime_error("Renderer: model is null");
   if (width_px <= 0 || height_px <= 0) {
-    throw std::runtime_error(
-        fmt::format("Renderer: invalid image size {}x{} px", width_px, height_px));
+    throw std::runtime_error(fmt::format("Renderer: invalid image size {}x{} px", width_px, height_px));
   }
   mjv_defaultScene(&scene_);
   mjr_defaultContext(&context_);
@@ -106,18 +103,15 @@ Renderer::Renderer(const mjModel* m, int width_px, int height_px)
     }
     // The top camera may sit farther away than MuJoCo's default far plane (zfar * extent)
     // for large, flat worlds; push the far plane out so the floor is never clipped.
-    const double reach_m =
-        4.0 * std::hypot(world_half_size_m_[0], world_half_size_m_[1]) + 10.0;
+    const double reach_m = 4.0 * std::hypot(world_half_size_m_[0], world_half_size_m_[1]) + 10.0;
     if (model_->stat.extent > 0) {
-      model_->vis.map.zfar =
-          std::max<float>(model_->vis.map.zfar, static_cast<float>(reach_m / model_->stat.extent));
+      model_->vis.map.zfar = std::max<float>(model_->vis.map.zfar, static_cast<float>(reach_m / model_->stat.extent));
     }
 
     osmesa_ = OSMesaCreateContextExt(GL_RGBA, 24, 8, 0, nullptr);
     if (osmesa_ == nullptr) throw std::runtime_error("Renderer: OSMesaCreateContextExt failed");
     osmesa_buffer_.resize(static_cast<size_t>(width_px) * height_px * 4);
-    if (!OSMesaMakeCurrent(osmesa_, osmesa_buffer_.data(), GL_UNSIGNED_BYTE, width_px,
-                           height_px)) {
+    if (!OSMesaMakeCurrent(osmesa_, osmesa_buffer_.data(), GL_UNSIGNED_BYTE, width_px, height_px)) {
       throw std::runtime_error("Renderer: OSMesaMakeCurrent failed");
     }
 
@@ -135,9 +129,8 @@ Renderer::Renderer(const mjModel* m, int width_px, int height_px)
       throw std::runtime_error("Renderer: MuJoCo offscreen framebuffer is not available");
     }
     if (context_.offWidth < width_px || context_.offHeight < height_px) {
-      throw std::runtime_error(fmt::format(
-          "Renderer: offscreen buffer {}x{} px is smaller than requested {}x{} px",
-          context_.offWidth, context_.offHeight, width_px, height_px));
+      throw std::runtime_error(fmt::format("Renderer: offscreen buffer {}x{} px is smaller than requested {}x{} px",
+                                           context_.offWidth, context_.offHeight, width_px, height_px));
     }
   } catch (...) {
     FreeAll();
@@ -155,8 +148,7 @@ Renderer::~Renderer() { FreeAll(); }
 void Renderer::FreeAll() {
   // mjr_freeContext deletes GL objects, so our context must be current while it runs.
   if (context_made_ && osmesa_ != nullptr &&
-      OSMesaMakeCurrent(osmesa_, osmesa_buffer_.data(), GL_UNSIGNED_BYTE, width_px_,
-                        height_px_)) {
+      OSMesaMakeCurrent(osmesa_, osmesa_buffer_.data(), GL_UNSIGNED_BYTE, width_px_, height_px_)) {
     mjr_freeContext(&context_);
   }
   context_made_ = false;
@@ -205,8 +197,7 @@ void Renderer::AddOverlays(const std::vector<Polyline2>& overlays) {
       // Lines have no useful normals; full emission keeps their colour independent of lights.
       geom->emission = 1.0f;
       geom->specular = 0.0f;
-      mjv_makeConnector(geom, mjGEOM_LINE, width_px, a.x(), a.y(), kOverlayHeight_m, b.x(), b.y(),
-                        kOverlayHeight_m);
+      mjv_makeConnector(geom, mjGEOM_LINE, width_px, a.x(), a.y(), kOverlayHeight_m, b.x(), b.y(), kOverlayHeight_m);
       ++scene_.ngeom;
     }
   }
@@ -215,8 +206,7 @@ void Renderer::AddOverlays(const std::vector<Polyline2>& overlays) {
 Image Renderer::Render(const mjData* d, CameraView camera, const std::vector<Polyline2>& overlays) {
   if (d == nullptr) throw std::runtime_error("Renderer::Render: data is null");
   // Another Renderer in this thread may have made its context current since our last call.
-  if (!OSMesaMakeCurrent(osmesa_, osmesa_buffer_.data(), GL_UNSIGNED_BYTE, width_px_,
-                         height_px_)) {
+  if (!OSMesaMakeCurrent(osmesa_, osmesa_buffer_.data(), GL_UNSIGNED_BYTE, width_px_, height_px_)) {
     throw std::runtime_error("Renderer::Render: OSMesaMakeCurrent failed");
   }
   mjr_setBuffer(mjFB_OFFSCREEN, &context_);
@@ -225,8 +215,7 @@ Image Renderer::Render(const mjData* d, CameraView camera, const std::vector<Pol
   // mjv_updateScene only reads the state (it takes mjData* for historic reasons; it may use
   // d's scratch stack, which it leaves as it found it), so the const_cast is safe here as long
   // as nobody else uses `d` concurrently.
-  mjv_updateScene(model_, const_cast<mjData*>(d), &option_, nullptr, &camera_, mjCAT_ALL,
-                  &scene_);
+  mjv_updateScene(model_, const_cast<mjData*>(d), &option_, nullptr, &camera_, mjCAT_ALL, &scene_);
   AddOverlays(overlays);
 
   const mjrRect viewport = {0, 0, width_px_, height_px_};
@@ -241,18 +230,16 @@ Image Renderer::Render(const mjData* d, CameraView camera, const std::vector<Pol
   // GL returns the bottom row first; images are top row first.
   image.rgb.resize(flipped_.size());
   for (int row = 0; row < height_px_; ++row) {
-    std::memcpy(image.rgb.data() + row * row_bytes,
-                flipped_.data() + (height_px_ - 1 - row) * row_bytes, row_bytes);
+    std::memcpy(image.rgb.data() + row * row_bytes, flipped_.data() + (height_px_ - 1 - row) * row_bytes, row_bytes);
   }
   return image;
 }
 
 void WritePng(const std::string& path, const Image& image) {
-  const size_t expected =
-      static_cast<size_t>(std::max(image.width_px, 0)) * std::max(image.height_px, 0) * 3;
+  const size_t expected = static_cast<size_t>(std::max(image.width_px, 0)) * std::max(image.height_px, 0) * 3;
   if (image.width_px <= 0 || image.height_px <= 0 || image.rgb.size() != expected) {
-    throw std::runtime_error(fmt::format("WritePng {}: bad image ({}x{} px, {} bytes)", path,
-                                         image.width_px, image.height_px, image.rgb.size()));
+    throw std::runtime_error(fmt::format("WritePng {}: bad image ({}x{} px, {} bytes)", path, image.width_px,
+                                         image.height_px, image.rgb.size()));
   }
   // Encoded in memory, then written by the one checked writer (write, close, rename): lodepng's
   // own file output ignores write errors and left truncated PNGs under their final names.

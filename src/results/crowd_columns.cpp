@@ -26,7 +26,9 @@ bool UsesCrowdColumns(const Scenario& s) {
 }
 
 void AppendCrowdColumns(const Scenario& s, const TrialResult& r, bool have, std::vector<MetricValue>* out) {
-  auto num = [&](const std::string& metric, double v) { out->push_back({"crowd." + metric, have ? v : kNaN, "", false}); };
+  auto num = [&](const std::string& metric, double v) {
+    out->push_back({"crowd." + metric, have ? v : kNaN, "", false});
+  };
   int people = 0;
   double legs = 0, extra = 0, speed_sum = 0, collisions = 0;
   int speeds = 0;

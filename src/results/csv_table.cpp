@@ -47,8 +47,8 @@ CsvTable ParseCsv(const std::string& text, const std::string& name) {
       continue;
     }
     if (rec.fields.size() != table.header.size())
-      throw ConfigError(fmt::format("{}:{}: {} fields, the header has {}", name, start_line, rec.fields.size(),
-                                    table.header.size()));
+      throw ConfigError(
+          fmt::format("{}:{}: {} fields, the header has {}", name, start_line, rec.fields.size(), table.header.size()));
     table.rows.push_back(std::move(rec));
   }
   return table;

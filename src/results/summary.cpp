@@ -100,9 +100,9 @@ std::string FormatSummaryCsv(const CsvTable& trials, std::size_t parameter_count
         if (ParseNumber(r->fields[c], &v)) values.push_back(v);
       }
       const MetricStats s = ComputeStats(values);
-      out += fmt::format("{},{},{},{},{},{},{},{},{},{}\n", prefix, FormatCsvField(trials.header[c]), s.n,
-                         Number(s.mean), Number(s.sd), Number(s.min), Number(s.q1), Number(s.median), Number(s.q3),
-                         Number(s.max));
+      out +=
+          fmt::format("{},{},{},{},{},{},{},{},{},{}\n", prefix, FormatCsvField(trials.header[c]), s.n, Number(s.mean),
+                      Number(s.sd), Number(s.min), Number(s.q1), Number(s.median), Number(s.q3), Number(s.max));
     }
   }
   return out;

@@ -60,7 +60,8 @@ std::vector<MetricValue> FlattenMetrics(const Scenario& s, const TrialResult& r)
     num("stopped_time_s", a.stopped_time_s);
     num("collisions", a.collisions);
     for (std::size_t j = 0; j < n; ++j)
-      if (j != i && pair_column(j)) num(fmt::format("min_distance_{}_m", s.agents[j].name), have ? a.min_distance_m[j] : kNaN);
+      if (j != i && pair_column(j))
+        num(fmt::format("min_distance_{}_m", s.agents[j].name), have ? a.min_distance_m[j] : kNaN);
     num("total_rotation_rad", m.total_rotation_rad);
     num("heading_reversals", m.heading_reversals);
     num("alpha_mean_deg", m.alpha_mean_deg);
@@ -75,7 +76,8 @@ std::vector<MetricValue> FlattenMetrics(const Scenario& s, const TrialResult& r)
     num("restart_phases", m.restart_phases);
     num("reaccelerations", m.reaccelerations);
     for (std::size_t j = 0; j < n; ++j)
-      if (j != i && pair_column(j)) num(fmt::format("passed_first_{}", s.agents[j].name), have ? m.passed_first[j] : kNaN);
+      if (j != i && pair_column(j))
+        num(fmt::format("passed_first_{}", s.agents[j].name), have ? m.passed_first[j] : kNaN);
     // The standard set (docs/metrics.md).
     num("success", a.success);
     num("collision", a.collision);
@@ -143,8 +145,8 @@ std::vector<std::string> MetricColumns(const Scenario& s) {
   for (const MetricValue& m : FlattenMetrics(s, TrialResult{})) {
     // An agent's name inside another's column (min_distance_<name>_m) must not repeat a column.
     if (!seen.insert(m.name).second)
-      throw ConfigError(fmt::format("{}: two trials.csv columns would be named '{}'; rename the agent whose name makes it",
-                                    s.file, m.name));
+      throw ConfigError(fmt::format(
+          "{}: two trials.csv columns would be named '{}'; rename the agent whose name makes it", s.file, m.name));
     out.push_back(m.name);
   }
   return out;
@@ -166,7 +168,8 @@ std::vector<std::string> MetricColumns(const std::vector<const Scenario*>& scena
   return out;
 }
 
-std::string TrialsCsvHeader(const std::vector<std::string>& metric_columns, const std::vector<std::string>& parameter_names) {
+std::string TrialsCsvHeader(const std::vector<std::string>& metric_columns,
+                            const std::vector<std::string>& parameter_names) {
   std::string out = "trial_id,scenario,variant";
   for (const std::string& p : parameter_names) out += "," + FormatCsvField(p);
   out += ",seed,outcome";
@@ -185,8 +188,8 @@ namespace {
 
 std::string RowStart(const TrialRow& row) {
   const TrialResult& r = row.result;
-  std::string out = fmt::format("{},{},{}", FormatCsvField(row.trial_id), FormatCsvField(r.scenario),
-                                FormatCsvField(row.variant));
+  std::string out =
+      fmt::format("{},{},{}", FormatCsvField(row.trial_id), FormatCsvField(r.scenario), FormatCsvField(row.variant));
   for (const auto& p : row.parameters) {
     out += ',';
     out += FormatCsvField(p.second);

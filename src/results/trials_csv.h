@@ -54,9 +54,11 @@ std::vector<std::string> MetricColumns(const std::vector<const Scenario*>& scena
 
 // Header line (with newline) and one line per row; without `metric_columns`, the scenario's own.
 std::string TrialsCsvHeader(const Scenario& scenario, const std::vector<std::string>& parameter_names);
-std::string TrialsCsvHeader(const std::vector<std::string>& metric_columns, const std::vector<std::string>& parameter_names);
+std::string TrialsCsvHeader(const std::vector<std::string>& metric_columns,
+                            const std::vector<std::string>& parameter_names);
 std::string TrialsCsvLine(const Scenario& scenario, const TrialRow& row);
-std::string TrialsCsvLine(const Scenario& scenario, const TrialRow& row, const std::vector<std::string>& metric_columns);
+std::string TrialsCsvLine(const Scenario& scenario, const TrialRow& row,
+                          const std::vector<std::string>& metric_columns);
 std::string FormatTrialsCsv(const Scenario& scenario, const std::vector<TrialRow>& rows);
 
 }  // namespace hrisim

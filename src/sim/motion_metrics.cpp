@@ -57,8 +57,10 @@ double ProximityAccumulator::ObserveHuman(const PairSample& s, ProximityStats* s
   const Vec2 dv = (s.human_now - s.human_prev - (s.subject_now - s.subject_prev)) / s.dt_s;
   const double ttc = TimeToCollision(dp, dv, s.subject_radius_m + s.human_radius_m);
   if (!std::isnan(ttc)) st->min_ttc_s = std::isnan(st->min_ttc_s) ? ttc : std::min(st->min_ttc_s, ttc);
-  if (const int e = ZoneEntry(s, config_.personal_m)) ++(e > 0 ? st->robot_on_person_personal : st->person_on_robot_personal);
-  if (const int e = ZoneEntry(s, config_.intimate_m)) ++(e > 0 ? st->robot_on_person_intimate : st->person_on_robot_intimate);
+  if (const int e = ZoneEntry(s, config_.personal_m))
+    ++(e > 0 ? st->robot_on_person_personal : st->person_on_robot_personal);
+  if (const int e = ZoneEntry(s, config_.intimate_m))
+    ++(e > 0 ? st->robot_on_person_intimate : st->person_on_robot_intimate);
   return dist;
 }
 
@@ -67,9 +69,12 @@ void ProximityAccumulator::EndSample(double dt_s, ProximityStats* st) const {
   st->observed_s += dt_s;
   st->closest_sum_m += closest_m_;
   ++st->samples;
-  if (closest_m_ < config_.intimate_m) st->time_intimate_s += dt_s;
-  else if (closest_m_ < config_.personal_m) st->time_personal_s += dt_s;
-  else if (closest_m_ < config_.social_m) st->time_social_s += dt_s;
+  if (closest_m_ < config_.intimate_m)
+    st->time_intimate_s += dt_s;
+  else if (closest_m_ < config_.personal_m)
+    st->time_personal_s += dt_s;
+  else if (closest_m_ < config_.social_m)
+    st->time_social_s += dt_s;
   if (closest_m_ < config_.space_compliance_m) st->time_space_violation_s += dt_s;
 }
 
@@ -120,7 +125,8 @@ void MotionMetrics::Sample(double t_s, const std::vector<AgentMotion>& agents) {
     if (tr.velocity_samples >= 1) {
       const Vec2 accel = (velocity - tr.prev_velocity) / dt;
       if (active) Accumulate(accel.norm(), &tr.accel_sum, &tr.accel_n, &o.accel_max_mps2);
-      if (tr.velocity_samples >= 2 && active) Accumulate(((accel - tr.prev_accel) / dt).norm(), &tr.jerk_sum, &tr.jerk_n, &o.jerk_max_mps3);
+      if (tr.velocity_samples >= 2 && active)
+        Accumulate(((accel - tr.prev_accel) / dt).norm(), &tr.jerk_sum, &tr.jerk_n, &o.jerk_max_mps3);
       tr.prev_accel = accel;
     }
     if (a.goal_open) {  // failure to progress
@@ -164,8 +170,8 @@ void MotionMetrics::Sample(double t_s, const std::vector<AgentMotion>& agents) {
       ++tr.distance_n;
       for (std::size_t j = 0; j < agents.size(); ++j) {
         if (j == i || !agents[j].is_human || !tracks_[j].have_prev) continue;
-        const PairSample pair{tr.prev.position(), p, tracks_[j].prev.position(), agents[j].pose.position(),
-                              a.radius_m, agents[j].radius_m, dt};
+        const PairSample pair{tr.prev.position(), p, tracks_[j].prev.position(), agents[j].pose.position(), a.radius_m,
+                              agents[j].radius_m, dt};
         const double dist = proximity.ObserveHuman(pair, &o.proximity);
         double& sum = tr.distance_sum_m[j];
         sum = (std::isnan(sum) ? 0.0 : sum) + dist;

@@ -16,13 +16,13 @@ namespace hrisim {
 
 struct MotionMetricsConfig {
   double sample_period_s = 0.1;
-  double near_human_m = 3.0;               // α statistics while within this of a human (issue 4)
-  double reversal_min_rate_radps = 0.15;   // yaw rates below this are "not turning"
-  double stop_speed_mps = 0.02;            // v_stop (Fig 3.26)
+  double near_human_m = 3.0;              // α statistics while within this of a human (issue 4)
+  double reversal_min_rate_radps = 0.15;  // yaw rates below this are "not turning"
+  double stop_speed_mps = 0.02;           // v_stop (Fig 3.26)
   // Per sample: smaller speed changes are not braking or re-accelerating (0.2 m/s² at 0.1 s);
   // the projection mode's speed steps of max/20 stay below it.
   double speed_change_mps = 0.02;
-  double intimate_m = 0.45;                // Hall's zones (§2.3.1.1, Table 2.1)
+  double intimate_m = 0.45;  // Hall's zones (§2.3.1.1, Table 2.1)
   double personal_m = 1.2;
   double social_m = 3.6;
   double space_compliance_m = 0.5;  // Francis et al. 2023: share of time closer than 0.5 m to a human
@@ -40,14 +40,14 @@ struct MotionMetricsConfig {
 // crowd are computed by the same code: ObserveHuman for every human at a sample, then EndSample.
 struct ProximityStats {
   static constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-  double observed_s = 0.0;           // sampled time with at least one human present
-  double closest_sum_m = 0.0;        // Σ distance to the closest human over samples
+  double observed_s = 0.0;     // sampled time with at least one human present
+  double closest_sum_m = 0.0;  // Σ distance to the closest human over samples
   int samples = 0;
   double time_intimate_s = 0.0, time_personal_s = 0.0, time_social_s = 0.0;  // exclusive bands
-  double time_space_violation_s = 0.0;  // closest human nearer than space_compliance_m
+  double time_space_violation_s = 0.0;                             // closest human nearer than space_compliance_m
   int robot_on_person_personal = 0, person_on_robot_personal = 0;  // entries into the personal zone
   int robot_on_person_intimate = 0, person_on_robot_intimate = 0;  // entries into the intimate zone
-  double min_ttc_s = kNaN;           // constant-velocity time to collision of the two discs
+  double min_ttc_s = kNaN;  // constant-velocity time to collision of the two discs
   double mean_closest_m() const { return samples > 0 ? closest_sum_m / samples : kNaN; }
 };
 

@@ -16,17 +16,22 @@ enum class TrialOutcome {
   kNoPath,    // a robot's planner found no path to its goal for its fail_timeout_s
   kError,     // an exception or a MuJoCo instability; the message says which
 };
-inline constexpr std::array<TrialOutcome, 5> kTrialOutcomes = {
-    TrialOutcome::kSuccess, TrialOutcome::kTimeout, TrialOutcome::kDeadlock, TrialOutcome::kNoPath,
-    TrialOutcome::kError};
+inline constexpr std::array<TrialOutcome, 5> kTrialOutcomes = {TrialOutcome::kSuccess, TrialOutcome::kTimeout,
+                                                               TrialOutcome::kDeadlock, TrialOutcome::kNoPath,
+                                                               TrialOutcome::kError};
 
 constexpr std::string_view TrialOutcomeName(TrialOutcome o) {
   switch (o) {
-    case TrialOutcome::kSuccess: return "success";
-    case TrialOutcome::kTimeout: return "timeout";
-    case TrialOutcome::kDeadlock: return "deadlock";
-    case TrialOutcome::kNoPath: return "no_path";
-    case TrialOutcome::kError: return "error";
+    case TrialOutcome::kSuccess:
+      return "success";
+    case TrialOutcome::kTimeout:
+      return "timeout";
+    case TrialOutcome::kDeadlock:
+      return "deadlock";
+    case TrialOutcome::kNoPath:
+      return "no_path";
+    case TrialOutcome::kError:
+      return "error";
   }
   return "?";
 }
@@ -45,9 +50,12 @@ enum class AgentOutcome {
 
 constexpr std::string_view AgentOutcomeName(AgentOutcome o) {
   switch (o) {
-    case AgentOutcome::kReached: return "reached";
-    case AgentOutcome::kNotReached: return "not_reached";
-    case AgentOutcome::kNoGoal: return "no_goal";
+    case AgentOutcome::kReached:
+      return "reached";
+    case AgentOutcome::kNotReached:
+      return "not_reached";
+    case AgentOutcome::kNoGoal:
+      return "no_goal";
   }
   return "?";
 }

@@ -187,7 +187,6 @@ std::vector<uint8_t> ReachableCells(const OccupancyGrid& g, Vec2 start) {
   return seen;
 }
 
-
 // `counterfactual: true` (remove every robot) or `counterfactual: {remove: [names]}`: the same
 // configuration without those agents, parsed from the same nodes (errors keep their
 // file:line:col), its world composed without their bodies.
@@ -198,7 +197,8 @@ void ParseCounterfactual(const ConfigNode& root, const std::string& base_dir, Wo
     if (!n.AsBool()) return;
     for (const AgentConfig& a : s->agents)
       if (a.kind == AgentKind::kRobot) remove.push_back(a.name);
-    if (remove.empty()) n.Fail("counterfactual: true removes every robot, and there is none; name the agents: {remove: [names]}");
+    if (remove.empty())
+      n.Fail("counterfactual: true removes every robot, and there is none; name the agents: {remove: [names]}");
   } else {
     if (!n.IsMap()) n.Fail("expected true, false or {remove: [agent names], enabled: true|false}");
     n.CheckKeys({"remove", "enabled"});
@@ -236,7 +236,8 @@ void ParseCounterfactual(const ConfigNode& root, const std::string& base_dir, Wo
     without.force_insert(kv.first, agents);
   }
   s->counterfactual_removed = remove;
-  s->counterfactual = std::make_shared<const Scenario>(ParseScenario(ConfigNode{without, root.file, root.path}, base_dir, cache));
+  s->counterfactual =
+      std::make_shared<const Scenario>(ParseScenario(ConfigNode{without, root.file, root.path}, base_dir, cache));
 }
 
 }  // namespace
@@ -302,9 +303,12 @@ Scenario ParseScenario(const ConfigNode& root, const std::string& base_dir, Worl
     for (const AgentConfig& other : s.agents)
       if (other.name == ac.name) a["name"].Fail(fmt::format("duplicate agent name '{}'", ac.name));
     const std::string kind = a["kind"].AsString();
-    if (kind == "robot") ac.kind = AgentKind::kRobot;
-    else if (kind == "human") ac.kind = AgentKind::kHuman;
-    else a["kind"].Fail(fmt::format("unknown kind '{}'; expected robot or human", kind));
+    if (kind == "robot")
+      ac.kind = AgentKind::kRobot;
+    else if (kind == "human")
+      ac.kind = AgentKind::kHuman;
+    else
+      a["kind"].Fail(fmt::format("unknown kind '{}'; expected robot or human", kind));
     ac.control_rate_hz = a.GetDouble("control_rate_hz", s.timing.control_rate_hz);
     if (ac.control_rate_hz <= 0) a["control_rate_hz"].Fail("control_rate_hz must be positive");
     ac.node = a;
@@ -398,7 +402,8 @@ Scenario ParseScenario(const ConfigNode& root, const std::string& base_dir, Worl
       const ConfigNode& gn = ac.node.Has("goal") ? ac.node["goal"] : ac.node["goals"].At(k);
       const std::string label = gn.IsScalar() ? fmt::format(" '{}'", gn.AsString()) : "";
       ac.unreachable = fmt::format(
-          "robot '{}' cannot reach goal {}{} ({:.2f}, {:.2f}): static geometry encloses it or its start ({:.2f}, {:.2f})",
+          "robot '{}' cannot reach goal {}{} ({:.2f}, {:.2f}): static geometry encloses it or its start ({:.2f}, "
+          "{:.2f})",
           ac.name, k, label, goal.x(), goal.y(), start.x(), start.y());
     }
   }

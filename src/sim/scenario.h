@@ -17,13 +17,13 @@
 namespace hrisim {
 
 struct TimingConfig {
-  double physics_dt_s = 0.002;       // MuJoCo step; the wheeled B21 is stable at 2 ms (implicit)
-  double control_rate_hz = 20.0;     // default rate of every agent's Control()
-  double timeout_s = 180.0;          // trial ends with outcome "timeout"
-  double deadlock_window_s = 30.0;   // "deadlock" when no robot with an open goal moved ...
-  double deadlock_progress_m = 0.05; // ... more than this within the window (docs/models.md#metrics)
-  double stop_speed_mps = 0.02;      // v_stop: below it a robot counts as stopped (docs/models.md#metrics)
-  double record_period_s = 0.1;      // trajectory sample period when recording
+  double physics_dt_s = 0.002;        // MuJoCo step; the wheeled B21 is stable at 2 ms (implicit)
+  double control_rate_hz = 20.0;      // default rate of every agent's Control()
+  double timeout_s = 180.0;           // trial ends with outcome "timeout"
+  double deadlock_window_s = 30.0;    // "deadlock" when no robot with an open goal moved ...
+  double deadlock_progress_m = 0.05;  // ... more than this within the window (docs/models.md#metrics)
+  double stop_speed_mps = 0.02;       // v_stop: below it a robot counts as stopped (docs/models.md#metrics)
+  double record_period_s = 0.1;       // trajectory sample period when recording
   // Each agent's control loop (its local planner) runs on its own clock: its first tick falls
   // U[0, period) after the trial's start instead of on the common tick, as independently
   // started processes do ("natural dithering in ... the local planner", §3.3.1;

@@ -18,8 +18,10 @@ MotionMetrics MakeMotionMetrics(const Scenario& s, const std::vector<std::unique
   const Vec2 none(std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN());
   for (std::size_t i = 0; i < agents.size(); ++i) {
     starts.push_back(s.world->config().agents[i].start.position());
-    if (!s.agents[i].goals.empty()) goals.push_back(s.agents[i].goals.back().position());
-    else goals.push_back(agents[i]->destination().value_or(none));
+    if (!s.agents[i].goals.empty())
+      goals.push_back(s.agents[i].goals.back().position());
+    else
+      goals.push_back(agents[i]->destination().value_or(none));
   }
   return MotionMetrics(c, starts, goals);
 }
@@ -40,8 +42,8 @@ void StandardMetrics(const Scenario& s, std::size_t i, AgentResult* a) {
     for (std::size_t j = 0; j < s.agents.size(); ++j)
       if (j != i && s.agents[j].kind == AgentKind::kHuman)
         a->min_distance_to_humans_m = std::isnan(a->min_distance_to_humans_m)
-                                      ? a->min_distance_m[j]
-                                      : std::min(a->min_distance_to_humans_m, a->min_distance_m[j]);
+                                          ? a->min_distance_m[j]
+                                          : std::min(a->min_distance_to_humans_m, a->min_distance_m[j]);
 }
 
 Trial::Trial(const Scenario& scenario, uint64_t seed, TrialOptions options)
@@ -305,9 +307,12 @@ void Trial::CheckEnd() {
     }
     all_stuck = all_stuck && d_->time - progress_anchor_t_[i] >= timing.deadlock_window_s;
   }
-  if (any_goal && all_done) outcome_ = TrialOutcome::kSuccess;
-  else if (any_open_robot && all_stuck) outcome_ = TrialOutcome::kDeadlock;
-  else if (d_->time >= timing.timeout_s - 0.5 * m_->opt.timestep) outcome_ = TrialOutcome::kTimeout;
+  if (any_goal && all_done)
+    outcome_ = TrialOutcome::kSuccess;
+  else if (any_open_robot && all_stuck)
+    outcome_ = TrialOutcome::kDeadlock;
+  else if (d_->time >= timing.timeout_s - 0.5 * m_->opt.timestep)
+    outcome_ = TrialOutcome::kTimeout;
 }
 
 TrialResult Trial::Result() const {
@@ -329,8 +334,10 @@ TrialResult Trial::Result() const {
     agents_[i]->AppendTextMetrics(&a.extra_text);
     const std::vector<Vec2>* plan = agents_[i]->plan();
     r.final_plans.push_back(plan ? *plan : std::vector<Vec2>{});
-    if (!agents_[i]->has_goal()) a.outcome = AgentOutcome::kNoGoal;
-    else a.outcome = agents_[i]->done() ? AgentOutcome::kReached : AgentOutcome::kNotReached;
+    if (!agents_[i]->has_goal())
+      a.outcome = AgentOutcome::kNoGoal;
+    else
+      a.outcome = agents_[i]->done() ? AgentOutcome::kReached : AgentOutcome::kNotReached;
     StandardMetrics(scenario_, i, &a);
   }
   r.trajectory = trajectory_;

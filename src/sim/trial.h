@@ -22,26 +22,26 @@ struct AgentResult {
   AgentOutcome outcome = AgentOutcome::kNoGoal;
   double time_to_goal_s = std::numeric_limits<double>::quiet_NaN();
   double path_length_m = 0.0;
-  double stopped_time_s = 0.0;   // speed below v_stop while its goal is still open
-  int collisions = 0;            // contact onsets with other agents or static obstacles
-  int radius_overlaps = 0;       // onsets of a centre distance below the sum of the radii, with another agent
+  double stopped_time_s = 0.0;         // speed below v_stop while its goal is still open
+  int collisions = 0;                  // contact onsets with other agents or static obstacles
+  int radius_overlaps = 0;             // onsets of a centre distance below the sum of the radii, with another agent
   std::vector<double> min_distance_m;  // centre to centre, per agent in world order (NaN for self)
   MotionSummary motion;
   // The standard set (docs/metrics.md), from the above, the motion summary and the reference path.
   double success = std::numeric_limits<double>::quiet_NaN();  // 1: reached its goal without collision; NaN: no goal
-  double collision = 0.0;        // 1: a contact onset or a radius overlap
+  double collision = 0.0;                                     // 1: a contact onset or a radius overlap
   double shortest_path_m = std::numeric_limits<double>::quiet_NaN();
   double path_efficiency = std::numeric_limits<double>::quiet_NaN();  // shortest / max(driven, shortest), when reached
   double spl = std::numeric_limits<double>::quiet_NaN();  // success × path efficiency (Anderson et al. 2018)
-  double path_irregularity_rad = std::numeric_limits<double>::quiet_NaN();  // rotation beyond the reference's
-  double min_distance_to_humans_m = std::numeric_limits<double>::quiet_NaN();   // robots: to the closest human
+  double path_irregularity_rad = std::numeric_limits<double>::quiet_NaN();     // rotation beyond the reference's
+  double min_distance_to_humans_m = std::numeric_limits<double>::quiet_NaN();  // robots: to the closest human
   // Counterfactual cost (docs/metrics.md#counterfactual): this run minus the same seed's run
   // without the agents under study; NaN when not run or not applicable.
   double cf_extra_time_to_goal_s = std::numeric_limits<double>::quiet_NaN();
   double cf_extra_path_length_m = std::numeric_limits<double>::quiet_NaN();
   double cf_extra_rotation_rad = std::numeric_limits<double>::quiet_NaN();
   double cf_min_speed_drop_mps = std::numeric_limits<double>::quiet_NaN();
-  std::vector<std::pair<std::string, double>> extra;  // the controller's or behaviour's own metrics
+  std::vector<std::pair<std::string, double>> extra;            // the controller's or behaviour's own metrics
   std::vector<std::pair<std::string, std::string>> extra_text;  // ... and its text ones
 };
 
@@ -49,8 +49,8 @@ struct TrajectorySample {
   double t_s = 0.0;
   std::vector<Pose2> poses;
   std::vector<double> speeds_mps;
-  std::vector<int> plan_ids;            // -1 for agents without a plan
-  std::vector<const char*> states;      // the agents' execution states (static strings)
+  std::vector<int> plan_ids;                 // -1 for agents without a plan
+  std::vector<const char*> states;           // the agents' execution states (static strings)
   std::vector<const char*> velocity_phases;  // their velocity modes' phases ("" without one)
   // The plans adopted since the previous sample: (agent index, waypoints), each agent's first
   // plan at the first sample it has one (the replay draws the last plan at or before a time).
@@ -62,11 +62,11 @@ struct TrialResult {
   uint64_t seed = 0;
   TrialOutcome outcome = TrialOutcome::kError;
   bool finished = false;  // false for a trial stopped before its end (renders at --at)
-  std::string message;  // error text or MuJoCo warnings
+  std::string message;    // error text or MuJoCo warnings
   double sim_time_s = 0.0;
   long steps = 0;
   std::vector<AgentResult> agents;
-  std::vector<TrajectorySample> trajectory;  // when TrialOptions::record_trajectory
+  std::vector<TrajectorySample> trajectory;    // when TrialOptions::record_trajectory
   std::vector<std::vector<Vec2>> final_plans;  // per agent, the plan it followed last (may be empty)
 };
 

@@ -98,8 +98,7 @@ double CompletionAfter(const TaskAction& a, std::span<const TaskGoal> open_goals
 
 }  // namespace
 
-double CompletionCost(const Pose2& at, std::span<const TaskGoal> open_goals, const Hands& hands,
-                      const LegCostFn& leg) {
+double CompletionCost(const Pose2& at, std::span<const TaskGoal> open_goals, const Hands& hands, const LegCostFn& leg) {
   CompletionSearch search(open_goals, leg);
   for (std::size_t k = 0; k < open_goals.size(); ++k)
     if (hands.Carries(open_goals[k].item)) search.Hold(static_cast<int>(k));
@@ -108,12 +107,11 @@ double CompletionCost(const Pose2& at, std::span<const TaskGoal> open_goals, con
 
 std::optional<ActionChoice> CostActionSelector::Select(std::span<const TaskAction> candidates,
                                                        const std::optional<TaskAction>& current, const Hands& hands,
-                                                       std::span<const TaskGoal> open_goals,
-                                                       const ActionCostFn& cost) {
+                                                       std::span<const TaskGoal> open_goals, const ActionCostFn& cost) {
   if (candidates.empty()) return std::nullopt;
-  const bool spare_hand = hands.FreeCount() > 0 &&
-                          std::any_of(candidates.begin(), candidates.end(),
-                                      [](const TaskAction& a) { return a.kind == ActionKind::kPick; });
+  const bool spare_hand =
+      hands.FreeCount() > 0 && std::any_of(candidates.begin(), candidates.end(),
+                                           [](const TaskAction& a) { return a.kind == ActionKind::kPick; });
   const bool completion = config_.rating == ActionRating::kCompletion && leg_ && !open_goals.empty() &&
                           static_cast<int>(open_goals.size()) <= config_.max_completion_goals;
   const auto rated = [&](const TaskAction& a) {
@@ -167,9 +165,12 @@ Registry<ActionSelectorFactory>* MakeBuiltInSelectors() {
       "rating", "", "completion: path now + cheapest finish on the map (§4.2); next_action: Listing 4.1 verbatim",
       [](const ConfigNode& n, C& c) {
         const std::string v = n.AsString();
-        if (v == "completion") c.rating = ActionRating::kCompletion;
-        else if (v == "next_action") c.rating = ActionRating::kNextAction;
-        else n.Fail(fmt::format("unknown rating '{}'; known: completion, next_action", v));
+        if (v == "completion")
+          c.rating = ActionRating::kCompletion;
+        else if (v == "next_action")
+          c.rating = ActionRating::kNextAction;
+        else
+          n.Fail(fmt::format("unknown rating '{}'; known: completion, next_action", v));
       },
       [](const C& c) -> std::string { return c.rating == ActionRating::kCompletion ? "completion" : "next_action"; }};
   const ParamTable<C> table{
@@ -189,7 +190,9 @@ Registry<ActionSelectorFactory>* MakeBuiltInSelectors() {
             return [c](LegCostFn leg) { return std::make_unique<CostActionSelector>(c, std::move(leg)); };
           }});
   const ParamTable<C> none;
-  r->Add({"fixed_order", "the plan's order, revised only on failure (the baseline of §4.2)", {},
+  r->Add({"fixed_order",
+          "the plan's order, revised only on failure (the baseline of §4.2)",
+          {},
           [none](const ConfigNode& node) -> ActionSelectorMaker {
             none.Parse(node, nullptr);
             return [](LegCostFn) { return std::make_unique<FixedOrderSelector>(); };

@@ -84,8 +84,7 @@ struct CostSelectorConfig {
 
 // The cheapest way (γ by `leg`) to finish `open_goals` from `at` with `hands`, over every order of
 // the actions GenerateActions allows; 0 when nothing is open, +inf when some leg has no path.
-double CompletionCost(const Pose2& at, std::span<const TaskGoal> open_goals, const Hands& hands,
-                      const LegCostFn& leg);
+double CompletionCost(const Pose2& at, std::span<const TaskGoal> open_goals, const Hands& hands, const LegCostFn& leg);
 
 // Listing 4.1 lines 12–25: the cheapest candidate, ties to the earlier goal. Unlike the listing
 // (which would return nil), an all-unreachable set still yields the action to wait for.

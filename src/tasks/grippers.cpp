@@ -45,12 +45,14 @@ void Grippers::Apply(mjData* d, const Pose2& base) {
       const ItemHandle& h = (*items_)[r.item];
       const Vec2 at(d->qpos[h.qpos_adr], d->qpos[h.qpos_adr + 1]);
       const double reach = (at - base.position()).norm();
-      if (hands_.Carries(r.item)) outcome_ = GripperOutcome{false, fmt::format("{} is already held", h.name)};
+      if (hands_.Carries(r.item))
+        outcome_ = GripperOutcome{false, fmt::format("{} is already held", h.name)};
       else if (reach > config_.reach_m)
         outcome_ = GripperOutcome{false, fmt::format("{} is {:.2f} m away, out of reach", h.name, reach)};
       else if (!hands_.Take(r.item, r.both_hands))
         outcome_ = GripperOutcome{false, fmt::format("no free hand for {}", h.name)};
-      else outcome_ = GripperOutcome{};
+      else
+        outcome_ = GripperOutcome{};
     } else if (!hands_.Release(r.item)) {
       outcome_ = GripperOutcome{false, fmt::format("{} is not held", (*items_)[r.item].name)};
     } else {

@@ -9,9 +9,12 @@ namespace hrisim {
 
 const char* SequencerStateName(SequencerState s) {
   switch (s) {
-    case SequencerState::kIdle: return "idle";
-    case SequencerState::kExecuting: return "executing";
-    case SequencerState::kFailure: return "failure";
+    case SequencerState::kIdle:
+      return "idle";
+    case SequencerState::kExecuting:
+      return "executing";
+    case SequencerState::kFailure:
+      return "failure";
   }
   return "?";
 }

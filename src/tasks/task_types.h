@@ -25,12 +25,12 @@ struct PlacePoint {
 // AT(item, to): `item` should rest at `place` (§4.1.6). The prototype's plans are assumed
 // correct and feasible: the item is graspable from `from` and placeable at `to`.
 struct TaskGoal {
-  int id = -1;               // unique within a sequencer; also the goal's order in the plan
-  int item = -1;             // index into World::items()
+  int id = -1;    // unique within a sequencer; also the goal's order in the plan
+  int item = -1;  // index into World::items()
   std::string item_name;
   bool needs_both_hands = false;  // a plate (§4.3, Listing 5.1 line 32; docs/models.md#grippers)
-  TaskLocation from;         // where the item is picked
-  TaskLocation to;           // where it is placed
+  TaskLocation from;              // where the item is picked
+  TaskLocation to;                // where it is placed
   PlacePoint place;
 };
 
@@ -59,7 +59,7 @@ const char* ActionKindName(ActionKind k);
 // An atomic action {item, location, goal} of Listing 4.1: the base first drives to `pose`.
 struct TaskAction {
   ActionKind kind = ActionKind::kPick;
-  int goal = -1;   // TaskGoal::id it serves
+  int goal = -1;  // TaskGoal::id it serves
   int item = -1;
   std::string location;  // label of where it happens
   Pose2 pose;            // approach pose

@@ -25,8 +25,14 @@ void InstallMujocoHandlers() {
 
 std::string DescribeWarnings(const mjData* d) {
   // Order of mjtWarning in MuJoCo 2.2.2's mjdata.h.
-  static const char* kNames[mjNWARNING] = {"near-singular inertia", "contact buffer full", "constraint buffer full",
-                                           "visual geom buffer full", "bad qpos", "bad qvel", "bad qacc", "bad ctrl"};
+  static const char* kNames[mjNWARNING] = {"near-singular inertia",
+                                           "contact buffer full",
+                                           "constraint buffer full",
+                                           "visual geom buffer full",
+                                           "bad qpos",
+                                           "bad qvel",
+                                           "bad qacc",
+                                           "bad ctrl"};
   std::string out;
   for (int i = 0; i < mjNWARNING; ++i) {
     if (d->warning[i].number == 0) continue;

@@ -25,9 +25,10 @@ ItemSleep::ItemSleep(const World& world, SleepConfig config) : world_(world), co
       const int b = m->geom_bodyid[g];
       const double dx = m->geom_pos[3 * g] - m->body_ipos[3 * b], dy = m->geom_pos[3 * g + 1] - m->body_ipos[3 * b + 1],
                    dz = m->geom_pos[3 * g + 2] - m->body_ipos[3 * b + 2];
-      items_[item].radius_m = std::max(items_[item].radius_m, std::sqrt(dx * dx + dy * dy + dz * dz) + m->geom_rbound[g]);
-    }
-    else if (world.geom_agent()[g] >= 0 && (m->geom_contype[g] | m->geom_conaffinity[g]) != 0) movers_.push_back(g);
+      items_[item].radius_m =
+          std::max(items_[item].radius_m, std::sqrt(dx * dx + dy * dy + dz * dz) + m->geom_rbound[g]);
+    } else if (world.geom_agent()[g] >= 0 && (m->geom_contype[g] | m->geom_conaffinity[g]) != 0)
+      movers_.push_back(g);
   }
 }
 
@@ -133,8 +134,10 @@ void ItemSleep::AfterStep(mjData* d) {
     for (int k = 0; k < 2; ++k) {
       const int item = item_of_body_[model_->geom_bodyid[g[k]]];
       if (item < 0) continue;
-      if (owner[g[1 - k]] >= 0) touched_[item] = 1;
-      else ++contacts_[item];
+      if (owner[g[1 - k]] >= 0)
+        touched_[item] = 1;
+      else
+        ++contacts_[item];
     }
   }
   const double dt = model_->opt.timestep;

@@ -20,7 +20,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-
 void ReplaceAll(std::string* s, const std::string& token, const std::string& value) {
   for (std::size_t pos = s->find(token); pos != std::string::npos; pos = s->find(token, pos + value.size()))
     s->replace(pos, token.size(), value);
@@ -51,12 +50,23 @@ std::string XmlEscape(const std::string& s) {
   std::string out;
   for (char c : s) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&apos;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&apos;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -106,8 +116,8 @@ std::string ExpandIncludes(const std::string& xml, const fs::path& dir, const st
     const std::size_t close = body.rfind("</mujoco>");
     if (open_end == std::string::npos || close == std::string::npos || close < open_end)
       throw ConfigError(fmt::format("{}: included file '{}' has no <mujoco> ... </mujoco> root", file, path));
-    const std::string inner = ExpandIncludes(body.substr(open_end + 1, close - open_end - 1), dir, path, depth + 1,
-                                             included, sources);
+    const std::string inner =
+        ExpandIncludes(body.substr(open_end + 1, close - open_end - 1), dir, path, depth + 1, included, sources);
     out.replace(at, end + 1 - at, inner);
     at += inner.size();
   }
@@ -139,8 +149,7 @@ double YawFromQuat(const mjtNum* q) {
   return std::atan2(2.0 * (q[0] * q[3] + q[1] * q[2]), 1.0 - 2.0 * (q[2] * q[2] + q[3] * q[3]));
 }
 
-int Require(const mjModel* m, mjtObj type, const std::string& name, const std::string& what,
-            const std::string& file) {
+int Require(const mjModel* m, mjtObj type, const std::string& name, const std::string& what, const std::string& file) {
   const int id = mj_name2id(m, type, name.c_str());
   if (id < 0) throw ConfigError(fmt::format("{}: model has no {} named '{}'", file, what, name));
   return id;
@@ -228,7 +237,8 @@ std::shared_ptr<const World> World::Load(const WorldConfig& config, WorldCache* 
   std::string key;
   if (cache) {
     key = fmt::format("{}\n{}\n{:.17g}\n", config.world_file, config.models_dir, config.timestep_s);
-    for (const AgentPlacement& a : config.agents) key += fmt::format("{}|{:.17g}|{:.17g};", a.model, a.radius_m, a.start.yaw_rad);
+    for (const AgentPlacement& a : config.agents)
+      key += fmt::format("{}|{:.17g}|{:.17g};", a.model, a.radius_m, a.start.yaw_rad);
     key += w->source_digest_ + "\n" + xml;
     if (auto shared = cache->Find(key)) return shared;
   }
@@ -272,9 +282,10 @@ std::shared_ptr<const World> World::Load(const WorldConfig& config, WorldCache* 
       h.planar_origin_m = {m->body_pos[3 * h.body_id], m->body_pos[3 * h.body_id + 1]};
       h.radius_m = m->geom_size[3 * Require(m, mjOBJ_GEOM, a.name + "_base", "geom", file)];
     } else {
-      throw ConfigError(fmt::format("{}: agent '{}' (model '{}') is neither mocap, wheeled (actuator {}_wheel_left) "
-                                    "nor planar (actuator {}_x)",
-                                    file, a.name, a.model, a.name, a.name));
+      throw ConfigError(
+          fmt::format("{}: agent '{}' (model '{}') is neither mocap, wheeled (actuator {}_wheel_left) "
+                      "nor planar (actuator {}_x)",
+                      file, a.name, a.model, a.name, a.name));
     }
     w->agents_.push_back(h);
   }
@@ -323,7 +334,8 @@ bool World::HasSite(const std::string& name) const { return mj_name2id(m_, mjOBJ
 
 std::vector<std::string> World::SiteNames() const {
   std::vector<std::string> names;
-  for (int i = 0; i < m_->nsite; ++i) names.emplace_back(mj_id2name(m_, mjOBJ_SITE, i) ? mj_id2name(m_, mjOBJ_SITE, i) : "");
+  for (int i = 0; i < m_->nsite; ++i)
+    names.emplace_back(mj_id2name(m_, mjOBJ_SITE, i) ? mj_id2name(m_, mjOBJ_SITE, i) : "");
   return names;
 }
 
@@ -354,7 +366,8 @@ Pose2 ReadAgentPose(const AgentHandle& a, const mjData* d) {
       return {a.planar_origin_m.x() + q[0], a.planar_origin_m.y() + q[1], WrapAngle(q[2])};
     }
     case BodyKind::kKinematic:
-      return {d->mocap_pos[3 * a.mocap_id], d->mocap_pos[3 * a.mocap_id + 1], YawFromQuat(d->mocap_quat + 4 * a.mocap_id)};
+      return {d->mocap_pos[3 * a.mocap_id], d->mocap_pos[3 * a.mocap_id + 1],
+              YawFromQuat(d->mocap_quat + 4 * a.mocap_id)};
   }
   return {};
 }

@@ -24,7 +24,7 @@ struct AgentPlacement {
   std::string name;
   std::string model = "b21";  // file models/agents/<model>.xml
   Pose2 start;
-  double radius_m = 0.25;     // used by kinematic (human) models; robots take it from their base geom
+  double radius_m = 0.25;          // used by kinematic (human) models; robots take it from their base geom
   bool blocks_physically = false;  // humans: push the robot (gap 0) instead of counting only
 };
 
@@ -50,14 +50,14 @@ struct AgentHandle {
   BodyKind kind = BodyKind::kDiffDrive;
   int body_id = -1;
   int mocap_id = -1;
-  int qpos_adr = -1;     // free joint (diff drive) or slide x (planar)
+  int qpos_adr = -1;  // free joint (diff drive) or slide x (planar)
   int qvel_adr = -1;
-  int act_left = -1, act_right = -1;          // diff drive wheel servos
-  int act_x = -1, act_y = -1, act_yaw = -1;   // planar servos
-  Vec2 planar_origin_m = Vec2::Zero();  // planar: slide joints measure from the body's model position
-  double radius_m = 0.0;       // footprint radius
-  double wheel_radius_m = 0.0; // diff drive
-  double wheel_track_m = 0.0;  // distance between the wheels
+  int act_left = -1, act_right = -1;         // diff drive wheel servos
+  int act_x = -1, act_y = -1, act_yaw = -1;  // planar servos
+  Vec2 planar_origin_m = Vec2::Zero();       // planar: slide joints measure from the body's model position
+  double radius_m = 0.0;                     // footprint radius
+  double wheel_radius_m = 0.0;               // diff drive
+  double wheel_track_m = 0.0;                // distance between the wheels
 };
 
 struct ItemHandle {

@@ -21,18 +21,21 @@ namespace {
 
 // n pedestrians shuttling through the corridor (half each way) and, optionally, a robot.
 std::string CorridorYaml(int n, const std::string& robot_controller) {
-  std::string y = fmt::format("world: {}/models/worlds/crowd_corridor.xml\ntiming: {{timeout_s: 60}}\nagents:\n", HRISIM_SOURCE_DIR);
+  std::string y = fmt::format("world: {}/models/worlds/crowd_corridor.xml\ntiming: {{timeout_s: 60}}\nagents:\n",
+                              HRISIM_SOURCE_DIR);
   if (!robot_controller.empty())
     y += "  - {name: robot, kind: robot, start: robot_west, goal: robot_east, limits: {max_speed_mps: 0.5, "
-         "max_accel_mps2: 0.5, max_turn_rate_radps: 1.0}, controller: " + robot_controller + "}\n";
+         "max_accel_mps2: 0.5, max_turn_rate_radps: 1.0}, controller: " +
+         robot_controller + "}\n";
   for (int k = 0; k < n; ++k) {
     const bool east = k % 2 == 0;
     const int i = k / 2;
     const double x = east ? -0.5 - 0.7 * (i / 5) : 20.5 + 0.7 * (i / 5);
     const double y0 = -1.6 + 0.8 * (i % 5);
-    y += fmt::format("  - {{name: p{}, kind: human, start: [{}, {}], behaviour: {{type: social_force, goals: [{}, {}], "
-                     "cycle: true, goal_jitter_m: [1.2, 1.5], wait_s: [0, 4], start_jitter_s: 10}}}}\n",
-                     k, x, y0, east ? "east_area" : "west_area", east ? "west_area" : "east_area");
+    y += fmt::format(
+        "  - {{name: p{}, kind: human, start: [{}, {}], behaviour: {{type: social_force, goals: [{}, {}], "
+        "cycle: true, goal_jitter_m: [1.2, 1.5], wait_s: [0, 4], start_jitter_s: 10}}}}\n",
+        k, x, y0, east ? "east_area" : "west_area", east ? "west_area" : "east_area");
   }
   return y;
 }
@@ -84,7 +87,8 @@ void BM_CrowdStep(benchmark::State& state, bool all_pairs) {
     CrowdMemberConfig c;
     const bool east = k % 2 == 0;
     // Spread along the corridor (density as in a 20 m corridor with n people).
-    c.start = {0.5 + 19.0 * ((k * 0.618) - std::floor(k * 0.618)), -1.7 + 3.4 * ((k * 0.377) - std::floor(k * 0.377)), 0};
+    c.start = {0.5 + 19.0 * ((k * 0.618) - std::floor(k * 0.618)), -1.7 + 3.4 * ((k * 0.377) - std::floor(k * 0.377)),
+               0};
     c.goals_m = {east ? Vec2(22, 0) : Vec2(-2, 0), east ? Vec2(-2, 0) : Vec2(22, 0)};
     c.cycle = true;
     c.goal_jitter_m = {1.2, 1.5};
@@ -104,9 +108,12 @@ void BM_CrowdStep(benchmark::State& state, bool all_pairs) {
   state.SetItemsProcessed(state.iterations());
 }
 
-BENCHMARK_CAPTURE(BM_CrowdCorridorTrial, sf50_go_to_goal, 50, "{type: go_to_goal}")->Unit(benchmark::kMillisecond)->Iterations(2);
+BENCHMARK_CAPTURE(BM_CrowdCorridorTrial, sf50_go_to_goal, 50, "{type: go_to_goal}")
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(2);
 BENCHMARK_CAPTURE(BM_CrowdCorridorTrial, sf50_hanp_context, 50,
-                  "{type: hanp, cost_model: context, cell_size_m: 0.15, replan_rate_hz: 10, velocity_mode: {type: keep_distance, min_distance_m: 1.3}}")
+                  "{type: hanp, cost_model: context, cell_size_m: 0.15, replan_rate_hz: 10, velocity_mode: {type: "
+                  "keep_distance, min_distance_m: 1.3}}")
     ->Unit(benchmark::kMillisecond)
     ->Iterations(2);
 BENCHMARK_CAPTURE(BM_CrowdCorridorTrial, sf50_no_robot, 50, "")->Unit(benchmark::kMillisecond)->Iterations(2);

@@ -20,11 +20,15 @@ namespace {
 std::string Controller(int which) {
   const std::string src = HRISIM_SOURCE_DIR;
   switch (which) {
-    case 0: return "{type: external, command: [python3, " + src + "/examples/planners/straight_to_goal.py]}";
-    case 1: return std::string("{type: plugin, library: ") + HRISIM_EXAMPLE_PLUGIN + "}";
-    case 2: return "{type: go_to_goal}";
+    case 0:
+      return "{type: external, command: [python3, " + src + "/examples/planners/straight_to_goal.py]}";
+    case 1:
+      return std::string("{type: plugin, library: ") + HRISIM_EXAMPLE_PLUGIN + "}";
+    case 2:
+      return "{type: go_to_goal}";
     default:  // the Python example without slowing down: go_to_goal's rule, the same trial to the bit
-      return "{type: external, command: [python3, " + src + "/examples/planners/straight_to_goal.py], config: {ahead_rad: -1}}";
+      return "{type: external, command: [python3, " + src +
+             "/examples/planners/straight_to_goal.py], config: {ahead_rad: -1}}";
   }
 }
 

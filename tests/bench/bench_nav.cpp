@@ -96,10 +96,8 @@ const Case kE1Crossing{"e1", {Human({1.5, 3.0}, {0.0, -0.2}, -kPi / 2)}, {0.6, 2
 const Case kE1HeadOn{"e1", {Human({2.4, 2.4}, {-0.2, 0.0}, kPi)}, {0.6, 2.4}, {3.5, 2.4}};
 // Kitchen: from the door side to the counter's far end, past a person at the sink and one
 // walking along the table towards the robot.
-const Case kKitchen{"kitchen",
-                    {Human({3.0, 3.9}, {0.0, 0.0}, kPi / 2), Human({5.0, 1.2}, {-0.5, 0.0}, kPi)},
-                    {0.6, 0.6},
-                    {5.8, 3.9}};
+const Case kKitchen{
+    "kitchen", {Human({3.0, 3.9}, {0.0, 0.0}, kPi / 2), Human({5.0, 1.2}, {-0.5, 0.0}, kPi)}, {0.6, 0.6}, {5.8, 3.9}};
 
 BENCHMARK_CAPTURE(BM_Plan, e1_crossing_static, "static", kE1Crossing)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Plan, e1_crossing_context, "context", kE1Crossing)->Unit(benchmark::kMillisecond);

@@ -15,8 +15,8 @@ namespace {
 constexpr int kTrials = 16;
 
 const Sweep& CrossingSweep() {
-  static const Sweep sweep = LoadSweep(std::string(HRISIM_SOURCE_DIR) + "/scenarios/go-to-goal/crossing.yaml",
-                                       {{}, kTrials, std::nullopt});
+  static const Sweep sweep =
+      LoadSweep(std::string(HRISIM_SOURCE_DIR) + "/scenarios/go-to-goal/crossing.yaml", {{}, kTrials, std::nullopt});
   return sweep;
 }
 

@@ -25,11 +25,16 @@ enum class Target : uint8_t { kSweepFile, kOverride, kBaseline, kTrialsCsv, kCou
 
 inline const char* TargetName(Target t) {
   switch (t) {
-    case Target::kSweepFile: return "scenario/sweep file";
-    case Target::kOverride: return "--set override";
-    case Target::kBaseline: return "baseline";
-    case Target::kTrialsCsv: return "trials.csv";
-    default: return "?";
+    case Target::kSweepFile:
+      return "scenario/sweep file";
+    case Target::kOverride:
+      return "--set override";
+    case Target::kBaseline:
+      return "baseline";
+    case Target::kTrialsCsv:
+      return "trials.csv";
+    default:
+      return "?";
   }
 }
 
@@ -50,8 +55,9 @@ inline void ParseOne(Target target, const std::string& text, const std::string& 
         LoadSweep(path);
         break;
       case Target::kOverride: {
-        write("world: $W/crossing_room.xml\ntiming: {timeout_s: 1}\nagents:\n"
-              "  - {name: robot, kind: robot, start: robot_start, goal: robot_goal, controller: {type: go_to_goal}}\n");
+        write(
+            "world: $W/crossing_room.xml\ntiming: {timeout_s: 1}\nagents:\n"
+            "  - {name: robot, kind: robot, start: robot_start, goal: robot_goal, controller: {type: go_to_goal}}\n");
         SweepOverrides o;
         o.sets.push_back(text);
         LoadSweep(path, o);

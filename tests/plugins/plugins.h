@@ -9,10 +9,10 @@
 
 namespace hrisim::test {
 
-Registry<CostModelFactory>::Entry WideBerthCostModel();         // wide_berth.cpp
-Registry<GlobalPlannerFactory>::Entry StraightLinePlanner();    // straight_line.cpp
-Registry<VelocityModeFactory>::Entry CreepVelocityMode();       // creep.cpp
-Registry<HumanBehaviourFactory>::Entry PacingHuman();           // pacing.cpp
+Registry<CostModelFactory>::Entry WideBerthCostModel();       // wide_berth.cpp
+Registry<GlobalPlannerFactory>::Entry StraightLinePlanner();  // straight_line.cpp
+Registry<VelocityModeFactory>::Entry CreepVelocityMode();     // creep.cpp
+Registry<HumanBehaviourFactory>::Entry PacingHuman();         // pacing.cpp
 
 // Registers the four once per process (the registries outlive every test).
 void RegisterTestPlugins();

@@ -11,7 +11,7 @@ namespace hrisim::test {
 namespace {
 
 struct WideBerthParams {
-  double width_m = 1.0;      // σ of the bubble
+  double width_m = 1.0;  // σ of the bubble
   // Its own peak in σ units, not the built-in models' social_scale (Static's safety peak,
   // HANP's 2370 ≈ 355 σ, would make a bubble this wide a wall): about HANP's visibility peak
   // behind a person (≈ 24 σ), halved.
