@@ -153,9 +153,7 @@ RunnerReport RunSweep(const Sweep& sweep, const RunnerOptions& o) {
       shard.push_back(t);
   report.total = shard.size();
 
-  std::vector<const Scenario*> scenarios;
-  for (const SweepConfiguration& c : sweep.configurations) scenarios.push_back(&c.scenario);
-  const std::vector<std::string> metric_columns = MetricColumns(scenarios);
+  const std::vector<std::string>& metric_columns = sweep.metric_columns;
   const std::string header = TrialsCsvHeader(metric_columns, sweep.parameter_names);
   const std::size_t outcome_col = TrialsCsvLayout{sweep.parameter_names.size()}.outcome();
   const std::string trials_path = o.out_dir + "/trials.csv";

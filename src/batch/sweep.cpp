@@ -410,13 +410,11 @@ Sweep LoadSweep(const std::string& path, const SweepOverrides& overrides, WorldC
           "{}: variant '{}' point {} and variant '{}' point {} have different agents, so their trials.csv columns "
           "differ; every configuration of a sweep needs the same agent names",
           path, first.variant, first.point, c.variant, c.point));
-  // A column named twice (an agent's name inside another's column) is refused at load, not at
-  // the first write (MetricColumns throws naming it).
-  {
-    std::vector<const Scenario*> scenarios;
-    for (const SweepConfiguration& c : sweep.configurations) scenarios.push_back(&c.scenario);
-    (void)MetricColumns(scenarios);
-  }
+  // A column named twice (an agent's name inside another's column) is refused here, at load
+  // (MetricColumns throws naming it).
+  std::vector<const Scenario*> scenarios;
+  for (const SweepConfiguration& c : sweep.configurations) scenarios.push_back(&c.scenario);
+  sweep.metric_columns = MetricColumns(scenarios);
 
   // The YAML alone does not say what ran: an edited world or template must change the hash too.
   std::string canonical = fmt::format("hrisim-sweep-2\ntrials={}\n", sweep.trials);

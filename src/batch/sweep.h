@@ -43,6 +43,9 @@ struct Sweep {
   std::vector<std::string> parameter_names;        // the sweep's paths, in file order
   std::vector<SweepConfiguration> configurations;  // variants in file order, then sweep points
   std::string configuration_hash;                  // 16 hex digits over trials and every resolved configuration
+  // trials.csv's metric columns: the union over the configurations (results/trials_csv.h
+  // MetricColumns), computed once at load, where a column named twice is refused.
+  std::vector<std::string> metric_columns;
 };
 
 // Command-line overrides, applied on top of the file.
