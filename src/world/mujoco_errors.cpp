@@ -4,6 +4,8 @@
 
 #include <fmt/core.h>
 
+#include "world/contact_filter.h"
+
 namespace hrisim {
 namespace {
 
@@ -20,6 +22,9 @@ void InstallMujocoHandlers() {
   std::call_once(once, [] {
     mju_user_error = ThrowOnError;
     mju_user_warning = IgnoreWarning;
+    // A stateless midphase (world/contact_filter.h): the same contacts, fewer narrow-phase calls.
+    // Left alone when the host program installed a filter of its own.
+    if (!mjcb_contactfilter) mjcb_contactfilter = BoxMidphaseFilter;
   });
 }
 
