@@ -58,7 +58,7 @@ Pose2 SitePoseFromWorld(const World& world, const ConfigNode& at, const std::str
 
 TimingConfig ParseTiming(const ConfigNode& n) {
   n.CheckKeys({"physics_dt_s", "control_rate_hz", "timeout_s", "deadlock_window_s", "deadlock_progress_m",
-               "stop_speed_mps", "record_period_s", "control_phase_jitter", "sleeping_items"});
+               "stop_speed_mps", "record_period_s", "control_phase_jitter", "sleeping_items", "integrator"});
   TimingConfig t;
   t.physics_dt_s = n.GetDouble("physics_dt_s", t.physics_dt_s);
   t.control_rate_hz = n.GetDouble("control_rate_hz", t.control_rate_hz);
@@ -69,6 +69,13 @@ TimingConfig ParseTiming(const ConfigNode& n) {
   t.record_period_s = n.GetDouble("record_period_s", t.record_period_s);
   t.control_phase_jitter = n.GetBool("control_phase_jitter", t.control_phase_jitter);
   t.sleeping_items = n.GetBool("sleeping_items", t.sleeping_items);
+  if (n.Has("integrator")) {
+    const std::string name = n["integrator"].AsString();
+    const std::optional<Integrator> integrator = ParseIntegrator(name);
+    if (!integrator)
+      n["integrator"].Fail(fmt::format("unknown integrator '{}'; expected one of {}", name, kIntegratorNames));
+    t.integrator = *integrator;
+  }
   if (t.physics_dt_s <= 0 || t.physics_dt_s > 0.05) n["physics_dt_s"].Fail("physics_dt_s must be in (0, 0.05]");
   if (t.control_rate_hz <= 0 || t.control_rate_hz > 1.0 / t.physics_dt_s)
     n.Fail(fmt::format("control_rate_hz must be in (0, {}] (one control step per physics step at most)",
@@ -278,6 +285,7 @@ Scenario ParseScenario(const ConfigNode& root, const std::string& base_dir, Worl
                       ? (fs::path(base_dir) / root["models_dir"].AsString()).lexically_normal().string()
                       : fs::path(wc.world_file).parent_path().parent_path().string();
   wc.timestep_s = s.timing.physics_dt_s;
+  wc.integrator = s.timing.integrator;
 
   // First pass: placements. Starts given as site names are resolved against a world compiled
   // without agents, so that agents can be placed at sites before the full compile.
@@ -356,6 +364,9 @@ Scenario ParseScenario(const ConfigNode& root, const std::string& base_dir, Worl
   }
 
   s.world = World::Load(wc, cache);
+  if (s.timing.integrator == Integrator::kImplicitFast)
+    if (const std::string why = ImplicitFastUnsupported(s.world->model()); !why.empty())
+      root["timing"]["integrator"].Fail(fmt::format("implicitfast cannot integrate this world: {}; use implicit", why));
   for (std::size_t i = 0; i < s.agents.size(); ++i) {
     const ConfigNode& a = s.agents[i].node;
     if (a.Has("goal") && a.Has("goals")) a.Fail("give either 'goal' or 'goals', not both");

@@ -12,6 +12,7 @@
 #include "agents/agent.h"
 #include "common/config.h"
 #include "sim/reference_path.h"
+#include "world/integrator.h"
 #include "world/world.h"
 
 namespace hrisim {
@@ -32,6 +33,10 @@ struct TimingConfig {
   // Items at rest on their support are frozen until something comes near (world/sleep.h,
   // docs/architecture.md "Sleeping items"): the same trials at a fraction of the contact cost.
   bool sleeping_items = true;
+  // The physics integrator (world/integrator.h, docs/architecture.md "Integrators"): model keeps
+  // the world file's <option integrator> (implicit in hrisim's worlds); implicitfast drops the
+  // Coriolis derivatives that make 2.2.2's implicit expensive, keeping the servos implicit.
+  Integrator integrator = Integrator::kModel;
 };
 
 enum class AgentKind { kRobot, kHuman };

@@ -50,6 +50,7 @@ Trial::Trial(const Scenario& scenario, uint64_t seed, TrialOptions options)
     : scenario_(scenario),
       sleep_(*scenario.world, SleepConfig{.enabled = scenario.timing.sleeping_items}),
       m_(sleep_.model()),
+      stepper_(m_, scenario.timing.integrator),
       seed_(seed),
       options_(options),
       agents_(BuildAgents(scenario)),
@@ -183,7 +184,7 @@ bool Trial::Step() {
   // Kinematic bodies take the pose of the step's end, so a pose read after mj_step is exact.
   for (auto& a : agents_) a->Actuate(d_, d_->time + dt, dt);
   sleep_.BeforeStep(d_);
-  mj_step(m_, d_);
+  stepper_.Step(d_);
   sleep_.AfterStep(d_);
   ++steps_;
 

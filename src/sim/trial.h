@@ -13,6 +13,7 @@
 #include "sim/motion_metrics.h"
 #include "sim/outcome.h"
 #include "sim/scenario.h"
+#include "world/integrator.h"
 #include "world/sleep.h"
 
 namespace hrisim {
@@ -110,6 +111,7 @@ class Trial {
   const Scenario& scenario_;
   ItemSleep sleep_;  // before m_: it owns the model this trial steps
   const mjModel* m_;
+  PhysicsStepper stepper_;  // TimingConfig::integrator over m_
   mjData* d_ = nullptr;
   uint64_t seed_;
   TrialOptions options_;

@@ -10,6 +10,7 @@
 #include <mujoco/mujoco.h>
 
 #include "common/types.h"
+#include "world/integrator.h"
 
 namespace hrisim {
 
@@ -42,6 +43,9 @@ struct WorldConfig {
   std::vector<AgentPlacement> agents;
   std::vector<ItemPlacement> items;
   double timestep_s = 0.002;
+  // euler, rk4, implicit: set as the model's opt.integrator; model and implicitfast keep the
+  // world file's (implicitfast is PhysicsStepper's own, world/integrator.h).
+  Integrator integrator = Integrator::kModel;
 };
 
 // Resolved MuJoCo indices of one agent.
