@@ -193,8 +193,8 @@ TEST(Reproduce, ModesKeepTheThesisCountsForFull) {
   for (std::size_t i = 1; i < plans.size(); ++i) EXPECT_FALSE(plans[i].plan_sequence.has_value()) << plans[i].id;
 }
 
-// A tiny `reproduce --ci`: E1 only, 4 trials per variant of which the first 3 get time series
-// from a second, recorded run of the same trials; then the plots and REPORT.md.
+// A tiny `reproduce --ci`: E1 only, 4 trials per variant of which the first 3 are recorded as
+// time series in the same run; then the plots and REPORT.md.
 TEST(Reproduce, CiOnE1WritesResultsTimeSeriesAndReport) {
   const bool plots = PythonHas("matplotlib, numpy");
   const std::string out = test::TempDir() + "/results";
@@ -215,7 +215,7 @@ TEST(Reproduce, CiOnE1WritesResultsTimeSeriesAndReport) {
   EXPECT_NE(json.find("\"mode\": \"ci\""), std::string::npos) << json;
   EXPECT_NE(json.find("\"id\": \"e1-crossing\""), std::string::npos) << json;
   EXPECT_NE(json.find("\"timeseries_trials\": 3"), std::string::npos) << json;
-  EXPECT_EQ(json.find("warning"), std::string::npos) << json;  // recorded trials equal trials.csv's
+  EXPECT_EQ(json.find("warning"), std::string::npos) << json;
   // The results browser beside them (docs/results-browser.md): every trial, the recorded ones replayable.
   EXPECT_TRUE(fs::exists(out + "/index.html"));
   const std::string index = Read(out + "/view/index.js");

@@ -23,24 +23,6 @@
 namespace fs = std::filesystem;
 
 namespace hrisim {
-namespace {
-
-// The rows two runs of the same sweep share must be the same trials: a cheap guard that the
-// time series shown belong to the trials in trials.csv.
-std::size_t CountDifferingRows(const std::string& main_csv, const std::string& small_csv) {
-  const CsvTable a = ParseCsv(ReadFile(main_csv, "trials.csv"), main_csv);
-  const CsvTable b = ParseCsv(ReadFile(small_csv, "trials.csv"), small_csv);
-  std::map<std::string, std::string> rows;
-  for (const CsvRecord& r : a.rows) rows[r.fields[0]] = r.text;
-  std::size_t differing = 0;
-  for (const CsvRecord& r : b.rows) {
-    auto it = rows.find(r.fields[0]);
-    differing += it == rows.end() || it->second != r.text;
-  }
-  return differing;
-}
-
-}  // namespace
 
 const char* ModeName(ReproductionMode mode) {
   switch (mode) {
@@ -183,7 +165,8 @@ ReproductionReport RunReproduction(const ReproduceOptions& o) {
       ro.jobs = o.jobs;
       ro.resume = resume.count(plan.id) > 0;
       ro.overwrite = o.overwrite;  // a differing run there was refused above
-      ro.timeseries = run.timeseries_trials >= run.trials_per_configuration && run.timeseries_trials > 0;
+      ro.timeseries = run.timeseries_trials > 0;
+      ro.timeseries_repetitions = run.timeseries_trials;  // the first repetitions, recorded as they run
       ro.progress = o.progress;
       ro.stop = o.stop;
       fmt::print("{}: {} configuration(s) x {} trials ({})\n", plan.id, run.configurations,
@@ -201,31 +184,6 @@ ReproductionReport RunReproduction(const ReproduceOptions& o) {
       if (!r.complete) {
         run.status = "interrupted";
         report.interrupted = true;
-      } else if (run.timeseries_trials > 0 && !ro.timeseries) {
-        // Time series for the first repetitions only: the same trials again, recorded.
-        overrides.trials = run.timeseries_trials;
-        const Sweep small = LoadSweep(run.file, overrides, &worlds);
-        const fs::path tmp = fs::path(dir) / ".timeseries-run";
-        fs::remove_all(tmp);
-        RunnerOptions so = ro;
-        so.out_dir = tmp.string();
-        so.resume = false;
-        so.timeseries = true;
-        so.progress = false;
-        const RunnerReport sr = RunSweep(small, so);
-        if (!sr.complete) {
-          run.status = "interrupted";
-          report.interrupted = true;
-        } else {
-          const std::size_t differing =
-              CountDifferingRows((fs::path(dir) / "trials.csv").string(), (tmp / "trials.csv").string());
-          if (differing > 0)
-            run.note =
-                fmt::format("warning: {} recorded trial(s) differ from trials.csv (non-deterministic?)", differing);
-          fs::remove_all(fs::path(dir) / "timeseries");
-          fs::rename(tmp / "timeseries", fs::path(dir) / "timeseries");
-        }
-        fs::remove_all(tmp);
       }
       if (r.complete && plan.plan_sequence) {
         PlanSequenceConfig c = *plan.plan_sequence;

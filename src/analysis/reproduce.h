@@ -67,7 +67,7 @@ struct ExperimentRun {
   int configurations = 0;
   std::size_t trials = 0;
   int timeseries_trials = 0;           // per configuration; -1 all
-  double wall_s = 0.0;                 // everything: the sweep, a time-series re-run, Fig 3.18
+  double wall_s = 0.0;                 // everything: the sweep, Fig 3.18
   double counterfactual_wall_s = 0.0;  // of the trials' time, spent in their counterfactual runs
   // The benchmark (docs/architecture.md "Speed"): the sweep's trials run now, their simulated
   // seconds and the sweep's wall time; trials per second and the real-time factor (simulated

@@ -240,8 +240,10 @@ RunnerReport RunSweep(const Sweep& sweep, const RunnerOptions& o) {
   write_manifest(false);
   WriteFileAtomic(trials_path, file_content());
 
-  TrialOptions trial_options;
-  trial_options.record_trajectory = o.timeseries || o.record_trajectory;
+  // Time series of the first repetitions only (reproduce's quick mode): recorded in this run.
+  auto recorded = [&](const TrialSpec& spec) {
+    return o.timeseries && (o.timeseries_repetitions < 0 || spec.repetition < o.timeseries_repetitions);
+  };
   auto stopping = [&] {
     return abort.load(std::memory_order_relaxed) || (o.stop && o.stop->load(std::memory_order_relaxed));
   };
@@ -279,6 +281,8 @@ RunnerReport RunSweep(const Sweep& sweep, const RunnerOptions& o) {
         bool abandoned = false;
         std::string observer_error;
         try {
+          TrialOptions trial_options;
+          trial_options.record_trajectory = recorded(spec) || o.record_trajectory;
           Trial trial(conf.scenario, spec.seed, trial_options);
           while (trial.Step())
             if (stopping()) {
@@ -302,7 +306,8 @@ RunnerReport RunSweep(const Sweep& sweep, const RunnerOptions& o) {
           ApplyCounterfactual(RunTrial(*conf.scenario.counterfactual, spec.seed), &r);
           counterfactual_s = Seconds(Clock::now() - t1);
         }
-        const std::string timeseries = o.timeseries ? FormatTimeseriesCsv(conf.scenario, r) : "";
+        const bool record_series = recorded(spec);
+        const std::string timeseries = record_series ? FormatTimeseriesCsv(conf.scenario, r) : "";
         r.trajectory.clear();
         const std::string result_outcome(TrialOutcomeName(r.outcome));
         const bool r_error = r.outcome == TrialOutcome::kError;
@@ -311,7 +316,7 @@ RunnerReport RunSweep(const Sweep& sweep, const RunnerOptions& o) {
                                          metric_columns);
         // The row first: a time series that cannot be written stops the run but keeps the trial.
         record(k, std::move(line), result_outcome, r_error, trial_s, counterfactual_s, sim_s, observer_error, spec.id);
-        if (o.timeseries)
+        if (record_series)
           WriteFileAtomic(fmt::format("{}/timeseries/{}.csv", o.out_dir, TrialFileStem(spec.id)), timeseries);
       }
     } catch (...) {

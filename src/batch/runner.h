@@ -42,9 +42,10 @@ struct RunnerOptions {
   bool resume = false;      // keep the rows of out_dir/trials.csv; needs the same configuration hash
   bool overwrite = false;   // replace the results in out_dir (without it or resume, finished trials there are refused)
   bool timeseries = false;  // timeseries/<trial>.csv (records trajectories)
-  bool record_trajectory = false;  // for an observer that draws trajectories
-  bool progress = true;            // progress on stderr: a bar on a terminal, else a line every total/20 trials
-  double flush_period_s = 1.0;     // trials.csv is rewritten at least this often while trials finish
+  int timeseries_repetitions = -1;  // with timeseries: only repetitions below this (-1: all)
+  bool record_trajectory = false;   // for an observer that draws trajectories
+  bool progress = true;             // progress on stderr: a bar on a terminal, else a line every total/20 trials
+  double flush_period_s = 1.0;      // trials.csv is rewritten at least this often while trials finish
   std::function<TrialObserver()> make_observer;  // one observer per worker, made on its thread
   const std::atomic<bool>* stop = nullptr;       // when set (SIGINT): abandon running trials, write, return
 };
