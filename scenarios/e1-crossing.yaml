@@ -8,7 +8,9 @@ seed: 1
 trials: 30
 # control_phase_jitter: the subject's and the interferer's control loops tick on their own
 # clocks, "natural dithering in ... the local planner" (§3.3.1).
-timing: {physics_dt_s: 0.002, control_rate_hz: 20, timeout_s: 120, deadlock_window_s: 60, control_phase_jitter: true}
+# implicitfast: implicit in the wheel servos, without the Coriolis derivatives that are a third
+# of a wheeled-B21 step in MuJoCo 2.2.2 (docs/architecture.md#integrators).
+timing: {physics_dt_s: 0.002, control_rate_hz: 20, timeout_s: 120, deadlock_window_s: 60, control_phase_jitter: true, integrator: implicitfast}
 agents:
   - name: robot
     kind: robot

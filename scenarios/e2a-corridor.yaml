@@ -6,7 +6,9 @@ name: e2a-corridor
 world: ../models/worlds/corridor.xml
 seed: 2
 trials: 30
-timing: {physics_dt_s: 0.002, control_rate_hz: 20, timeout_s: 150, deadlock_window_s: 30}
+# implicitfast: implicit in the wheel servos, without the Coriolis derivatives that are a third
+# of a wheeled-B21 step in MuJoCo 2.2.2 (docs/architecture.md#integrators).
+timing: {physics_dt_s: 0.002, control_rate_hz: 20, timeout_s: 150, deadlock_window_s: 30, integrator: implicitfast}
 agents:
   - name: robot_west
     kind: robot

@@ -6,7 +6,9 @@ name: e5-lab-crossing
 world: ../models/worlds/lab.xml
 seed: 5
 trials: 30
-timing: {physics_dt_s: 0.002, control_rate_hz: 20, timeout_s: 60, deadlock_window_s: 30}
+# implicitfast: implicit in the wheel servos, without the Coriolis derivatives that are a third
+# of a wheeled-B21 step in MuJoCo 2.2.2 (docs/architecture.md#integrators).
+timing: {physics_dt_s: 0.002, control_rate_hz: 20, timeout_s: 60, deadlock_window_s: 30, integrator: implicitfast}
 agents:
   - name: robot
     kind: robot
