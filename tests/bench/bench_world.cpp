@@ -1,5 +1,5 @@
-// Physics floor and trial overhead (issue 2's targets): mj_step/s per world, and one trial's wall
-// time against pure mj_step for the same simulated duration (target: ≤ 1.3×).
+// Physics floor and trial overhead (issue 2's targets): steps/s per world, model and integrator, and one trial's wall
+// time against pure stepping for the same simulated duration (target: ≤ 1.3×).
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -11,6 +11,8 @@
 
 #include "batch/sweep.h"
 #include "sim/trial.h"
+#include "world/contact_filter.h"
+#include "world/integrator.h"
 
 namespace hrisim {
 namespace {
@@ -51,8 +53,8 @@ void BM_MjStep(benchmark::State& state, std::string name) {
   mj_deleteData(d);
 }
 
-// Robot models alone in the lab, driving a circle: wheeled vs planar cost.
-void BM_RobotModelStep(benchmark::State& state, std::string model) {
+// Robot models alone in the lab, driving a circle: wheeled vs planar cost, per integrator.
+void BM_RobotModelStep(benchmark::State& state, std::string model, Integrator integrator) {
   static std::map<std::string, Scenario> cache;
   if (!cache.count(model)) {
     const std::string dir = "/tmp/hrisim-bench-" + model;
@@ -64,16 +66,41 @@ void BM_RobotModelStep(benchmark::State& state, std::string model) {
   }
   const Scenario& s = cache.at(model);
   const mjModel* m = s.world->model();
+  PhysicsStepper stepper(m, integrator);
   mjData* d = mj_makeData(m);
   for (auto _ : state) {
     CommandBaseVelocity(s.world->agents()[0], d, 0.3, 0.2);
-    mj_step(m, d);
+    stepper.Step(d);
   }
   state.SetItemsProcessed(state.iterations());
   mj_deleteData(d);
 }
 
-// The same physics inputs (servo targets, mocap poses) replayed with bare mj_step: the
+// E2b's two wheeled B21 driving curves in the room with the table, with the box midphase
+// (world/contact_filter.h) and with MuJoCo's own filter only: the walls' and the table's share.
+void BM_CurvedRoomStep(benchmark::State& state, bool midphase) {
+  const Scenario& s = Cached("e2b-curved-room:A");
+  const mjModel* m = s.world->model();
+  PhysicsStepper stepper(m, s.timing.integrator);
+  const mjfConFilt saved = mjcb_contactfilter;
+  mjcb_contactfilter = midphase ? &BoxMidphaseFilter : nullptr;
+  mjData* d = mj_makeData(m);
+  for (auto _ : state) {
+    for (const AgentHandle& h : s.world->agents()) CommandBaseVelocity(h, d, 0.2, 0.1);
+    stepper.Step(d);
+    if (d->time > 20.0) {
+      state.PauseTiming();
+      mj_resetData(m, d);
+      state.ResumeTiming();
+    }
+  }
+  mjcb_contactfilter = saved;
+  state.SetItemsProcessed(state.iterations());
+  mj_deleteData(d);
+}
+
+// The same physics inputs (servo targets, mocap poses) replayed with bare steps of the
+// scenario's integrator: the
 // difference to the trial's wall time is everything hrisim adds (perception, control, metrics).
 void BM_TrialVsPureStepping(benchmark::State& state, std::string name) {
   using Clock = std::chrono::steady_clock;
@@ -99,13 +126,14 @@ void BM_TrialVsPureStepping(benchmark::State& state, std::string name) {
     const auto t1 = Clock::now();
     benchmark::DoNotOptimize(r.sim_time_s);
     mjData* d = mj_makeData(m);
+    PhysicsStepper stepper(m, s.timing.integrator);
     const auto t2 = Clock::now();
     for (long i = 0; i < steps; ++i) {
       const mjtNum* in = inputs.data() + i * width;
       std::copy(in, in + m->nu, d->ctrl);
       std::copy(in + m->nu, in + m->nu + 3 * m->nmocap, d->mocap_pos);
       std::copy(in + m->nu + 3 * m->nmocap, in + width, d->mocap_quat);
-      mj_step(m, d);
+      stepper.Step(d);
     }
     const auto t3 = Clock::now();
     mj_deleteData(d);
@@ -146,8 +174,12 @@ BENCHMARK_CAPTURE(BM_MjStep, corridor, "corridor");
 BENCHMARK_CAPTURE(BM_MjStep, curved_room, "curved-room");
 BENCHMARK_CAPTURE(BM_MjStep, kitchen, "kitchen");
 BENCHMARK_CAPTURE(BM_MjStep, lab, "lab");
-BENCHMARK_CAPTURE(BM_RobotModelStep, b21, "b21");
-BENCHMARK_CAPTURE(BM_RobotModelStep, b21_planar, "b21_planar");
+BENCHMARK_CAPTURE(BM_RobotModelStep, b21_implicit, "b21", Integrator::kImplicit);
+BENCHMARK_CAPTURE(BM_RobotModelStep, b21_implicitfast, "b21", Integrator::kImplicitFast);
+BENCHMARK_CAPTURE(BM_RobotModelStep, b21_planar_implicit, "b21_planar", Integrator::kImplicit);
+BENCHMARK_CAPTURE(BM_RobotModelStep, b21_planar_implicitfast, "b21_planar", Integrator::kImplicitFast);
+BENCHMARK_CAPTURE(BM_CurvedRoomStep, midphase, true);
+BENCHMARK_CAPTURE(BM_CurvedRoomStep, mujoco_filter_only, false);
 BENCHMARK_CAPTURE(BM_TrialVsPureStepping, crossing, "crossing")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_TrialVsPureStepping, kitchen, "kitchen")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_TrialVsPureStepping, lab, "lab")->Unit(benchmark::kMillisecond);
@@ -155,6 +187,8 @@ BENCHMARK_CAPTURE(BM_TrialVsPureStepping, e1_static, "e1-crossing:static")->Unit
 BENCHMARK_CAPTURE(BM_TrialVsPureStepping, e1_context, "e1-crossing:context")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_TrialVsPureStepping, e5_context, "e5-lab-crossing:context")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_ExperimentTrials, e1, "e1-crossing")->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
+BENCHMARK_CAPTURE(BM_ExperimentTrials, e2a, "e2a-corridor")->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
+BENCHMARK_CAPTURE(BM_ExperimentTrials, e2b, "e2b-curved-room")->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
 BENCHMARK_CAPTURE(BM_ExperimentTrials, e3, "e3-kitchen")->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
 BENCHMARK_CAPTURE(BM_ExperimentTrials, e4, "e4-opportunism")->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
 
