@@ -39,6 +39,21 @@ inline Scenario ScenarioFromYaml(std::string yaml) {
   return LoadScenario(WriteFile(TempDir(), "scenario.yaml", yaml));
 }
 
+// One robot of `model` in the lab, driving east with go_to_goal; `timing` is the scenario's
+// timing map ("{integrator: rk4}"), on line 3 of the file, or none when empty.
+inline std::string OneRobotInTheLab(const std::string& model, const std::string& timing = "") {
+  return "\nworld: $WORLDS/lab.xml\n" + (timing.empty() ? "" : "timing: " + timing + "\n") +
+         "agents:\n"
+         "  - name: robot\n"
+         "    kind: robot\n"
+         "    model: " +
+         model +
+         "\n"
+         "    start: [2.0, -3.0, 0]\n"
+         "    controller: {type: go_to_goal}\n"
+         "    goal: [9, -3]\n";
+}
+
 // The message of the ConfigError that `f` throws ("" when it does not throw).
 template <typename F>
 std::string ConfigErrorOf(F&& f) {

@@ -14,19 +14,7 @@ namespace {
 using test::ScenarioFromYaml;
 
 std::string OneRobot(const std::string& model, const std::string& integrator) {
-  return R"(
-world: $WORLDS/lab.xml
-timing: {integrator: )" +
-         integrator + R"(}
-agents:
-  - name: robot
-    kind: robot
-    model: )" +
-         model + R"(
-    start: [2.0, -3.0, 0]
-    controller: {type: go_to_goal}
-    goal: [9, -3]
-)";
+  return test::OneRobotInTheLab(model, "{integrator: " + integrator + "}");
 }
 
 // Drives the scenario's robot open loop through a start, a curve and a turn in place; returns

@@ -11,19 +11,7 @@ namespace {
 
 using test::ScenarioFromYaml;
 
-std::string OneRobot(const std::string& model) {
-  return R"(
-world: $WORLDS/lab.xml
-agents:
-  - name: robot
-    kind: robot
-    model: )" +
-         model + R"(
-    start: [2.0, -3.0, 0]
-    controller: {type: go_to_goal}
-    goal: [9, -3]
-)";
-}
+std::string OneRobot(const std::string& model) { return test::OneRobotInTheLab(model); }
 
 // Commands (v, omega) open loop for duration_s and returns the final pose.
 Pose2 Drive(const Scenario& s, mjData* d, double v, double w, double duration_s) {
