@@ -1,5 +1,5 @@
-<!-- Planar B21: slide x, slide y and hinge yaw with velocity servos. About 2x cheaper to step than
-     the wheeled model (two robots in the kitchen: 18 vs 36 us a step, measured on a loaded
+<!-- Planar B21: slide x, slide y and hinge yaw with velocity servos. 2.8x cheaper to step than
+     the wheeled model (one robot in the lab with implicitfast: 2.3 vs 6.4 us a step, quiet
      machine; docs/architecture.md#speed). The controller commands velocity only along the
      heading, so it stays non-holonomic. Template tokens as in b21.xml. Dimensions as b21.xml
      (docs/models.md#b21). -->
