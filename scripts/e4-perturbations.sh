@@ -7,7 +7,9 @@
 #
 #   bash scripts/e4-perturbations.sh [TRIALS=20] [JOBS=2] [OUT=results/e4-perturbations] [ONLY=name,...]
 #   (ONLY: run and print just these perturbations, in the order of the list below;
-#    CELLS=A-W80,A-W30,A-W5 in the environment: run only these cells, into OUT as given)
+#    CELLS=A-W80,A-W30,A-W5 in the environment: run only these cells, into OUT as given.
+#    hysteresis_0 and hysteresis_x2 change the opportunistic selector, which the S-* cells
+#    replace by fixed_order: run them with CELLS=A-W80,A-W30,A-W5 into an OUT of their own)
 #
 # Target (issue 12): in every cell and perturbation >= 85 % of the trials successful and >= 90 %
 # of the successful ones the dominant sequence (B-G-A-G for S-* and A-80, B-A-G for A-30,

@@ -257,27 +257,25 @@ TEST(Reproduce, CiOnE1WritesResultsTimeSeriesAndReport) {
   EXPECT_EQ(BareHolds(report), "");
 }
 
-// E3 and E4 run on cheaper physics (the planar B21, a 5 ms step, sleeping items;
-// docs/architecture.md#speed): their CI-sized runs stay within every band of baselines/ci.yaml.
-TEST(Reproduce, E3AndE4OnCheaperPhysicsStayInTheirCiBands) {
+// Every experiment runs on cheaper physics (docs/architecture.md#speed): E1, E2a, E2b and E5 with
+// implicitfast, E3 and E4 with the planar B21, a 5 ms step and sleeping items, all with the box
+// midphase. Their CI-sized runs stay within every band of baselines/ci.yaml.
+TEST(Reproduce, CheaperPhysicsKeepsEveryExperimentInItsCiBands) {
   const std::string out = test::TempDir() + "/results";
   std::string log;
-  ASSERT_EQ(Shell(std::string(HRISIM_BINARY) +
-                      " reproduce --ci --only e3-kitchen --only e4-opportunism -j2 -q --no-plots --out " + out +
-                      " --scenarios " + test::SourceDir() + "/scenarios",
+  ASSERT_EQ(Shell(std::string(HRISIM_BINARY) + " reproduce --ci -j2 -q --no-plots --out " + out + " --scenarios " +
+                      test::SourceDir() + "/scenarios",
                   &log),
             0)
       << log;
   Shell(std::string(HRISIM_BINARY) + " check " + out + " --baseline " + test::SourceDir() + "/baselines/ci.yaml", &log);
-  std::size_t checked = 0;
+  std::size_t passed = 0;
   std::istringstream lines(log);
   for (std::string line; std::getline(lines, line);) {
-    const bool ours = line.find("e3-kitchen") != std::string::npos || line.find("e4-opportunism") != std::string::npos;
-    if (!ours) continue;
-    ++checked;
-    EXPECT_EQ(line.find("FAILED"), std::string::npos) << line;
+    passed += line.size() > 4 && line.compare(line.size() - 4, 4, "pass") == 0;
+    EXPECT_EQ(line.find("FAIL"), std::string::npos) << line;
   }
-  EXPECT_GE(checked, 19u) << log;  // 7 checks of E3 and 12 of E4
+  EXPECT_GE(passed, 71u) << log;  // every check of baselines/ci.yaml
 }
 
 // The report builds from results whose metric columns are partly missing (scenarios others

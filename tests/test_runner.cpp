@@ -101,6 +101,21 @@ TEST(Runner, SleepingItemsAreTheSameForAnyNumberOfJobs) {
   for (const CsvRecord& row : off.rows) EXPECT_EQ(row.fields[ColumnIndex(off, "outcome")], "success") << row.fields[0];
 }
 
+// E2a's two wheeled robots on implicitfast with the box midphase (they squeeze past each other
+// along the walls): the same trials for any number of jobs, and the integrator is a --set away.
+TEST(Runner, ImplicitFastTrialsAreTheSameForAnyNumberOfJobs) {
+  const std::string sweep = test::SourceDir() + "/scenarios/e2a-corridor.yaml";
+  const std::string dir = test::TempDir();
+  RunInto(dir + "/j1", "run " + sweep + " --trials 2 --jobs 1 -q");
+  RunInto(dir + "/j2", "run " + sweep + " --trials 2 --jobs 2 -q");
+  const std::string a = Read(dir + "/j1/trials.csv");
+  EXPECT_EQ(DataRows(a), 6u);
+  EXPECT_EQ(a, Read(dir + "/j2/trials.csv"));
+  RunInto(dir + "/implicit", "run " + sweep + " --trials 2 --jobs 2 -q --set timing.integrator=implicit");
+  EXPECT_EQ(DataRows(Read(dir + "/implicit/trials.csv")), 6u);
+  EXPECT_NE(Read(dir + "/implicit/manifest.yaml").find("integrator: implicit}"), std::string::npos);
+}
+
 TEST(Runner, ShardsMergeIntoTheSingleRunsFiles) {
   const std::string dir = test::TempDir();
   RunInto(dir + "/all", "run " + kSweep + " --trials 2 -j2 -q");
