@@ -9,7 +9,7 @@
 #   (ONLY: run and print just these perturbations, in the order of the list below;
 #    CELLS=A-W80,A-W30,A-W5 in the environment: run only these cells, into OUT as given.
 #    hysteresis_0 and hysteresis_x2 change the opportunistic selector, which the S-* cells
-#    replace by fixed_order: run them with CELLS=A-W80,A-W30,A-W5 into an OUT of their own)
+#    replace by fixed_order: they run in the A-* cells only, the third field of their entry)
 #
 # Target (issue 12): in every cell and perturbation >= 85 % of the trials successful and >= 90 %
 # of the successful ones the dominant sequence (B-G-A-G for S-* and A-80, B-A-G for A-30,
@@ -26,7 +26,7 @@ SCENARIO=scenarios/e4-opportunism.yaml
 [[ -x $BIN ]] || bash scripts/build.sh
 
 
-# name|--set arguments (';'-separated)
+# name|--set arguments (';'-separated)[|only these cells]
 PERTURBATIONS=(
   "kitchen|"
   "start_x-0.3|agents.R.start=[1.7, 1.0, 90]"
@@ -42,8 +42,8 @@ PERTURBATIONS=(
   "items_-0.2|ITEMS -0.2 -0.2"
   "A_to_B_+0.2|ITEMS 0.2 0"
   "A_from_B_-0.2|ITEMS -0.2 0"
-  "hysteresis_0|agents.R.controller.action_selector.hysteresis=0;agents.R.controller.action_selector.hysteresis_fraction=0"
-  "hysteresis_x2|agents.R.controller.action_selector.hysteresis=3;agents.R.controller.action_selector.hysteresis_fraction=0.06"
+  "hysteresis_0|agents.R.controller.action_selector.hysteresis=0;agents.R.controller.action_selector.hysteresis_fraction=0|A-W80,A-W30,A-W5"
+  "hysteresis_x2|agents.R.controller.action_selector.hysteresis=3;agents.R.controller.action_selector.hysteresis_fraction=0.06|A-W80,A-W30,A-W5"
   "human_r_0.25|agents.H.radius_m=0.25"
 )
 
@@ -53,6 +53,11 @@ mkdir -p "$OUT"
 for entry in "${PERTURBATIONS[@]}"; do
   name=${entry%%|*}
   spec=${entry#*|}
+  cells=${CELLS:-}
+  if [[ $spec == *"|"* ]]; then
+    [[ -z $cells ]] && cells=${spec#*|}
+    spec=${spec%%|*}
+  fi
   if [[ -n $ONLY && ",$ONLY," != *",$name,"* ]]; then continue; fi
   args=()
   if [[ $spec == ITEMS* ]]; then
@@ -67,15 +72,15 @@ for entry in "${PERTURBATIONS[@]}"; do
     IFS=';' read -ra sets <<<"$spec"
     for s in "${sets[@]}"; do args+=(--set "$s"); done
   fi
-  if [[ -n ${CELLS:-} ]]; then  # only these cells: the scenario's variants, filtered
+  if [[ -n $cells ]]; then  # only these cells: the scenario's variants, filtered
     variants=$(python3 -c 'import json, sys, yaml
 v = yaml.safe_load(open(sys.argv[1]))["variants"]
-print(json.dumps({k: v[k] for k in sys.argv[2].split(",")}))' "$SCENARIO" "$CELLS")
+print(json.dumps({k: v[k] for k in sys.argv[2].split(",")}))' "$SCENARIO" "$cells")
     args+=(--set "variants=$variants")
   fi
   dir=$OUT/$name
   ncells=6
-  [[ -n ${CELLS:-} ]] && ncells=$(awk -F, '{print NF}' <<<"$CELLS")
+  [[ -n $cells ]] && ncells=$(awk -F, '{print NF}' <<<"$cells")
   if [[ -f $dir/trials.csv ]] && [[ $(($(wc -l <"$dir/trials.csv") - 1)) -eq $((TRIALS * ncells)) ]]; then
     echo "reusing $dir" >&2
   else
