@@ -13,6 +13,7 @@
 #include "sim/trial.h"
 #include "world/contact_filter.h"
 #include "world/integrator.h"
+#include "world/sleep.h"
 
 namespace hrisim {
 namespace {
@@ -100,7 +101,7 @@ void BM_CurvedRoomStep(benchmark::State& state, bool midphase) {
 }
 
 // The same physics inputs (servo targets, mocap poses) replayed with bare steps of the
-// scenario's integrator: the
+// scenario's integrator and sleeping items: the
 // difference to the trial's wall time is everything hrisim adds (perception, control, metrics).
 void BM_TrialVsPureStepping(benchmark::State& state, std::string name) {
   using Clock = std::chrono::steady_clock;
@@ -125,15 +126,19 @@ void BM_TrialVsPureStepping(benchmark::State& state, std::string name) {
     const TrialResult r = RunTrial(s, 1);
     const auto t1 = Clock::now();
     benchmark::DoNotOptimize(r.sim_time_s);
-    mjData* d = mj_makeData(m);
-    PhysicsStepper stepper(m, s.timing.integrator);
+    // The trial's own physics: its integrator and its sleeping items (a per-trial model).
+    ItemSleep sleep(*s.world, SleepConfig{.enabled = s.timing.sleeping_items});
+    mjData* d = mj_makeData(sleep.model());
+    PhysicsStepper stepper(sleep.model(), s.timing.integrator);
     const auto t2 = Clock::now();
     for (long i = 0; i < steps; ++i) {
       const mjtNum* in = inputs.data() + i * width;
       std::copy(in, in + m->nu, d->ctrl);
       std::copy(in + m->nu, in + m->nu + 3 * m->nmocap, d->mocap_pos);
       std::copy(in + m->nu + 3 * m->nmocap, in + width, d->mocap_quat);
+      sleep.BeforeStep(d);
       stepper.Step(d);
+      sleep.AfterStep(d);
     }
     const auto t3 = Clock::now();
     mj_deleteData(d);
