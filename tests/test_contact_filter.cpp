@@ -51,13 +51,13 @@ TEST(BoxMidphase, FindsExactlyTheContactsOfMujocosOwnFilter) {
 </mujoco>)";
   ModelPtr model = LoadMjcfString(xml, "midphase");
   const mjModel* m = model.get();
-  // Two mjData with the same history of poses, one stepped through each filter (libccd's
-  // results depend on the previous call's state in mjData, so one mjData cannot serve both).
+  // Two mjData given the same poses, one through each filter: mj_forward renormalises the free
+  // joints' quaternions in qpos, so a second call on the same mjData sees poses a bit apart.
   mjData* d = mj_makeData(m);
   mjData* plain = mj_makeData(m);
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
-  int pairs_in_contact = 0;
+  int pairs_in_contact = 0, dropped = 0;
   for (int pose = 0; pose < 2000; ++pose) {
     for (int b = 1; b < m->nbody; ++b) {
       mjtNum* q = d->qpos + m->jnt_qposadr[m->body_jntadr[b]];
@@ -72,6 +72,12 @@ TEST(BoxMidphase, FindsExactlyTheContactsOfMujocosOwnFilter) {
     mju_copy(plain->qpos, d->qpos, m->nq);
     InstallMujocoHandlers();
     mj_forward(m, d);
+    // Pairs with the wall that MuJoCo's bounding-sphere test keeps and the box test drops.
+    for (int g = 2; g < m->ngeom; ++g) {
+      const bool spheres_overlap = mju_dist3(d->geom_xpos + 3, d->geom_xpos + 3 * g) <=
+                                   m->geom_rbound[1] + m->geom_rbound[g] + m->geom_margin[g];
+      dropped += m->geom_contype[g] && spheres_overlap && BoxMidphaseFilter(m, d, 1, g);
+    }
     WithoutMidphase([&] {
       mj_forward(m, plain);
       return 0;
@@ -85,16 +91,17 @@ TEST(BoxMidphase, FindsExactlyTheContactsOfMujocosOwnFilter) {
     }
   }
   EXPECT_GT(pairs_in_contact, 100);  // the poses did test contacts with the wall
+  EXPECT_GT(dropped, 1000);          // and the filter did drop pairs the narrow phase would have seen (3510)
   mj_deleteData(plain);
   mj_deleteData(d);
 }
 
-// Whole trials: E2a's robots squeeze past each other along the corridor walls; the kitchen
-// has items on counters. Each trial's row is byte for byte the same with MuJoCo's own filter.
+// Whole trials: E2a's strategy C robots squeeze past each other along the corridor walls; the
+// kitchen has items on counters. Each trial's row is byte for byte the same with MuJoCo's own filter.
 TEST(BoxMidphase, LeavesTrialsUnchanged) {
-  for (const char* file : {"e2a-corridor.yaml", "e3-kitchen.yaml"}) {
+  for (const auto& [file, variant] : {std::pair{"e2a-corridor.yaml", "C"}, std::pair{"e3-kitchen.yaml", ""}}) {
     const Sweep sweep = LoadSweep(test::SourceDir() + "/scenarios/" + file);
-    const Scenario& s = sweep.configurations.front().scenario;
+    const Scenario& s = FindConfiguration(sweep, variant).scenario;
     auto row = [&] { return TrialsCsvLine(s, TrialRow{"t", "", {}, RunTrial(s, 11)}); };
     const std::string with = row();
     const std::string without = WithoutMidphase(row);

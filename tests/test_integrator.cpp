@@ -41,8 +41,8 @@ std::vector<Pose2> DriveCurve(const Scenario& s, Integrator integrator) {
 }
 
 // The planar B21 (slide x, slide y, hinge yaw, centre of mass on the yaw axis) has no Coriolis
-// or centrifugal forces, so implicitfast leaves out nothing of implicit: the same trajectory,
-// up to the rounding of a different factorisation.
+// or centrifugal forces, so implicitfast leaves out nothing of implicit: the same trajectory up
+// to the rounding of a different factorisation (measured: bit for bit the same).
 TEST(ImplicitFast, EqualsImplicitWithoutCoriolisTerms) {
   const std::vector<Pose2> fast =
       DriveCurve(ScenarioFromYaml(OneRobot("b21_planar", "implicitfast")), Integrator::kImplicitFast);
@@ -58,7 +58,8 @@ TEST(ImplicitFast, EqualsImplicitWithoutCoriolisTerms) {
 }
 
 // The wheeled B21: the wheels' and the free base's Coriolis derivatives are what implicitfast
-// drops. Over 12 s of driving the base stays within 10 µm of MuJoCo's implicit (measured: 0.1–0.3 µm).
+// drops. Over 12 s of driving the base stays within 10 µm and 10 µrad of MuJoCo's implicit
+// (measured: 0.09–0.26 µm, at most 0.96 µrad).
 TEST(ImplicitFast, FollowsImplicitOnTheWheeledB21) {
   const std::vector<Pose2> fast =
       DriveCurve(ScenarioFromYaml(OneRobot("b21", "implicitfast")), Integrator::kImplicitFast);

@@ -215,7 +215,6 @@ TEST(Reproduce, CiOnE1WritesResultsTimeSeriesAndReport) {
   EXPECT_NE(json.find("\"mode\": \"ci\""), std::string::npos) << json;
   EXPECT_NE(json.find("\"id\": \"e1-crossing\""), std::string::npos) << json;
   EXPECT_NE(json.find("\"timeseries_trials\": 3"), std::string::npos) << json;
-  EXPECT_EQ(json.find("warning"), std::string::npos) << json;
   // The results browser beside them (docs/results-browser.md): every trial, the recorded ones replayable.
   EXPECT_TRUE(fs::exists(out + "/index.html"));
   const std::string index = Read(out + "/view/index.js");

@@ -15,7 +15,6 @@
 #include "common/config.h"
 #include "common/io.h"
 #include "common/json.h"
-#include "results/csv_table.h"
 #include "batch/manifest.h"
 #include "batch/runner.h"
 #include "batch/sweep.h"

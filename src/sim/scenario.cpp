@@ -73,7 +73,7 @@ TimingConfig ParseTiming(const ConfigNode& n) {
     const std::string name = n["integrator"].AsString();
     const std::optional<Integrator> integrator = ParseIntegrator(name);
     if (!integrator)
-      n["integrator"].Fail(fmt::format("unknown integrator '{}'; expected one of {}", name, kIntegratorNames));
+      n["integrator"].Fail(fmt::format("unknown integrator '{}'; expected one of {}", name, IntegratorNames()));
     t.integrator = *integrator;
   }
   if (t.physics_dt_s <= 0 || t.physics_dt_s > 0.05) n["physics_dt_s"].Fail("physics_dt_s must be in (0, 0.05]");

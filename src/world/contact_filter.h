@@ -1,7 +1,7 @@
 // A midphase for MuJoCo 2.2.2's collision pipeline (docs/architecture.md "Contact filter").
 // 2.2.2 sends every geom pair whose bounding spheres overlap to the narrow phase; a wall or a
 // table, a long box, has a bounding sphere that covers most of a room, so each robot's
-// cylinders went through libccd against it on every step (14 % of an E2b trial). The filter
+// cylinders went through libccd against it on every step (6–14 % of an E2b trial). The filter
 // first applies MuJoCo's own contype/conaffinity and parent rules, then rejects a pair when
 // one geom is a box and the other's bounding sphere lies farther than the contact margin from
 // that box. The rejected pairs are exactly ones the narrow phase would return no contact for,

@@ -43,6 +43,27 @@ std::string_view IntegratorName(Integrator integrator) {
   return "?";
 }
 
+std::string IntegratorNames() {
+  std::string names;
+  for (const NamedIntegrator& n : kIntegrators) names += (names.empty() ? "" : ", ") + std::string(n.name);
+  return names;
+}
+
+std::optional<int> MujocoIntegrator(Integrator integrator) {
+  switch (integrator) {
+    case Integrator::kEuler:
+      return mjINT_EULER;
+    case Integrator::kRk4:
+      return mjINT_RK4;
+    case Integrator::kImplicit:
+      return mjINT_IMPLICIT;
+    case Integrator::kModel:
+    case Integrator::kImplicitFast:
+      break;
+  }
+  return std::nullopt;
+}
+
 std::string ImplicitFastUnsupported(const mjModel* m) {
   if (m->opt.density != 0 || m->opt.viscosity != 0)
     return "the model has fluid drag (option density or viscosity), whose velocity derivative implicitfast omits";
@@ -73,15 +94,24 @@ std::string ImplicitFastUnsupported(const mjModel* m) {
 PhysicsStepper::PhysicsStepper(const mjModel* m, Integrator integrator) : m_(m), integrator_(integrator) {
   if (integrator_ != Integrator::kImplicitFast) return;
   if (const std::string why = ImplicitFastUnsupported(m); !why.empty()) throw std::invalid_argument(why);
-  for (int i = 0; i < m->nu; ++i) {
-    if (!VelocityDependent(m, i)) continue;
-    const int joint = m->actuator_trnid[2 * i];
-    const mjtNum gear = m->actuator_gear[6 * i];
-    servos_.push_back({i, m->jnt_dofadr[joint], gear * gear});
-  }
+  // B = -d(qfrc_passive + qfrc_actuator)/d(qvel) on the diagonal, the terms mjd_passive_vel and
+  // mjd_actuator_vel compute (mjd_rne_vel left out).
+  constant_b_.assign(m->nv, 0.0);
+  if (!mjDISABLED(mjDSBL_PASSIVE))
+    for (int i = 0; i < m->nv; ++i) constant_b_[i] = m->dof_damping[i];
+  if (!mjDISABLED(mjDSBL_ACTUATION))
+    for (int i = 0; i < m->nu; ++i) {
+      if (!VelocityDependent(m, i)) continue;
+      const int dof = m->jnt_dofadr[m->actuator_trnid[2 * i]];
+      const mjtNum gear2 = m->actuator_gear[6 * i] * m->actuator_gear[6 * i];
+      if (m->actuator_biastype[i] == mjBIAS_AFFINE) constant_b_[dof] -= m->actuator_biasprm[mjNBIAS * i + 2] * gear2;
+      if (m->actuator_gaintype[i] == mjGAIN_AFFINE) gain_servos_.push_back({i, dof, gear2});
+    }
+  for (mjtNum b : constant_b_) implicit_ = implicit_ || b != 0;
+  implicit_ = implicit_ || !gain_servos_.empty();
+  b_ = constant_b_;
   qfrc_.resize(m->nv);
   qacc_.resize(m->nv);
-  diag_.resize(m->nv);
   saved_ld_.resize(m->nM);
   saved_diag_inv_.resize(m->nv);
   saved_diag_sqrt_inv_.resize(m->nv);
@@ -103,33 +133,24 @@ void PhysicsStepper::StepImplicitFast(mjData* d) {
   mj_forward(m, d);
   mj_checkAcc(m, d);
 
-  // B: dof damping plus each servo's -d(force)/d(qvel), as mjd_actuator_vel and
-  // mjd_passive_vel compute them (mjd_rne_vel left out).
-  for (int i = 0; i < nv; ++i) diag_[i] = mjDISABLED(mjDSBL_PASSIVE) ? 0 : m->dof_damping[i];
-  if (!mjDISABLED(mjDSBL_ACTUATION))
-    for (const Servo& s : servos_) {
-      const int i = s.actuator;
-      mjtNum dforce_dvel = 0;
-      if (m->actuator_biastype[i] == mjBIAS_AFFINE) dforce_dvel += m->actuator_biasprm[mjNBIAS * i + 2];
-      if (m->actuator_gaintype[i] == mjGAIN_AFFINE) dforce_dvel += m->actuator_gainprm[mjNGAIN * i + 2] * d->ctrl[i];
-      diag_[s.dof] -= dforce_dvel * s.gear2;
-    }
+  // An affine gain's velocity term scales ctrl (two such servos may share a dof).
+  for (const GainServo& s : gain_servos_) b_[s.dof] = constant_b_[s.dof];
+  for (const GainServo& s : gain_servos_)
+    b_[s.dof] -= m->actuator_gainprm[mjNGAIN * s.actuator + 2] * d->ctrl[s.actuator] * s.gear2;
 
-  for (int i = 0; i < nv; ++i) qfrc_[i] = d->qfrc_smooth[i] + d->qfrc_constraint[i];
-  bool any = false;
-  for (int i = 0; i < nv && !any; ++i) any = diag_[i] != 0;
-  if (!any) {
+  if (!implicit_) {
     mju_copy(qacc_.data(), d->qacc, nv);  // nothing stiff: explicit, as mj_Euler
   } else {
     // Factor M + h·B with MuJoCo's sparse L'DL (mj_factorM works on d->qM in place of d->qLD),
     // then put back the factor of M that mj_forward left, so d reads as after mj_step.
+    for (int i = 0; i < nv; ++i) qfrc_[i] = d->qfrc_smooth[i] + d->qfrc_constraint[i];
     std::memcpy(saved_ld_.data(), d->qLD, sizeof(mjtNum) * m->nM);
     std::memcpy(saved_diag_inv_.data(), d->qLDiagInv, sizeof(mjtNum) * nv);
     std::memcpy(saved_diag_sqrt_inv_.data(), d->qLDiagSqrtInv, sizeof(mjtNum) * nv);
-    for (int i = 0; i < nv; ++i) d->qM[m->dof_Madr[i]] += h * diag_[i];
+    for (int i = 0; i < nv; ++i) d->qM[m->dof_Madr[i]] += h * b_[i];
     mj_factorM(m, d);
     mj_solveM(m, d, qacc_.data(), qfrc_.data(), 1);
-    for (int i = 0; i < nv; ++i) d->qM[m->dof_Madr[i]] -= h * diag_[i];
+    for (int i = 0; i < nv; ++i) d->qM[m->dof_Madr[i]] -= h * b_[i];
     std::memcpy(d->qLD, saved_ld_.data(), sizeof(mjtNum) * m->nM);
     std::memcpy(d->qLDiagInv, saved_diag_inv_.data(), sizeof(mjtNum) * nv);
     std::memcpy(d->qLDiagSqrtInv, saved_diag_sqrt_inv_.data(), sizeof(mjtNum) * nv);

@@ -2,7 +2,7 @@
 //
 // MuJoCo 2.2.2 offers euler, rk4 and implicit. Its implicit integrator differentiates every
 // velocity-dependent force, the Coriolis and centrifugal terms of the whole tree included
-// (mjd_rne_vel, dense in nv): 30 % of a wheeled-B21 trial's time, for terms that matter little
+// (mjd_rne_vel, dense in nv): 28 % of a wheeled-B21 trial's time, for terms that matter little
 // at a robot's speeds. implicitfast, MuJoCo 3.0's integrator of that name built here from 2.2.2's
 // public API, keeps what makes implicit stable for stiff velocity servos and dampers — their
 // derivatives, integrated implicitly — and drops the Coriolis derivatives:
@@ -30,7 +30,10 @@ enum class Integrator {
 
 std::optional<Integrator> ParseIntegrator(std::string_view name);  // nullopt for an unknown name
 std::string_view IntegratorName(Integrator integrator);
-inline constexpr std::string_view kIntegratorNames = "model, euler, rk4, implicit, implicitfast";
+std::string IntegratorNames();  // "model, euler, ..." for error messages
+// The mjtIntegrator a compiled model is given for `integrator`; nullopt for model and
+// implicitfast, which keep the world file's (implicitfast is PhysicsStepper's own).
+std::optional<int> MujocoIntegrator(Integrator integrator);
 
 // Why implicitfast cannot integrate this model exactly as described above, or "" when it can:
 // a velocity-dependent actuator on anything but a hinge or slide joint (its derivative is not
@@ -50,21 +53,22 @@ class PhysicsStepper {
   // velocity and acceleration checks.
   void Step(mjData* d);
 
-  Integrator integrator() const { return integrator_; }
-
  private:
   void StepImplicitFast(mjData* d);
 
   const mjModel* m_;
   Integrator integrator_;
-  // implicitfast: the velocity servos (actuator id, its dof, gear²) and scratch.
-  struct Servo {
+  // implicitfast. B's constant part (dof damping and the servos' kv·gear², fixed by the model)
+  // is summed once here; only a servo with an affine gain adds a ctrl-dependent term per step.
+  struct GainServo {
     int actuator;
     int dof;
     mjtNum gear2;
   };
-  std::vector<Servo> servos_;
-  std::vector<mjtNum> qfrc_, qacc_, diag_, saved_ld_, saved_diag_inv_, saved_diag_sqrt_inv_;
+  std::vector<mjtNum> constant_b_;
+  std::vector<GainServo> gain_servos_;
+  bool implicit_ = false;  // B has a non-zero entry (else the step is explicit, as mj_Euler's)
+  std::vector<mjtNum> b_, qfrc_, qacc_, saved_ld_, saved_diag_inv_, saved_diag_sqrt_inv_;
 };
 
 }  // namespace hrisim

@@ -236,10 +236,9 @@ std::shared_ptr<const World> World::Load(const WorldConfig& config, WorldCache* 
   // Everything the compiled World depends on besides the text: what its config says directly.
   std::string key;
   if (cache) {
-    // model and implicitfast compile to the same mjModel (the file's integrator).
-    const bool own = config.integrator == Integrator::kModel || config.integrator == Integrator::kImplicitFast;
+    // model and implicitfast compile to the same mjModel (the file's integrator, -1 here).
     key = fmt::format("{}\n{}\n{:.17g}\n{}\n", config.world_file, config.models_dir, config.timestep_s,
-                      own ? "model" : IntegratorName(config.integrator));
+                      MujocoIntegrator(config.integrator).value_or(-1));
     for (const AgentPlacement& a : config.agents)
       key += fmt::format("{}|{:.17g}|{:.17g};", a.model, a.radius_m, a.start.yaw_rad);
     key += w->source_digest_ + "\n" + xml;
@@ -249,9 +248,7 @@ std::shared_ptr<const World> World::Load(const WorldConfig& config, WorldCache* 
   mjModel* m = LoadMjcfString(xml, file + " (with the scenario's agents and items spliced in)").release();
   w->m_ = m;
   m->opt.timestep = config.timestep_s;
-  if (config.integrator == Integrator::kEuler) m->opt.integrator = mjINT_EULER;
-  if (config.integrator == Integrator::kRk4) m->opt.integrator = mjINT_RK4;
-  if (config.integrator == Integrator::kImplicit) m->opt.integrator = mjINT_IMPLICIT;
+  if (const std::optional<int> integrator = MujocoIntegrator(config.integrator)) m->opt.integrator = *integrator;
 
   // Resolve every agent's MuJoCo indices now, so a trial never looks up a name.
   for (const AgentPlacement& a : config.agents) {

@@ -1,5 +1,5 @@
-// Physics floor and trial overhead (issue 2's targets): steps/s per world, model and integrator, and one trial's wall
-// time against pure stepping for the same simulated duration (target: ≤ 1.3×).
+// Physics floor and trial overhead (issue 2's targets): steps/s per world, model and integrator,
+// and one trial's wall time against pure stepping for the same simulated duration (≤ 1.3×).
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -101,8 +101,8 @@ void BM_CurvedRoomStep(benchmark::State& state, bool midphase) {
 }
 
 // The same physics inputs (servo targets, mocap poses) replayed with bare steps of the
-// scenario's integrator and sleeping items: the
-// difference to the trial's wall time is everything hrisim adds (perception, control, metrics).
+// scenario's integrator and sleeping items: the difference to the trial's wall time is
+// everything hrisim adds (perception, control, metrics).
 void BM_TrialVsPureStepping(benchmark::State& state, std::string name) {
   using Clock = std::chrono::steady_clock;
   const Scenario& s = Cached(name);
