@@ -83,17 +83,23 @@ TEST(Runner, TrialsCsvIsByteIdenticalForAnyNumberOfJobs) {
     EXPECT_NE(manifest.find(key), std::string::npos) << key << "\n" << manifest;
 }
 
+// Runs `run SWEEP ARGS` with 1 and with 2 jobs into dir/j1 and dir/j2, expects the same
+// trials.csv with `rows` rows, and returns it.
+std::string SameForOneAndTwoJobs(const std::string& dir, const std::string& run, std::size_t rows) {
+  RunInto(dir + "/j1", run + " --jobs 1 -q");
+  RunInto(dir + "/j2", run + " --jobs 2 -q");
+  const std::string a = Read(dir + "/j1/trials.csv");
+  EXPECT_EQ(DataRows(a), rows);
+  EXPECT_EQ(a, Read(dir + "/j2/trials.csv"));
+  return a;
+}
+
 // Sleeping items keep their state per trial (world/sleep.h): the kitchen's trials are the same
 // for any number of jobs, and the switch turns them off from the command line.
 TEST(Runner, SleepingItemsAreTheSameForAnyNumberOfJobs) {
   const std::string sweep = test::SourceDir() + "/tests/data/sweep-kitchen.yaml";
   const std::string dir = test::TempDir();
-  RunInto(dir + "/j1", "run " + sweep + " --jobs 1 -q");
-  RunInto(dir + "/j2", "run " + sweep + " --jobs 2 -q");
-  const std::string a = Read(dir + "/j1/trials.csv");
-  EXPECT_EQ(DataRows(a), 4u);
-  EXPECT_EQ(a, Read(dir + "/j2/trials.csv"));
-  const CsvTable t = ParseCsv(a, "trials.csv");
+  const CsvTable t = ParseCsv(SameForOneAndTwoJobs(dir, "run " + sweep, 4), "trials.csv");
   for (const CsvRecord& row : t.rows) EXPECT_EQ(row.fields[ColumnIndex(t, "outcome")], "success") << row.fields[0];
   RunInto(dir + "/off", "run " + sweep + " --jobs 2 -q --set timing.sleeping_items=false");
   const CsvTable off = ParseCsv(Read(dir + "/off/trials.csv"), "trials.csv");
@@ -101,16 +107,12 @@ TEST(Runner, SleepingItemsAreTheSameForAnyNumberOfJobs) {
   for (const CsvRecord& row : off.rows) EXPECT_EQ(row.fields[ColumnIndex(off, "outcome")], "success") << row.fields[0];
 }
 
-// E2a's two wheeled robots on implicitfast with the box midphase (they squeeze past each other
+// E2a's two wheeled robots on implicitfast with the box midphase (strategy C squeezes past
 // along the walls): the same trials for any number of jobs, and the integrator is a --set away.
 TEST(Runner, ImplicitFastTrialsAreTheSameForAnyNumberOfJobs) {
   const std::string sweep = test::SourceDir() + "/scenarios/e2a-corridor.yaml";
   const std::string dir = test::TempDir();
-  RunInto(dir + "/j1", "run " + sweep + " --trials 2 --jobs 1 -q");
-  RunInto(dir + "/j2", "run " + sweep + " --trials 2 --jobs 2 -q");
-  const std::string a = Read(dir + "/j1/trials.csv");
-  EXPECT_EQ(DataRows(a), 6u);
-  EXPECT_EQ(a, Read(dir + "/j2/trials.csv"));
+  SameForOneAndTwoJobs(dir, "run " + sweep + " --trials 2", 6);
   RunInto(dir + "/implicit", "run " + sweep + " --trials 2 --jobs 2 -q --set timing.integrator=implicit");
   EXPECT_EQ(DataRows(Read(dir + "/implicit/trials.csv")), 6u);
   EXPECT_NE(Read(dir + "/implicit/manifest.yaml").find("integrator: implicit}"), std::string::npos);
