@@ -40,16 +40,19 @@ find_path(LODEPNG_INCLUDE_DIR lodepng.h REQUIRED)
 find_library(LODEPNG_LIBRARY lodepng REQUIRED)
 
 # One static library per layer, each linking only the layers below it (docs/architecture.md):
-# common < world < nav < tasks < agents < sim < results < batch < analysis < cli, with render on
-# common and world. The check_layers target fails the build when a file includes a header of a
+# common < world < planning < execution, crowd < tasks < agents < sim < results < batch < analysis
+# < cli, with render on common and world. A layer's folder may hold one folder per component
+# family (planning/global_planners/, agents/robot_controllers/, ...); they belong to its library. The check_layers target fails the build when a file includes a header of a
 # layer it may not use (scripts/check-layers.sh), so the order cannot erode.
-set(HRISIM_LAYERS common world render nav tasks agents sim results batch analysis)
+set(HRISIM_LAYERS common world render planning execution crowd tasks agents sim results batch analysis)
 set(HRISIM_DEPS_common yaml-cpp fmt::fmt Eigen3::Eigen)
 set(HRISIM_DEPS_world hrisim_common mujoco::mujoco)
 set(HRISIM_DEPS_render hrisim_world PkgConfig::OSMESA ${LODEPNG_LIBRARY})
-set(HRISIM_DEPS_nav hrisim_world ${LODEPNG_LIBRARY})
-set(HRISIM_DEPS_tasks hrisim_nav)
-set(HRISIM_DEPS_agents hrisim_tasks)
+set(HRISIM_DEPS_planning hrisim_world ${LODEPNG_LIBRARY})
+set(HRISIM_DEPS_execution hrisim_planning)
+set(HRISIM_DEPS_crowd hrisim_planning)
+set(HRISIM_DEPS_tasks hrisim_planning)
+set(HRISIM_DEPS_agents hrisim_tasks hrisim_execution hrisim_crowd)
 set(HRISIM_DEPS_sim hrisim_agents)
 set(HRISIM_DEPS_results hrisim_sim)
 set(HRISIM_DEPS_batch hrisim_results hrisim_render)
@@ -67,8 +70,8 @@ file(WRITE ${CMAKE_BINARY_DIR}/hrisim-source-dir "${CMAKE_SOURCE_DIR}\n")
 
 set(HRISIM_ALL_SOURCES)
 foreach(layer ${HRISIM_LAYERS})
-  file(GLOB layer_sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/${layer}/*.cpp)
-  file(GLOB layer_headers CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/${layer}/*.h)
+  file(GLOB_RECURSE layer_sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/${layer}/*.cpp)
+  file(GLOB_RECURSE layer_headers CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/${layer}/*.h)
   list(APPEND HRISIM_ALL_SOURCES ${layer_sources} ${layer_headers})
   if(layer STREQUAL "common")
     list(APPEND layer_sources ${HRISIM_BUILD_INFO})
@@ -82,7 +85,8 @@ foreach(layer ${HRISIM_LAYERS})
     ${LODEPNG_INCLUDE_DIR})
   target_link_libraries(hrisim_${layer} PUBLIC ${HRISIM_DEPS_${layer}})
   target_compile_options(hrisim_${layer} PRIVATE ${HRISIM_WARNINGS})
-  install(FILES ${layer_headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/hrisim/${layer})
+  install(DIRECTORY ${CMAKE_SOURCE_DIR}/src/${layer}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/hrisim/${layer}
+          FILES_MATCHING PATTERN "*.h")
 endforeach()
 # The results browser's page (src/view/, docs/results-browser.md) embedded into hrisim_analysis
 # as NUL-terminated byte arrays, so `hrisim view` needs no files beside the binary. Written at
@@ -157,9 +161,10 @@ enable_testing()
 find_package(GTest REQUIRED)
 file(GLOB TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/*.cpp ${CMAKE_SOURCE_DIR}/tests/plugins/*.cpp)
 add_executable(hrisim_tests ${TEST_SOURCES})
-target_link_libraries(hrisim_tests PRIVATE hrisim_core GTest::gtest GTest::gtest_main)
+target_link_libraries(hrisim_tests PRIVATE hrisim_core GTest::gtest)  # tests/main.cpp registers the components
 target_compile_definitions(hrisim_tests PRIVATE HRISIM_BINARY="$<TARGET_FILE:hrisim>" HRISIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-set_source_files_properties(${CMAKE_SOURCE_DIR}/tests/test_external_planner.cpp ${CMAKE_SOURCE_DIR}/tests/bench/bench_external_planner.cpp
+set_source_files_properties(${CMAKE_SOURCE_DIR}/tests/test_external_planner.cpp ${CMAKE_SOURCE_DIR}/tests/test_conformance_components.cpp
+  ${CMAKE_SOURCE_DIR}/tests/bench/bench_external_planner.cpp
   PROPERTIES COMPILE_DEFINITIONS HRISIM_EXAMPLE_PLUGIN="$<TARGET_FILE:straight_to_goal_planner>")
 add_dependencies(hrisim_tests hrisim straight_to_goal_planner)
 include(GoogleTest)

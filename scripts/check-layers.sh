@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Fails when a file of src/<layer>/ includes a header of a layer it may not use
+# Fails when a file of src/<layer>/ (or of a family folder inside it) includes a header of a layer it may not use
 # (docs/architecture.md). Run by the build (target check_layers) and usable on its own.
 set -euo pipefail
 src="${1:-$(dirname "$0")/../src}"
@@ -7,14 +7,16 @@ declare -A allowed=(
   [common]=""
   [world]="common"
   [render]="common world"
-  [nav]="common world"
-  [tasks]="common world nav"
-  [agents]="common world nav tasks"
-  [sim]="common world nav tasks agents"
-  [results]="common world nav tasks agents sim"
-  [batch]="common world nav tasks agents sim results render"
-  [analysis]="common world nav tasks agents sim results batch render"
-  [cli]="common world render nav tasks agents sim results batch analysis"
+  [planning]="common world"
+  [execution]="common world planning"
+  [crowd]="common world planning"
+  [tasks]="common world planning"
+  [agents]="common world planning execution crowd tasks"
+  [sim]="common world planning execution crowd tasks agents"
+  [results]="common world planning execution crowd tasks agents sim"
+  [batch]="common world planning execution crowd tasks agents sim results render"
+  [analysis]="common world planning execution crowd tasks agents sim results batch render"
+  [cli]="common world render planning execution crowd tasks agents sim results batch analysis"
   [view]=""  # the results browser's HTML, JavaScript and CSS (no C++; embedded into analysis)
 )
 status=0
@@ -34,6 +36,6 @@ for dir in "$src"/*/; do
       echo "check-layers: $file:$line: $layer may not include $inc (allowed: ${allowed[$layer]:-nothing})" >&2
       status=1
     fi
-  done < <(grep -Hn '^#include "' "$dir"*.h "$dir"*.cpp 2>/dev/null || true)
+  done < <(find "$dir" \( -name '*.h' -o -name '*.cpp' \) -exec grep -Hn '^#include "' {} + 2>/dev/null || true)
 done
 exit $status

@@ -7,10 +7,13 @@ bash "$root/scripts/check-layers.sh" "$root/src"
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 cp -r "$root/src" "$tmp/src"
-echo '#include "sim/trial.h"' >> "$tmp/src/nav/grid.h"
+echo '#include "sim/trial.h"' >> "$tmp/src/planning/grid.h"
+echo '#include "agents/agent.h"' >> "$tmp/src/planning/global_planners/astar.h"
 if out=$(bash "$root/scripts/check-layers.sh" "$tmp/src" 2>&1); then
-  echo "check-layers accepted nav including sim" >&2
+  echo "check-layers accepted planning including sim" >&2
   exit 1
 fi
-grep -q "src/nav/grid.h:.*nav may not include sim/trial.h" <<<"$out" || { echo "unexpected message: $out" >&2; exit 1; }
+grep -q "src/planning/grid.h:.*planning may not include sim/trial.h" <<<"$out" || { echo "unexpected message: $out" >&2; exit 1; }
+# a family folder belongs to its layer
+grep -q "src/planning/global_planners/astar.h:.*planning may not include agents/agent.h" <<<"$out" || { echo "unexpected message: $out" >&2; exit 1; }
 echo ok

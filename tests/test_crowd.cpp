@@ -13,8 +13,8 @@
 
 #include "batch/sweep.h"
 #include "fixture.h"
-#include "nav/orca.h"
-#include "nav/spatial_grid.h"
+#include "crowd/orca.h"
+#include "crowd/spatial_grid.h"
 #include "results/trials_csv.h"
 #include "sim/trial.h"
 

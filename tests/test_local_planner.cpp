@@ -11,9 +11,10 @@
 #include "batch/sweep.h"
 #include "sim/trial.h"
 #include "fixture.h"
-#include "nav/conflict.h"
-#include "nav/path.h"
-#include "nav/velocity_mode.h"
+#include "execution/conflict.h"
+#include "common/geometry.h"
+#include "execution/velocity_modes/velocity_mode.h"
+#include "execution/velocity_modes/registry.h"
 
 namespace hrisim {
 namespace {

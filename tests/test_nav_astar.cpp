@@ -8,7 +8,8 @@
 #include <set>
 #include <vector>
 
-#include "nav/astar.h"
+#include "planning/global_planners/astar.h"
+#include "planning/global_planners/registry.h"
 
 namespace hrisim {
 namespace {
@@ -114,12 +115,12 @@ TEST(NavAstar, CostEqualsReferenceDijkstraOnRandomGrids) {
     const double reference = ReferenceCost(g, c, start, goal, hood, cfg);
     ++compared;
     if (std::isinf(reference)) {
-      EXPECT_FALSE(r.found) << "trial " << trial;
+      EXPECT_FALSE(r.found()) << "trial " << trial;
       EXPECT_NE(r.failure.find("no path"), std::string::npos) << r.failure;
       continue;
     }
     ++found;
-    ASSERT_TRUE(r.found) << "trial " << trial << ": " << r.failure;
+    ASSERT_TRUE(r.found()) << "trial " << trial << ": " << r.failure;
     EXPECT_NEAR(r.cost, reference, 1e-9 * std::max(1.0, reference)) << "trial " << trial;
     // The returned cell sequence really costs what it claims and respects the neighbourhood.
     if (hood == Neighborhood::kForwardSixteen) {
@@ -154,7 +155,7 @@ TEST(NavAstar, SixteenNeighboursGiveShorterPathsThanEightInOpenRooms) {
     sixteen.neighborhood = Neighborhood::kSixteen;
     const PlanResult r8 = GridPlanner(eight).Plan(grid, costs, a, b);
     const PlanResult r16 = GridPlanner(sixteen).Plan(grid, costs, a, b);
-    ASSERT_TRUE(r8.found && r16.found);
+    ASSERT_TRUE(r8.found() && r16.found());
     EXPECT_LE(r16.cost, r8.cost + 1e-9);
     strictly_shorter += r16.cost < r8.cost - 0.1;
   }
@@ -180,13 +181,13 @@ TEST(NavAstar, ClosedRoomOffMapAndBlockedEndsFailClearly) {
   costs.Reset(grid, false);
   GridPlanner planner;
   const PlanResult closed = planner.Plan(grid, costs, {1.5, 1.5}, {0.3, 0.3});
-  EXPECT_FALSE(closed.found);
+  EXPECT_FALSE(closed.found());
   EXPECT_NE(closed.failure.find("no path"), std::string::npos) << closed.failure;
   EXPECT_GT(closed.expansions, 0);
   EXPECT_TRUE(closed.path_m.empty());
 
   const PlanResult off = planner.Plan(grid, costs, {-0.2, 1.0}, {0.3, 0.3});
-  EXPECT_FALSE(off.found);
+  EXPECT_FALSE(off.found());
   EXPECT_NE(off.failure.find("start (-0.200, 1.000) is off the map"), std::string::npos) << off.failure;
   const PlanResult goal_off = planner.Plan(grid, costs, {0.3, 0.3}, {0.3, 3.01});
   EXPECT_NE(goal_off.failure.find("goal (0.300, 3.010) is off the map"), std::string::npos) << goal_off.failure;
@@ -198,7 +199,7 @@ TEST(NavAstar, ClosedRoomOffMapAndBlockedEndsFailClearly) {
   EXPECT_NE(human_goal.failure.find("collision disc"), std::string::npos) << human_goal.failure;
   // Leaving a blocked start cell is allowed.
   const PlanResult leave = planner.Plan(grid, costs, CellCenter(grid, {1, 1}), {2.8, 0.3});
-  EXPECT_TRUE(leave.found) << leave.failure;
+  EXPECT_TRUE(leave.found()) << leave.failure;
 }
 
 TEST(NavAstar, KnightMovesDoNotJumpOverBlockedCells) {
@@ -208,7 +209,7 @@ TEST(NavAstar, KnightMovesDoNotJumpOverBlockedCells) {
   costs.Reset(grid, false);
   GridPlanner planner;
   const PlanResult r = planner.Plan(grid, costs, CellCenter(grid, {0, 0}), CellCenter(grid, {2, 1}));
-  ASSERT_TRUE(r.found) << r.failure;
+  ASSERT_TRUE(r.found()) << r.failure;
   EXPECT_GT(r.cells.size(), 2u) << "jumped over (1, 0)";
   for (const Cell& c : r.cells) EXPECT_FALSE(c == (Cell{1, 0}));
   grid.occupied[grid.Index({1, 0})] = 0;
@@ -223,7 +224,7 @@ TEST(NavAstar, PathEndsAtExactPositionsAndReplanningReusesBuffers) {
   GridPlanner planner;
   const Vec2 start(0.6, 2.4), goal(3.5, 2.4);
   const PlanResult first = planner.Plan(grid, costs, start, goal);
-  ASSERT_TRUE(first.found);
+  ASSERT_TRUE(first.found());
   EXPECT_EQ(first.path_m.front(), start);
   EXPECT_EQ(first.path_m.back(), goal);
   EXPECT_NEAR(first.length_m, 2.9, 0.02);  // via cell centres 2.5 cm off the line
@@ -236,7 +237,7 @@ TEST(NavAstar, PathEndsAtExactPositionsAndReplanningReusesBuffers) {
   EXPECT_EQ(second.path_m, first.path_m);
   // Same cell: a two-point path.
   const PlanResult same = planner.Plan(grid, costs, {0.6, 2.4}, {0.62, 2.41});
-  ASSERT_TRUE(same.found);
+  ASSERT_TRUE(same.found());
   EXPECT_EQ(same.path_m.size(), 2u);
   EXPECT_EQ(same.cost, 0.0);
 }

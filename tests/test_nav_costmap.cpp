@@ -6,8 +6,9 @@
 #include <filesystem>
 #include <string>
 
-#include "nav/astar.h"
-#include "nav/costmap_image.h"
+#include "planning/social_planner.h"
+#include "planning/costmap_image.h"
+#include "planning/cost_models/registry.h"
 
 namespace hrisim {
 namespace {
@@ -22,7 +23,7 @@ TEST(NavCostmapImage, DrawsCostsHumanPathAndWritesAtomically) {
   const HumanEstimate humans[] = {h};
   SocialPlanner planner(MakeCostModel("static"));
   const PlanResult plan = planner.Plan(grid, humans, {0.6, 2.4}, {3.5, 2.4});
-  ASSERT_TRUE(plan.found) << plan.failure;
+  ASSERT_TRUE(plan.found()) << plan.failure;
   ASSERT_FALSE(planner.expanded_cells().empty());
 
   constexpr int kPpc = 5;

@@ -10,7 +10,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "nav/grid.h"
+#include "planning/grid.h"
 #include "world/world.h"
 
 namespace hrisim {

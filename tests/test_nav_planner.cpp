@@ -11,10 +11,12 @@
 #include <string>
 #include <vector>
 
-#include "nav/astar.h"
-#include "nav/conflict.h"
-#include "nav/cost_model.h"
+#include "planning/social_planner.h"
+#include "execution/conflict.h"
+#include "planning/cost_models/cost_model.h"
 #include "world/world.h"
+#include "planning/cost_models/builtin_params.h"
+#include "planning/cost_models/registry.h"
 
 namespace hrisim {
 namespace {
@@ -153,16 +155,16 @@ TEST(NavPlanner, CostModelsBlockOrChargeTheHumansDisc) {
 
 TEST(NavPlanner, E1ContextPlansTheStraightLineStaticDetours) {
   const PlanResult context = PlanE1("context", kInterferer);
-  ASSERT_TRUE(context.found) << context.failure;
+  ASSERT_TRUE(context.found()) << context.failure;
   EXPECT_LT(MaxLateralDeviation(context), kCell);
   EXPECT_NEAR(context.length_m, 2.9, 0.01);
 
   const PlanResult none = PlanE1("none", kInterferer);
-  ASSERT_TRUE(none.found);
+  ASSERT_TRUE(none.found());
   EXPECT_NEAR(none.length_m, 2.9, 0.01);
 
   const PlanResult safe = PlanE1("static", kInterferer);
-  ASSERT_TRUE(safe.found) << safe.failure;
+  ASSERT_TRUE(safe.found()) << safe.failure;
   EXPECT_GT(MaxLateralDeviation(safe), 2 * kCell) << "Static swerves away from the interferer (Fig 3.18)";
   EXPECT_GT(safe.length_m, 2.9 + 0.05);
   EXPECT_GT(safe.cost, context.cost);
@@ -170,7 +172,7 @@ TEST(NavPlanner, E1ContextPlansTheStraightLineStaticDetours) {
 
 TEST(NavPlanner, E1HeadOnMakesContextDeviateWithoutZigZag) {
   const PlanResult context = PlanE1("context", kHeadOn);
-  ASSERT_TRUE(context.found) << context.failure;
+  ASSERT_TRUE(context.found()) << context.failure;
   EXPECT_GT(MaxLateralDeviation(context), 2 * kCell) << "a walker coming head-on is incompatible";
   // Forward restriction (Fig 2.10b): no heading change above 90° anywhere after the start.
   for (size_t i = 2; i < context.path_m.size(); ++i) {
@@ -190,7 +192,7 @@ TEST(NavPlanner, E1HeadOnMakesContextDeviateWithoutZigZag) {
   HumanEstimate standing = kHeadOn;
   standing.velocity_mps = Vec2::Zero();
   const PlanResult stand = PlanE1("context", standing);
-  ASSERT_TRUE(stand.found);
+  ASSERT_TRUE(stand.found());
   EXPECT_GT(MaxLateralDeviation(stand), kCell);
 }
 
@@ -219,7 +221,7 @@ PlanResult PlanE1Side(const HumanEstimate& walker, Vec2 start, PassingSide side)
 TEST(NavPlanner, E1StaticPlansInFrontFirstAndBehindOnlyLate) {
   const Vec2 walking(0.0, -0.2);
   const PlanResult first = PlanE1("static", Human({1.5, 3.8}, walking));
-  ASSERT_TRUE(first.found) << first.failure;
+  ASSERT_TRUE(first.found()) << first.failure;
   {
     const HumanEstimate humans[] = {Human({1.5, 3.8}, walking)};
     EXPECT_EQ(PlanPassingSide(first.path_m, humans), PassingSide::kFront);
@@ -228,22 +230,22 @@ TEST(NavPlanner, E1StaticPlansInFrontFirstAndBehindOnlyLate) {
   const HumanEstimate beside = Human({1.5, 1.85}, walking);
   const PlanResult front = PlanE1Side(beside, {0.9, 1.85}, PassingSide::kFront);
   const PlanResult behind = PlanE1Side(beside, {0.9, 1.85}, PassingSide::kBehind);
-  ASSERT_TRUE(front.found && behind.found);
+  ASSERT_TRUE(front.found() && behind.found());
   EXPECT_LT(front.cost, behind.cost) << "front " << front.cost << " behind " << behind.cost;
   // Near the end of its walk (y = 0.5, the wall at −0.5) the way in front is long: behind wins.
   const HumanEstimate late = Human({1.5, 0.6}, walking);
   const PlanResult late_front = PlanE1Side(late, {0.9, 0.9}, PassingSide::kFront);
   const PlanResult late_behind = PlanE1Side(late, {0.9, 0.9}, PassingSide::kBehind);
-  ASSERT_TRUE(late_behind.found);
-  if (late_front.found) EXPECT_GT(late_front.cost, late_behind.cost);
+  ASSERT_TRUE(late_behind.found());
+  if (late_front.found()) EXPECT_GT(late_front.cost, late_behind.cost);
 }
 
 TEST(NavPlanner, SafePlanningFailsWhenTheHumanStandsOnTheGoal) {
   const PlanResult r = PlanE1("static", Human(kRobotGoal + Vec2(0.1, 0.0), Vec2::Zero()));
-  EXPECT_FALSE(r.found);
+  EXPECT_FALSE(r.found());
   EXPECT_NE(r.failure.find("collision disc"), std::string::npos) << r.failure;
   const PlanResult optimistic = PlanE1("optimistic", Human(kRobotGoal + Vec2(0.1, 0.0), Vec2::Zero()));
-  EXPECT_TRUE(optimistic.found) << "optimistic planning goes to the goal and waits there (§3.2.4.1)";
+  EXPECT_TRUE(optimistic.found()) << "optimistic planning goes to the goal and waits there (§3.2.4.1)";
 }
 
 }  // namespace

@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "nav/social_costs.h"
+#include "planning/social_costs.h"
 
 namespace hrisim {
 namespace {

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <random>
 
-#include "nav/human_tracker.h"
+#include "planning/human_tracker.h"
 
 namespace hrisim {
 namespace {

@@ -11,12 +11,15 @@
 
 #include <gtest/gtest.h>
 
-#include "agents/registry.h"
+#include "agents/components.h"
+#include "agents/human_behaviours/registry.h"
+#include "agents/robot_controllers/registry.h"
 #include "results/csv_table.h"
 #include "batch/runner.h"
 #include "batch/sweep.h"
 #include "fixture.h"
 #include "plugins/plugins.h"
+#include "planning/global_planners/registry.h"
 
 namespace hrisim {
 namespace {
@@ -73,9 +76,10 @@ TEST(Plugins, RegisteredFromOutsideTheyAreListedWithTheirParameters) {
         "min_distance_m = 1.3 ", "action_selectors (action selector)", "hysteresis = 5 ", "replan_rate_hz = 1 ",
         "turn_in_place_deg = 28.6479"})
     EXPECT_NE(text.find(expected), std::string::npos) << expected << "\n" << text;
-  // Built-in ones first, in registration order; the plugins after them.
+  // The built-in one and the plugin are both registered (others may be: "contains", not the list).
   const std::vector<std::string> planners = GlobalPlanners().Names();
-  EXPECT_EQ(planners, (std::vector<std::string>{"astar", "straight_line"}));
+  for (const char* name : {"astar", "straight_line"})
+    EXPECT_NE(std::find(planners.begin(), planners.end(), name), planners.end()) << name;
 }
 
 TEST(Plugins, RunInASweepNextToTheBuiltInOnes) {

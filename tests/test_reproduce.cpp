@@ -22,7 +22,8 @@
 #include "batch/sweep.h"
 #include "fixture.h"
 #include "plugins/plugins.h"
-#include "nav/cost_model.h"
+#include "planning/cost_models/cost_model.h"
+#include "planning/cost_models/registry.h"
 
 namespace hrisim {
 namespace {

@@ -18,7 +18,7 @@
 #include "batch/runner.h"
 #include "batch/sweep.h"
 #include "common/config.h"
-#include "nav/grid.h"
+#include "planning/grid.h"
 #include "results/csv_table.h"
 #include "results/timeseries.h"
 #include "fixture.h"

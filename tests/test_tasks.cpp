@@ -13,9 +13,12 @@
 #include "fixture.h"
 #include "tasks/action_cost.h"
 #include "tasks/action_generation.h"
-#include "tasks/action_selector.h"
+#include "tasks/action_selectors/action_selector.h"
 #include "tasks/sequencer.h"
 #include "tasks/task_metrics.h"
+#include "tasks/action_selectors/fixed_order.h"
+#include "tasks/action_selectors/opportunistic.h"
+#include "planning/cost_models/registry.h"
 
 namespace hrisim {
 namespace {

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <functional>
 
-#include "agents/walking_human.h"
+#include "agents/human_behaviours/walking.h"
 
 namespace hrisim {
 namespace {

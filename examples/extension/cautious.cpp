@@ -3,7 +3,7 @@
 #include <cmath>
 #include <memory>
 
-#include <hrisim/agents/go_to_goal.h>
+#include <hrisim/agents/robot_controllers/go_to_goal.h>
 #include <hrisim/common/params.h>
 
 #include "extension.h"

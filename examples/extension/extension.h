@@ -1,8 +1,8 @@
 // This lab's components: each one file, each one registry entry (main.cpp adds them).
 #pragma once
 
-#include <hrisim/agents/registry.h>
-#include <hrisim/nav/cost_model.h>
+#include <hrisim/agents/robot_controllers/registry.h>
+#include <hrisim/planning/cost_models/registry.h>
 
 namespace lab {
 

@@ -13,10 +13,10 @@
 #include <vector>
 
 #include "agents/agent.h"
-#include "nav/obstacle_segments.h"
-#include "nav/orca.h"
-#include "nav/social_force.h"
-#include "nav/spatial_grid.h"
+#include "crowd/obstacle_segments.h"
+#include "crowd/orca.h"
+#include "crowd/social_force.h"
+#include "crowd/spatial_grid.h"
 
 namespace hrisim {
 

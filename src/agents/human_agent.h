@@ -5,26 +5,9 @@
 #include <optional>
 
 #include "agents/agent.h"
+#include "agents/human_behaviours/human_behaviour.h"
 
 namespace hrisim {
-
-class HumanBehaviour {
- public:
-  virtual ~HumanBehaviour() = default;
-  virtual void Reset(Rng& /*rng*/) {}
-  // Once, before Reset: the trial's shared objects (agents/crowd.h joins its crowd here).
-  virtual void Join(SharedObjects& /*trial*/) {}
-  // At the control rate; reactive behaviours read the others here.
-  virtual void Observe(const Perception& /*perception*/) {}
-  // Every physics step, with non-decreasing t_s.
-  virtual Pose2 PoseAt(double t_s, double dt_s) = 0;
-  virtual bool has_goal() const = 0;
-  virtual bool done() const = 0;
-  virtual void AppendMetrics(std::vector<std::pair<std::string, double>>* /*out*/) const {}
-  virtual const char* state() const { return ""; }
-  // Where the behaviour ends up, when known (crossing metrics).
-  virtual std::optional<Vec2> destination() const { return std::nullopt; }
-};
 
 class HumanAgent : public Agent {
  public:

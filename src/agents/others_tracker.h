@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "agents/agent.h"
-#include "nav/human_tracker.h"
+#include "planning/human_tracker.h"
 
 namespace hrisim {
 

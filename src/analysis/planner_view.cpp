@@ -6,8 +6,9 @@
 
 #include "common/config.h"
 #include "common/params.h"
-#include "nav/human_tracker.h"
-#include "nav/plan_execution.h"
+#include "planning/human_tracker.h"
+#include "execution/plan_execution.h"
+#include "planning/social_planner.h"
 
 namespace hrisim {
 
@@ -62,7 +63,7 @@ PlannerView PlannerViewer::Look(Trial& trial) {
     v.others.push_back(h);
   }
   v.plan = planner_->Plan(grid_, v.others, p.agents[self_].pose.position(), goal_m_);
-  v.side = v.plan.found ? PlanPassingSide(v.plan.path_m, v.others) : PassingSide::kNone;
+  v.side = v.plan.found() ? PlanPassingSide(v.plan.path_m, v.others) : PassingSide::kNone;
   v.costs = planner_->cost_layer();
   const std::span<const int> expanded = planner_->expanded_cells();
   v.expanded_cells.assign(expanded.begin(), expanded.end());

@@ -9,12 +9,12 @@
 #include <string>
 #include <vector>
 
-#include "nav/astar.h"
-#include "nav/conflict.h"
-#include "nav/cost_model.h"
-#include "nav/costmap_image.h"
-#include "nav/grid.h"
-#include "nav/human_estimate.h"
+#include "planning/social_planner.h"
+#include "execution/conflict.h"
+#include "planning/cost_models/cost_model.h"
+#include "planning/costmap_image.h"
+#include "planning/grid.h"
+#include "planning/human_estimate.h"
 #include "sim/trial.h"
 
 namespace hrisim {

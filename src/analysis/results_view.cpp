@@ -11,7 +11,7 @@
 #include "common/config.h"
 #include "common/io.h"
 #include "common/json.h"
-#include "nav/grid.h"
+#include "planning/grid.h"
 #include "results/csv_table.h"
 #include "sim/scenario.h"
 

@@ -41,7 +41,7 @@ int Costmap(const CostmapOptions& o) {
   const PlannerView view = viewer.Look(trial);
   WritePng(o.out, viewer.Draw(view, o.pixels_per_cell));
   fmt::print("{} at t = {:.2f} s, variant {}, cost model {}: ", o.agent, view.t_s, config.variant, viewer.cost_model());
-  if (view.plan.found)
+  if (view.plan.found())
     fmt::print("path {:.2f} m, cost {:.3f}, {} expansions\n", view.plan.length_m, view.plan.cost, view.plan.expansions);
   else
     fmt::print("no path: {}\n", view.plan.failure);

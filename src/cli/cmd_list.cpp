@@ -8,7 +8,7 @@
 
 #include <fmt/core.h>
 
-#include "agents/registry.h"
+#include "agents/components.h"
 #include "cli/commands.h"
 #include "common/config.h"
 

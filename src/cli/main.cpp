@@ -1,4 +1,8 @@
-// The stock hrisim command: the command line of cli/app.h with the built-in components.
+// The stock hrisim command: the built-in components and the command line of cli/app.h.
+#include "agents/components.h"
 #include "cli/app.h"
 
-int main(int argc, char** argv) { return hrisim::RunCli(argc, argv); }
+int main(int argc, char** argv) {
+  hrisim::RegisterBuiltIns();
+  return hrisim::RunCli(argc, argv);
+}

@@ -4,9 +4,10 @@
 // (docs/architecture.md). Entries carry a description and their parameters, which `hrisim list`
 // prints and the parsers read (common/params.h), so the two cannot drift.
 //
-// hrisim registers its own entries when a family's registry is first used; a program linking
-// hrisim (a user's main, a test) may Add more at run time, before loading a scenario that names
-// them. Lookups may run on several threads at once.
+// A registry starts empty. Each family's folder has a builtin.cpp whose RegisterBuiltIn…(Registry&)
+// adds its built-in entries; hrisim::RegisterBuiltIns() (agents/components.h) calls them all, once,
+// from main (src/cli/main.cpp, the test main, a user's own). A program may Add more at run time,
+// before loading a scenario that names them. Lookups may run on several threads at once.
 #pragma once
 
 #include <mutex>
@@ -56,6 +57,9 @@ class Registry {
     std::shared_lock lock(mutex_);
     for (const Entry& e : entries_)
       if (e.name == name) return e;
+    if (entries_.empty())
+      throw std::invalid_argument("unknown " + family_ + " '" + name + "': no " + family_ +
+                                  " is registered (a program linking hrisim calls hrisim::RegisterBuiltIns() first)");
     throw std::invalid_argument("unknown " + family_ + " '" + name + "'; known: " + KnownLocked());
   }
 

@@ -2,7 +2,7 @@
 
 #include <fmt/core.h>
 
-#include "nav/path.h"
+#include "common/geometry.h"
 #include "results/trials_csv.h"
 
 namespace hrisim {

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "common/types.h"
-#include "nav/grid.h"
+#include "planning/grid.h"
 
 namespace hrisim {
 

@@ -8,9 +8,12 @@
 
 #include <fmt/core.h>
 
-#include "agents/registry.h"
+#include "agents/human_agent.h"
+#include "agents/human_behaviours/registry.h"
+#include "agents/robot_agent.h"
+#include "agents/robot_controllers/registry.h"
 #include "common/data_dir.h"
-#include "nav/grid.h"
+#include "planning/grid.h"
 
 namespace hrisim {
 namespace {

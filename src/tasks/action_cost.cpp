@@ -25,7 +25,7 @@ double PathCostEstimator::Cost(Vec2 to_m) {
   if ((to_m - from_m_).norm() > at_goal_m_) {
     const PlanResult r = search_->Plan(*grid_, layer_, from_m_, to_m);
     ++plans_;
-    c = r.found ? r.cost : std::numeric_limits<double>::infinity();
+    c = r.found() ? r.cost : std::numeric_limits<double>::infinity();
   }
   round_.emplace_back(to_m, c);
   return c;
@@ -44,7 +44,7 @@ double StaticLegCost::Cost(Vec2 from_m, Vec2 to_m) {
     if ((key.first - from_m).norm() < 1e-9 && (key.second - to_m).norm() < 1e-9) return c;
   const PlanResult r = search_->Plan(*grid_, layer_, from_m, to_m);
   ++plans_;
-  const double c = r.found ? r.cost : std::numeric_limits<double>::infinity();
+  const double c = r.found() ? r.cost : std::numeric_limits<double>::infinity();
   cache_.push_back({{from_m, to_m}, c});
   return c;
 }

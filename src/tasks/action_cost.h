@@ -8,9 +8,9 @@
 #include <utility>
 #include <vector>
 
-#include "nav/astar.h"
-#include "nav/cost_model.h"
-#include "nav/grid.h"
+#include "planning/social_planner.h"
+#include "planning/cost_models/cost_model.h"
+#include "planning/grid.h"
 
 namespace hrisim {
 

@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "tasks/action_generation.h"
-#include "tasks/action_selector.h"
+#include "tasks/action_selectors/action_selector.h"
 
 namespace hrisim {
 

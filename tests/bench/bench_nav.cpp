@@ -11,9 +11,10 @@
 #include <string>
 #include <vector>
 
-#include "nav/astar.h"
-#include "nav/grid.h"
+#include "planning/social_planner.h"
+#include "planning/grid.h"
 #include "world/world.h"
+#include "planning/cost_models/registry.h"
 
 namespace hrisim {
 namespace {
@@ -84,7 +85,7 @@ void BM_Plan(benchmark::State& state, std::string model, Case c) {
     r = planner.Plan(grid, c.humans, c.start_m, c.goal_m);
     benchmark::DoNotOptimize(r.cost);
   }
-  if (!r.found) state.SkipWithError(r.failure.c_str());
+  if (!r.found()) state.SkipWithError(r.failure.c_str());
   state.counters["expansions"] = r.expansions;
   state.counters["cells"] = grid.num_cells();
   state.counters["length_m"] = r.length_m;

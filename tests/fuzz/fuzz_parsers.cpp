@@ -7,7 +7,14 @@
 
 #include <unistd.h>
 
+#include "agents/components.h"
 #include "parse_one.h"
+
+// Once, before the first input: the built-in components (agents/components.h).
+extern "C" int LLVMFuzzerInitialize(int*, char***) {
+  hrisim::RegisterBuiltIns();
+  return 0;
+}
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   if (size == 0) return 0;

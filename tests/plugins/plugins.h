@@ -2,10 +2,13 @@
 // this folder and is registered with one line (tests/test_plugins.cpp, docs/architecture.md).
 #pragma once
 
-#include "agents/registry.h"
-#include "nav/astar.h"
-#include "nav/cost_model.h"
-#include "nav/velocity_mode.h"
+#include "agents/human_behaviours/registry.h"
+#include "agents/robot_controllers/registry.h"
+#include "planning/global_planners/astar.h"
+#include "planning/global_planners/registry.h"
+#include "planning/cost_models/builtin_params.h"
+#include "planning/cost_models/registry.h"
+#include "execution/velocity_modes/registry.h"
 
 namespace hrisim::test {
 

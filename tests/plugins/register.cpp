@@ -1,5 +1,9 @@
 // The registration lines: one per plugin.
 #include "plugins.h"
+#include "agents/human_behaviours/registry.h"
+#include "execution/velocity_modes/registry.h"
+#include "planning/cost_models/registry.h"
+#include "planning/global_planners/registry.h"
 
 namespace hrisim::test {
 

@@ -1,0 +1,158 @@
+#include "agents/human_behaviours/crowd_human.h"
+
+#include <fmt/core.h>
+
+namespace hrisim {
+
+using C = CrowdMemberConfig;
+
+std::vector<Param<CrowdMemberConfig>> CrowdMemberCommonParams() {
+  return {
+      ParamComponent<C>("goal", "(goal or goals)", "where to walk: a site or [x_m, y_m]"),
+      ParamComponent<C>("goals", "[]", "goals walked in order (sites or points)"),
+      ParamField("cycle", &C::cycle, "",
+                 "walk the goals forever (a pool entering and leaving; no goal for the trial's end)"),
+      ParamComponent<C>("goal_jitter_m", "[0, 0]", "each leg's target: goal + U[−j, j] per axis"),
+      ParamComponent<C>("wait_s", "[0, 0]", "wait U[min, max] at each goal before the next leg"),
+      ParamField("start_delay_s", &C::start_delay_s, "s", "stand before the first leg"),
+      ParamField("start_jitter_s", &C::start_jitter_s, "s", "plus U[0, jitter) per trial"),
+      ParamField("goal_tolerance_m", &C::goal_tolerance_m, "m", "a goal is reached within this (HuNavSim goal_radius)"),
+      ParamField("preferred_speed_mps", &C::preferred_speed_mps, "m/s",
+                 "mean preferred speed (1.34: Helbing & Molnár 1995)"),
+      ParamField("speed_sd_mps", &C::speed_sd_mps, "m/s", "per-trial sd, truncated to [0.5, 2] (0.26)"),
+      ParamAt<C>(
+          "max_speed_factor", [](C& c) -> double& { return c.sf.max_speed_factor; }, "", "v_max = this · v⁰ (1.3)"),
+      ParamField("robot_strength_m2ps2", &C::robot_strength_m2ps2, "m²/s²",
+                 "robots' V⁰ on me; 0 = robots invisible (CrowdNav)"),
+      ParamComponent<C>(
+          "reaction", "regular",
+          "HuNavSim reaction to robots: regular, impassive, surprised, curious, scared, threatening, or {type: …, …}"),
+      ParamField("group", &C::group, "", "walk with the members of this group (Moussaïd et al. 2010)"),
+      ParamField("group_spacing_m", &C::group_spacing_m, "m", "lateral slots of a group's targets"),
+      ParamField("step_s", &C::step_s, "s", "crowd integration step (the trial's crowd takes the smallest)"),
+      ParamField("interaction_range_m", &C::interaction_range_m, "m", "neighbours and walls farther are ignored"),
+  };
+}
+
+namespace {
+
+const ParamTable<ReactionParams>& ReactionParamTable() {
+  using R = ReactionParams;
+  static const ParamTable<R> table{
+      ParamField("detection_range_m", &R::detection_range_m, "m", "reacts to a robot within"),
+      ParamField("duration_s", &R::duration_s, "s", "reacts at most this long per trial (HuNavSim duration)"),
+      ParamField("speed_factor", &R::speed_factor, "", "scared, curious: this · preferred speed (HuNavSim vel 0.6)"),
+      ParamField("repulsion_factor", &R::repulsion_factor, "", "scared: robot repulsion × this (HuNavSim 20/5)"),
+      ParamField("curious_distance_m", &R::curious_distance_m, "m", "curious: approaches to"),
+      ParamField("threat_distance_m", &R::threat_distance_m, "m", "threatening: aims this far ahead of the robot")};
+  return table;
+}
+
+Reaction ParseReactionKind(const ConfigNode& n) {
+  const std::string name = n.AsString();
+  for (Reaction r : {Reaction::kRegular, Reaction::kImpassive, Reaction::kSurprised, Reaction::kCurious,
+                     Reaction::kScared, Reaction::kThreatening})
+    if (name == ReactionName(r)) return r;
+  n.Fail(fmt::format("unknown reaction '{}'; expected regular, impassive, surprised, curious, scared or threatening",
+                     name));
+  return Reaction::kRegular;
+}
+
+Vec2 PairOf(const ConfigNode& n, const char* what) {
+  const std::vector<double> v = n.AsDoubles();
+  if (v.size() != 2 || v[0] < 0 || v[1] < 0) n.Fail(fmt::format("expected {} as two non-negative numbers", what));
+  return {v[0], v[1]};
+}
+
+}  // namespace
+
+HumanBehaviourMaker PrepareCrowdHuman(const ParamTable<CrowdMemberConfig>& table, CrowdModel model,
+                                      const ConfigNode& params, const AgentContext& context) {
+  C c;
+  c.model = model;
+  table.Parse(params, &c);
+  if (params.Has("goal") && params.Has("goals")) params.Fail("give either 'goal' or 'goals', not both");
+  if (params.Has("goal")) c.goals_m.push_back(context.resolve_point(params["goal"]));
+  if (params.Has("goals")) {
+    const ConfigNode gs = params["goals"];
+    if (!gs.IsSequence() || gs.size() == 0) gs.Fail("expected a non-empty list of points");
+    for (std::size_t k = 0; k < gs.size(); ++k) c.goals_m.push_back(context.resolve_point(gs.At(k)));
+  }
+  if (c.goals_m.empty()) params.Fail("a pedestrian needs a 'goal' or 'goals'");
+  if (params.Has("goal_jitter_m")) c.goal_jitter_m = PairOf(params["goal_jitter_m"], "[x_m, y_m]");
+  if (params.Has("wait_s")) {
+    const Vec2 w = PairOf(params["wait_s"], "[min_s, max_s]");
+    if (w.y() < w.x()) params["wait_s"].Fail("wait_s: max below min");
+    c.wait_min_s = w.x();
+    c.wait_max_s = w.y();
+  }
+  if (params.Has("reaction")) {
+    const ConfigNode r = params["reaction"];
+    if (r.IsScalar()) {
+      c.reaction.kind = ParseReactionKind(r);
+    } else {
+      c.reaction.kind = ParseReactionKind(r["type"]);
+      ReactionParamTable().Parse(r, &c.reaction);
+    }
+  }
+  if (c.preferred_speed_mps <= 0 || c.speed_sd_mps < 0 || c.sf.max_speed_factor < 1)
+    params.Fail("preferred_speed_mps must be positive, speed_sd_mps >= 0, max_speed_factor >= 1");
+  if (c.step_s <= 0 || c.step_s > 0.2) params.Fail("step_s must be in (0, 0.2]");
+  if (c.interaction_range_m <= 0 || c.goal_tolerance_m <= 0)
+    params.Fail("interaction_range_m and goal_tolerance_m must be positive");
+  if (c.sf.relaxation_s <= 0 || c.sf.ped_range_m <= 0 || c.sf.wall_range_m <= 0)
+    params.Fail("relaxation_s, ped_range_m and wall_range_m must be positive");
+  if (c.orca.time_horizon_s <= 0 || c.orca.time_horizon_obst_s <= 0 || c.orca.max_neighbors < 0 ||
+      c.orca.neighbor_dist_m <= 0)
+    params.Fail("time horizons and neighbor_dist_m must be positive, max_neighbors >= 0");
+  if (c.robot_strength_m2ps2 < 0) params.Fail("robot_strength_m2ps2 must be >= 0");
+  if (model == CrowdModel::kOrca && !c.group.empty())
+    params.Fail("groups need the social_force model (Moussaïd et al. 2010 forces)");
+  c.agent_index = context.index;
+  c.start = context.start;
+  c.radius_m = context.radius_m;
+  // The walls, built once per configuration and shared read-only by every pedestrian's trials.
+  if (context.world) {
+    const mjModel* m = context.world->model();
+    const double range = std::max(c.interaction_range_m, c.orca.time_horizon_obst_s * 2.6 + 0.5);
+    auto build = [m, range] {
+      return new ObstacleSegments(ObstacleSegments::FromWorld(m, 0.05, std::min(range, 6.0)));
+    };
+    c.walls = context.prepared ? std::shared_ptr<const ObstacleSegments>(
+                                     context.prepared->GetOrMake<ObstacleSegments>("crowd/walls", build))
+                               : std::shared_ptr<const ObstacleSegments>(build());
+  }
+  return [c] { return std::make_unique<CrowdHuman>(c); };
+}
+
+void CrowdHuman::Join(SharedObjects& trial) {
+  crowd_ = trial.GetOrMake<Crowd>("crowd", [] { return new Crowd(); });
+  member_ = crowd_->Join(config_);
+}
+
+void CrowdHuman::Reset(Rng& rng) {
+  if (!crowd_) {  // used outside a trial: a crowd of one
+    crowd_ = std::make_shared<Crowd>();
+    member_ = crowd_->Join(config_);
+  }
+  crowd_->Reset(member_, rng);
+}
+
+void CrowdHuman::Observe(const Perception& perception) {
+  if (crowd_) crowd_->Perceive(perception);
+}
+
+Pose2 CrowdHuman::PoseAt(double t_s, double) { return crowd_->PoseAt(member_, t_s); }
+
+void CrowdHuman::AppendMetrics(std::vector<std::pair<std::string, double>>* out) const {
+  if (crowd_) return crowd_->AppendMetrics(member_, out);
+  Crowd alone;  // never joined or reset: the same names, from a fresh member
+  alone.AppendMetrics(alone.Join(config_), out);
+}
+
+std::optional<Vec2> CrowdHuman::destination() const {
+  if (config_.cycle || config_.goals_m.empty()) return std::nullopt;
+  return config_.goals_m.back();
+}
+
+}  // namespace hrisim

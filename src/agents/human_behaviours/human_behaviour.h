@@ -1,0 +1,41 @@
+// The human-behaviour family: what decides where a human's kinematic body is at every physics
+// step (docs/models.md#human-body). Chosen by name (`behaviour: {type: NAME, ...}`); the built-in
+// ones are in this folder, one file each, registered in builtin.cpp. A Prepare function (the
+// factory) runs once per scenario configuration: it parses and checks the parameters and builds
+// what its instances share read-only; the maker it returns builds a fresh instance per trial and
+// is called from several worker threads at once.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "agents/agent.h"
+
+namespace hrisim {
+
+class HumanBehaviour {
+ public:
+  virtual ~HumanBehaviour() = default;
+  virtual void Reset(Rng& /*rng*/) {}
+  // Once, before Reset: the trial's shared objects (agents/crowd.h joins its crowd here).
+  virtual void Join(SharedObjects& /*trial*/) {}
+  // At the control rate; reactive behaviours read the others here.
+  virtual void Observe(const Perception& /*perception*/) {}
+  // Every physics step, with non-decreasing t_s.
+  virtual Pose2 PoseAt(double t_s, double dt_s) = 0;
+  virtual bool has_goal() const = 0;
+  virtual bool done() const = 0;
+  virtual void AppendMetrics(std::vector<std::pair<std::string, double>>* /*out*/) const {}
+  virtual const char* state() const { return ""; }
+  // Where the behaviour ends up, when known (crossing metrics).
+  virtual std::optional<Vec2> destination() const { return std::nullopt; }
+};
+
+using HumanBehaviourMaker = std::function<std::unique_ptr<HumanBehaviour>()>;
+using HumanBehaviourFactory = std::function<HumanBehaviourMaker(const ConfigNode& params, const AgentContext& context)>;
+
+}  // namespace hrisim

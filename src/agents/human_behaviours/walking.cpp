@@ -1,0 +1,384 @@
+#include "agents/human_behaviours/walking.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace hrisim {
+
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kMinMovingMps = 0.05;  // slower agents are standing (no crossing to resolve)
+constexpr double kVelocityWindowS = 0.3;
+constexpr double kBrakingWindowS = 0.6;
+constexpr double kAimLookaheadM = 1.0;  // the aim point runs this far ahead along the offset line
+}  // namespace
+
+WalkingHuman::WalkingHuman(Pose2 start, double radius_m, int self, WalkingHumanConfig config)
+    : start_(start), radius_m_(radius_m), self_(self), config_(config) {
+  const Vec2 d = config_.goal_m - start_.position();
+  if (d.norm() > 1e-9) dir_ = d / d.norm();
+}
+
+void WalkingHuman::Reset(Rng& rng) {
+  preferred_mps_ = Jittered(config_.preferred_speed_mps, config_.speed_jitter, rng);
+  start_s_ = config_.start_delay_s + (config_.start_jitter_s > 0 ? rng.Uniform(0.0, config_.start_jitter_s) : 0.0);
+  margin_m_ = config_.margin_sd_m > 0 ? rng.Normal(config_.margin_mean_m, config_.margin_sd_m) : config_.margin_mean_m;
+  const double u = config_.max_offset_m > 0 ? rng.Uniform(0.0, 1.0) : 0.0;
+  offset_m_ = config_.max_offset_m * u * u;
+  pos_ = start_.position();
+  yaw_ = std::atan2(dir_.y(), dir_.x());
+  yaw_rate_ = 0.0;
+  v_mps_ = 0.0;
+  target_mps_ = preferred_mps_;
+  aim_ = config_.goal_m;
+  done_ = (config_.goal_m - pos_).norm() <= config_.goal_tolerance_m;
+  role_ = Role::kNone;
+  other_ = -1;
+  last_ = Conflict{};
+  side_ = 1.0;
+  pass_m_ = std::numeric_limits<double>::quiet_NaN();
+  decisions_ = 0;
+  first_role_ = Role::kNone;
+  seen_.clear();
+  started_ = false;
+  min_speed_mps_ = std::numeric_limits<double>::quiet_NaN();
+  first_pass_m_ = std::numeric_limits<double>::quiet_NaN();
+}
+
+WalkingHuman::Conflict WalkingHuman::Assess(const Perception& p, int j, bool committed) const {
+  Conflict k;
+  const AgentView& o = p.agents[j];
+  const std::deque<Seen>& h = seen_[j];
+  // Velocity from what was seen over the last kVelocityWindowS (people read motion, not a
+  // single frame), and the speed kBrakingWindowS ago for deceleration.
+  Vec2 v = o.velocity_mps;
+  double speed_before = -1.0;
+  for (std::size_t i = 0; i + 1 < h.size(); ++i) {
+    const double dt = h.back().t_s - h[i].t_s;
+    if (dt <= kVelocityWindowS + 1e-9) {
+      if (dt > 1e-6) v = (h.back().p - h[i].p) / dt;
+      break;
+    }
+  }
+  for (std::size_t i = 0; i + 1 < h.size(); ++i) {
+    const double t_mid = h.back().t_s - kBrakingWindowS;
+    if (h[i].t_s >= t_mid - 1e-9 && i + 1 < h.size() && h[i + 1].t_s - h[i].t_s > 1e-6) {
+      speed_before = (h[i + 1].p - h[i].p).norm() / (h[i + 1].t_s - h[i].t_s);
+      break;
+    }
+  }
+  const double speed = v.norm();
+  k.robot = !o.is_human;
+  k.clear_m = radius_m_ + o.radius_m;
+  const Vec2 n(-dir_.y(), dir_.x());
+  const double e = n.dot(o.pose.position() - start_.position());  // its side of my line
+  const double along_me = dir_.dot(pos_ - start_.position());
+  if (committed) {
+    // Resolved once its centre has crossed my line or I have crossed its lane; until then a standing or
+    // receding agent keeps the conflict open, giving way (lead ∞).
+    if (e * side_ < 0 || along_me > last_.along_c_m + k.clear_m) {
+      k.passed = true;
+      return k;
+    }
+  }
+  const double un = n.dot(v);
+  const bool approaching = speed >= kMinMovingMps && e * un < 0 && std::abs(un) > 1e-6;
+  if (!approaching) {
+    if (!committed) return k;
+    k = last_;
+    k.exists = true;
+    k.t_in_s = k.t_out_s = k.lead_s = k.pass_m = kInf;
+    return k;
+  }
+  k.u = v / speed;
+  const double t_c = std::abs(e) / std::abs(un);
+  const Vec2 c_world = o.pose.position() + v * t_c;
+  k.along_c_m = dir_.dot(c_world - start_.position());
+  if (!committed && k.along_c_m < along_me - k.clear_m) return k;  // it crosses behind me
+  k.c = start_.position() + k.along_c_m * dir_;
+  if (!committed) {
+    // Minimum predicted distance (Olivier et al. 2012), both at constant velocity, me at my
+    // preferred speed along my line.
+    const Vec2 r0 = o.pose.position() - pos_;
+    const Vec2 rv = v - preferred_mps_ * dir_;
+    const double t_star = rv.squaredNorm() > 1e-12 ? std::max(0.0, -r0.dot(rv) / rv.squaredNorm()) : 0.0;
+    const double mpd = (r0 + rv * t_star).norm();
+    if (mpd >= k.clear_m + config_.conflict_margin_m) return k;
+  }
+  k.exists = true;
+  k.t_me_s = std::max(0.0, k.along_c_m - along_me) / preferred_mps_;
+  // The heading range a person allows it: a small perception spread, widened by how much it
+  // turned lately (a robot that rotates is less predictable, §3.4.4).
+  double turned = 0.0;
+  for (std::size_t i = 1; i < h.size(); ++i)
+    if (h.back().t_s - h[i].t_s <= config_.rotation_window_s + 1e-9)
+      turned += std::abs(WrapAngle(h[i].yaw - h[i - 1].yaw));
+  const double spread = std::min(kPi / 2, config_.heading_uncertainty_deg * kPi / 180.0 + turned);
+  const double beta = std::acos(std::clamp(std::abs(un) / speed, 0.0, 1.0));
+  const double towards = speed * std::cos(std::max(0.0, beta - spread));
+  k.t_in_s = std::max(0.0, std::abs(e) - k.clear_m) / towards;
+  // Signed predicted passing distance (Olivier et al. 2012's minimal predicted distance, > 0
+  // when I pass in front of it), the smallest over its heading range, me at my preferred speed
+  // along my line, it at its current speed.
+  k.pass_m = kInf;
+  constexpr int kHeadings = 9;
+  const double yaw_v = std::atan2(v.y(), v.x());
+  for (int i = 0; i < kHeadings; ++i) {
+    const double a = yaw_v + spread * (2.0 * i / (kHeadings - 1) - 1.0);
+    const Vec2 vo = speed * Heading(a);
+    const Vec2 r0 = pos_ - o.pose.position();
+    const Vec2 rv = preferred_mps_ * dir_ - vo;
+    const double ts = rv.squaredNorm() > 1e-12 ? std::max(0.0, -r0.dot(rv) / rv.squaredNorm()) : 0.0;
+    const Vec2 r = r0 + rv * ts;
+    k.pass_m = std::min(k.pass_m, r.dot(vo) >= 0 ? r.norm() : -r.norm());
+  }
+  double t_at_c = std::abs(e) / towards;
+  // Braking: at its observed deceleration it stops before my lane -> it gives way (§3.4.1:
+  // participants read the robot's braking as its intent).
+  if (speed_before > 0) {
+    const double decel = (speed_before - speed) / kBrakingWindowS;
+    if (decel > config_.min_braking_mps2 && speed * speed / (2 * decel) < std::abs(e) - k.clear_m) {
+      k.t_in_s = kInf;
+      t_at_c = kInf;
+      k.pass_m = kInf;
+    }
+  }
+  k.lead_s = t_at_c - k.t_me_s;
+  k.t_out_s = (std::abs(e) + k.clear_m + config_.behind_gap_m) / std::abs(un);
+  return k;
+}
+
+double WalkingHuman::Required(const Conflict& k) const {
+  // Between people the one who would arrive first passes first (Olivier et al. 2012): any
+  // positive passing distance. A robot: only without touching it, plus my accepted margin.
+  return k.robot ? k.clear_m + margin_m_ : 0.0;
+}
+
+double WalkingHuman::SafeSpeed(const Perception& p, double v_wanted) const {
+  // Last-resort contact avoidance along the current heading, 1 s ahead: the highest speed
+  // <= v_wanted whose predicted distance to everyone stays above contact.
+  const Vec2 head = Heading(yaw_);
+  constexpr int kCandidates = 20;
+  for (int c = kCandidates; c >= 0; --c) {
+    const double v = v_wanted * c / kCandidates;
+    bool ok = true;
+    for (std::size_t j = 0; j < p.agents.size() && ok; ++j) {
+      if (static_cast<int>(j) == self_) continue;
+      const AgentView& o = p.agents[j];
+      const double need = radius_m_ + o.radius_m + 0.02;
+      for (double t = config_.step_s; t <= 1.0 + 1e-9; t += config_.step_s) {
+        const double ramp = std::min(t, std::abs(v - v_mps_) / config_.max_accel_mps2);
+        const double vr = v_mps_ + (v > v_mps_ ? 1 : -1) * config_.max_accel_mps2 * ramp;
+        const double s = 0.5 * (v_mps_ + vr) * ramp + v * (t - ramp);
+        const Vec2 me = pos_ + s * head;
+        const Vec2 them = o.pose.position() + t * o.velocity_mps;
+        const double now = (pos_ - o.pose.position()).norm();
+        // Moving apart from an already close agent is always allowed.
+        if ((me - them).norm() < need && (me - them).norm() < now) {
+          ok = false;
+          break;
+        }
+      }
+    }
+    if (ok) return v;
+  }
+  return 0.0;
+}
+
+void WalkingHuman::Observe(const Perception& p) {
+  if (seen_.size() != p.agents.size()) seen_.assign(p.agents.size(), {});
+  const double keep_s = std::max(config_.rotation_window_s, kBrakingWindowS) + 0.2;
+  for (std::size_t j = 0; j < p.agents.size(); ++j) {
+    seen_[j].push_back({p.t_s, p.agents[j].pose.position(), p.agents[j].pose.yaw_rad});
+    while (seen_[j].size() > 2 && p.t_s - seen_[j].front().t_s > keep_s) seen_[j].pop_front();
+  }
+  if (p.t_s < start_s_ || done_) return;
+
+  const double along_me = dir_.dot(pos_ - start_.position());
+  if (role_ == Role::kNone) {
+    // The nearest conflict within the decision horizon is decided now, once.
+    Conflict best;
+    int best_j = -1;
+    for (std::size_t j = 0; j < p.agents.size(); ++j) {
+      if (static_cast<int>(j) == self_) continue;
+      const Conflict k = Assess(p, static_cast<int>(j), false);
+      if (k.exists && k.t_me_s <= config_.decision_horizon_s && (best_j < 0 || k.t_me_s < best.t_me_s)) {
+        best = k;
+        best_j = static_cast<int>(j);
+      }
+    }
+    if (best_j >= 0) {
+      role_ = best.pass_m >= Required(best) ? Role::kFirst : Role::kBehind;
+      other_ = best_j;
+      last_ = best;
+      side_ = (p.agents[best_j].pose.position() - start_.position()).dot(Vec2(-dir_.y(), dir_.x())) >= 0 ? 1.0 : -1.0;
+      pass_m_ = best.pass_m;
+      ++decisions_;
+      if (first_role_ == Role::kNone) {
+        first_role_ = role_;
+        first_pass_m_ = best.pass_m;
+      }
+    }
+  }
+
+  target_mps_ = preferred_mps_;
+  aim_ = config_.goal_m;
+  if (role_ != Role::kNone) {
+    const Conflict k = Assess(p, other_, true);
+    if (k.passed) {
+      role_ = Role::kNone;  // resolved: it passed, stopped or turned away; head for the goal
+    } else {
+      last_ = k;
+      pass_m_ = k.pass_m;
+      const double g = Required(k);
+      // Commitment: change one's mind only when the evidence is clearly the other way, and
+      // only while still short of its lane.
+      const bool before_lane = along_me < k.along_c_m - k.clear_m;
+      if (role_ == Role::kFirst && k.pass_m < g - config_.hysteresis_m && before_lane) {
+        role_ = Role::kBehind;
+        ++decisions_;
+      } else if (role_ == Role::kBehind && k.pass_m > g + config_.hysteresis_m) {
+        role_ = Role::kFirst;
+        ++decisions_;
+      }
+      const double off = k.robot ? offset_m_ : 0.0;  // §3.3.2: straight paths between people
+      const Vec2 n(-dir_.y(), dir_.x());
+      // Lateral side of the robot's motion: going first I shift away from it (towards where it
+      // heads), passing behind I shift towards where it came from.
+      const double side = n.dot(k.u) >= 0 ? 1.0 : -1.0;
+      if (role_ == Role::kFirst) {
+        // In front: curve away just enough to pass front_gap_m beyond the bar (no curve for a
+        // robot that is giving way), at most this person's offset.
+        const double want = k.pass_m < kInf ? std::max(0.0, g + config_.front_gap_m - k.pass_m) : 0.0;
+        aim_ = k.c + side * std::min(off, want) * n + kAimLookaheadM * dir_;
+        // Speed: fast enough to be clear of its lane before its earliest arrival there.
+        const double dist = k.along_c_m + k.clear_m + config_.front_gap_m - along_me;
+        if (k.t_in_s < kInf && k.t_in_s > 1e-3)
+          target_mps_ = std::clamp(dist / k.t_in_s, preferred_mps_, config_.max_speed_factor * preferred_mps_);
+      } else {
+        aim_ = k.c - side * off * n + kAimLookaheadM * dir_;
+        // Speed: reach its lane just as its centre has left mine by the behind clearance.
+        const double dist = k.along_c_m - k.clear_m - config_.behind_gap_m - along_me;
+        target_mps_ = dist <= 0 ? 0.0 : std::min(preferred_mps_, dist / std::max(k.t_out_s, 1e-3));
+      }
+      if (along_me > k.along_c_m) aim_ = config_.goal_m;
+    }
+  }
+  target_mps_ = SafeSpeed(p, target_mps_);
+}
+
+Pose2 WalkingHuman::PoseAt(double t_s, double dt_s) {
+  if (t_s >= start_s_ && !done_) {
+    // Fajen & Warren (2003) steering dynamics towards the aim point.
+    const Vec2 to = aim_ - pos_;
+    const double d_goal = to.norm();
+    if (d_goal > 1e-6) {
+      const double err = WrapAngle(yaw_ - std::atan2(to.y(), to.x()));
+      const double acc = -config_.steer_b * yaw_rate_ -
+                         config_.steer_kg * err * (std::exp(-config_.steer_c1 * d_goal) + config_.steer_c2);
+      yaw_rate_ += acc * dt_s;
+      yaw_ = WrapAngle(yaw_ + yaw_rate_ * dt_s);
+    }
+    const double to_goal = (config_.goal_m - pos_).norm();
+    // Slow down to stop at the goal.
+    const double target = std::min(target_mps_, std::sqrt(2 * config_.max_accel_mps2 * to_goal));
+    const double dv = std::clamp(target - v_mps_, -config_.max_accel_mps2 * dt_s, config_.max_accel_mps2 * dt_s);
+    v_mps_ = std::max(0.0, v_mps_ + dv);
+    pos_ += v_mps_ * dt_s * Heading(yaw_);
+    if ((config_.goal_m - pos_).norm() <= std::max(config_.goal_tolerance_m, v_mps_ * dt_s)) {
+      pos_ = config_.goal_m;
+      v_mps_ = 0.0;
+      done_ = true;
+    }
+    if (v_mps_ >= preferred_mps_ - 1e-9) started_ = true;  // metrics count slowing after the start-up
+    if (started_ && (config_.goal_m - pos_).norm() > 1.0)  // not the stop at the goal
+      min_speed_mps_ = std::isnan(min_speed_mps_) ? v_mps_ : std::min(min_speed_mps_, v_mps_);
+  }
+  return {pos_.x(), pos_.y(), yaw_};
+}
+
+const char* WalkingHuman::state() const {
+  switch (role_) {
+    case Role::kFirst:
+      return "going_first";
+    case Role::kBehind:
+      return "yielding";
+    default:
+      return "walking";
+  }
+}
+
+void WalkingHuman::AppendMetrics(std::vector<std::pair<std::string, double>>* out) const {
+  out->emplace_back("preferred_speed_mps", preferred_mps_);
+  out->emplace_back("min_walking_speed_mps", min_speed_mps_);
+  out->emplace_back("accepted_margin_m", margin_m_);
+  // The first decision: 1 go first, 0 let the other pass first, NaN no conflict to decide.
+  out->emplace_back("decided_first", first_role_ == Role::kNone ? std::numeric_limits<double>::quiet_NaN()
+                                                                : (first_role_ == Role::kFirst ? 1.0 : 0.0));
+  // Predicted passing distance in front of it at the first decision (99: it was giving way).
+  out->emplace_back("decision_pass_m", std::min(first_pass_m_, 99.0));
+  out->emplace_back("decisions", decisions_);
+}
+
+const ParamTable<WalkingHumanConfig>& WalkingHumanParamTable() {
+  using C = WalkingHumanConfig;
+  static const ParamTable<C> table{
+      ParamComponent<C>("goal", "(required)", "where the person walks to: a site or [x_m, y_m]"),
+      ParamField("preferred_speed_mps", &C::preferred_speed_mps, "m/s", "walking speed (§3.4.3: 1.5–1.7 m/s)"),
+      ParamField("speed_jitter", &C::speed_jitter, "", "per-trial preferred speed factor in [1 − j, 1 + j]"),
+      ParamField("max_speed_factor", &C::max_speed_factor, "",
+                 "may speed up to this · preferred to pass in front (Olivier et al. 2013)"),
+      ParamField("max_accel_mps2", &C::max_accel_mps2, "m/s²", "speed changes within about 1 s (§3.3.2)"),
+      ParamField("start_delay_s", &C::start_delay_s, "s", "wait before walking"),
+      ParamField("start_jitter_s", &C::start_jitter_s, "s", "uniform [0, jitter) extra delay per trial"),
+      ParamField("conflict_margin_m", &C::conflict_margin_m, "m",
+                 "reacts when the predicted distance is below contact + this (Olivier et al. 2012)"),
+      ParamField("decision_horizon_s", &C::decision_horizon_s, "s",
+                 "reacts to conflicts within this time (Karamouzas et al. 2014)"),
+      ParamField("margin_mean_m", &C::margin_mean_m, "m",
+                 "against a robot: goes first when passing in front by contact + margin (docs/human-model.md)"),
+      ParamField("margin_sd_m", &C::margin_sd_m, "m", "per-trial sd of that margin"),
+      ParamField("hysteresis_m", &C::hysteresis_m, "m",
+                 "a decision is kept until the passing distance crosses the bar by this"),
+      ParamField("heading_uncertainty_deg", &C::heading_uncertainty_deg, "deg",
+                 "heading range allowed a straight-driving robot"),
+      ParamField("rotation_window_s", &C::rotation_window_s, "s",
+                 "a robot's observed rotation over this widens that range (§3.4.4)"),
+      ParamField("min_braking_mps2", &C::min_braking_mps2, "m/s²",
+                 "decelerations below this are not read as giving way"),
+      ParamField("behind_gap_m", &C::behind_gap_m, "m", "body gap passing behind (§3.4.4: \"almost touching\")"),
+      ParamField("front_gap_m", &C::front_gap_m, "m", "extra body gap crossing in front"),
+      ParamField("max_offset_m", &C::max_offset_m, "m",
+                 "per-trial lateral aim offset max · u² (§3.4.4: few curved away)"),
+      ParamField("steer_b", &C::steer_b, "1/s", "Fajen & Warren (2003) damping b"),
+      ParamField("steer_kg", &C::steer_kg, "1/s²", "Fajen & Warren (2003) goal stiffness k_g"),
+      ParamField("steer_c1", &C::steer_c1, "1/m", "Fajen & Warren (2003) c1"),
+      ParamField("steer_c2", &C::steer_c2, "", "Fajen & Warren (2003) c2")};
+  return table;
+}
+
+std::function<std::unique_ptr<HumanBehaviour>()> PrepareWalkingHuman(const ConfigNode& params,
+                                                                     const AgentContext& context) {
+  WalkingHumanConfig c;
+  WalkingHumanParamTable().Parse(params, &c);
+  c.goal_m = context.resolve_point(params["goal"]);
+  if (c.preferred_speed_mps <= 0 || c.max_accel_mps2 <= 0 || c.decision_horizon_s <= 0 || c.max_speed_factor < 1)
+    params.Fail("preferred_speed_mps, max_accel_mps2 and decision_horizon_s must be positive, max_speed_factor >= 1");
+  if (c.speed_jitter < 0 || c.speed_jitter >= 1) params.Fail("speed_jitter must be in [0, 1)");
+  if (c.margin_sd_m < 0 || c.hysteresis_m < 0 || c.max_offset_m < 0 || c.rotation_window_s < 0 || c.steer_b <= 0 ||
+      c.steer_kg <= 0)
+    params.Fail("margin_sd_m, hysteresis_m, max_offset_m and rotation_window_s must be >= 0, steer_b and steer_kg > 0");
+  const Pose2 start = context.start;
+  const double radius = context.radius_m;
+  const int self = context.index;
+  return [start, radius, self, c] { return std::make_unique<WalkingHuman>(start, radius, self, c); };
+}
+
+// The entry registered in builtin.cpp.
+Registry<HumanBehaviourFactory>::Entry WalkingHumanEntry() {
+  return {"walking", "walks to its goal at its preferred speed and resolves crossings (§3.3.2, §3.4)",
+          WalkingHumanParamTable().Describe(), PrepareWalkingHuman};
+}
+
+}  // namespace hrisim

@@ -1,0 +1,216 @@
+#include "agents/robot_controllers/foreign_controller.h"
+#include "execution/velocity_modes/registry.h"
+
+#include <cmath>
+
+#include <fmt/core.h>
+#include <nlohmann/json.hpp>
+
+namespace hrisim {
+namespace {
+
+void CheckFinite(double v, const char* what) {
+  if (!std::isfinite(v)) throw std::runtime_error(fmt::format("{} is not a finite number ({})", what, v));
+}
+
+// YAML → JSON for `config`: maps, lists, and scalars as numbers, booleans, null or strings.
+nlohmann::json YamlToJson(const YAML::Node& n) {
+  if (n.IsMap()) {
+    nlohmann::json o = nlohmann::json::object();
+    for (const auto& kv : n) o[kv.first.as<std::string>()] = YamlToJson(kv.second);
+    return o;
+  }
+  if (n.IsSequence()) {
+    nlohmann::json a = nlohmann::json::array();
+    for (const auto& v : n) a.push_back(YamlToJson(v));
+    return a;
+  }
+  if (!n.IsScalar()) return nullptr;
+  const std::string s = n.Scalar();
+  if (n.Tag() == "!") return s;  // quoted
+  if (s == "true" || s == "True") return true;
+  if (s == "false" || s == "False") return false;
+  if (s == "null" || s == "~" || s.empty()) return nullptr;
+  try {
+    std::size_t used = 0;
+    const long long i = std::stoll(s, &used);
+    if (used == s.size()) return i;
+    const double d = std::stod(s, &used);
+    if (used == s.size()) return d;
+  } catch (const std::exception&) {
+  }
+  return s;
+}
+
+}  // namespace
+
+std::string ConfigJson(const ConfigNode& params) {
+  if (!params.Has("config")) return "{}";
+  const ConfigNode config = params["config"];
+  if (!config.IsMap()) config.Fail("config must be a map (passed to the planner as a JSON object)");
+  return YamlToJson(config.node).dump();
+}
+
+std::vector<Param<ForeignConfig>> ForeignParams() {
+  using C = ForeignConfig;
+  return {
+      ParamField("goal_tolerance_m", &C::goal_tolerance_m, "m", "a goal counts as reached within this"),
+      ParamField("map_cell_size_m", &C::map_cell_size_m, "m",
+                 "cell size of the static map sent once per trial (0: no map)"),
+      ParamField("perception_noise_m", &C::perception_noise_m, "m",
+                 "sd of Gaussian noise on the others' observed positions"),
+      ParamAt<C>(
+          "tracker_window_s", [](C& c) -> double& { return c.tracker.window_s; }, "s",
+          "the others' velocities: linear fit over this window (§3.3.3)"),
+      ParamComponent<C>("velocity_mode", "none", "velocity adaptation along a path reply (hrisim list velocity_modes)"),
+      ParamAt<C>(
+          "waypoint_tolerance_m", [](C& c) -> double& { return c.follower.waypoint_tolerance_m; }, "m",
+          "path replies: waypoint tolerance of the follower (5 cm, §3.3.1)"),
+      ParamAt<C>(
+          "lookahead_m", [](C& c) -> double& { return c.follower.lookahead_m; }, "m",
+          "path replies: pure-pursuit look-ahead distance"),
+  };
+}
+
+std::shared_ptr<ForeignShared> PrepareForeignShared(const ConfigNode& params, const AgentContext& context,
+                                                    const ForeignConfig& config, const char* type) {
+  if (context.goals.empty()) params.Fail(fmt::format("controller {} needs a 'goal' or 'goals'", type));
+  if (config.goal_tolerance_m <= 0) params["goal_tolerance_m"].Fail("goal_tolerance_m must be positive");
+  if (config.map_cell_size_m != 0 && (config.map_cell_size_m < 0.01 || config.map_cell_size_m > 1.0))
+    params["map_cell_size_m"].Fail("map_cell_size_m must be 0 (no map) or in [0.01, 1]");
+  if (config.perception_noise_m < 0) params["perception_noise_m"].Fail("perception_noise_m must be >= 0");
+  auto shared = std::make_shared<ForeignShared>();
+  shared->config = config;
+  shared->self = context.index;
+  for (const AgentHandle& h : context.world->agents()) shared->names.push_back(h.name);
+  ForeignTrial& t = shared->trial;
+  t.robot = shared->names.at(context.index);
+  t.start = context.start;
+  t.goals = context.goals;
+  t.radius_m = context.radius_m;
+  t.control_period_s = 1.0 / context.control_rate_hz;
+  t.limits = {context.max_speed_mps, context.max_accel_mps2, context.max_turn_rate_radps,
+              context.max_turn_accel_radps2};
+  if (config.map_cell_size_m > 0) {
+    GridConfig grid;
+    grid.cell_size_m = config.map_cell_size_m;
+    grid.inflation_m = context.radius_m;  // `occupied`: where the robot's centre may not be, as hanp plans
+    shared->map = std::make_shared<const OccupancyGrid>(RasterizeStatic(context.world->model(), grid));
+  }
+  t.map = shared->map.get();
+  shared->make_velocity = PrepareVelocityMode(ChildOrDefault(params, "velocity_mode", "none"));
+  return shared;
+}
+
+ForeignController::ForeignController(std::shared_ptr<const ForeignShared> shared,
+                                     std::unique_ptr<ForeignPlanner> planner)
+    : shared_(std::move(shared)),
+      planner_(std::move(planner)),
+      trial_(shared_->trial),
+      tracker_(shared_->config.tracker, shared_->config.perception_noise_m),
+      follower_(shared_->config.follower),
+      velocity_(shared_->make_velocity()) {}
+
+ForeignController::~ForeignController() {
+  try {
+    End("abandoned");  // a trial stopped before its end (SIGINT, a render at --at)
+  } catch (const std::exception&) {
+  }
+}
+
+void ForeignController::Reset(Rng& rng) {
+  rng_ = Rng(rng.Next());  // own stream for perception noise
+  tracker_.Reset();
+  follower_.Clear();
+  velocity_->Reset();
+  goal_ = 0;
+  step_ = 0;
+  paths_ = 0;
+  velocity_replies_ = 0;
+  last_limit_mps_ = 0.0;
+  state_ = "idle";
+}
+
+void ForeignController::Begin(const TrialInfo& info) {
+  trial_ = shared_->trial;
+  trial_.scenario = info.scenario;
+  trial_.seed = info.seed;
+  begun_ = true;
+  ended_ = false;
+  planner_->Begin(trial_);
+}
+
+void ForeignController::End(std::string_view outcome) {
+  if (!begun_ || ended_) return;
+  ended_ = true;
+  planner_->End(outcome);
+}
+
+BaseCommand ForeignController::Compute(const Perception& p) {
+  const AgentView& me = p.agents[shared_->self];
+  const std::vector<HumanEstimate>& others = tracker_.Observe(p, shared_->self, rng_);
+  const std::vector<Pose2>& goals = trial_.goals;
+  while (goal_ < goals.size() &&
+         (goals[goal_].position() - me.pose.position()).norm() < shared_->config.goal_tolerance_m)
+    ++goal_;
+  if (done()) {
+    state_ = "done";
+    return {};
+  }
+  ForeignState s;
+  s.step = step_++;
+  s.t_s = p.t_s;
+  s.pose = me.pose;
+  s.velocity_mps = me.velocity_mps;
+  s.speed_mps = me.velocity_mps.dot(Heading(me.pose.yaw_rad));
+  s.goal_index = goal_;
+  s.others.reserve(others.size());
+  for (std::size_t j = 0, k = 0; j < p.agents.size(); ++j) {
+    if (static_cast<int>(j) == shared_->self) continue;
+    const HumanEstimate& e = others[k++];
+    s.others.push_back(
+        {shared_->names[j], e.position_m, e.velocity_mps, e.yaw_rad, p.agents[j].radius_m, p.agents[j].is_human});
+  }
+  ForeignReply r = planner_->Step(trial_, s);
+  if (!r.has_path) {
+    CheckFinite(r.v_mps, "v_mps");
+    CheckFinite(r.omega_radps, "omega_radps");
+    follower_.Clear();
+    ++velocity_replies_;
+    state_ = "velocity";
+    return {r.v_mps, r.omega_radps};  // RobotAgent enforces the limits
+  }
+  if (r.path_m.empty()) throw std::runtime_error("path has no points");
+  for (const Vec2& q : r.path_m) {
+    CheckFinite(q.x(), "a path point's x");
+    CheckFinite(q.y(), "a path point's y");
+  }
+  if (r.path_m.size() == 1) r.path_m.insert(r.path_m.begin(), me.pose.position());  // "go to this point"
+  if (r.path_m != follower_.path()) {  // the same path again keeps the progress along it
+    follower_.SetPath(std::move(r.path_m));
+    ++paths_;
+  }
+  state_ = "path";
+  // hanp's local planner: the velocity mode's limit along the path, then the follower (§3.3.1).
+  const std::vector<Vec2> remaining = follower_.Remaining(me.pose);
+  VelocityInput in;
+  in.pose = me.pose;
+  in.speed_mps = s.speed_mps;
+  in.command_mps = last_limit_mps_;
+  in.max_speed_mps = trial_.limits.max_speed_mps;
+  in.max_accel_mps2 = trial_.limits.max_accel_mps2;
+  in.robot_radius_m = trial_.radius_m;
+  in.remaining_m = &remaining;
+  in.humans = others;
+  last_limit_mps_ = velocity_->SpeedLimit(in);
+  const FollowCommand f = follower_.Compute(me.pose, last_limit_mps_);
+  return {f.v_mps, f.omega_radps};
+}
+
+void ForeignController::AppendMetrics(std::vector<std::pair<std::string, double>>* out) const {
+  out->emplace_back("planner_steps", static_cast<double>(step_));
+  out->emplace_back("velocity_replies", velocity_replies_);
+  out->emplace_back("path_changes", paths_);
+}
+
+}  // namespace hrisim

@@ -1,0 +1,95 @@
+#include "crowd/obstacle_segments.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace hrisim {
+
+Vec2 ClosestOnSegment(Vec2 a_m, Vec2 b_m, Vec2 p_m) {
+  const Vec2 d = b_m - a_m;
+  const double l2 = d.squaredNorm();
+  if (l2 < 1e-18) return a_m;
+  return a_m + std::clamp((p_m - a_m).dot(d) / l2, 0.0, 1.0) * d;
+}
+
+ObstacleSegments::ObstacleSegments(const OccupancyGrid& g, double bucket_m, double max_range_m)
+    : bucket_m_(bucket_m), max_range_m_(max_range_m) {
+  auto blocked = [&](int x, int y) {
+    return x >= 0 && y >= 0 && x < g.width && y < g.height && g.obstacle[y * g.width + x];
+  };
+  const double e = g.cell_size_m;
+  const Vec2 o = g.origin_m;
+  // Horizontal boundaries: between rows y-1 and y; a run of cells with the same facing merges.
+  for (int y = 0; y <= g.height; ++y)
+    for (int facing : {+1, -1}) {  // +1: obstacle below, free above (normal +y)
+      int run = -1;
+      for (int x = 0; x <= g.width; ++x) {
+        const bool edge =
+            x < g.width && (facing > 0 ? blocked(x, y - 1) && !blocked(x, y) : blocked(x, y) && !blocked(x, y - 1));
+        if (edge && run < 0) run = x;
+        if (!edge && run >= 0) {
+          segments_.push_back({o + Vec2(run * e, y * e), o + Vec2(x * e, y * e), Vec2(0, facing)});
+          run = -1;
+        }
+      }
+    }
+  for (int x = 0; x <= g.width; ++x)
+    for (int facing : {+1, -1}) {
+      int run = -1;
+      for (int y = 0; y <= g.height; ++y) {
+        const bool edge =
+            y < g.height && (facing > 0 ? blocked(x - 1, y) && !blocked(x, y) : blocked(x, y) && !blocked(x - 1, y));
+        if (edge && run < 0) run = y;
+        if (!edge && run >= 0) {
+          segments_.push_back({o + Vec2(x * e, run * e), o + Vec2(x * e, y * e), Vec2(facing, 0)});
+          run = -1;
+        }
+      }
+    }
+  // Buckets over the map plus the range around it.
+  origin_m_ = o - Vec2(max_range_m_, max_range_m_);
+  width_ = static_cast<int>(std::ceil((g.width * e + 2 * max_range_m_) / bucket_m_));
+  height_ = static_cast<int>(std::ceil((g.height * e + 2 * max_range_m_) / bucket_m_));
+  buckets_.assign(static_cast<std::size_t>(width_) * height_, {});
+  const double reach = max_range_m_ + bucket_m_ * std::sqrt(0.5);  // bucket centre to corner
+  for (int by = 0; by < height_; ++by)
+    for (int bx = 0; bx < width_; ++bx) {
+      const Vec2 c = origin_m_ + bucket_m_ * Vec2(bx + 0.5, by + 0.5);
+      for (std::size_t s = 0; s < segments_.size(); ++s)
+        if ((ClosestOnSegment(segments_[s].a_m, segments_[s].b_m, c) - c).norm() <= reach)
+          buckets_[by * width_ + bx].push_back(static_cast<int>(s));
+    }
+}
+
+ObstacleSegments ObstacleSegments::FromWorld(const mjModel* m, double cell_size_m, double max_range_m) {
+  GridConfig cfg;
+  cfg.cell_size_m = cell_size_m;
+  cfg.inflation_m = 0.0;
+  try {
+    return ObstacleSegments(RasterizeStatic(m, cfg), 1.0, max_range_m);
+  } catch (const std::invalid_argument&) {
+    return ObstacleSegments();  // no static geometry
+  }
+}
+
+void ObstacleSegments::Near(Vec2 p, double range_m, std::vector<Vec2>* closest) const {
+  closest->clear();
+  if (buckets_.empty()) return;
+  const int bx = static_cast<int>(std::floor((p.x() - origin_m_.x()) / bucket_m_));
+  const int by = static_cast<int>(std::floor((p.y() - origin_m_.y()) / bucket_m_));
+  if (bx < 0 || by < 0 || bx >= width_ || by >= height_) return;  // farther than max_range_m from all geometry
+  const double r = std::min(range_m, max_range_m_);
+  for (int s : buckets_[by * width_ + bx]) {
+    const WallSegment& w = segments_[s];
+    if ((p - w.a_m).dot(w.normal) < -1e-9) continue;  // behind this face
+    const Vec2 q = ClosestOnSegment(w.a_m, w.b_m, p);
+    if ((q - p).norm() > r) continue;
+    // A corner is the closest point of both its faces: count it once.
+    bool seen = false;
+    for (const Vec2& c : *closest) seen = seen || (c - q).squaredNorm() < 1e-12;
+    if (!seen) closest->push_back(q);
+  }
+}
+
+}  // namespace hrisim
