@@ -5,31 +5,23 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <condition_variable>
 #include <cstdio>
 #include <exception>
-#include <filesystem>
-#include <fstream>
-#include <mutex>
-#include <sstream>
-#include <thread>
-#include <unordered_map>
+#include <stdexcept>
 #include <vector>
 
 #include <fmt/core.h>
 
 #include "common/config.h"
 #include "common/io.h"
-#include "results/csv_table.h"
-#include "batch/manifest.h"
-#include "results/summary.h"
+#include "batch/result_store.h"
+#include "batch/worker_pool.h"
 #include "results/timeseries.h"
 #include "results/trials_csv.h"
 
 namespace hrisim {
 namespace {
 
-namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
 double Seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
@@ -96,32 +88,96 @@ TrialResult ErrorResult(const Scenario& s, uint64_t seed, const std::string& mes
   return r;
 }
 
-// An output directory that holds finished trials is only written with --resume (keep them) or
-// --overwrite (replace them): rerunning a sweep by mistake must not truncate expensive results.
-void CheckOutputDirectory(const RunnerOptions& o, const std::string& trials_path) {
-  if (o.resume && o.overwrite) throw ConfigError("--resume and --overwrite: choose one");
-  std::error_code ec;
-  const fs::file_status st = fs::status(o.out_dir, ec);
-  if (fs::exists(st) && !fs::is_directory(st))
-    throw ConfigError(fmt::format("--out: {} exists and is not a directory", o.out_dir));
-  if (o.resume || !fs::exists(st)) return;
-  std::size_t finished = 0;
-  if (fs::exists(trials_path, ec)) {
-    try {
-      finished = ParseCsv(ReadFile(trials_path, "trials.csv"), trials_path).rows.size();
-    } catch (const ConfigError&) {
-      finished = 1;  // unreadable: still not ours to destroy silently
-    }
+// Trial k of the sweep's order is in shard I of N when k % N == I.
+std::vector<TrialSpec> ShardTrials(const std::vector<TrialSpec>& all, const ShardSpec& shard) {
+  std::vector<TrialSpec> out;
+  for (const TrialSpec& t : all)
+    if (t.index % static_cast<std::size_t>(shard.count) == static_cast<std::size_t>(shard.index)) out.push_back(t);
+  return out;
+}
+
+// --jobs, at least 1 and no more than there are trials to run.
+int WorkerCount(int jobs, std::size_t trials) {
+  return static_cast<int>(
+      std::clamp<std::size_t>(static_cast<std::size_t>(std::max(1, jobs)), 1, std::max<std::size_t>(1, trials)));
+}
+
+// Time series of the first repetitions only (reproduce's quick mode): recorded in this run.
+bool RecordsTimeseries(const RunnerOptions& o, const TrialSpec& spec) {
+  return o.timeseries && (o.timeseries_repetitions < 0 || spec.repetition < o.timeseries_repetitions);
+}
+
+// One trial run to its end: its row for the store and, when recorded, its time series.
+struct TrialOutput {
+  bool abandoned = false;  // a stop came first: nothing to record
+  TrialRecord record;
+  bool record_series = false;
+  std::string timeseries_csv;
+};
+
+// The trial of `spec`, its observer and, with a counterfactual, its pairing. A trial that
+// throws becomes an error row; any other exception is the caller's (it stops the run).
+TrialOutput RunOneTrial(const Sweep& sweep, const TrialSpec& spec, const RunnerOptions& o,
+                        const TrialObserver& observer, const WorkerPool& pool) {
+  const SweepConfiguration& conf = sweep.configurations[spec.configuration];
+  TrialOutput out;
+  const auto t0 = Clock::now();
+  TrialResult r;
+  try {
+    TrialOptions trial_options;
+    trial_options.record_trajectory = RecordsTimeseries(o, spec) || o.record_trajectory;
+    Trial trial(conf.scenario, spec.seed, trial_options);
+    while (trial.Step())
+      if (pool.Stopping()) {
+        out.abandoned = true;
+        return out;
+      }
+    r = trial.Result();
+    if (observer) try {
+        observer(conf, spec, trial, r);
+      } catch (const std::exception& e) {
+        out.record.observer_error = e.what();
+      }
+  } catch (const std::exception& e) {
+    r = ErrorResult(conf.scenario, spec.seed, e.what());
   }
-  if (finished == 0) return;
-  if (!o.overwrite)
-    throw ConfigError(
-        fmt::format("--out: {} already holds {} finished trial(s); continue them with --resume or "
-                    "replace them with --overwrite",
-                    trials_path, finished));
-  // Outputs of the earlier run that this one may not rewrite: never mixed with the new ones.
-  for (const char* stale : {"timeseries", "renders", "summary.csv", "index.html", "view"})
-    fs::remove_all(fs::path(o.out_dir) / stale, ec);
+  out.record.trial_wall_s = Seconds(Clock::now() - t0);
+  if (conf.scenario.counterfactual && r.outcome != TrialOutcome::kError) {
+    // The same seed without the agents under study: what the others do when alone.
+    const auto t1 = Clock::now();
+    ApplyCounterfactual(RunTrial(*conf.scenario.counterfactual, spec.seed), &r);
+    out.record.counterfactual_wall_s = Seconds(Clock::now() - t1);
+  }
+  out.record_series = RecordsTimeseries(o, spec);
+  if (out.record_series) out.timeseries_csv = FormatTimeseriesCsv(conf.scenario, r);
+  r.trajectory.clear();
+  out.record.outcome = TrialOutcomeName(r.outcome);
+  out.record.sim_s = r.sim_time_s;
+  out.record.line = TrialsCsvLine(conf.scenario, TrialRow{spec.id, conf.variant, conf.parameters, std::move(r)},
+                                  sweep.metric_columns);
+  return out;
+}
+
+// trials.csv as the workers finish; a failed write stops them (the last complete file stays).
+void FlushWhileWorking(const FlushPolicy& policy, WorkerPool* pool, ResultStore* store, Progress* progress) {
+  FlushState flush{Clock::now(), store->Counts().done};
+  while (pool->Wait(std::chrono::milliseconds(100))) {
+    const TrialCounts counts = store->Counts();
+    progress->Update(counts.done, counts.failures, false);
+    if (!store->FlushIfDue(policy, &flush)) pool->Abort();
+  }
+}
+
+// The text of a worker's exception ("" when there was none).
+std::string FailureText(const std::exception_ptr& failure) {
+  if (!failure) return "";
+  try {
+    std::rethrow_exception(failure);
+  } catch (const std::exception& e) {
+    return e.what();
+  } catch (...) {
+    return "a worker failed with an unknown exception";
+  }
 }
 
 }  // namespace
@@ -146,258 +202,49 @@ ShardSpec ParseShard(const std::string& text) {
 RunnerReport RunSweep(const Sweep& sweep, const RunnerOptions& o) {
   const auto t_start = Clock::now();
   RunnerReport report;
-  const std::vector<TrialSpec> all = ListTrials(sweep);
-  std::vector<TrialSpec> shard;
-  for (const TrialSpec& t : all)
-    if (t.index % static_cast<std::size_t>(o.shard.count) == static_cast<std::size_t>(o.shard.index))
-      shard.push_back(t);
+  const std::vector<TrialSpec> shard = ShardTrials(ListTrials(sweep), o.shard);
   report.total = shard.size();
-
-  const std::vector<std::string>& metric_columns = sweep.metric_columns;
-  const std::string header = TrialsCsvHeader(metric_columns, sweep.parameter_names);
-  const std::size_t outcome_col = TrialsCsvLayout{sweep.parameter_names.size()}.outcome();
-  const std::string trials_path = o.out_dir + "/trials.csv";
-  const std::string manifest_path = o.out_dir + "/manifest.yaml";
-
-  // Rows by position in the shard; resumed ones are kept verbatim (trials are deterministic, so
-  // the file ends up byte-identical to an uninterrupted run's).
-  std::vector<std::string> lines(shard.size());
-  std::vector<char> have(shard.size(), 0);
-  std::vector<std::string> outcome(shard.size());
-  Manifest manifest = MakeManifest(sweep);
-  CheckOutputDirectory(o, trials_path);
-  if (o.resume) {
-    std::error_code ec;
-    if (!fs::exists(manifest_path, ec))
-      throw ConfigError(
-          fmt::format("--resume: {} not found; there is no run to resume in {}", manifest_path, o.out_dir));
-    const Manifest old = ReadManifest(manifest_path);
-    if (old.configuration_hash != sweep.configuration_hash)
-      throw ConfigError(fmt::format(
-          "--resume: configuration hash {} of this run differs from {} in {}: the scenario, its overrides or the "
-          "number of trials changed; run into a new --out instead",
-          sweep.configuration_hash, old.configuration_hash, manifest_path));
-    if (old.shard != o.shard.Text())
-      throw ConfigError(
-          fmt::format("--resume: {} was shard {}, this run is shard {}", manifest_path, old.shard, o.shard.Text()));
-    if (fs::exists(trials_path, ec)) {
-      const CsvTable table = ParseCsv(ReadFile(trials_path, "trials.csv"), trials_path);
-      if (table.header != ParseCsv(header, "header").header)
-        throw ConfigError(fmt::format("--resume: {} has other columns than this run writes", trials_path));
-      std::unordered_map<std::string, std::size_t> position;
-      for (std::size_t k = 0; k < shard.size(); ++k) position.emplace(shard[k].id, k);
-      for (const CsvRecord& r : table.rows) {
-        auto it = position.find(r.fields[TrialsCsvLayout::kTrialId]);
-        if (it == position.end() || have[it->second]) continue;
-        have[it->second] = 1;
-        lines[it->second] = r.text;
-        outcome[it->second] = r.fields[outcome_col];
-        ++report.resumed;
-      }
-    }
-    manifest.start_utc = old.start_utc;
-  } else {
-    manifest.start_utc = UtcNow();
-  }
-
-  std::vector<std::size_t> todo;
-  for (std::size_t k = 0; k < shard.size(); ++k)
-    if (!have[k]) todo.push_back(k);
-  const int jobs = static_cast<int>(
-      std::clamp<std::size_t>(static_cast<std::size_t>(std::max(1, o.jobs)), 1, std::max<std::size_t>(1, todo.size())));
-  manifest.shard = o.shard.Text();
-  manifest.jobs = jobs;
-  manifest.trials_total = shard.size();
-  manifest.trials_resumed = report.resumed;
+  ResultStore store(sweep, o, shard);
+  report.resumed = store.resumed();
+  const std::vector<std::size_t> todo = store.Missing();
+  const int jobs = WorkerCount(o.jobs, todo.size());
 
   // Everything was validated: from here on, files are written.
   MakeDirectories(o.out_dir);
   if (o.timeseries) MakeDirectories(o.out_dir + "/timeseries");
+  store.Begin(jobs);
 
-  std::mutex mu;
-  std::condition_variable cv;
-  std::size_t done = 0, failures = 0;
-  int active = jobs;
-  std::exception_ptr fatal;
-  std::atomic<bool> abort{false};
-  std::atomic<std::size_t> next{0};
-
-  auto file_content = [&] {  // caller holds mu
-    std::string out = header;
-    for (std::size_t k = 0; k < shard.size(); ++k)
-      if (have[k]) out += lines[k];
-    return out;
-  };
-  auto write_manifest = [&](bool complete) {
-    manifest.complete = complete;
-    manifest.end_utc = complete ? UtcNow() : "";
-    std::size_t errors = 0;
-    for (std::size_t k = 0; k < shard.size(); ++k)
-      errors += have[k] && outcome[k] == TrialOutcomeName(TrialOutcome::kError);
-    manifest.errors = errors;
-    WriteFileAtomic(manifest_path, FormatManifest(manifest));
-  };
-  write_manifest(false);
-  WriteFileAtomic(trials_path, file_content());
-
-  // Time series of the first repetitions only (reproduce's quick mode): recorded in this run.
-  auto recorded = [&](const TrialSpec& spec) {
-    return o.timeseries && (o.timeseries_repetitions < 0 || spec.repetition < o.timeseries_repetitions);
-  };
-  auto stopping = [&] {
-    return abort.load(std::memory_order_relaxed) || (o.stop && o.stop->load(std::memory_order_relaxed));
-  };
-
-  // A finished trial's row, under the lock.
-  auto record = [&](std::size_t k, std::string line, const std::string& result_outcome, bool r_error, double trial_s,
-                    double counterfactual_s, double sim_s, const std::string& observer_error, const std::string& id) {
-    std::lock_guard<std::mutex> lock(mu);
-    lines[k] = std::move(line);
-    have[k] = 1;
-    outcome[k] = result_outcome;
-    ++done;
-    failures += r_error;
-    report.trial_wall_s += trial_s;
-    report.counterfactual_wall_s += counterfactual_s;
-    report.sim_s += sim_s;
-    if (!observer_error.empty() && report.observer_failures++ == 0)
-      std::fprintf(stderr, "warning: trial %s: %s\n", id.c_str(), observer_error.c_str());
-    cv.notify_one();
-  };
-
-  // Nothing may escape a worker: the first exception stops the others and is rethrown after
-  // every finished trial was written.
-  auto worker = [&] {
-    try {
-      TrialObserver observer = o.make_observer ? o.make_observer() : TrialObserver{};
-      while (!stopping()) {
-        const std::size_t j = next.fetch_add(1);
-        if (j >= todo.size()) break;
-        const std::size_t k = todo[j];
-        const TrialSpec& spec = shard[k];
-        const SweepConfiguration& conf = sweep.configurations[spec.configuration];
-        const auto t0 = Clock::now();
-        TrialResult r;
-        bool abandoned = false;
-        std::string observer_error;
-        try {
-          TrialOptions trial_options;
-          trial_options.record_trajectory = recorded(spec) || o.record_trajectory;
-          Trial trial(conf.scenario, spec.seed, trial_options);
-          while (trial.Step())
-            if (stopping()) {
-              abandoned = true;
-              break;
-            }
-          if (abandoned) break;
-          r = trial.Result();
-          if (observer) try {
-              observer(conf, spec, trial, r);
-            } catch (const std::exception& e) {
-              observer_error = e.what();
-            }
-        } catch (const std::exception& e) {
-          r = ErrorResult(conf.scenario, spec.seed, e.what());
-        }
-        double trial_s = Seconds(Clock::now() - t0), counterfactual_s = 0.0;
-        if (conf.scenario.counterfactual && r.outcome != TrialOutcome::kError) {
-          // The same seed without the agents under study: what the others do when alone.
-          const auto t1 = Clock::now();
-          ApplyCounterfactual(RunTrial(*conf.scenario.counterfactual, spec.seed), &r);
-          counterfactual_s = Seconds(Clock::now() - t1);
-        }
-        const bool record_series = recorded(spec);
-        const std::string timeseries = record_series ? FormatTimeseriesCsv(conf.scenario, r) : "";
-        r.trajectory.clear();
-        const std::string result_outcome(TrialOutcomeName(r.outcome));
-        const bool r_error = r.outcome == TrialOutcome::kError;
-        const double sim_s = r.sim_time_s;
-        std::string line = TrialsCsvLine(conf.scenario, TrialRow{spec.id, conf.variant, conf.parameters, std::move(r)},
-                                         metric_columns);
-        // The row first: a time series that cannot be written stops the run but keeps the trial.
-        record(k, std::move(line), result_outcome, r_error, trial_s, counterfactual_s, sim_s, observer_error, spec.id);
-        if (record_series)
-          WriteFileAtomic(fmt::format("{}/timeseries/{}.csv", o.out_dir, TrialFileStem(spec.id)), timeseries);
-      }
-    } catch (...) {
-      std::lock_guard<std::mutex> lock(mu);
-      if (!fatal) fatal = std::current_exception();
-      abort = true;
-    }
-    std::lock_guard<std::mutex> lock(mu);
-    --active;
-    cv.notify_one();
-  };
-
-  // trials.csv as the workers finish; a failed write stops them (the last complete file stays).
-  std::size_t saved = report.resumed;  // rows in the last trials.csv written completely
-  std::string write_error;
-  auto save = [&](const std::string& content, std::size_t rows) {
-    try {
-      WriteFileAtomic(trials_path, content);
-      saved = rows;
+  WorkerPool pool(o.stop);
+  auto make_work = [&]() -> WorkerPool::Work {
+    TrialObserver observer = o.make_observer ? o.make_observer() : TrialObserver{};
+    return [&, observer = std::move(observer)](std::size_t j) {
+      const TrialSpec& spec = shard[todo[j]];
+      TrialOutput out = RunOneTrial(sweep, spec, o, observer, pool);
+      if (out.abandoned) return false;
+      // The row first: a time series that cannot be written stops the run but keeps the trial.
+      store.Record(todo[j], std::move(out.record), spec.id);
+      pool.Notify();
+      if (out.record_series)
+        WriteFileAtomic(fmt::format("{}/timeseries/{}.csv", o.out_dir, TrialFileStem(spec.id)), out.timeseries_csv);
       return true;
-    } catch (const std::exception& e) {
-      if (write_error.empty()) write_error = e.what();
-      abort = true;
-      return false;
-    }
+    };
   };
 
   Progress progress(o.progress, todo.size());
-  std::vector<std::thread> threads;
-  if (!todo.empty())
-    for (int w = 0; w < jobs; ++w) threads.emplace_back(worker);
-  else
-    active = 0;
-  {
-    std::unique_lock<std::mutex> lock(mu);
-    auto last_flush = Clock::now();
-    std::size_t flushed = done;
-    const std::size_t flush_every = std::max<std::size_t>(1, todo.size() / 20);
-    while (active > 0) {
-      cv.wait_for(lock, std::chrono::milliseconds(100));
-      progress.Update(done, failures, false);
-      const bool due = write_error.empty() && done != flushed &&
-                       (done - flushed >= flush_every || Seconds(Clock::now() - last_flush) >= o.flush_period_s);
-      if (!due) continue;
-      const std::string content = file_content();
-      const std::size_t rows = report.resumed + done;
-      flushed = done;
-      lock.unlock();
-      save(content, rows);
-      last_flush = Clock::now();
-      lock.lock();
-    }
-  }
-  for (std::thread& t : threads) t.join();
-  progress.Update(done, failures, true);
+  pool.Start(jobs, todo.size(), make_work);
+  FlushWhileWorking(FlushPolicy{std::max<std::size_t>(1, todo.size() / 20), o.flush_period_s}, &pool, &store,
+                    &progress);
+  pool.Join();
+  const TrialCounts counts = store.Counts();
+  progress.Update(counts.done, counts.failures, true);
 
-  report.ran = done;
-  report.complete = std::all_of(have.begin(), have.end(), [](char h) { return h != 0; });
-  for (std::size_t k = 0; k < shard.size(); ++k)
-    if (have[k]) ++report.outcomes[outcome[k]];
-  const std::string error(TrialOutcomeName(TrialOutcome::kError));
-  report.errors = report.outcomes.count(error) ? report.outcomes[error] : 0;
-  const std::string content = file_content();
-  // Once more after a failure too: space may have come back, and every finished row counts.
-  save(content, report.resumed + report.ran);
-  std::string failure = write_error;  // the first write that failed, in a worker or here
-  if (failure.empty() && fatal) {
-    try {
-      std::rethrow_exception(fatal);
-    } catch (const std::exception& e) {
-      failure = e.what();
-    } catch (...) {
-      failure = "a worker failed with an unknown exception";
-    }
-  }
+  store.Tally(&report);
+  const std::string content = store.SaveAll();
+  std::string failure = store.write_error();  // the first write that failed, in a worker or here
+  if (failure.empty()) failure = FailureText(pool.failure());
   if (failure.empty()) {
     try {
-      WriteFileAtomic(o.out_dir + "/summary.csv",
-                      FormatSummaryCsv(ParseCsv(content, trials_path), sweep.parameter_names.size()));
-      manifest.trials_run = report.ran;
-      write_manifest(report.complete);
+      store.WriteSummaryAndManifest(content, report.ran, report.complete);
     } catch (const std::exception& e) {
       failure = e.what();  // the manifest then still says complete: false, so --resume works
     }
@@ -406,7 +253,7 @@ RunnerReport RunSweep(const Sweep& sweep, const RunnerOptions& o) {
     throw std::runtime_error(
         fmt::format("{}; {} of {} finished trial(s) are in {} (its last complete write); "
                     "free space if needed and continue with --resume",
-                    failure, saved, report.resumed + report.ran, trials_path));
+                    failure, store.saved(), report.resumed + report.ran, store.trials_path()));
   report.wall_s = Seconds(Clock::now() - t_start);
   return report;
 }
