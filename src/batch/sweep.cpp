@@ -207,10 +207,245 @@ struct CommandLineSet {
   std::string value_text;
 };
 
+// Command-line sets: those on trials/variants/sweep change the sweep itself and apply first
+// (meta); the others apply to each configuration last (scenario).
+struct CommandLineSets {
+  std::vector<CommandLineSet> meta, scenario;
+};
+
 struct SweepParameter {
   OverridePath path;
   std::size_t size = 0;
 };
+
+// What the file and the command line make of a sweep before any configuration is parsed.
+struct SweepPlan {
+  ConfigNode doc;                          // the one tree with the variants and the sweep
+  std::string configuration_text;          // the text without them ("": each configuration parses the whole file)
+  std::vector<std::string> variant_names;  // {"default"} without variants
+  bool has_variants = false;
+  std::vector<SweepParameter> parameters;
+  std::size_t points = 1;  // the sweep's cartesian product
+};
+
+CommandLineSets SplitCommandLineSets(const std::string& path, const SweepOverrides& overrides) {
+  CommandLineSets sets;
+  auto add_set = [&](const std::string& p, const std::string& value) {
+    CommandLineSet s{MakePath(fmt::format("{}: --set '{}'", path, p), p), value};
+    (IsSweepKey(s.path.segments[0]) ? sets.meta : sets.scenario).push_back(std::move(s));
+  };
+  for (const std::string& s : overrides.sets) {
+    const std::size_t eq = s.find('=');
+    if (eq == std::string::npos || eq == 0)
+      throw ConfigError(fmt::format("--set '{}': expected path=value, e.g. timing.timeout_s=30", s));
+    add_set(s.substr(0, eq), s.substr(eq + 1));
+  }
+  if (overrides.seed) add_set("seed", std::to_string(*overrides.seed));
+  return sets;
+}
+
+// Every configuration is a fresh parse of the file, so each has its own tree and every node
+// keeps its file:line:col (YAML::Clone would drop the marks).
+ConfigNode ParseSweepFile(const std::string& text, const std::string& path, const std::vector<CommandLineSet>& meta) {
+  ConfigNode doc = ParseYamlString(text, path);
+  if (!doc.IsMap()) doc.Fail("expected a scenario map (world, agents, ...)");
+  for (const CommandLineSet& s : meta) ApplyOverride(doc.node, s.path, ParseSetValue(s.path.path, s.value_text));
+  return doc;
+}
+
+// WithoutSweepKeys, or "" when that text does not parse on its own.
+std::string ConfigurationText(const std::string& text, const std::string& path) {
+  std::string out = WithoutSweepKeys(text, ParseYamlString(text, path).node);
+  try {
+    ParseYamlString(out, path);  // e.g. an alias in the scenario to an anchor in `variants`
+  } catch (const ConfigError&) {
+    out.clear();
+  }
+  return out;
+}
+
+int ParseTrials(const ConfigNode& doc, const SweepOverrides& overrides) {
+  int trials = 1;
+  if (doc.Has("trials")) {
+    trials = doc["trials"].AsInt();
+    if (trials < 1) doc["trials"].Fail("trials must be >= 1");
+  }
+  if (overrides.trials) trials = *overrides.trials;
+  return trials;
+}
+
+void CheckOverrideTarget(const ConfigNode& key, const OverridePath& p) {
+  if (IsSweepKey(p.segments[0]))
+    key.Fail(fmt::format("'{}': overrides cannot change trials, variants or sweep", p.path));
+}
+
+// Variants: name → overrides (their paths checked here, their values read per configuration).
+std::vector<std::string> ParseVariantNames(const ConfigNode& doc) {
+  std::vector<std::string> names;
+  if (!doc.Has("variants")) return {"default"};
+  const ConfigNode vs = doc["variants"];
+  if (!vs.IsMap() || vs.size() == 0) vs.Fail("expected a map of variant name → {dotted.path: value}");
+  for (const auto& kv : vs.node) {
+    const ConfigNode key{kv.first, doc.file, "variants"};
+    const std::string name = key.AsName("variant name");
+    if (std::find(names.begin(), names.end(), name) != names.end())
+      key.Fail(fmt::format("duplicate variant '{}'", name));
+    const ConfigNode body{kv.second, doc.file, "variants." + name};
+    if (!body.node.IsNull() && !body.IsMap()) body.Fail("expected a map of {dotted.path: value} overrides");
+    if (body.IsMap())
+      for (const auto& o : body.node) {
+        const ConfigNode okey{o.first, doc.file, body.path};
+        CheckOverrideTarget(okey, MakePath(okey.Where(), okey.AsString()));
+      }
+    names.push_back(name);
+  }
+  return names;
+}
+
+// The sweep's parameters in file order; `points` becomes the size of their product.
+std::vector<SweepParameter> ParseSweepParameters(const ConfigNode& doc, std::size_t variants, std::size_t* points) {
+  std::vector<SweepParameter> parameters;
+  *points = 1;
+  if (!doc.Has("sweep")) return parameters;
+  const ConfigNode sw = doc["sweep"];
+  if (!sw.IsMap() || sw.size() == 0) sw.Fail("expected a map of dotted.path → [values]");
+  for (const auto& kv : sw.node) {
+    const ConfigNode key{kv.first, doc.file, "sweep"};
+    const ConfigNode values{kv.second, doc.file, "sweep." + key.AsString()};
+    if (!values.IsSequence() || values.size() == 0) values.Fail("expected a non-empty list of values");
+    SweepParameter p{MakePath(key.Where() + ": sweep '" + key.AsString() + "'", key.AsString()), values.size()};
+    CheckOverrideTarget(key, p.path);
+    for (const SweepParameter& q : parameters)
+      if (Overlaps(p.path.segments, q.path.segments))
+        key.Fail(fmt::format("sweep parameter '{}' overlaps '{}'", p.path.path, q.path.path));
+    *points *= p.size;
+    if (*points * variants > kMaxConfigurations)
+      key.Fail(fmt::format("the sweep has more than {} configurations", kMaxConfigurations));
+    parameters.push_back(std::move(p));
+  }
+  return parameters;
+}
+
+void CheckTrialCount(const std::string& path, const SweepPlan& plan, int trials, const SweepOverrides& overrides) {
+  const std::size_t configurations = plan.points * plan.variant_names.size();
+  if (configurations * static_cast<std::size_t>(trials) <= kMaxTrials) return;
+  const std::string what =
+      fmt::format("{} configuration(s) x {} trials is more than {} trials", configurations, trials, kMaxTrials);
+  if (overrides.trials) throw ConfigError(fmt::format("--trials: {}", what));
+  if (plan.doc.Has("trials")) plan.doc["trials"].Fail(what);
+  throw ConfigError(fmt::format("{}: {}", path, what));
+}
+
+void CheckSetsMissSweep(const std::vector<CommandLineSet>& sets, const std::vector<SweepParameter>& parameters) {
+  for (const CommandLineSet& s : sets)
+    for (const SweepParameter& q : parameters)
+      if (Overlaps(s.path.segments, q.path.segments))
+        throw ConfigError(fmt::format("{}: overlaps the sweep parameter '{}' ({}); drop one of them", s.path.label,
+                                      q.path.path, q.path.label.substr(0, q.path.label.find(": sweep"))));
+}
+
+// The document, the variants and the sweep's parameters, checked; sets sweep->trials and
+// sweep->parameter_names.
+SweepPlan PlanSweep(const std::string& text, const std::string& path, const CommandLineSets& sets,
+                    const SweepOverrides& overrides, Sweep* sweep) {
+  const ConfigNode doc = ParseSweepFile(text, path, sets.meta);
+  const std::string configuration_text = ConfigurationText(text, path);
+  sweep->trials = ParseTrials(doc, overrides);
+  const std::vector<std::string> variant_names = ParseVariantNames(doc);
+  std::size_t points = 1;
+  const std::vector<SweepParameter> parameters = ParseSweepParameters(doc, variant_names.size(), &points);
+  for (const SweepParameter& p : parameters) sweep->parameter_names.push_back(p.path.path);
+  const SweepPlan plan{doc, configuration_text, variant_names, doc.Has("variants"), parameters, points};
+  CheckTrialCount(path, plan, sweep->trials, overrides);
+  CheckSetsMissSweep(sets.scenario, plan.parameters);
+  return plan;
+}
+
+void ApplyVariant(const SweepPlan& plan, const std::string& variant, const std::string& path, ConfigNode* root) {
+  if (!plan.has_variants) return;
+  const YAML::Node& body = static_cast<const YAML::Node&>(plan.doc.node)["variants"][variant];
+  if (!body.IsMap()) return;
+  for (const auto& o : body) {
+    const ConfigNode okey{o.first, root->file, ""};
+    ApplyOverride(root->node,
+                  MakePath(fmt::format("{}: override '{}'", okey.Where(), okey.AsString()), okey.AsString()),
+                  Detached(o.second, path));
+  }
+}
+
+// The values of sweep point `point` (the first parameter varies slowest), into `root` and `c`.
+void ApplySweepPoint(const SweepPlan& plan, std::size_t point, const std::string& path, ConfigNode* root,
+                     SweepConfiguration* c) {
+  const std::vector<SweepParameter>& parameters = plan.parameters;
+  std::size_t rest = point;
+  std::vector<std::size_t> index(parameters.size());
+  for (std::size_t k = parameters.size(); k-- > 0;) {
+    index[k] = rest % parameters[k].size;
+    rest /= parameters[k].size;
+  }
+  for (std::size_t k = 0; k < parameters.size(); ++k) {
+    const YAML::Node& values = static_cast<const YAML::Node&>(plan.doc.node)["sweep"][parameters[k].path.path];
+    const YAML::Node value = values[index[k]];
+    ApplyOverride(root->node, parameters[k].path, Detached(value, path));
+    c->parameters.emplace_back(parameters[k].path.path, CanonicalText(value));
+    c->point_text += fmt::format("{}{}={}", k ? ";" : "", parameters[k].path.path, CanonicalText(value));
+  }
+}
+
+// --counterfactual: on, keeping the scenario's own list of agents to remove.
+void EnableCounterfactual(ConfigNode* root) {
+  const YAML::Node given = static_cast<const YAML::Node&>(root->node)["counterfactual"];
+  if (given && given.IsMap())
+    root->node["counterfactual"]["enabled"] = true;
+  else
+    root->node["counterfactual"] = true;
+}
+
+// ParseScenario, its errors saying which configuration failed: the same file line can be fine
+// in another one.
+Scenario ParseConfiguration(const ConfigNode& root, const std::string& base_dir, WorldCache* worlds,
+                            const SweepPlan& plan, const SweepConfiguration& c, const CommandLineSets& sets) {
+  try {
+    return ParseScenario(root, base_dir, worlds);
+  } catch (const ConfigError& e) {
+    std::vector<std::string> context;
+    if (plan.has_variants) context.push_back(fmt::format("variant '{}'", c.variant));
+    if (!plan.parameters.empty()) context.push_back(fmt::format("sweep point {}: {}", c.point, c.point_text));
+    for (const CommandLineSet& s : sets.scenario)
+      context.push_back(fmt::format("--set {}={}", s.path.path, s.value_text));
+    if (context.empty()) throw;
+    std::string joined;
+    for (const std::string& x : context) joined += (joined.empty() ? "" : "; ") + x;
+    throw ConfigError(fmt::format("{} [{}]", e.what(), joined));
+  }
+}
+
+// Every row of trials.csv must line up: the same agents everywhere (controllers with other
+// metrics leave the columns they lack empty, MetricColumns).
+void CheckSameAgents(const std::string& path, const std::vector<SweepConfiguration>& configurations) {
+  const SweepConfiguration& first = configurations.front();
+  const auto agent_names = [](const Scenario& s) {
+    std::vector<std::string> names;
+    for (const AgentConfig& a : s.agents) names.push_back(a.name);
+    return names;
+  };
+  const std::vector<std::string> agents = agent_names(first.scenario);
+  for (const SweepConfiguration& c : configurations)
+    if (agent_names(c.scenario) != agents)
+      throw ConfigError(fmt::format(
+          "{}: variant '{}' point {} and variant '{}' point {} have different agents, so their trials.csv columns "
+          "differ; every configuration of a sweep needs the same agent names",
+          path, first.variant, first.point, c.variant, c.point));
+}
+
+// The YAML alone does not say what ran: an edited world or template must change the hash too.
+std::string ConfigurationHash(const Sweep& sweep) {
+  std::string canonical = fmt::format("hrisim-sweep-2\ntrials={}\n", sweep.trials);
+  for (const SweepConfiguration& c : sweep.configurations)
+    canonical += fmt::format("{}\n{}\n{}\nworld={}\n\x1e", c.variant, c.point_text, c.resolved_yaml,
+                             c.scenario.world->source_digest());
+  return fmt::format("{:016x}", Fnv1a64(canonical));
+}
 
 }  // namespace
 
@@ -225,203 +460,44 @@ uint64_t TrialSeed(uint64_t scenario_seed, const std::string& variant, const std
 Sweep LoadSweep(const std::string& path, const SweepOverrides& overrides, WorldCache* shared_worlds) {
   const std::string text = ReadFile(path, "scenario file");
   const std::string base_dir = fs::path(path).parent_path().string();
-
-  // Command-line sets: those on trials/variants/sweep change the sweep itself and apply first;
-  // the others apply to each configuration last.
-  std::vector<CommandLineSet> meta_sets, scenario_sets;
-  auto add_set = [&](const std::string& p, const std::string& value) {
-    CommandLineSet s{MakePath(fmt::format("{}: --set '{}'", path, p), p), value};
-    (IsSweepKey(s.path.segments[0]) ? meta_sets : scenario_sets).push_back(std::move(s));
-  };
-  for (const std::string& s : overrides.sets) {
-    const std::size_t eq = s.find('=');
-    if (eq == std::string::npos || eq == 0)
-      throw ConfigError(fmt::format("--set '{}': expected path=value, e.g. timing.timeout_s=30", s));
-    add_set(s.substr(0, eq), s.substr(eq + 1));
-  }
-  if (overrides.seed) add_set("seed", std::to_string(*overrides.seed));
+  const CommandLineSets sets = SplitCommandLineSets(path, overrides);
   if (overrides.trials && *overrides.trials < 1)
     throw ConfigError(fmt::format("--trials: must be >= 1, got {}", *overrides.trials));
 
-  // Every configuration is a fresh parse of the file, so each has its own tree and every node
-  // keeps its file:line:col (YAML::Clone would drop the marks); `doc` is the one tree with the
-  // variants and the sweep.
-  auto prepare = [&]() {
-    ConfigNode doc = ParseYamlString(text, path);
-    if (!doc.IsMap()) doc.Fail("expected a scenario map (world, agents, ...)");
-    for (const CommandLineSet& s : meta_sets) ApplyOverride(doc.node, s.path, ParseSetValue(s.path.path, s.value_text));
-    return doc;
-  };
-
-  const ConfigNode doc = prepare();
-  std::string configuration_text = WithoutSweepKeys(text, ParseYamlString(text, path).node);
-  try {
-    ParseYamlString(configuration_text, path);  // e.g. an alias in the scenario to an anchor in `variants`
-  } catch (const ConfigError&) {
-    configuration_text.clear();
-  }
   Sweep sweep;
   sweep.file = path;
-  if (doc.Has("trials")) {
-    sweep.trials = doc["trials"].AsInt();
-    if (sweep.trials < 1) doc["trials"].Fail("trials must be >= 1");
-  }
-  if (overrides.trials) sweep.trials = *overrides.trials;
-
-  auto check_target = [](const ConfigNode& key, const OverridePath& p) {
-    if (IsSweepKey(p.segments[0]))
-      key.Fail(fmt::format("'{}': overrides cannot change trials, variants or sweep", p.path));
-  };
-
-  // Variants: name → overrides (their paths checked here, their values read per configuration).
-  std::vector<std::string> variant_names;
-  if (doc.Has("variants")) {
-    const ConfigNode vs = doc["variants"];
-    if (!vs.IsMap() || vs.size() == 0) vs.Fail("expected a map of variant name → {dotted.path: value}");
-    for (const auto& kv : vs.node) {
-      const ConfigNode key{kv.first, doc.file, "variants"};
-      const std::string name = key.AsName("variant name");
-      if (std::find(variant_names.begin(), variant_names.end(), name) != variant_names.end())
-        key.Fail(fmt::format("duplicate variant '{}'", name));
-      const ConfigNode body{kv.second, doc.file, "variants." + name};
-      if (!body.node.IsNull() && !body.IsMap()) body.Fail("expected a map of {dotted.path: value} overrides");
-      if (body.IsMap())
-        for (const auto& o : body.node) {
-          const ConfigNode okey{o.first, doc.file, body.path};
-          check_target(okey, MakePath(okey.Where(), okey.AsString()));
-        }
-      variant_names.push_back(name);
-    }
-  } else {
-    variant_names.push_back("default");
-  }
-  const bool has_variants = doc.Has("variants");
-
-  std::vector<SweepParameter> parameters;
-  std::size_t points = 1;
-  if (doc.Has("sweep")) {
-    const ConfigNode sw = doc["sweep"];
-    if (!sw.IsMap() || sw.size() == 0) sw.Fail("expected a map of dotted.path → [values]");
-    for (const auto& kv : sw.node) {
-      const ConfigNode key{kv.first, doc.file, "sweep"};
-      const ConfigNode values{kv.second, doc.file, "sweep." + key.AsString()};
-      if (!values.IsSequence() || values.size() == 0) values.Fail("expected a non-empty list of values");
-      SweepParameter p{MakePath(key.Where() + ": sweep '" + key.AsString() + "'", key.AsString()), values.size()};
-      check_target(key, p.path);
-      for (const SweepParameter& q : parameters)
-        if (Overlaps(p.path.segments, q.path.segments))
-          key.Fail(fmt::format("sweep parameter '{}' overlaps '{}'", p.path.path, q.path.path));
-      points *= p.size;
-      if (points * variant_names.size() > kMaxConfigurations)
-        key.Fail(fmt::format("the sweep has more than {} configurations", kMaxConfigurations));
-      sweep.parameter_names.push_back(p.path.path);
-      parameters.push_back(std::move(p));
-    }
-  }
-  const std::size_t configurations = points * variant_names.size();
-  if (configurations * static_cast<std::size_t>(sweep.trials) > kMaxTrials) {
-    const std::string what =
-        fmt::format("{} configuration(s) x {} trials is more than {} trials", configurations, sweep.trials, kMaxTrials);
-    if (overrides.trials) throw ConfigError(fmt::format("--trials: {}", what));
-    if (doc.Has("trials")) doc["trials"].Fail(what);
-    throw ConfigError(fmt::format("{}: {}", path, what));
-  }
-  for (const CommandLineSet& s : scenario_sets)
-    for (const SweepParameter& q : parameters)
-      if (Overlaps(s.path.segments, q.path.segments))
-        throw ConfigError(fmt::format("{}: overlaps the sweep parameter '{}' ({}); drop one of them", s.path.label,
-                                      q.path.path, q.path.label.substr(0, q.path.label.find(": sweep"))));
+  const SweepPlan plan = PlanSweep(text, path, sets, overrides, &sweep);
 
   WorldCache own_worlds;
   WorldCache& worlds = shared_worlds ? *shared_worlds : own_worlds;
-  for (const std::string& variant : variant_names) {
-    for (std::size_t point = 0; point < points; ++point) {
+  for (const std::string& variant : plan.variant_names) {
+    for (std::size_t point = 0; point < plan.points; ++point) {
       // The variants and sweep values come from `doc`, each detached, into a tree of the text
-      // without them (WithoutSweepKeys).
-      ConfigNode root = configuration_text.empty() ? prepare() : ParseYamlString(configuration_text, path);
+      // without them (WithoutSweepKeys). Order: file < variant < sweep point < --set.
+      ConfigNode root = plan.configuration_text.empty() ? ParseSweepFile(text, path, sets.meta)
+                                                        : ParseYamlString(plan.configuration_text, path);
       SweepConfiguration c;
       c.variant = variant;
       c.point = static_cast<int>(point);
-      if (has_variants) {
-        const YAML::Node& body = static_cast<const YAML::Node&>(doc.node)["variants"][variant];
-        if (body.IsMap())
-          for (const auto& o : body) {
-            const ConfigNode okey{o.first, root.file, ""};
-            ApplyOverride(root.node,
-                          MakePath(fmt::format("{}: override '{}'", okey.Where(), okey.AsString()), okey.AsString()),
-                          Detached(o.second, path));
-          }
-      }
-      std::size_t rest = point;
-      std::vector<std::size_t> index(parameters.size());
-      for (std::size_t k = parameters.size(); k-- > 0;) {
-        index[k] = rest % parameters[k].size;
-        rest /= parameters[k].size;
-      }
-      for (std::size_t k = 0; k < parameters.size(); ++k) {
-        const YAML::Node& values = static_cast<const YAML::Node&>(doc.node)["sweep"][parameters[k].path.path];
-        const YAML::Node value = values[index[k]];
-        ApplyOverride(root.node, parameters[k].path, Detached(value, path));
-        c.parameters.emplace_back(parameters[k].path.path, CanonicalText(value));
-        c.point_text += fmt::format("{}{}={}", k ? ";" : "", parameters[k].path.path, CanonicalText(value));
-      }
+      ApplyVariant(plan, variant, path, &root);
+      ApplySweepPoint(plan, point, path, &root, &c);
       for (const std::string& key : kSweepKeys) root.node.remove(key);
-      for (const CommandLineSet& s : scenario_sets)
+      for (const CommandLineSet& s : sets.scenario)
         ApplyOverride(root.node, s.path, ParseSetValue(s.path.path, s.value_text));
-      if (overrides.counterfactual) {
-        // On, keeping the scenario's own list of agents to remove.
-        const YAML::Node given = static_cast<const YAML::Node&>(root.node)["counterfactual"];
-        if (given && given.IsMap())
-          root.node["counterfactual"]["enabled"] = true;
-        else
-          root.node["counterfactual"] = true;
-      }
+      if (overrides.counterfactual) EnableCounterfactual(&root);
       c.resolved_yaml = YAML::Dump(root.node);
-      try {
-        c.scenario = ParseScenario(root, base_dir, &worlds);
-      } catch (const ConfigError& e) {
-        // Say which configuration failed: the same file line can be fine in another one.
-        std::vector<std::string> context;
-        if (has_variants) context.push_back(fmt::format("variant '{}'", variant));
-        if (!parameters.empty()) context.push_back(fmt::format("sweep point {}: {}", point, c.point_text));
-        for (const CommandLineSet& s : scenario_sets)
-          context.push_back(fmt::format("--set {}={}", s.path.path, s.value_text));
-        if (context.empty()) throw;
-        std::string joined;
-        for (const std::string& x : context) joined += (joined.empty() ? "" : "; ") + x;
-        throw ConfigError(fmt::format("{} [{}]", e.what(), joined));
-      }
+      c.scenario = ParseConfiguration(root, base_dir, &worlds, plan, c, sets);
       sweep.configurations.push_back(std::move(c));
     }
   }
 
-  // Every row of trials.csv must line up: the same agents everywhere (controllers with other
-  // metrics leave the columns they lack empty, MetricColumns).
-  const SweepConfiguration& first = sweep.configurations.front();
-  const auto agent_names = [](const Scenario& s) {
-    std::vector<std::string> names;
-    for (const AgentConfig& a : s.agents) names.push_back(a.name);
-    return names;
-  };
-  const std::vector<std::string> agents = agent_names(first.scenario);
-  for (const SweepConfiguration& c : sweep.configurations)
-    if (agent_names(c.scenario) != agents)
-      throw ConfigError(fmt::format(
-          "{}: variant '{}' point {} and variant '{}' point {} have different agents, so their trials.csv columns "
-          "differ; every configuration of a sweep needs the same agent names",
-          path, first.variant, first.point, c.variant, c.point));
+  CheckSameAgents(path, sweep.configurations);
   // A column named twice (an agent's name inside another's column) is refused here, at load
   // (MetricColumns throws naming it).
   std::vector<const Scenario*> scenarios;
   for (const SweepConfiguration& c : sweep.configurations) scenarios.push_back(&c.scenario);
   sweep.metric_columns = MetricColumns(scenarios);
-
-  // The YAML alone does not say what ran: an edited world or template must change the hash too.
-  std::string canonical = fmt::format("hrisim-sweep-2\ntrials={}\n", sweep.trials);
-  for (const SweepConfiguration& c : sweep.configurations)
-    canonical += fmt::format("{}\n{}\n{}\nworld={}\n\x1e", c.variant, c.point_text, c.resolved_yaml,
-                             c.scenario.world->source_digest());
-  sweep.configuration_hash = fmt::format("{:016x}", Fnv1a64(canonical));
+  sweep.configuration_hash = ConfigurationHash(sweep);
   return sweep;
 }
 
