@@ -247,20 +247,9 @@ void ParseCounterfactual(const ConfigNode& root, const std::string& base_dir, Wo
       std::make_shared<const Scenario>(ParseScenario(ConfigNode{without, root.file, root.path}, base_dir, cache));
 }
 
-}  // namespace
-
-bool Scenario::Removed(const std::string& agent) const {
-  return std::find(counterfactual_removed.begin(), counterfactual_removed.end(), agent) != counterfactual_removed.end();
-}
-
-Scenario ParseScenario(const ConfigNode& root, const std::string& base_dir, WorldCache* cache) {
-  root.CheckKeys({"name", "world", "models_dir", "seed", "timing", "agents", "items", "counterfactual"});
-  Scenario s;
-  s.file = *root.file;
-  s.name = root.GetString("name", fs::path(s.file).stem().string());
-  s.seed = root.Has("seed") ? root["seed"].AsUint64() : 1;
-  if (root.Has("timing")) s.timing = ParseTiming(root["timing"]);
-
+// `world:` beside the scenario (or in hrisim's data), `models_dir:`, and the timing the world
+// is compiled with; the agents and items come later.
+WorldConfig ParseWorldFiles(const ConfigNode& root, const std::string& base_dir, const TimingConfig& timing) {
   WorldConfig wc;
   const ConfigNode world_node = root["world"];
   wc.world_file = (fs::path(base_dir) / world_node.AsString()).lexically_normal().string();
@@ -284,115 +273,118 @@ Scenario ParseScenario(const ConfigNode& root, const std::string& base_dir, Worl
   wc.models_dir = root.Has("models_dir")
                       ? (fs::path(base_dir) / root["models_dir"].AsString()).lexically_normal().string()
                       : fs::path(wc.world_file).parent_path().parent_path().string();
-  wc.timestep_s = s.timing.physics_dt_s;
-  wc.integrator = s.timing.integrator;
+  wc.timestep_s = timing.physics_dt_s;
+  wc.integrator = timing.integrator;
+  return wc;
+}
 
-  // First pass: placements. Starts given as site names are resolved against a world compiled
-  // without agents, so that agents can be placed at sites before the full compile.
-  const ConfigNode agents = root["agents"];
-  if (!agents.IsSequence() || agents.size() == 0) agents.Fail("expected a non-empty list of agents");
-  std::shared_ptr<const World> bare;
-  auto bare_world = [&]() -> const World& {
-    if (!bare) {
-      WorldConfig empty = wc;
-      empty.agents.clear();
-      empty.items.clear();
-      bare = World::Load(empty, cache);
-    }
-    return *bare;
-  };
-  std::vector<ConfigNode> goal_nodes;
-  for (std::size_t i = 0; i < agents.size(); ++i) {
-    const ConfigNode a = agents.At(i);
-    a.CheckKeys({"name", "kind", "model", "start", "goal", "goals", "controller", "behaviour", "limits",
-                 "control_rate_hz", "radius_m", "blocks_physically"});
-    AgentConfig ac;
-    ac.name = a["name"].AsName("agent name");
-    for (const AgentConfig& other : s.agents)
-      if (other.name == ac.name) a["name"].Fail(fmt::format("duplicate agent name '{}'", ac.name));
-    const std::string kind = a["kind"].AsString();
-    if (kind == "robot")
-      ac.kind = AgentKind::kRobot;
-    else if (kind == "human")
-      ac.kind = AgentKind::kHuman;
-    else
-      a["kind"].Fail(fmt::format("unknown kind '{}'; expected robot or human", kind));
-    ac.control_rate_hz = a.GetDouble("control_rate_hz", s.timing.control_rate_hz);
-    if (ac.control_rate_hz <= 0) a["control_rate_hz"].Fail("control_rate_hz must be positive");
-    ac.node = a;
+// Starts and items given as site names are resolved against the world compiled without agents
+// and items, so that they can be placed at sites before the full compile. Compiled on first use.
+struct BareWorld {
+  const WorldConfig* config;
+  WorldCache* cache;
+  std::shared_ptr<const World> world;
+};
 
-    AgentPlacement p;
-    p.name = ac.name;
-    p.model = a.Has("model") ? a["model"].AsName("agent model") : ac.kind == AgentKind::kRobot ? "b21" : "human";
-    const PoseSpec start = ParsePoseSpec(a["start"]);
-    p.start = start.site.empty() ? start.pose : SitePoseFromWorld(bare_world(), a["start"], start.site);
-    p.radius_m = a.GetDouble("radius_m", 0.25);
-    if (p.radius_m <= 0) a["radius_m"].Fail("radius_m must be positive");
-    p.blocks_physically = a.GetBool("blocks_physically", false);
-    if (ac.kind == AgentKind::kRobot && !a.Has("controller")) a.Fail("a robot needs a 'controller' map with a 'type'");
-    if (ac.kind == AgentKind::kHuman && !a.Has("behaviour")) a.Fail("a human needs a 'behaviour' map with a 'type'");
-    wc.agents.push_back(p);
-    s.agents.push_back(ac);
+const World& LoadBareWorld(BareWorld* bare) {
+  if (!bare->world) {
+    WorldConfig empty = *bare->config;
+    empty.agents.clear();
+    empty.items.clear();
+    bare->world = World::Load(empty, bare->cache);
   }
-  if (root.Has("items")) {
-    const ConfigNode items = root["items"];
-    if (!items.IsSequence()) items.Fail("expected a list of items");
-    for (std::size_t i = 0; i < items.size(); ++i) {
-      const ConfigNode it = items.At(i);
-      it.CheckKeys({"name", "kind", "at", "position", "yaw_deg"});
-      ItemPlacement ip;
-      ip.name = it["name"].AsName("item name");
-      for (const ItemPlacement& other : wc.items)
-        if (other.name == ip.name) it["name"].Fail(fmt::format("duplicate item name '{}'", ip.name));
-      for (const AgentPlacement& other : wc.agents)
-        if (other.name == ip.name) it["name"].Fail(fmt::format("item name '{}' is also an agent's name", ip.name));
-      ip.kind = it["kind"].AsName("item kind");
-      ip.yaw_rad = it.GetDouble("yaw_deg", 0.0) * kDegToRad;
-      if (it.Has("at")) {
-        const std::string site = it["at"].AsString();
-        const Pose2 pose = SitePoseFromWorld(bare_world(), it["at"], site);
-        ip.position_m = pose.position();
-        ip.z_m = bare_world().SiteHeight(site);
-      } else {
-        const std::vector<double> v = it["position"].AsDoubles();
-        if (v.size() != 3) it["position"].Fail("expected [x_m, y_m, z_m]");
-        ip.position_m = {v[0], v[1]};
-        ip.z_m = v[2];
-      }
-      wc.items.push_back(ip);
-    }
-  }
+  return *bare->world;
+}
 
-  s.world = World::Load(wc, cache);
-  if (s.timing.integrator == Integrator::kImplicitFast)
-    if (const std::string why = ImplicitFastUnsupported(s.world->model()); !why.empty())
-      root["timing"]["integrator"].Fail(fmt::format("implicitfast cannot integrate this world: {}; use implicit", why));
-  for (std::size_t i = 0; i < s.agents.size(); ++i) {
-    const ConfigNode& a = s.agents[i].node;
+// One agent of the first pass: its configuration and its placement in the world.
+void ParseAgent(const ConfigNode& a, const TimingConfig& timing, BareWorld* bare, Scenario* s, WorldConfig* wc) {
+  a.CheckKeys({"name", "kind", "model", "start", "goal", "goals", "controller", "behaviour", "limits",
+               "control_rate_hz", "radius_m", "blocks_physically"});
+  AgentConfig ac;
+  ac.name = a["name"].AsName("agent name");
+  for (const AgentConfig& other : s->agents)
+    if (other.name == ac.name) a["name"].Fail(fmt::format("duplicate agent name '{}'", ac.name));
+  const std::string kind = a["kind"].AsString();
+  if (kind == "robot")
+    ac.kind = AgentKind::kRobot;
+  else if (kind == "human")
+    ac.kind = AgentKind::kHuman;
+  else
+    a["kind"].Fail(fmt::format("unknown kind '{}'; expected robot or human", kind));
+  ac.control_rate_hz = a.GetDouble("control_rate_hz", timing.control_rate_hz);
+  if (ac.control_rate_hz <= 0) a["control_rate_hz"].Fail("control_rate_hz must be positive");
+  ac.node = a;
+
+  AgentPlacement p;
+  p.name = ac.name;
+  p.model = a.Has("model") ? a["model"].AsName("agent model") : ac.kind == AgentKind::kRobot ? "b21" : "human";
+  const PoseSpec start = ParsePoseSpec(a["start"]);
+  p.start = start.site.empty() ? start.pose : SitePoseFromWorld(LoadBareWorld(bare), a["start"], start.site);
+  p.radius_m = a.GetDouble("radius_m", 0.25);
+  if (p.radius_m <= 0) a["radius_m"].Fail("radius_m must be positive");
+  p.blocks_physically = a.GetBool("blocks_physically", false);
+  if (ac.kind == AgentKind::kRobot && !a.Has("controller")) a.Fail("a robot needs a 'controller' map with a 'type'");
+  if (ac.kind == AgentKind::kHuman && !a.Has("behaviour")) a.Fail("a human needs a 'behaviour' map with a 'type'");
+  wc->agents.push_back(p);
+  s->agents.push_back(ac);
+}
+
+ItemPlacement ParseItem(const ConfigNode& it, const WorldConfig& wc, BareWorld* bare) {
+  it.CheckKeys({"name", "kind", "at", "position", "yaw_deg"});
+  ItemPlacement ip;
+  ip.name = it["name"].AsName("item name");
+  for (const ItemPlacement& other : wc.items)
+    if (other.name == ip.name) it["name"].Fail(fmt::format("duplicate item name '{}'", ip.name));
+  for (const AgentPlacement& other : wc.agents)
+    if (other.name == ip.name) it["name"].Fail(fmt::format("item name '{}' is also an agent's name", ip.name));
+  ip.kind = it["kind"].AsName("item kind");
+  ip.yaw_rad = it.GetDouble("yaw_deg", 0.0) * kDegToRad;
+  if (it.Has("at")) {
+    const std::string site = it["at"].AsString();
+    const Pose2 pose = SitePoseFromWorld(LoadBareWorld(bare), it["at"], site);
+    ip.position_m = pose.position();
+    ip.z_m = LoadBareWorld(bare).SiteHeight(site);
+  } else {
+    const std::vector<double> v = it["position"].AsDoubles();
+    if (v.size() != 3) it["position"].Fail("expected [x_m, y_m, z_m]");
+    ip.position_m = {v[0], v[1]};
+    ip.z_m = v[2];
+  }
+  return ip;
+}
+
+// Goals as points or site names of the compiled world.
+void ResolveGoals(Scenario* s) {
+  for (AgentConfig& ac : s->agents) {
+    const ConfigNode& a = ac.node;
     if (a.Has("goal") && a.Has("goals")) a.Fail("give either 'goal' or 'goals', not both");
     if (a.Has("goal")) {
-      const Vec2 g = ResolvePoint(a["goal"], *s.world);
-      s.agents[i].goals.push_back({g.x(), g.y(), 0.0});
+      const Vec2 g = ResolvePoint(a["goal"], *s->world);
+      ac.goals.push_back({g.x(), g.y(), 0.0});
     }
     if (a.Has("goals")) {
       const ConfigNode gs = a["goals"];
       if (!gs.IsSequence()) gs.Fail("expected a list of points");
       for (std::size_t k = 0; k < gs.size(); ++k) {
-        const Vec2 g = ResolvePoint(gs.At(k), *s.world);
-        s.agents[i].goals.push_back({g.x(), g.y(), 0.0});
+        const Vec2 g = ResolvePoint(gs.At(k), *s->world);
+        ac.goals.push_back({g.x(), g.y(), 0.0});
       }
     }
   }
-  // Goals the static map proves unreachable: the trial's outcome, not a wait for the timeout.
+}
+
+// Goals the static map proves unreachable: the trial's outcome, not a wait for the timeout.
+// A robot's start inside static geometry is an error.
+void FindUnreachableGoals(const WorldConfig& wc, Scenario* s) {
   std::map<double, OccupancyGrid> grids;  // by robot radius
-  for (std::size_t i = 0; i < s.agents.size(); ++i) {
-    AgentConfig& ac = s.agents[i];
+  for (std::size_t i = 0; i < s->agents.size(); ++i) {
+    AgentConfig& ac = s->agents[i];
     if (ac.kind != AgentKind::kRobot) continue;
-    const double radius_m = s.world->agents()[i].radius_m;
+    const double radius_m = s->world->agents()[i].radius_m;
     auto it = grids.find(radius_m);
     if (it == grids.end()) {
       try {
-        it = grids.emplace(radius_m, ReachabilityGrid(*s.world, radius_m)).first;
+        it = grids.emplace(radius_m, ReachabilityGrid(*s->world, radius_m)).first;
       } catch (const std::invalid_argument&) {
         continue;  // no static geometry at all: nothing can enclose a goal
       }
@@ -418,11 +410,12 @@ Scenario ParseScenario(const ConfigNode& root, const std::string& base_dir, Worl
           ac.name, k, label, goal.x(), goal.y(), start.x(), start.y());
     }
   }
-  // Every controller/behaviour parameter error surfaces now, before anything runs.
-  SharedObjects prepared;  // read-only data the factories of this configuration share
-  for (std::size_t i = 0; i < s.agents.size(); ++i) s.agents[i].make = PrepareAgent(s, i, &prepared);
-  for (std::size_t i = 0; i < s.agents.size(); ++i) {
-    AgentConfig& ac = s.agents[i];
+}
+
+// Each agent's shortest path through its goals (or its behaviour's destination) in the static map.
+void ComputeReferencePaths(const WorldConfig& wc, Scenario* s) {
+  for (std::size_t i = 0; i < s->agents.size(); ++i) {
+    AgentConfig& ac = s->agents[i];
     std::vector<Vec2> goals;
     for (const Pose2& g : ac.goals) goals.push_back(g.position());
     if (goals.empty())
@@ -431,8 +424,46 @@ Scenario ParseScenario(const ConfigNode& root, const std::string& base_dir, Worl
     const Pose2 start = wc.agents[i].start;
     std::vector<Vec2> points = goals;
     points.push_back(start.position());
-    ac.reference = ShortestPath(PathGrid(*s.world, s.world->agents()[i].radius_m, points), start, goals);
+    ac.reference = ShortestPath(PathGrid(*s->world, s->world->agents()[i].radius_m, points), start, goals);
   }
+}
+
+}  // namespace
+
+bool Scenario::Removed(const std::string& agent) const {
+  return std::find(counterfactual_removed.begin(), counterfactual_removed.end(), agent) != counterfactual_removed.end();
+}
+
+Scenario ParseScenario(const ConfigNode& root, const std::string& base_dir, WorldCache* cache) {
+  root.CheckKeys({"name", "world", "models_dir", "seed", "timing", "agents", "items", "counterfactual"});
+  Scenario s;
+  s.file = *root.file;
+  s.name = root.GetString("name", fs::path(s.file).stem().string());
+  s.seed = root.Has("seed") ? root["seed"].AsUint64() : 1;
+  if (root.Has("timing")) s.timing = ParseTiming(root["timing"]);
+  WorldConfig wc = ParseWorldFiles(root, base_dir, s.timing);
+
+  // First pass: placements (sites from the bare world), then the full compile.
+  const ConfigNode agents = root["agents"];
+  if (!agents.IsSequence() || agents.size() == 0) agents.Fail("expected a non-empty list of agents");
+  BareWorld bare{&wc, cache, nullptr};
+  for (std::size_t i = 0; i < agents.size(); ++i) ParseAgent(agents.At(i), s.timing, &bare, &s, &wc);
+  if (root.Has("items")) {
+    const ConfigNode items = root["items"];
+    if (!items.IsSequence()) items.Fail("expected a list of items");
+    for (std::size_t i = 0; i < items.size(); ++i) wc.items.push_back(ParseItem(items.At(i), wc, &bare));
+  }
+  s.world = World::Load(wc, cache);
+  if (s.timing.integrator == Integrator::kImplicitFast)
+    if (const std::string why = ImplicitFastUnsupported(s.world->model()); !why.empty())
+      root["timing"]["integrator"].Fail(fmt::format("implicitfast cannot integrate this world: {}; use implicit", why));
+
+  ResolveGoals(&s);
+  FindUnreachableGoals(wc, &s);
+  // Every controller/behaviour parameter error surfaces now, before anything runs.
+  SharedObjects prepared;  // read-only data the factories of this configuration share
+  for (std::size_t i = 0; i < s.agents.size(); ++i) s.agents[i].make = PrepareAgent(s, i, &prepared);
+  ComputeReferencePaths(wc, &s);
   if (root.Has("counterfactual")) ParseCounterfactual(root, base_dir, cache, &s);
   return s;
 }
