@@ -13,8 +13,9 @@ name: e3-kitchen
 world: ../models/worlds/kitchen.xml
 seed: 1
 trials: 30
-# Cheaper physics (docs/architecture.md#speed): the planar B21, a 5 ms step and implicitfast. The task
-# metrics do not depend on the wheels' dynamics; both stay in their baseline bands.
+# Cheaper physics (docs/performance.md#cheaper-physics): the planar B21, a 5 ms step and
+# implicitfast. The task metrics do not depend on the wheels' dynamics; both stay in their
+# baseline bands.
 timing: {physics_dt_s: 0.005, timeout_s: 300, deadlock_window_s: 60, integrator: implicitfast}
 # --counterfactual: the cost R imposes on H, who stands in for the human (docs/metrics.md#counterfactual).
 counterfactual: {remove: [R], enabled: false}

@@ -8,8 +8,9 @@ world: ../models/worlds/kitchen.xml
 seed: 1
 trials: 20
 # R waits near A while H blocks it (W80), then picks for pick_duration_s without moving.
-# Cheaper physics (docs/architecture.md#speed): the planar B21, a 5 ms step and implicitfast. The task
-# metrics do not depend on the wheels' dynamics; both stay in their baseline bands.
+# Cheaper physics (docs/performance.md#cheaper-physics): the planar B21, a 5 ms step and
+# implicitfast. The task metrics do not depend on the wheels' dynamics; both stay in their
+# baseline bands.
 timing: {physics_dt_s: 0.005, timeout_s: 300, deadlock_window_s: 150, integrator: implicitfast}
 agents:
   - name: R

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The reproduction's wall time as a benchmark (docs/architecture.md#speed): runs
+# The reproduction's wall time as a benchmark (docs/performance.md#the-benchmark): runs
 # `hrisim reproduce MODE` (default --quick) on 2 workers into a fresh folder and prints, per
 # experiment, trials, wall time, trials per second and the real-time factor (simulated seconds
 # per wall second, all workers together), then the total. On a quiet machine only: the figures

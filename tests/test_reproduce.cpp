@@ -256,7 +256,7 @@ TEST(Reproduce, CiOnE1WritesResultsTimeSeriesAndReport) {
   EXPECT_EQ(BareHolds(report), "");
 }
 
-// Every experiment runs on cheaper physics (docs/architecture.md#speed): E1, E2a, E2b and E5 with
+// Every experiment runs on cheaper physics (docs/performance.md#cheaper-physics): E1, E2a, E2b and E5 with
 // implicitfast, E3 and E4 with the planar B21, a 5 ms step and sleeping items, all with the box
 // midphase. Their CI-sized runs stay within every band of baselines/ci.yaml.
 TEST(Reproduce, CheaperPhysicsKeepsEveryExperimentInItsCiBands) {

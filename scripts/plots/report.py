@@ -686,7 +686,7 @@ def main(argv):
         r = runs.get(experiment, {})
         exists = load_trials(results, experiment) is not None
         status = r.get("status", "results found" if exists else "no results")
-        # The benchmark columns (docs/architecture.md "Speed"): the sweep's trials run now per wall
+        # The benchmark columns (docs/performance.md#the-benchmark): the sweep's trials run now per wall
         # second, and their simulated seconds per wall second (every worker together).
         speed = (f"{r['trials_per_s']:.2f} | {r['realtime_factor']:.1f}" if r.get("ran") else "– | –")
         lines.append(f"| {title} | {thesis} | {status} | {r.get('trials_per_configuration', '–')} | "

@@ -69,7 +69,7 @@ struct ExperimentRun {
   int timeseries_trials = 0;           // per configuration; -1 all
   double wall_s = 0.0;                 // everything: the sweep, Fig 3.18
   double counterfactual_wall_s = 0.0;  // of the trials' time, spent in their counterfactual runs
-  // The benchmark (docs/architecture.md "Speed"): the sweep's trials run now, their simulated
+  // The benchmark (docs/performance.md#the-benchmark): the sweep's trials run now, their simulated
   // seconds and the sweep's wall time; trials per second and the real-time factor (simulated
   // seconds per wall second, all workers together) follow from them.
   std::size_t ran = 0;

@@ -154,7 +154,7 @@ void BM_TrialVsPureStepping(benchmark::State& state, std::string name) {
 // Whole trials of a thesis experiment, one per configuration (variant × sweep point) with the
 // sweep's seeds: trials per second and the real-time factor (simulated s per wall s) on one
 // core, the figures `hrisim reproduce` prints per experiment over all its workers
-// (docs/architecture.md "Speed").
+// (docs/performance.md#the-benchmark).
 void BM_ExperimentTrials(benchmark::State& state, std::string id) {
   static std::map<std::string, Sweep> sweeps;
   if (!sweeps.count(id)) {
