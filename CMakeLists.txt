@@ -149,7 +149,7 @@ target_compile_options(hrisim PRIVATE ${HRISIM_WARNINGS})
 add_library(straight_to_goal_planner MODULE ${CMAKE_SOURCE_DIR}/examples/planners/straight_to_goal.c)
 target_include_directories(straight_to_goal_planner PRIVATE ${CMAKE_SOURCE_DIR}/include)
 target_link_libraries(straight_to_goal_planner PRIVATE m)
-target_compile_options(straight_to_goal_planner PRIVATE -Wall -Wextra -std=c99 -fvisibility=hidden)
+target_compile_options(straight_to_goal_planner PRIVATE ${HRISIM_WARNINGS} -std=c99 -fvisibility=hidden)
 set_target_properties(straight_to_goal_planner PROPERTIES OUTPUT_NAME straight_to_goal PREFIX lib
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/examples/planners)
 
@@ -158,6 +158,8 @@ find_package(GTest REQUIRED)
 file(GLOB TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/*.cpp ${CMAKE_SOURCE_DIR}/tests/plugins/*.cpp)
 add_executable(hrisim_tests ${TEST_SOURCES})
 target_link_libraries(hrisim_tests PRIVATE hrisim_core GTest::gtest GTest::gtest_main)
+# The tests and their plugins (tests/plugins/) compile into this one target, with the library's flags.
+target_compile_options(hrisim_tests PRIVATE ${HRISIM_WARNINGS})
 target_compile_definitions(hrisim_tests PRIVATE HRISIM_BINARY="$<TARGET_FILE:hrisim>" HRISIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 set_source_files_properties(${CMAKE_SOURCE_DIR}/tests/test_external_planner.cpp ${CMAKE_SOURCE_DIR}/tests/bench/bench_external_planner.cpp
   PROPERTIES COMPILE_DEFINITIONS HRISIM_EXAMPLE_PLUGIN="$<TARGET_FILE:straight_to_goal_planner>")
@@ -186,19 +188,23 @@ if(HRISIM_FUZZ)
   target_link_libraries(fuzz_parsers PRIVATE hrisim_core)
   target_compile_definitions(fuzz_parsers PRIVATE HRISIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   target_link_options(fuzz_parsers PRIVATE -fsanitize=fuzzer)
+  target_compile_options(fuzz_parsers PRIVATE ${HRISIM_WARNINGS})
 endif()
 
 find_package(benchmark REQUIRED)
 file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/bench/*.cpp)
 add_executable(hrisim_bench ${BENCH_SOURCES})
 target_link_libraries(hrisim_bench PRIVATE hrisim_core benchmark::benchmark)
+target_compile_options(hrisim_bench PRIVATE ${HRISIM_WARNINGS})
 add_dependencies(hrisim_bench straight_to_goal_planner)
 target_compile_definitions(hrisim_bench PRIVATE HRISIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 include(scripts/cmake/install.cmake)
 
-# The install tree and the extension built against it (examples/extension/), and the .deb.
-add_test(NAME install_and_extension COMMAND bash ${CMAKE_SOURCE_DIR}/tests/test_install.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+# The install tree and the extension built against it (examples/extension/), and the .deb. The
+# extension is built with -Werror when this build is (HRISIM_WERROR, passed on by the script).
+add_test(NAME install_and_extension COMMAND bash ${CMAKE_SOURCE_DIR}/tests/test_install.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}
+  $<IF:$<BOOL:${HRISIM_WERROR}>,ON,OFF>)
 set_tests_properties(install_and_extension PROPERTIES TIMEOUT 600)
 add_test(NAME debian_package COMMAND bash ${CMAKE_SOURCE_DIR}/tests/test_package.sh ${CMAKE_BINARY_DIR})
 set_tests_properties(debian_package PROPERTIES TIMEOUT 300)

@@ -280,7 +280,9 @@ TEST(Crowd, CorridorTrialsAreIdenticalForAnyNumberOfJobs) {
 }
 
 TEST(Crowd, ManyPeopleGetAggregateColumnsInsteadOfPairs) {
-  const Sweep sweep = LoadSweep(test::SourceDir() + "/scenarios/crowd-corridor.yaml", {{"timing.timeout_s=35"}});
+  SweepOverrides overrides;
+  overrides.sets = {"timing.timeout_s=35"};
+  const Sweep sweep = LoadSweep(test::SourceDir() + "/scenarios/crowd-corridor.yaml", overrides);
   const Scenario& s = FindConfiguration(sweep, "none").scenario;
   std::vector<std::string> names;
   for (const MetricValue& m : FlattenMetrics(s, TrialResult{})) names.push_back(m.name);
@@ -297,10 +299,18 @@ TEST(Crowd, ManyPeopleGetAggregateColumnsInsteadOfPairs) {
   double closest = 1e9;
   for (std::size_t j = 1; j < r.agents.size(); ++j) closest = std::min(closest, r.agents[0].min_distance_m[j]);
   for (const MetricValue& m : FlattenMetrics(s, r)) {
-    if (m.name == "robot.min_distance_to_humans_m") EXPECT_EQ(m.value, closest);
-    if (m.name == "crowd.people") EXPECT_EQ(m.value, 30);
-    if (m.name == "crowd.mean_speed_mps") EXPECT_GT(m.value, 0.5);
-    if (m.name == "crowd.legs") EXPECT_GT(m.value, 5);
+    if (m.name == "robot.min_distance_to_humans_m") {
+      EXPECT_EQ(m.value, closest);
+    }
+    if (m.name == "crowd.people") {
+      EXPECT_EQ(m.value, 30);
+    }
+    if (m.name == "crowd.mean_speed_mps") {
+      EXPECT_GT(m.value, 0.5);
+    }
+    if (m.name == "crowd.legs") {
+      EXPECT_GT(m.value, 5);
+    }
   }
 }
 

@@ -289,7 +289,7 @@ TEST(ExternalPlanner, TheComparisonScenarioRunsEveryVariantInOneSweep) {
   ASSERT_NE(text.find(library), std::string::npos);
   text.replace(text.find(library), library.size(), HRISIM_EXAMPLE_PLUGIN);
   for (std::size_t p = text.find(" ../"); p != std::string::npos; p = text.find(" ../"))
-    text.replace(p, 4, " " + SourceDir() + "/");
+    text.replace(p + 1, 3, SourceDir() + "/");
   SweepOverrides o;
   o.trials = 1;
   const Sweep sweep = LoadSweep(test::WriteFile(test::TempDir(), "compare.yaml", text), o);

@@ -167,8 +167,8 @@ struct Case {
   std::string args;  // expanded; run in the case's folder
   int status = 2;
   std::string message;  // regex searched in stdout + stderr
-  Step setup;           // before the run (after the files)
-  Step check;           // after it: what must be on disk (exit 2: also "nothing changed")
+  Step setup = {};      // before the run (after the files)
+  Step check = {};      // after it: what must be on disk (exit 2: also "nothing changed")
 };
 
 // gtest prints a failing parameter by its name, not as bytes.
@@ -453,13 +453,13 @@ std::vector<Case> Cases() {
        {{"s.yaml", ok + "sweep:\n  seed: [" +
                        [] {
                          std::string s;
-                         for (int i = 0; i < 400; ++i) s += (i ? "," : "") + std::to_string(i);
+                         for (int i = 0; i < 400; ++i) s.append(i ? "," : "").append(std::to_string(i));
                          return s;
                        }() +
                        "]\n  timing.timeout_s: [" +
                        [] {
                          std::string s;
-                         for (int i = 1; i <= 300; ++i) s += (i > 1 ? "," : "") + std::to_string(i);
+                         for (int i = 1; i <= 300; ++i) s.append(i > 1 ? "," : "").append(std::to_string(i));
                          return s;
                        }() +
                        "]\n"}},
@@ -807,11 +807,14 @@ TEST_P(Hostile, ExitStatusMessageAndDisk) {
   const auto before = Snapshot(dir);
   const CliRun r = Hrisim(Expand(k.args, dir), dir);
   EXPECT_EQ(r.status, k.status) << k.args << "\n" << r.output;
-  if (!k.message.empty())
+  if (!k.message.empty()) {
     EXPECT_TRUE(std::regex_search(r.output, std::regex(k.message))) << "expected /" << k.message << "/ in:\n"
                                                                     << r.output;
+  }
   EXPECT_EQ(r.output.find("terminate called"), std::string::npos) << r.output;
-  if (k.status == 2) EXPECT_EQ(Snapshot(dir), before) << "bad input must write nothing";
+  if (k.status == 2) {
+    EXPECT_EQ(Snapshot(dir), before) << "bad input must write nothing";
+  }
   if (k.check) k.check(dir);
   fs::remove_all(dir);
 }

@@ -2,10 +2,11 @@
 # Installs the build tree into a staging prefix, runs the installed hrisim from another
 # directory, then builds examples/extension against the staged install (find_package(hrisim))
 # and runs a sweep with the extension's own cost model and controller.
-# Usage: test_install.sh SOURCE_DIR BUILD_DIR
+# Usage: test_install.sh SOURCE_DIR BUILD_DIR [WERROR]   (WERROR: ON builds the extension with -Werror)
 set -euo pipefail
 src=$1
 build=$2
+werror=${3:-OFF}
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 stage=$work/prefix
@@ -30,8 +31,8 @@ cd "$work"
 grep -q "success" "$work/run/trials.csv"
 
 # The extension: a separate CMake project against the staged install only.
-cmake -S "$src/examples/extension" -B "$work/ext-build" -DCMAKE_PREFIX_PATH="$stage" >/dev/null
-cmake --build "$work/ext-build" -j2 >/dev/null
+cmake -S "$src/examples/extension" -B "$work/ext-build" -DCMAKE_PREFIX_PATH="$stage" -DHRISIM_WERROR="$werror" >/dev/null
+cmake --build "$work/ext-build" -j2 >"$work/ext-build.log" 2>&1 || { cat "$work/ext-build.log" >&2; exit 1; }
 ext=$work/ext-build/my-hrisim
 "$ext" list cost_models | grep -q keep_right
 "$ext" list robot_controllers | grep -q cautious

@@ -152,9 +152,12 @@ TEST(VelocityModes, KeepDistanceBrakesWaitsRestartsWithoutReacceleration) {
   std::map<VelocityPhase, int> seen;
   for (std::size_t k = 0; k < phases.size(); ++k) {
     ++seen[phases[k]];
-    if (k > 0 && phases[k] == VelocityPhase::kBrake && phases[k - 1] == VelocityPhase::kBrake)
+    if (k > 0 && phases[k] == VelocityPhase::kBrake && phases[k - 1] == VelocityPhase::kBrake) {
       EXPECT_LE(limits[k], limits[k - 1] + 1e-12) << "re-acceleration while braking at step " << k;
-    if (phases[k] == VelocityPhase::kWait) EXPECT_EQ(limits[k], 0.0);
+    }
+    if (phases[k] == VelocityPhase::kWait) {
+      EXPECT_EQ(limits[k], 0.0);
+    }
   }
   EXPECT_GT(seen[VelocityPhase::kBrake], 0);
   EXPECT_GT(seen[VelocityPhase::kWait], 0) << trace;

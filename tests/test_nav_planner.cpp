@@ -235,7 +235,9 @@ TEST(NavPlanner, E1StaticPlansInFrontFirstAndBehindOnlyLate) {
   const PlanResult late_front = PlanE1Side(late, {0.9, 0.9}, PassingSide::kFront);
   const PlanResult late_behind = PlanE1Side(late, {0.9, 0.9}, PassingSide::kBehind);
   ASSERT_TRUE(late_behind.found);
-  if (late_front.found) EXPECT_GT(late_front.cost, late_behind.cost);
+  if (late_front.found) {
+    EXPECT_GT(late_front.cost, late_behind.cost);
+  }
 }
 
 TEST(NavPlanner, SafePlanningFailsWhenTheHumanStandsOnTheGoal) {

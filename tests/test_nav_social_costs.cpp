@@ -157,14 +157,18 @@ TEST(NavSocialCosts, ContextFactorFollowsSpecNotPrintedEquation) {
   for (double d = 0.0; d <= 2.2; d += 0.05) {
     const double phi = ContextFactor(walker, {-1.5, d}, at_40, params);
     EXPECT_LE(phi, previous + 1e-12) << d;
-    if (d > 1.0 + 1e-9 && d < 2.0 - 1e-9) EXPECT_LT(phi, previous) << d;
+    if (d > 1.0 + 1e-9 && d < 2.0 - 1e-9) {
+      EXPECT_LT(phi, previous) << d;
+    }
     previous = phi;
   }
   previous = 2.0;
   for (double a = 0.0; a <= 90.0; a += 2.5) {
     const double phi = ContextFactor(walker, {-1.5, 0.3}, {std::cos(a * kDeg), std::sin(a * kDeg)}, params);
     EXPECT_LE(phi, previous + 1e-12) << a;
-    if (a > 0.0 && a < 80.0 - 1e-9) EXPECT_LT(phi, previous) << a;
+    if (a > 0.0 && a < 80.0 - 1e-9) {
+      EXPECT_LT(phi, previous) << a;
+    }
     EXPECT_GE(phi, 0.0);
     EXPECT_LE(phi, 1.0);
     previous = phi;
@@ -176,7 +180,7 @@ TEST(NavSocialCosts, StaticSocialCostIsTheMaxOfItsFunctions) {
   for (int y = 0; y < 40; ++y) grid.occluding[grid.Index({25, y})] = 1;
   const HumanEstimate h = Standing({2.0, 2.0}, 0.0);
   const StaticCostParams params;
-  for (const Vec2 p : {Vec2(2.3, 2.0), Vec2(1.2, 2.1), Vec2(2.8, 2.5), Vec2(3.0, 1.0), Vec2(0.2, 0.2)}) {
+  for (const Vec2& p : {Vec2(2.3, 2.0), Vec2(1.2, 2.1), Vec2(2.8, 2.5), Vec2(3.0, 1.0), Vec2(0.2, 0.2)}) {
     double expected =
         std::max({SafetyCost(h, p, params.safety), params.visibility_weight * VisibilityCost(h, p, params.visibility),
                   params.hidden_weight * HiddenZoneCost(h, p, grid, params.hidden)});

@@ -289,7 +289,7 @@ TEST(Runner, WritesTimeSeriesAndRendersOnRequestWithoutChangingTrialsCsv) {
 
 TEST(Runner, BadInputExitsWith2AndWritesNothing) {
   const std::string dir = test::TempDir();
-  for (const std::string& args :
+  for (const char* args :
        {"--shard 4/4", "--shard 1-4", "--jobs 0", "--trials 0", "--set agents.robt.goal=robot_start", "--resume"}) {
     const CliResult r = Hrisim("run " + kSweep + " " + args + " --out " + dir + "/out");
     EXPECT_EQ(r.status, 2) << args << "\n" << r.output;

@@ -23,6 +23,18 @@ std::string SweepFile(std::string yaml) {
   return test::WriteFile(test::TempDir(), "sweep.yaml", yaml);
 }
 
+// Overrides with only `--set`s, or only `--trials` (the other fields at their defaults).
+SweepOverrides Sets(std::vector<std::string> sets) {
+  SweepOverrides o;
+  o.sets = std::move(sets);
+  return o;
+}
+SweepOverrides Trials(int trials) {
+  SweepOverrides o;
+  o.trials = trials;
+  return o;
+}
+
 constexpr const char* kAgents = R"(
 timing: {timeout_s: 60}
 agents:
@@ -129,12 +141,12 @@ variants:
       << msg;
 
   const std::string clean = SweepFile(WithAgents("world: $WORLDS/crossing_room.xml\n"));
-  const std::string set_msg = test::ConfigErrorOf([&] { LoadSweep(clean, {{"timing.nope.x=1"}}); });
+  const std::string set_msg = test::ConfigErrorOf([&] { LoadSweep(clean, Sets({"timing.nope.x=1"})); });
   EXPECT_TRUE(Matches(set_msg, R"(sweep\.yaml: --set 'timing\.nope\.x': no key 'nope' in 'timing' \(keys: timeout_s;)"))
       << set_msg;
 
   const std::string index_msg =
-      test::ConfigErrorOf([&] { LoadSweep(clean, {{"agents.walker.behaviour.steps.4.speed_mps=1"}}); });
+      test::ConfigErrorOf([&] { LoadSweep(clean, Sets({"agents.walker.behaviour.steps.4.speed_mps=1"})); });
   EXPECT_NE(index_msg.find("index 4 is past the end of 'agents.walker.behaviour.steps' (1 elements)"),
             std::string::npos)
       << index_msg;
@@ -142,8 +154,8 @@ variants:
 
 TEST(LoadSweep, TheLastKeyMayBeNewAndTheScenarioParserChecksIt) {
   const std::string path = SweepFile(WithAgents("world: $WORLDS/crossing_room.xml\n"));
-  EXPECT_NO_THROW(LoadSweep(path, {{"agents.robot.limits.max_accel_mps2=1.5"}}));
-  const std::string msg = test::ConfigErrorOf([&] { LoadSweep(path, {{"agents.robot.limits.max_sped_mps=1"}}); });
+  EXPECT_NO_THROW(LoadSweep(path, Sets({"agents.robot.limits.max_accel_mps2=1.5"})));
+  const std::string msg = test::ConfigErrorOf([&] { LoadSweep(path, Sets({"agents.robot.limits.max_sped_mps=1"})); });
   EXPECT_NE(msg.find("unknown key 'max_sped_mps'"), std::string::npos) << msg;
   EXPECT_NE(msg.find("[--set agents.robot.limits.max_sped_mps=1]"), std::string::npos) << msg;
 }
@@ -172,10 +184,10 @@ TEST(LoadSweep, RejectsMalformedSweepsWithTheirPlace) {
                       "sweep parameter 'timing.timeout_s' overlaps 'timing'"));
   EXPECT_TRUE(Matches(error_of(w + "variants: {a/b: {}}\n"), R"(sweep\.yaml:2:12: variant name 'a/b' must be)"));
   EXPECT_TRUE(Matches(error_of(w + "variants: {a: {trials: 3}}\n"), "overrides cannot change trials"));
-  EXPECT_TRUE(Matches(error_of(w + "sweep: {timing.timeout_s: [5, 6]}\n", {{"timing.timeout_s=3"}}),
+  EXPECT_TRUE(Matches(error_of(w + "sweep: {timing.timeout_s: [5, 6]}\n", Sets({"timing.timeout_s=3"})),
                       "--set 'timing.timeout_s': overlaps the sweep parameter 'timing.timeout_s'"));
-  EXPECT_TRUE(Matches(error_of(w, {{"oops"}}), "--set 'oops': expected path=value"));
-  EXPECT_TRUE(Matches(error_of(w, {{}, 0}), "--trials: must be >= 1"));
+  EXPECT_TRUE(Matches(error_of(w, Sets({"oops"})), "--set 'oops': expected path=value"));
+  EXPECT_TRUE(Matches(error_of(w, Trials(0)), "--trials: must be >= 1"));
   // Variants must keep the agents (the columns of trials.csv).
   EXPECT_TRUE(Matches(error_of(w + "variants: {a: {}, b: {agents.walker.name: other}}\n"),
                       "variant 'a' point 0 and variant 'b' point 0 have different agents"));

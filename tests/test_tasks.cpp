@@ -483,7 +483,9 @@ TEST(TaskTrial, SleepingItemsGiveTheTaskResultsOfATrialWithoutThem) {
     }
     const TrialResult r = trial.Result();
     ASSERT_EQ(r.outcome, TrialOutcome::kSuccess) << r.message;
-    if (sleeping) EXPECT_GE(trial.item_sleep().wakes(), 2);  // each knife for its pick
+    if (sleeping) {
+      EXPECT_GE(trial.item_sleep().wakes(), 2);  // each knife for its pick
+    }
     EXPECT_EQ(Metric(s, r, "R.items_moved"), 2);
     done_s.push_back(Metric(s, r, "R.done_knife_A_s"));
     std::vector<double> xyz;

@@ -121,7 +121,9 @@ TEST(WalkingHuman, YieldingCurvesBehindTheRobotNotOnlyBrakes) {
   for (uint64_t seed = 1; seed <= 10; ++seed) {
     const Outcome o = Cross(c, Robot(1.2), 5.5, seed);
     ASSERT_EQ(o.first_role, WalkingHuman::Role::kBehind) << seed;
-    if (std::abs(o.max_lateral_m) > 0.02) EXPECT_GT(o.max_lateral_m, 0) << "seed " << seed << ": curved the wrong way";
+    if (std::abs(o.max_lateral_m) > 0.02) {
+      EXPECT_GT(o.max_lateral_m, 0) << "seed " << seed << ": curved the wrong way";
+    }
     largest = std::max(largest, o.max_lateral_m);
     if (o.min_speed_mps > 0.3) ++kept_walking;
     EXPECT_GT(o.min_distance_m, 0.51) << seed;
@@ -140,7 +142,9 @@ TEST(WalkingHuman, GoingFirstCurvesAwayFromTheRobotsApproach) {
   for (uint64_t seed = 1; seed <= 10; ++seed) {
     const Outcome o = Cross(c, Robot(y0 + 0.02), 5.5, seed);
     ASSERT_EQ(o.first_role, WalkingHuman::Role::kFirst) << seed;
-    if (std::abs(o.max_lateral_m) > 0.02) EXPECT_LT(o.max_lateral_m, 0) << "seed " << seed << ": curved the wrong way";
+    if (std::abs(o.max_lateral_m) > 0.02) {
+      EXPECT_LT(o.max_lateral_m, 0) << "seed " << seed << ": curved the wrong way";
+    }
     largest = std::max(largest, -o.max_lateral_m);
     EXPECT_GT(o.min_distance_m, 0.51) << seed;
   }

@@ -17,6 +17,9 @@ find_package(hrisim 0.2 REQUIRED)
 
 add_executable(my-hrisim main.cpp keep_right.cpp cautious.cpp)
 target_link_libraries(my-hrisim PRIVATE hrisim::hrisim)
-target_compile_options(my-hrisim PRIVATE -Wall -Wextra)
+# The same warnings as hrisim's own targets; tests/test_install.sh passes -DHRISIM_WERROR=ON when
+# hrisim's build treats warnings as errors (CI).
+option(HRISIM_WERROR "treat compiler warnings as errors" OFF)
+target_compile_options(my-hrisim PRIVATE -Wall -Wextra $<$<BOOL:${HRISIM_WERROR}>:-Werror>)
 # Where the installed models/ and scenarios/ are, for a binary that is not <prefix>/bin/hrisim.
 target_compile_definitions(my-hrisim PRIVATE HRISIM_INSTALLED_DATA_DIR="${hrisim_DATA_DIR}")
