@@ -41,15 +41,18 @@ find_library(LODEPNG_LIBRARY lodepng REQUIRED)
 
 # One static library per layer, each linking only the layers below it (docs/architecture.md):
 # common < world < nav < tasks < agents < sim < results < batch < analysis < cli, with render on
-# common and world. The check_layers target fails the build when a file includes a header of a
-# layer it may not use (scripts/check-layers.sh), so the order cannot erode.
-set(HRISIM_LAYERS common world render nav tasks agents sim results batch analysis)
+# common and world, and recordings (recorded pedestrians, docs/recordings.md) on common alone
+# (agents replays them, analysis scores on them). The check_layers target fails the build when a
+# file includes a header of a layer it may not use (scripts/check-layers.sh), so the order cannot
+# erode.
+set(HRISIM_LAYERS common world render recordings nav tasks agents sim results batch analysis)
 set(HRISIM_DEPS_common yaml-cpp fmt::fmt Eigen3::Eigen)
 set(HRISIM_DEPS_world hrisim_common mujoco::mujoco)
 set(HRISIM_DEPS_render hrisim_world PkgConfig::OSMESA ${LODEPNG_LIBRARY})
+set(HRISIM_DEPS_recordings hrisim_common)
 set(HRISIM_DEPS_nav hrisim_world ${LODEPNG_LIBRARY})
 set(HRISIM_DEPS_tasks hrisim_nav)
-set(HRISIM_DEPS_agents hrisim_tasks)
+set(HRISIM_DEPS_agents hrisim_tasks hrisim_recordings)
 set(HRISIM_DEPS_sim hrisim_agents)
 set(HRISIM_DEPS_results hrisim_sim)
 set(HRISIM_DEPS_batch hrisim_results hrisim_render)
@@ -129,7 +132,7 @@ list(REMOVE_ITEM CLI_SOURCES ${CMAKE_SOURCE_DIR}/src/cli/main.cpp)
 add_library(hrisim_cli STATIC ${CLI_SOURCES})
 add_library(hrisim::hrisim_cli ALIAS hrisim_cli)
 set_target_properties(hrisim_cli PROPERTIES EXPORT_NAME cli POSITION_INDEPENDENT_CODE ON)
-target_link_libraries(hrisim_cli PUBLIC hrisim_analysis hrisim_render PRIVATE $<BUILD_INTERFACE:CLI11::CLI11>)
+target_link_libraries(hrisim_cli PUBLIC hrisim_analysis hrisim_render hrisim_recordings PRIVATE $<BUILD_INTERFACE:CLI11::CLI11>)
 target_compile_options(hrisim_cli PRIVATE ${HRISIM_WARNINGS})
 install(FILES ${CMAKE_SOURCE_DIR}/src/cli/app.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/hrisim/cli)
 
