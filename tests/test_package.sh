@@ -24,4 +24,7 @@ cd "$work"
 "$work/root/usr/bin/hrisim" list cost_models | grep -q context
 "$work/root/usr/bin/hrisim" run "$work/root/usr/share/hrisim/scenarios/go-to-goal/crossing.yaml" --trials 1 --out "$work/run" -q
 grep -q success "$work/run/trials.csv"
+# The recorded scenes ship with the package (docs/recordings.md) and import from there.
+"$work/root/usr/bin/hrisim" import-recording "$work/root/usr/share/hrisim/models/recordings/zara01" --out "$work/zara01" \
+  --window 0 20 | grep -q "scenario.yaml: ok"
 echo "test_package: $(basename "$deb") ($(du -k "$deb" | cut -f1) kB) ok; Depends: $depends"

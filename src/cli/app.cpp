@@ -22,7 +22,7 @@ int RunCli(int argc, char** argv) {
 
   std::vector<std::pair<CLI::App*, CommandAction>> commands;
   for (auto add : {AddRunCommand, AddRenderCommand, AddValidateCommand, AddMergeCommand, AddCostmapCommand,
-                   AddReproduceCommand, AddCheckCommand, AddListCommand, AddViewCommand}) {
+                   AddReproduceCommand, AddCheckCommand, AddListCommand, AddViewCommand, AddImportRecordingCommand}) {
     const std::size_t before = app.get_subcommands({}).size();
     CommandAction action = add(app);
     commands.emplace_back(app.get_subcommands({})[before], std::move(action));

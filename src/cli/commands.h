@@ -36,6 +36,7 @@ CommandAction AddReproduceCommand(CLI::App& app);
 CommandAction AddCheckCommand(CLI::App& app);
 CommandAction AddListCommand(CLI::App& app);
 CommandAction AddViewCommand(CLI::App& app);
+CommandAction AddImportRecordingCommand(CLI::App& app);
 
 // Writes DIR/index.html (the results browser) and says so; run and reproduce call it too.
 int WriteViewAndSay(const std::string& dir);
