@@ -64,9 +64,11 @@ std::string WorldXml(const Recording& rec, const ImportOptions& o, const Importe
   hi += Vec2::Constant(o.floor_margin_m);
   const Vec2 c = 0.5 * (lo + hi), half = 0.5 * (hi - lo);
   const double h = o.wall_height_m, t = o.wall_thickness_m;
-  // MuJoCo's contact buffers: hrisim's crowd corridor holds 600/300 for a few dozen people; here
-  // each person may touch the floor region's walls and the robot (contacts listed, excluded).
-  const int ncon = 300 + 4 * scene.people;
+  // MuJoCo's buffers: every person touches the floor and may touch others, listed as contacts
+  // (nconmax) but excluded from the constraints (the human template's gap), so the constraint
+  // rows (njmax) are the robot's, as in hrisim's own worlds; mjData holds njmax² numbers, so it
+  // must not grow with the people.
+  const int ncon = 300 + 2 * scene.people;
   std::string x = fmt::format(
       "<!-- Imported from the recorded scene '{0}' by hrisim import-recording (docs/recordings.md#import): the\n"
       "     recording's obstacle lines as walls {1} m high and {2} m thick centred on each line, its pillars as\n"
@@ -83,7 +85,7 @@ std::string WorldXml(const Recording& rec, const ImportOptions& o, const Importe
       "    <material name=\"wall_mat\" rgba=\"0.85 0.83 0.78 1\"/>\n"
       "  </asset>\n"
       "  <worldbody>\n",
-      rec.name, Num(h), Num(t), Num(o.floor_margin_m), 2 * ncon, ncon, 2000 * ncon);
+      rec.name, Num(h), Num(t), Num(o.floor_margin_m), 600, ncon, 600000);
   x += fmt::format(
       "    <light name=\"sun\" directional=\"true\" castshadow=\"false\" pos=\"{} {} 10\" dir=\"0 0 -1\" "
       "diffuse=\"0.7 0.7 0.7\" ambient=\"0.3 0.3 0.3\"/>\n",
@@ -109,6 +111,13 @@ std::string WorldXml(const Recording& rec, const ImportOptions& o, const Importe
     x += fmt::format(
         "    <geom name=\"pillar_{:02d}\" type=\"cylinder\" pos=\"{} {} {}\" size=\"{} {}\" material=\"wall_mat\"/>\n",
         pillar++, Num(p.centre_m.x()), Num(p.centre_m.y()), Num(h / 2), Num(p.radius_m), Num(h / 2));
+  // hrisim's static map is the bounding box of the static geometry (nav/grid.h): in an open scene
+  // four thin posts at the floor's corners make it cover the floor.
+  int post = 0;
+  for (const Vec2& corner : {lo, Vec2(hi.x(), lo.y()), hi, Vec2(lo.x(), hi.y())})
+    x += fmt::format(
+        "    <geom name=\"corner_{}\" type=\"cylinder\" pos=\"{} {} {}\" size=\"0.05 {}\" material=\"wall_mat\"/>\n",
+        post++, Num(corner.x()), Num(corner.y()), Num(h / 2), Num(h / 2));
   const Vec2 dir = scene.robot_goal_m - scene.robot_start_m;
   const double yaw = std::atan2(dir.y(), dir.x());
   x += "    <!-- locations: the robot's start and goal across the main flow -->\n";

@@ -152,7 +152,13 @@ double Attribute(std::string_view tag, const std::string& name, const std::strin
     }
     at += name.size();
   }
-  throw ConfigError(fmt::format("{}:{}: expected attribute {}=\"NUMBER\" in {}", file, line, name, tag));
+  std::string one_line;  // the tag as one line, its whitespace runs as single spaces
+  for (char c : tag)
+    if (!IsSpace(c) && c != '\n')
+      one_line += c;
+    else if (!one_line.empty() && one_line.back() != ' ')
+      one_line += ' ';
+  throw ConfigError(fmt::format("{}:{}: expected attribute {}=\"NUMBER\" in {}", file, line, name, one_line));
 }
 
 // map.xml (OpenTraj's Trial format): every <Line x1 y1 x2 y2/> and <Circle x y radius/>; other
