@@ -83,8 +83,8 @@ TEST(VelocityModeConformance, EveryRegisteredModeStaysWithinZeroAndTheMaximum) {
 
 TEST(ActionSelectorConformance, EveryRegisteredSelectorPicksACandidateOrNone) {
   const std::vector<TaskGoal> goals = {
-      {.id = 0, .item = 0, .item_name = "a", .from = {"A", {1, 0, 0}}, .to = {"G", {0, 1, 0}}},
-      {.id = 1, .item = 1, .item_name = "b", .from = {"B", {2, 0, 0}}, .to = {"G", {0, 1, 0}}}};
+      {.id = 0, .item = 0, .item_name = "a", .from = {"A", {1, 0, 0}}, .to = {"G", {0, 1, 0}}, .place = {}},
+      {.id = 1, .item = 1, .item_name = "b", .from = {"B", {2, 0, 0}}, .to = {"G", {0, 1, 0}}, .place = {}}};
   const std::vector<TaskAction> candidates = {
       {.kind = ActionKind::kPick, .goal = 0, .item = 0, .location = "A", .pose = {1, 0, 0}},
       {.kind = ActionKind::kPick, .goal = 1, .item = 1, .location = "B", .pose = {2, 0, 0}}};

@@ -13,7 +13,7 @@ stage=$work/prefix
 
 cmake --install "$build" --prefix "$stage" >/dev/null
 for f in bin/hrisim lib/cmake/hrisim/hrisimConfig.cmake lib/cmake/hrisim/hrisimTargets.cmake \
-         lib/libhrisim_common.a lib/libhrisim_cli.a include/hrisim/cli/app.h include/hrisim/nav/cost_model.h \
+         lib/libhrisim_common.a lib/libhrisim_cli.a include/hrisim/cli/app.h include/hrisim/planning/cost_models/cost_model.h include/hrisim/planning/global_planners/global_planner.h \
          share/hrisim/models/worlds/crossing_room.xml share/hrisim/scenarios/experiments.yaml \
          share/hrisim/models/recordings/eth/obsmat.txt share/hrisim/models/recordings/README.md \
          share/hrisim/scripts/plots/report.py share/hrisim/baselines/ci.yaml; do

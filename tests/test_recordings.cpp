@@ -120,7 +120,9 @@ TEST(RecordingWindow, KeepsThePeoplePresentAndTheirGroups) {
   for (const Track& t : w.tracks) {
     EXPECT_GE(t.start_s(), 20.0 - 1e-9);
     EXPECT_LE(t.end_s(), 40.0 + 1e-9);
-    if (t.group >= 0) EXPECT_GE(w.groups[t.group].size(), 2u);
+    if (t.group >= 0) {
+      EXPECT_GE(w.groups[t.group].size(), 2u);
+    }
   }
   EXPECT_NE(test::ConfigErrorOf([&] { SelectWindow(r, 5, 4); }).find("before the start"), std::string::npos);
 }

@@ -1,5 +1,5 @@
 // Cost model `keep_right` (extension.h). Written against hrisim's CostModel interface exactly
-// like a built-in one (hrisim/nav/cost_model.h): Evaluate fills the planner's cost layer.
+// like a built-in one (hrisim/planning/cost_models/cost_model.h): Evaluate fills the planner's cost layer.
 #include <algorithm>
 #include <cmath>
 #include <memory>
