@@ -138,9 +138,10 @@ TEST(Plugins, CombinationsThatCannotWorkAndBadParametersAreRefusedAtLoad) {
   EXPECT_NE(msg.find("width_m"), std::string::npos) << msg;
   // An unknown planner lists the registered ones, plugins included.
   bad = yaml;
-  bad.replace(bad.find("cost_model: static,"), 19, "cost_model: static, planner: theta_star,");
+  bad.replace(bad.find("cost_model: static,"), 19, "cost_model: static, planner: rrt_star,");
   msg = test::ConfigErrorOf([&] { LoadSweep(test::WriteFile(test::TempDir(), "scenario.yaml", bad)); });
-  EXPECT_NE(msg.find("unknown global planner 'theta_star'; known: astar, straight_line"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("unknown global planner 'rrt_star'; known: astar"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("straight_line"), std::string::npos) << msg;
   // astar's own neighbourhood wins over the cost model's; a bad one names the known ones.
   bad = yaml;
   bad.replace(bad.find("cost_model: static,"), 19, "cost_model: static, planner: {type: astar, neighborhood: 12},");

@@ -93,7 +93,7 @@ variants:
 
 TEST(AddCostModel, RegisteredModelRunsInASweepAndIsCompared) {
   // Step 2: register it (a program linking hrisim_core; in-tree models add a line to the table
-  // in src/nav/cost_model.cpp instead): tests/plugins/register.cpp.
+  // in src/planning/cost_models/cost_model.cpp instead): tests/plugins/register.cpp.
   test::RegisterTestPlugins();
   const std::vector<std::string> names = CostModels().Names();
   EXPECT_NE(std::find(names.begin(), names.end(), "wide_berth"), names.end());

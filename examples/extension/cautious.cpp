@@ -16,7 +16,7 @@ using namespace hrisim;
 struct CautiousParams {
   double stop_distance_m = 1.2;  // Hall's personal zone: stop before entering it
   double half_angle_rad = 1.0;   // "ahead": within ±57° of the heading
-  GoToGoalConfig drive;          // hrisim's go_to_goal does the driving (agents/go_to_goal.h)
+  GoToGoalConfig drive;          // hrisim's go_to_goal does the driving (agents/robot_controllers/go_to_goal.h)
 };
 
 // go_to_goal, with the forward speed held at zero while a person is ahead.

@@ -1,5 +1,5 @@
 // my-hrisim: the stock command line plus this lab's components, registered before anything
-// parses a scenario (docs/architecture.md "Adding one").
+// parses a scenario (docs/architecture.md "Adding a component").
 #include <cstdlib>
 
 #include <hrisim/agents/components.h>

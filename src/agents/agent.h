@@ -34,7 +34,8 @@ struct Perception {
   std::vector<AgentView> agents;  // all agents, in the world's order
 };
 
-// Which trial is starting, for controllers that tell an outside planner (agents/foreign_controller.h).
+// Which trial is starting, for controllers that tell an outside planner
+// (agents/robot_controllers/foreign_controller.h).
 struct TrialInfo {
   std::string scenario;
   uint64_t seed = 0;  // the trial's seed (each agent's own stream is drawn from it and its name)

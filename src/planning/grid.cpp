@@ -42,34 +42,8 @@ OccupancyGrid MakeEmptyGrid(Vec2 min_m, Vec2 max_m, double cell_size_m) {
 }
 
 bool LineOfSight(const OccupancyGrid& grid, Vec2 from_m, Vec2 to_m) {
-  const Vec2 a = (from_m - grid.origin_m) / grid.cell_size_m;
-  const Vec2 b = (to_m - grid.origin_m) / grid.cell_size_m;
-  int x = static_cast<int>(std::floor(a.x()));
-  int y = static_cast<int>(std::floor(a.y()));
-  const int x_end = static_cast<int>(std::floor(b.x()));
-  const int y_end = static_cast<int>(std::floor(b.y()));
-  const Vec2 d = b - a;
-  constexpr double kInf = std::numeric_limits<double>::infinity();
-  const int step_x = d.x() > 0 ? 1 : -1;
-  const int step_y = d.y() > 0 ? 1 : -1;
-  double t_max_x = d.x() != 0.0 ? ((step_x > 0 ? x + 1 : x) - a.x()) / d.x() : kInf;
-  double t_max_y = d.y() != 0.0 ? ((step_y > 0 ? y + 1 : y) - a.y()) / d.y() : kInf;
-  const double t_delta_x = d.x() != 0.0 ? std::abs(1.0 / d.x()) : kInf;
-  const double t_delta_y = d.y() != 0.0 ? std::abs(1.0 / d.y()) : kInf;
-  const int steps = std::abs(x_end - x) + std::abs(y_end - y);
-  for (int i = 0; i < steps; ++i) {
-    if (t_max_x < t_max_y) {
-      x += step_x;
-      t_max_x += t_delta_x;
-    } else {
-      y += step_y;
-      t_max_y += t_delta_y;
-    }
-    if (x == x_end && y == y_end) break;
-    const Cell c{x, y};
-    if (grid.Contains(c) && grid.occluding[grid.Index(c)]) return false;
-  }
-  return true;
+  return TraverseSegment(grid, from_m, to_m,
+                         [&](Cell c) { return !(grid.Contains(c) && grid.occluding[grid.Index(c)]); });
 }
 
 Vec2 DirectionVector(int direction) {

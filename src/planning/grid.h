@@ -5,6 +5,8 @@
 #include <mujoco/mujoco.h>
 
 #include <array>
+#include <cmath>
+#include <limits>
 #include <cstdint>
 #include <optional>
 #include <vector>
@@ -46,8 +48,42 @@ struct OccupancyGrid {
 bool WorldToCell(const OccupancyGrid& grid, Vec2 p_m, Cell* out);
 Vec2 CellCenter(const OccupancyGrid& grid, Cell c);
 
-// True unless an `occluding` cell lies strictly between the cells of from_m and to_m (exact
-// traversal of the segment, Amanatides & Woo). Cells off the map do not occlude.
+// Calls visit(cell) for each cell strictly between the cells of from_m and to_m, in order along
+// the segment (exact traversal, Amanatides & Woo 1987; cells may be off the map); stops and
+// returns false as soon as visit returns false.
+template <typename Visit>
+bool TraverseSegment(const OccupancyGrid& grid, Vec2 from_m, Vec2 to_m, Visit&& visit) {
+  const Vec2 a = (from_m - grid.origin_m) / grid.cell_size_m;
+  const Vec2 b = (to_m - grid.origin_m) / grid.cell_size_m;
+  int x = static_cast<int>(std::floor(a.x()));
+  int y = static_cast<int>(std::floor(a.y()));
+  const int x_end = static_cast<int>(std::floor(b.x()));
+  const int y_end = static_cast<int>(std::floor(b.y()));
+  const Vec2 d = b - a;
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  const int step_x = d.x() > 0 ? 1 : -1;
+  const int step_y = d.y() > 0 ? 1 : -1;
+  double t_max_x = d.x() != 0.0 ? ((step_x > 0 ? x + 1 : x) - a.x()) / d.x() : kInf;
+  double t_max_y = d.y() != 0.0 ? ((step_y > 0 ? y + 1 : y) - a.y()) / d.y() : kInf;
+  const double t_delta_x = d.x() != 0.0 ? std::abs(1.0 / d.x()) : kInf;
+  const double t_delta_y = d.y() != 0.0 ? std::abs(1.0 / d.y()) : kInf;
+  const int steps = std::abs(x_end - x) + std::abs(y_end - y);
+  for (int i = 0; i < steps; ++i) {
+    if (t_max_x < t_max_y) {
+      x += step_x;
+      t_max_x += t_delta_x;
+    } else {
+      y += step_y;
+      t_max_y += t_delta_y;
+    }
+    if (x == x_end && y == y_end) break;
+    if (!visit(Cell{x, y})) return false;
+  }
+  return true;
+}
+
+// True unless an `occluding` cell lies strictly between the cells of from_m and to_m. Cells off
+// the map do not occlude.
 bool LineOfSight(const OccupancyGrid& grid, Vec2 from_m, Vec2 to_m);
 
 // An empty (all free) grid covering [min_m, max_m]; for tests and synthetic worlds.

@@ -111,7 +111,7 @@ std::string WorldXml(const Recording& rec, const ImportOptions& o, const Importe
     x += fmt::format(
         "    <geom name=\"pillar_{:02d}\" type=\"cylinder\" pos=\"{} {} {}\" size=\"{} {}\" material=\"wall_mat\"/>\n",
         pillar++, Num(p.centre_m.x()), Num(p.centre_m.y()), Num(h / 2), Num(p.radius_m), Num(h / 2));
-  // hrisim's static map is the bounding box of the static geometry (nav/grid.h): in an open scene
+  // hrisim's static map is the bounding box of the static geometry (planning/grid.h): in an open scene
   // four thin posts at the floor's corners make it cover the floor.
   int post = 0;
   for (const Vec2& corner : {lo, Vec2(hi.x(), lo.y()), hi, Vec2(lo.x(), hi.y())})

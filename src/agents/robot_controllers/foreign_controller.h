@@ -1,9 +1,9 @@
 // A robot controller whose decisions come from outside hrisim (docs/external-planners.md): a
-// process spoken to in JSON lines (`external`, agents/external_controller.cpp) or a shared
-// library behind the C ABI of include/hrisim_planner.h (`plugin`, agents/plugin_controller.cpp).
+// process spoken to in JSON lines (`external`, agents/robot_controllers/external.cpp) or a shared
+// library behind the C ABI of include/hrisim_planner.h (`plugin`, agents/robot_controllers/plugin.cpp).
 // What both share lives here: the robot's goals (reached within goal_tolerance_m, in order), what
 // it perceives of the others (OthersTracker, as hanp sees them), the static map (the occupancy
-// grid of nav/grid.h at the scenario's map_cell_size_m) and a path reply followed by hanp's own
+// grid of planning/grid.h at the scenario's map_cell_size_m) and a path reply followed by hanp's own
 // local planner (velocity mode + PathFollower). A planner's failure is an exception: the trial
 // ends as `error` with the trial, the step and what was wrong (sim/trial.cpp); the sweep goes on.
 #pragma once
@@ -149,8 +149,8 @@ class ForeignController : public RobotController {
   const char* state_ = "idle";
 };
 
-// The registry entries (agents/registry.cpp): `external` (external_controller.cpp) and `plugin`
-// (plugin_controller.cpp).
+// The registry entries (builtin.cpp): `external` (external.cpp) and `plugin`
+// (plugin.cpp).
 Registry<RobotControllerFactory>::Entry ExternalControllerEntry();
 Registry<RobotControllerFactory>::Entry PluginControllerEntry();
 

@@ -82,7 +82,7 @@ ExecutionInput MakeExecutionInput(const HanpConfig& config, const AgentView& me,
 std::function<std::unique_ptr<RobotController>()> PrepareHanp(const ConfigNode& params, const AgentContext& context);
 // The navigation part of PrepareHanp without goals: parses the stack's parameters (the keys of
 // `controller: {type: hanp, ...}`) and builds the grid and makers. Controllers that choose their
-// own goals (agents/task_robot.h) drive with it.
+// own goals (agents/robot_controllers/task.h) drive with it.
 std::shared_ptr<const HanpShared> PrepareHanpShared(const ConfigNode& params, const AgentContext& context);
 
 }  // namespace hrisim

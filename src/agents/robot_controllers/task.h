@@ -42,7 +42,7 @@ struct TaskRobotConfig {
 struct TaskRobotShared {
   TaskRobotConfig config;
   std::shared_ptr<const HanpShared> navigation;
-  ActionSelectorMaker make_selector;       // `action_selector` (tasks/action_selector.h)
+  ActionSelectorMaker make_selector;       // `action_selector` (tasks/action_selectors/action_selector.h)
   SocialPlannerMaker make_action_planner;  // rates actions by γ (Listing 4.1 line 17)
   std::vector<TaskGoal> goals;             // in the plan's order
   const World* world = nullptr;

@@ -9,23 +9,11 @@
 #include <fmt/core.h>
 
 #include "common/params.h"
+#include "planning/global_planners/plan_ends.h"
 
 namespace hrisim {
 
 namespace {
-
-std::string FormatPoint(Vec2 p) {
-  char buf[64];
-  std::snprintf(buf, sizeof(buf), "(%.3f, %.3f)", p.x(), p.y());
-  return buf;
-}
-
-std::string FormatBounds(const OccupancyGrid& grid) {
-  const Vec2 hi = grid.origin_m + grid.cell_size_m * Vec2(grid.width, grid.height);
-  char buf[128];
-  std::snprintf(buf, sizeof(buf), "[%.3f, %.3f] x [%.3f, %.3f]", grid.origin_m.x(), hi.x(), grid.origin_m.y(), hi.y());
-  return buf;
-}
 
 // Circular index distance; with kNeighborOffsets ordered by angle, ≤ 4 ⇔ turn ≤ 90°.
 int TurnSteps(int a, int b) {
@@ -78,33 +66,9 @@ PlanResult GridPlanner::Plan(const OccupancyGrid& grid, const CostLayer& costs, 
 
   expanded_cells_.clear();
   Cell start, goal;
-  if (!WorldToCell(grid, start_m, &start)) {
-    result.status = PlanStatus::kStartOffMap;
-    result.failure = "start " + FormatPoint(start_m) + " is off the map " + FormatBounds(grid);
-    return result;
-  }
-  if (!WorldToCell(grid, goal_m, &goal)) {
-    result.status = PlanStatus::kGoalOffMap;
-    result.failure = "goal " + FormatPoint(goal_m) + " is off the map " + FormatBounds(grid);
-    return result;
-  }
+  if (!CheckPlanEnds(grid, costs, start_m, goal_m, &start, &goal, &result)) return result;
   const int start_i = grid.Index(start);
   const int goal_i = grid.Index(goal);
-  if (grid.occupied[start_i]) {
-    result.status = PlanStatus::kStartBlocked;
-    result.failure = "start " + FormatPoint(start_m) + " is inside an (inflated) obstacle";
-    return result;
-  }
-  if (grid.occupied[goal_i]) {
-    result.status = PlanStatus::kGoalBlocked;
-    result.failure = "goal " + FormatPoint(goal_m) + " is inside an (inflated) obstacle";
-    return result;
-  }
-  if (costs.blocked[goal_i]) {
-    result.status = PlanStatus::kGoalBlocked;
-    result.failure = "goal " + FormatPoint(goal_m) + " is inside a human's collision disc";
-    return result;
-  }
 
   // Scratch: grow once, then reuse; stamps make clearing unnecessary.
   const size_t n_states =

@@ -3,8 +3,12 @@
 
 namespace hrisim {
 
-Registry<GlobalPlannerFactory>::Entry AstarEntry();  // astar.cpp
+Registry<GlobalPlannerFactory>::Entry AstarEntry();      // astar.cpp
+Registry<GlobalPlannerFactory>::Entry ThetaStarEntry();  // theta_star.cpp
 
-void RegisterBuiltInGlobalPlanners(Registry<GlobalPlannerFactory>& registry) { registry.Add(AstarEntry()); }
+void RegisterBuiltInGlobalPlanners(Registry<GlobalPlannerFactory>& registry) {
+  registry.Add(AstarEntry());
+  registry.Add(ThetaStarEntry());
+}
 
 }  // namespace hrisim

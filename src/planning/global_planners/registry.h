@@ -9,7 +9,7 @@
 namespace hrisim {
 
 Registry<GlobalPlannerFactory>& GlobalPlanners();
-// Adds `astar` (builtin.cpp). RegisterBuiltIns (agents/components.h) calls it.
+// Adds astar and theta_star (builtin.cpp). RegisterBuiltIns (agents/components.h) calls it.
 void RegisterBuiltInGlobalPlanners(Registry<GlobalPlannerFactory>& registry);
 
 // `planner: NAME` or `{type: NAME, ...}` for a planner that plans with `model`'s layers; fails at
