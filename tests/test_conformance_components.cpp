@@ -131,6 +131,7 @@ const std::map<std::string, std::string> kBehaviourParams = {
     {"social_force", "{type: social_force, goal: $HG}"},
     {"orca", "{type: orca, goal: $HG}"},
     {"pacing", "{type: pacing, to: $HG, speed_mps: 0.5, laps: 1}"},
+    {"replay", "{type: replay, recording: $SRC/models/recordings/zara01, track: 1, t0_s: 0}"},
 };
 
 constexpr const char* kTrial = R"(

@@ -183,6 +183,7 @@ TEST(RecordingImport, EveryShippedSceneImportsIntoAWorldThatCompiles) {
     ImportOptions o;
     o.models_dir = test::SourceDir() + "/models";
     o.recording_path = SceneDir(f.name);
+    o.people = ImportedPeople::kScript;
     const ImportedScene s = ImportRecording(r, o);
     EXPECT_EQ(s.people, f.people);
     test::WriteFile(out, "world.xml", s.world_xml);
@@ -217,6 +218,7 @@ TEST(RecordingImport, AWindowRunsAndItsPeopleFollowTheirTracks) {
   o.t0_s = 30.0;
   o.t1_s = 45.0;
   o.controller = "go_to_goal";
+  o.people = ImportedPeople::kScript;
   const ImportedScene s = ImportRecording(r, o);
   const std::string out = test::TempDir();
   test::WriteFile(out, "world.xml", s.world_xml);

@@ -63,6 +63,10 @@ class Agent {
   virtual bool has_goal() const = 0;
   virtual bool done() const = 0;                 // reached its last goal / finished its script
   virtual bool failed() const { return false; }  // gave up: no path to its goal (trial outcome no_path)
+  // False while the agent is out of the world (a replayed person before its first recorded
+  // sample and after its last, docs/recordings.md#absent-people): its body is parked far away,
+  // and the trial gives it no velocity, path length or distances to others.
+  virtual bool present() const { return true; }
   // Behaviour-specific metrics (replans, plan changes, ...): the same names in every trial.
   virtual void AppendMetrics(std::vector<std::pair<std::string, double>>* /*out*/) const {}
   // Text metrics (a task's sequence of locations, its class): the same names in every trial.

@@ -19,6 +19,7 @@ class HumanAgent : public Agent {
   double control_period_s() const override { return control_period_s_; }
   bool has_goal() const override { return behaviour_->has_goal(); }
   bool done() const override { return behaviour_->done(); }
+  bool present() const override { return behaviour_->present(); }
   void AppendMetrics(std::vector<std::pair<std::string, double>>* out) const override {
     behaviour_->AppendMetrics(out);
   }

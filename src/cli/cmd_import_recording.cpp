@@ -38,7 +38,7 @@ std::optional<Vec2> Point(const std::vector<double>& v) {
 
 CommandAction AddImportRecordingCommand(CLI::App& app) {
   struct Options {
-    std::string dir, out, people = "script", controller = "hanp", name;
+    std::string dir, out, people = "replay", controller = "hanp", name;
     std::vector<double> window, start, goal;
     double resample_s = kRecordingSamplePeriod_s;
     bool overwrite = false, no_validate = false;
@@ -51,7 +51,8 @@ CommandAction AddImportRecordingCommand(CLI::App& app) {
   cmd->add_option("--window", o->window, "T0 T1: the part of the recording, seconds from its first frame")
       ->expected(2)
       ->check(FiniteIn(0, 1e6));
-  cmd->add_option("--people", o->people, "script (waypoints from the tracks; runs today) | replay");
+  cmd->add_option("--people", o->people,
+                  "replay (default: behaviour replay, each person present only during its track) | script (waypoints)");
   cmd->add_option("--controller", o->controller, "the robot's: hanp (ContextCost) | go_to_goal");
   cmd->add_option("--robot-start", o->start, "X Y: the robot's start [m] (default: across the main flow)")
       ->expected(2)
@@ -104,7 +105,7 @@ CommandAction AddImportRecordingCommand(CLI::App& app) {
         world.string(), scenario.string(), rec.name, scene.t0_s, scene.t1_s, scene.people, o->people,
         rec.obstacles.size(), rec.pillars.size(), scene.robot_start_m.x(), scene.robot_start_m.y(),
         scene.robot_goal_m.x(), scene.robot_goal_m.y(), scene.main_flow.x(), scene.main_flow.y());
-    if (!o->no_validate && io.people == ImportedPeople::kScript) {
+    if (!o->no_validate) {
       const Sweep sweep = LoadSweep(scenario.string(), {});
       fmt::print("{}: ok ({} agents, world compiles)\n", scenario.string(),
                  sweep.configurations.front().scenario.agents.size());

@@ -19,7 +19,7 @@ struct ImportOptions {
   std::string name;            // the scenario's name; empty: the scene's, with the window
   std::optional<double> t0_s;  // the window of the recording (its own clock, from the first frame);
   std::optional<double> t1_s;  //   unset: the whole recording
-  ImportedPeople people = ImportedPeople::kScript;
+  ImportedPeople people = ImportedPeople::kReplay;
   std::string controller = "hanp";    // the robot's: hanp (ContextCost, as crowd-crossing.yaml) or go_to_goal
   std::optional<Vec2> robot_start_m;  // unset: across the main flow (docs/recordings.md#the-robot)
   std::optional<Vec2> robot_goal_m;

@@ -96,9 +96,11 @@ Trial::Trial(const Scenario& scenario, uint64_t seed, TrialOptions options)
   // Humans take their script pose before anything is observed.
   for (std::size_t i = 0; i < n; ++i) agents_[i]->Actuate(d_, 0.0, m_->opt.timestep);
   mj_forward(m_, d_);
+  present_.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     poses_[i] = ReadAgentPose(handles[i], d_);
     progress_anchor_[i] = poses_[i].position();
+    present_[i] = agents_[i]->present();
   }
   UpdateMetrics();
   SampleMotion();
@@ -191,7 +193,11 @@ bool Trial::Step() {
   const auto& handles = scenario_.world->agents();
   for (std::size_t i = 0; i < agents_.size(); ++i) {
     const Pose2 p = ReadAgentPose(handles[i], d_);
-    const Vec2 delta = p.position() - poses_[i].position();
+    // Appearing or leaving is no motion: an absent agent's body is parked out of the world
+    // (docs/recordings.md#absent-people), so it has no velocity and walks no path.
+    const bool present = agents_[i]->present();
+    const Vec2 delta = present && present_[i] ? Vec2(p.position() - poses_[i].position()) : Vec2::Zero();
+    present_[i] = present;
     velocities_[i] = delta / dt;
     results_[i].path_length_m += delta.norm();
     poses_[i] = p;
@@ -215,6 +221,7 @@ void Trial::UpdateMetrics() {
   for (std::size_t i = 0; i < n; ++i) {
     AgentResult& r = results_[i];
     for (std::size_t j = i + 1; j < n; ++j) {
+      if (!present_[i] || !present_[j]) continue;  // an absent agent is out of the world
       const double dist = (poses_[i].position() - poses_[j].position()).norm();
       r.min_distance_m[j] = std::min(r.min_distance_m[j], dist);
       results_[j].min_distance_m[i] = r.min_distance_m[j];

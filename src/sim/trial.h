@@ -120,6 +120,7 @@ class Trial {
   std::vector<long> control_phase_steps_;  // TimingConfig::control_phase_jitter
   Perception perception_;
   std::vector<Pose2> poses_;
+  std::vector<uint8_t> present_;  // Agent::present() after the last step (absent: no motion, no distances)
   std::vector<Vec2> velocities_;
   std::vector<AgentResult> results_;
   std::vector<Vec2> progress_anchor_;

@@ -24,6 +24,7 @@ class CrowdHuman : public HumanBehaviour {
   const char* state() const override { return crowd_ ? crowd_->state(member_) : ""; }
   void AppendMetrics(std::vector<std::pair<std::string, double>>* out) const override;
   std::optional<Vec2> destination() const override;
+  const CrowdMemberConfig& config() const { return config_; }
 
  private:
   CrowdMemberConfig config_;

@@ -29,6 +29,8 @@ class HumanBehaviour {
   virtual Pose2 PoseAt(double t_s, double dt_s) = 0;
   virtual bool has_goal() const = 0;
   virtual bool done() const = 0;
+  // False while the person is out of the world (a replayed person outside its recorded span).
+  virtual bool present() const { return true; }
   virtual void AppendMetrics(std::vector<std::pair<std::string, double>>* /*out*/) const {}
   virtual const char* state() const { return ""; }
   // Where the behaviour ends up, when known (crossing metrics).

@@ -8,7 +8,7 @@
 namespace hrisim {
 
 Registry<HumanBehaviourFactory>& HumanBehaviours();
-// Adds script, walking, social_force, orca (builtin.cpp). RegisterBuiltIns (agents/components.h) calls it.
+// Adds script, walking, social_force, orca, replay (builtin.cpp). RegisterBuiltIns (agents/components.h) calls it.
 void RegisterBuiltInHumanBehaviours(Registry<HumanBehaviourFactory>& registry);
 // `params` is the map whose "type" names the entry; unknown names fail listing the known ones.
 HumanBehaviourMaker PrepareHumanBehaviour(const ConfigNode& params, const AgentContext& context);
