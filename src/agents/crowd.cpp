@@ -61,7 +61,7 @@ void Crowd::Reset(int i, Rng& rng) {
   m.wait_until_s = c.start_delay_s + (c.start_jitter_s > 0 ? rng.Uniform(0.0, c.start_jitter_s) : 0.0);
   m.rng = Rng(rng.Next());  // the member's later draws (waits, targets) come from its own stream
   m.p = c.start.position();
-  m.v = Vec2::Zero();
+  m.v = c.initial_velocity_mps;
   m.yaw = c.start.yaw_rad;
   m.phase = c.goals_m.empty() ? Phase::kDone : Phase::kWaiting;
   m.goal = 0;

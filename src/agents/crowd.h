@@ -74,6 +74,9 @@ struct CrowdMemberConfig {
   Vec2 goal_jitter_m = Vec2::Zero();          // each leg's target: goal + U[−j, j] per axis
   double wait_min_s = 0.0, wait_max_s = 0.0;  // at each goal before the next leg
   double start_delay_s = 0.0, start_jitter_s = 0.0;
+  // The velocity at trial start (0: from rest); a person scored against a recorded one starts
+  // with the recorded first velocity (docs/human-validation.md).
+  Vec2 initial_velocity_mps = Vec2::Zero();
   double goal_tolerance_m = 0.3;     // HuNavSim's goal_radius
   std::string group;                 // members with the same name walk as a group
   double group_spacing_m = 0.7;      // lateral slots of the group's targets

@@ -1,5 +1,7 @@
 #include "agents/human_behaviours/crowd_human.h"
 
+#include <cmath>
+
 #include <fmt/core.h>
 
 namespace hrisim {
@@ -16,6 +18,7 @@ std::vector<Param<CrowdMemberConfig>> CrowdMemberCommonParams() {
       ParamComponent<C>("wait_s", "[0, 0]", "wait U[min, max] at each goal before the next leg"),
       ParamField("start_delay_s", &C::start_delay_s, "s", "stand before the first leg"),
       ParamField("start_jitter_s", &C::start_jitter_s, "s", "plus U[0, jitter) per trial"),
+      ParamComponent<C>("initial_velocity_mps", "[0, 0]", "velocity at trial start [vx, vy] (0: from rest)"),
       ParamField("goal_tolerance_m", &C::goal_tolerance_m, "m", "a goal is reached within this (HuNavSim goal_radius)"),
       ParamField("preferred_speed_mps", &C::preferred_speed_mps, "m/s",
                  "mean preferred speed (1.34: Helbing & Molnár 1995)"),
@@ -85,6 +88,12 @@ HumanBehaviourMaker PrepareCrowdHuman(const ParamTable<CrowdMemberConfig>& table
     if (w.y() < w.x()) params["wait_s"].Fail("wait_s: max below min");
     c.wait_min_s = w.x();
     c.wait_max_s = w.y();
+  }
+  if (params.Has("initial_velocity_mps")) {
+    const std::vector<double> v = params["initial_velocity_mps"].AsDoubles();
+    if (v.size() != 2 || !std::isfinite(v[0]) || !std::isfinite(v[1]))
+      params["initial_velocity_mps"].Fail("expected [vx_mps, vy_mps]");
+    c.initial_velocity_mps = Vec2(v[0], v[1]);
   }
   if (params.Has("reaction")) {
     const ConfigNode r = params["reaction"];

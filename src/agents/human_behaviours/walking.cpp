@@ -29,7 +29,7 @@ void WalkingHuman::Reset(Rng& rng) {
   pos_ = start_.position();
   yaw_ = std::atan2(dir_.y(), dir_.x());
   yaw_rate_ = 0.0;
-  v_mps_ = 0.0;
+  v_mps_ = config_.initial_speed_mps;
   target_mps_ = preferred_mps_;
   aim_ = config_.goal_m;
   done_ = (config_.goal_m - pos_).norm() <= config_.goal_tolerance_m;
@@ -332,6 +332,7 @@ const ParamTable<WalkingHumanConfig>& WalkingHumanParamTable() {
       ParamField("max_accel_mps2", &C::max_accel_mps2, "m/s²", "speed changes within about 1 s (§3.3.2)"),
       ParamField("start_delay_s", &C::start_delay_s, "s", "wait before walking"),
       ParamField("start_jitter_s", &C::start_jitter_s, "s", "uniform [0, jitter) extra delay per trial"),
+      ParamField("initial_speed_mps", &C::initial_speed_mps, "m/s", "speed at trial start, towards the goal (0: rest)"),
       ParamField("conflict_margin_m", &C::conflict_margin_m, "m",
                  "reacts when the predicted distance is below contact + this (Olivier et al. 2012)"),
       ParamField("decision_horizon_s", &C::decision_horizon_s, "s",
@@ -366,6 +367,7 @@ std::function<std::unique_ptr<HumanBehaviour>()> PrepareWalkingHuman(const Confi
   if (c.preferred_speed_mps <= 0 || c.max_accel_mps2 <= 0 || c.decision_horizon_s <= 0 || c.max_speed_factor < 1)
     params.Fail("preferred_speed_mps, max_accel_mps2 and decision_horizon_s must be positive, max_speed_factor >= 1");
   if (c.speed_jitter < 0 || c.speed_jitter >= 1) params.Fail("speed_jitter must be in [0, 1)");
+  if (!(c.initial_speed_mps >= 0)) params.Fail("initial_speed_mps must be >= 0");
   if (c.margin_sd_m < 0 || c.hysteresis_m < 0 || c.max_offset_m < 0 || c.rotation_window_s < 0 || c.steer_b <= 0 ||
       c.steer_kg <= 0)
     params.Fail("margin_sd_m, hysteresis_m, max_offset_m and rotation_window_s must be >= 0, steer_b and steer_kg > 0");

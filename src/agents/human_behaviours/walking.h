@@ -40,6 +40,9 @@ struct WalkingHumanConfig {
   double step_s = 0.1;               // prediction step of the safety check
   double start_delay_s = 0.0;
   double start_jitter_s = 0.0;
+  // Speed at trial start, towards the goal (0: from rest, as E5's participants); a person scored
+  // against a recorded one starts at the recorded first speed (docs/human-validation.md).
+  double initial_speed_mps = 0.0;
   // -- conflict detection
   // Interactions start when the predicted minimum distance falls below ≈ 1 m centre to centre
   // between walkers, i.e. ≈ 0.5 m beyond contact (Olivier et al. 2012); against a robot the
