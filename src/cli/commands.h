@@ -37,6 +37,7 @@ CommandAction AddCheckCommand(CLI::App& app);
 CommandAction AddListCommand(CLI::App& app);
 CommandAction AddViewCommand(CLI::App& app);
 CommandAction AddImportRecordingCommand(CLI::App& app);
+CommandAction AddScoreHumansCommand(CLI::App& app);
 
 // Writes DIR/index.html (the results browser) and says so; run and reproduce call it too.
 int WriteViewAndSay(const std::string& dir);
