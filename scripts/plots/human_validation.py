@@ -35,10 +35,30 @@ def finite(values):
     return out
 
 
+def by_group_table(scenes):
+    """ADE of people walking alone and of members of a recorded group, apart: a subject's group
+    mates replay beside it, and no model has group forces towards people it does not walk with
+    as a crowd member, so the two differ (docs/human-validation.md#results)."""
+    lines = ["| scene | model | alone: people, ADE mean / median (m) | in a group: people, ADE mean / median (m) |",
+             "|---|---|---|---|"]
+    for scene, models in scenes.items():
+        for m, rows in models.items():
+            if m == "recorded":
+                continue
+            cells = []
+            for grouped in (False, True):
+                ade = finite(r["ade_m"] for r in rows if (int(r["group"]) >= 0) == grouped)
+                cells.append(f"{len(ade)}, {np.mean(ade):.2f} / {np.median(ade):.2f}" if ade else "0, –")
+            lines.append(f"| {scene} | {m} | {cells[0]} | {cells[1]} |")
+    return "\n".join(lines) + "\n"
+
+
 def main(out):
     scenes = load(os.path.join(out, "people.csv"))
     plots = os.path.join(out, "plots")
     os.makedirs(plots, exist_ok=True)
+    with open(os.path.join(out, "scores_by_group.md"), "w", encoding="utf-8") as f:
+        f.write(by_group_table(scenes))
     for scene, models in scenes.items():
         names = [m for m in models if m != "recorded"]
         fig, ax = plt.subplots(figsize=(1.4 * len(names) + 2, 4))
