@@ -161,7 +161,10 @@ std::string ScriptBehaviour(const Track& t, double t0_s, double period_s) {
   return fmt::format("{{type: script, start_delay_s: {}, steps: [{}]}}", Num(t.start_s() - t0_s), steps);
 }
 
-std::string ScenarioYaml(const Recording& rec, const ImportOptions& o, const ImportedScene& scene) {
+// `full`: the recording the replay entries name (its group indices; `rec` is its window, whose
+// groups SelectWindow renumbers).
+std::string ScenarioYaml(const Recording& full, const Recording& rec, const ImportOptions& o,
+                         const ImportedScene& scene) {
   const bool script = o.people == ImportedPeople::kScript;
   std::string y = fmt::format(
       "# Imported from the recorded scene '{}' (window [{}, {}] s of the recording, {} people) by hrisim\n"
@@ -196,7 +199,8 @@ std::string ScenarioYaml(const Recording& rec, const ImportOptions& o, const Imp
       y += "    behaviour: " + ScriptBehaviour(t, scene.t0_s, o.resample_period_s) + "\n";
     else
       y += fmt::format("    behaviour: {{type: replay, recording: {}, track: {}, t0_s: {}{}}}\n", o.recording_path,
-                       t.id, Num(scene.t0_s), t.group >= 0 ? fmt::format(", group: {}", t.group) : "");
+                       t.id, Num(scene.t0_s),
+                       full.Find(t.id)->group >= 0 ? fmt::format(", group: {}", full.Find(t.id)->group) : "");
   }
   return y;
 }
@@ -258,7 +262,7 @@ ImportedScene ImportRecording(const Recording& recording, const ImportOptions& o
         "give --robot-start and --robot-goal",
         rec.name, scene.robot_start_m.x(), scene.robot_start_m.y(), scene.robot_goal_m.x(), scene.robot_goal_m.y()));
   scene.world_xml = WorldXml(rec, o, scene);
-  scene.scenario_yaml = ScenarioYaml(rec, o, scene);
+  scene.scenario_yaml = ScenarioYaml(recording, rec, o, scene);
   return scene;
 }
 
