@@ -85,15 +85,14 @@ def main():
         run([a.hrisim, "run", path, "--out", os.path.join(d, "results"), "--jobs", str(a.jobs), "--overwrite"])
         with open(os.path.join(d, "results", "trials.csv"), encoding="utf-8") as f:
             for r in csv.DictReader(f):
-                reacted = [k for k in r if k.endswith(".reacted")]
                 rows.append({
                     "episode": e["episode"], "variant": r.get("variant", ""), "outcome": r.get("outcome", ""),
                     "robot_success": r.get("robot.success", ""), "robot_time_to_goal_s": r.get("robot.time_to_goal_s", ""),
                     "robot_min_distance_to_humans_m": r.get("robot.min_distance_to_humans_m", ""),
                     "robot_collisions": r.get("robot.collisions", ""),
-                    "people": len(reacted),
-                    "reacted": sum(float(r[k] or 0) for k in reacted),
-                    "reacted_s": sum(float(r[k[:-len(".reacted")] + ".reacted_s"] or 0) for k in reacted),
+                    "people": r.get("crowd.people", ""),
+                    "reacted": r.get("crowd.reacted", ""),
+                    "reacted_s": r.get("crowd.reacted_s", ""),
                 })
         print(f"{e['episode']}: done", flush=True)
     with open(os.path.join(a.out, "summary.csv"), "w", newline="", encoding="utf-8") as f:

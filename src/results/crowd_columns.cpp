@@ -17,6 +17,17 @@ double ExtraOf(const AgentResult& a, const std::string& name) {
   return kNaN;
 }
 
+// Replayed people (behaviour replay) report whether and how long they were handed to a reactive
+// model (docs/recordings.md#reacting); only scenarios with them get those columns, so every
+// other trials.csv keeps its layout.
+bool HasReplayedPeople(const Scenario& s) {
+  for (const AgentConfig& a : s.agents)
+    if (a.kind == AgentKind::kHuman && a.node.Has("behaviour") && a.node["behaviour"].IsMap() &&
+        a.node["behaviour"].GetString("type", "") == "replay")
+      return true;
+  return false;
+}
+
 }  // namespace
 
 bool UsesCrowdColumns(const Scenario& s) {
@@ -49,6 +60,16 @@ void AppendCrowdColumns(const Scenario& s, const TrialResult& r, bool have, std:
   num("mean_speed_mps", speeds > 0 ? speed_sum / speeds : kNaN);
   num("mean_extra_time_s", legs > 0 ? extra / legs : kNaN);
   num("collisions", 0.5 * collisions);  // each contact counted by both people
+  if (!HasReplayedPeople(s)) return;
+  double reacted = 0, reacted_s = 0;
+  for (std::size_t i = 0; have && i < s.agents.size(); ++i) {
+    if (!IsHuman(s, i)) continue;
+    const double k = ExtraOf(r.agents[i], "reacted"), d = ExtraOf(r.agents[i], "reacted_s");
+    if (!std::isnan(k)) reacted += k;
+    if (!std::isnan(d)) reacted_s += d;
+  }
+  num("reacted", reacted);      // people handed to their reactive model
+  num("reacted_s", reacted_s);  // their time as reactive walkers, summed
 }
 
 }  // namespace hrisim

@@ -6,7 +6,9 @@
 //    social, the personal-space violations both ways, min_time_to_collision_s);
 //  - per crowd: crowd.people, crowd.legs, crowd.mean_speed_mps (mean of the people's mean
 //    walking speeds), crowd.mean_extra_time_s (per leg: time taken − straight line at the
-//    preferred speed), crowd.collisions (contact onsets between two people).
+//    preferred speed), crowd.collisions (contact onsets between two people); with replayed
+//    people (behaviour replay), crowd.reacted and crowd.reacted_s (how many were handed to a
+//    reactive model near a robot, and their summed time as such, docs/recordings.md#reacting).
 #pragma once
 
 #include <vector>
