@@ -230,6 +230,17 @@ std::vector<StaticGeomFootprint> StaticFootprints(const mjModel* m) {
   return out;
 }
 
+double StaticClearance(const std::vector<StaticGeomFootprint>& footprints, Vec2 p, const GridConfig& cfg) {
+  double best = std::numeric_limits<double>::infinity();
+  for (const StaticGeomFootprint& g : footprints) {
+    const Footprint& f = g.footprint;
+    if ((!cfg.include_visual_only && g.visual_only) || f.hull.empty()) continue;
+    if (f.z_max_m < cfg.min_blocking_height_m || f.z_min_m > cfg.max_blocking_height_m) continue;
+    best = std::min(best, std::max(0.0, PolygonDistance(p, f.hull) - f.radius_m));
+  }
+  return best;
+}
+
 OccupancyGrid RasterizeStatic(const mjModel* m, const GridConfig& cfg) {
   if (m == nullptr) throw std::invalid_argument("RasterizeStatic: model is null");
   if (!(cfg.cell_size_m > 0.0)) {

@@ -94,6 +94,12 @@ struct StaticGeomFootprint {
 // included: the grid's obstacles, and the top-down map of the results browser.
 std::vector<StaticGeomFootprint> StaticFootprints(const mjModel* m);
 
+// The distance from p to the nearest static geometry that blocks a base (RasterizeStatic's
+// choice of geoms with cfg's heights; 0 inside it, infinity when there is none): where a person
+// may be placed (docs/crowds.md#placement).
+double StaticClearance(const std::vector<StaticGeomFootprint>& footprints, Vec2 p_m,
+                       const GridConfig& cfg = GridConfig());
+
 // Rasterizes the static geometry analytically: geoms of bodies welded to the world (body 0 and
 // jointless, non-mocap descendants, which is how furniture is usually written), except planes
 // and height fields. Every geom becomes an exact floor footprint "convex polygon ⊕ disc":

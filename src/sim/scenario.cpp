@@ -5,6 +5,7 @@
 #include <deque>
 #include <filesystem>
 #include <map>
+#include <memory>
 
 #include <fmt/core.h>
 
@@ -121,6 +122,21 @@ std::function<std::unique_ptr<Agent>()> PrepareAgent(const Scenario& s, std::siz
   }
   if (handle.kind != BodyKind::kKinematic)
     ac.node.Fail(fmt::format("human '{}' needs a kinematic (mocap) model such as 'human'", ac.name));
+  // Every point a behaviour walks to must leave room for the body (docs/crowds.md#placement).
+  const double radius_m = handle.radius_m;
+  const std::string who = ac.name, world_file = s.world->config().world_file;
+  auto footprints = std::make_shared<const std::vector<StaticGeomFootprint>>(StaticFootprints(s.world->model()));
+  context.resolve_point = [resolve = context.resolve_point, footprints, radius_m, who,
+                           world_file](const ConfigNode& n) {
+    const Vec2 p = resolve(n);
+    const double clearance = StaticClearance(*footprints, p);
+    if (clearance < radius_m)
+      n.Fail(
+          fmt::format("the point ({:.2f}, {:.2f}) of person '{}' is {:.3f} m from static geometry of {}; its body "
+                      "needs {:.2f} m (its radius)",
+                      p.x(), p.y(), who, clearance, world_file, radius_m));
+    return p;
+  };
   HumanBehaviourMaker behaviour = PrepareHumanBehaviour(ac.node["behaviour"], context);
   return [handle, period_s, behaviour]() -> std::unique_ptr<Agent> {
     return std::make_unique<HumanAgent>(handle, period_s, behaviour());
@@ -415,6 +431,35 @@ void FindUnreachableGoals(const WorldConfig& wc, Scenario* s) {
   }
 }
 
+// A person's start must leave room for its body: clear of static geometry by its radius and of
+// every other person's start by both radii (docs/crowds.md#placement). Robots' starts are
+// checked by FindUnreachableGoals.
+void CheckPersonStarts(const WorldConfig& wc, Scenario* s) {
+  const std::vector<StaticGeomFootprint> footprints = StaticFootprints(s->world->model());
+  for (std::size_t i = 0; i < s->agents.size(); ++i) {
+    const AgentConfig& ac = s->agents[i];
+    if (ac.kind != AgentKind::kHuman) continue;
+    const double radius_m = s->world->agents()[i].radius_m;
+    const Vec2 start = wc.agents[i].start.position();
+    const double clearance = StaticClearance(footprints, start);
+    if (clearance < radius_m)
+      ac.node["start"].Fail(fmt::format(
+          "the start ({:.2f}, {:.2f}) of person '{}' is {:.3f} m from static geometry of {}; its body needs {:.2f} m "
+          "(its radius)",
+          start.x(), start.y(), ac.name, clearance, wc.world_file, radius_m));
+    for (std::size_t j = 0; j < i; ++j) {
+      if (s->agents[j].kind != AgentKind::kHuman) continue;
+      const Vec2 other = wc.agents[j].start.position();
+      const double contact_m = radius_m + s->world->agents()[j].radius_m;
+      if ((start - other).norm() < contact_m)
+        ac.node["start"].Fail(fmt::format(
+            "the start ({:.2f}, {:.2f}) of person '{}' overlaps person '{}' at ({:.2f}, {:.2f}): centres {:.3f} m "
+            "apart, the bodies need {:.2f} m",
+            start.x(), start.y(), ac.name, s->agents[j].name, other.x(), other.y(), (start - other).norm(), contact_m));
+    }
+  }
+}
+
 // Each agent's shortest path through its goals (or its behaviour's destination) in the static map.
 void ComputeReferencePaths(const WorldConfig& wc, Scenario* s) {
   for (std::size_t i = 0; i < s->agents.size(); ++i) {
@@ -463,6 +508,7 @@ Scenario ParseScenario(const ConfigNode& root, const std::string& base_dir, Worl
 
   ResolveGoals(&s);
   FindUnreachableGoals(wc, &s);
+  CheckPersonStarts(wc, &s);
   // Every controller/behaviour parameter error surfaces now, before anything runs.
   SharedObjects prepared;  // read-only data the factories of this configuration share
   for (std::size_t i = 0; i < s.agents.size(); ++i) s.agents[i].make = PrepareAgent(s, i, &prepared);
