@@ -18,11 +18,13 @@ struct SocialForceParams {
   double fov_deg = 200.0;             // 2φ, the field of view (200°)
   double out_of_view_weight = 0.5;    // c: weight of what is behind (0.5)
   double max_speed_factor = 1.3;      // v_max = 1.3 v⁰ (Helbing & Molnár 1995)
-  // Helbing & Molnár's pedestrians are points; hrisim's are discs (docs/models.md#human-body).
-  // True: the pedestrian potential is evaluated at the gap between the two bodies (r shortened
-  // by the sum of the radii), as Helbing, Farkas & Vicsek (2000) write their repulsion,
-  // A e^{(r_αβ − d_αβ)/B}. False: centre to centre, as in the 1995 paper (docs/crowds.md).
-  bool from_body_surface = true;
+  // Helbing & Molnár's pedestrians are points and V⁰ = 2.1 m²/s², σ = 0.3 m were fitted for
+  // centre distances, so the default evaluates the potential centre to centre: one published
+  // parameterisation end to end (docs/crowds.md#social-force). True: at the gap between the two
+  // bodies (r shortened by the sum of the radii), as Helbing, Farkas & Vicsek (2000) write their
+  // repulsion A e^{(r_αβ − d_αβ)/B}; with the 1995 V⁰ and σ that is ≈ 5× stronger at equal
+  // centre distance, a variant rather than either paper's model.
+  bool from_body_surface = false;
 };
 
 // r shortened by `radii` along its direction (at least 1 cm left): the gap between two discs.

@@ -22,7 +22,8 @@ std::vector<Param<C>> SocialForceParamList() {
   sf("out_of_view_weight", &SocialForceParams::out_of_view_weight, "", "c, weight behind (0.5)");
   p.push_back(ParamAt<C>(
       "from_body_surface", [](C& c) -> bool& { return c.sf.from_body_surface; }, "",
-      "pedestrian potential at the bodies' gap (Helbing et al. 2000), not centre to centre"));
+      "V(b) at the bodies' gap (Helbing et al. 2000's form) instead of centre to centre (Helbing & Molnár 1995, "
+      "default)"));
   auto g = [&](const char* name, double GroupForceParams::*m, const char* unit, const char* d) {
     p.push_back(ParamAt<C>(
         name, [m](C& c) -> double& { return c.group_forces.*m; }, unit, d));
