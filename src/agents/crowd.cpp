@@ -28,6 +28,30 @@ const char* ReactionName(Reaction r) {
   return "regular";
 }
 
+ReactionParams ReactionDefaults(Reaction kind) {
+  ReactionParams r;  // surprised: BTSurprisedNav.xml, 4 m, 30 s once; stops and looks
+  r.kind = kind;
+  switch (kind) {
+    case Reaction::kCurious:  // BTCuriousNav.xml: 10 m, 30 s once
+      r.detection_range_m = 10.0;
+      break;
+    case Reaction::kScared:  // BTScaredNav.xml: 3 m, 40 s, the timer restarting
+      r.detection_range_m = 3.0;
+      r.duration_s = 40.0;
+      r.once = false;
+      r.speed_mps = 0.6;
+      break;
+    case Reaction::kThreatening:  // BTThreateningNav.xml: 4 m, 40 s once; blockRobot
+      r.duration_s = 40.0;
+      r.speed_mps = 2.0;
+      r.stop_distance_m = 1.2;
+      break;
+    default:
+      break;
+  }
+  return r;
+}
+
 int Crowd::Join(const CrowdMemberConfig& config) {
   Member m;
   m.c = config;
@@ -67,6 +91,7 @@ void Crowd::Reset(int i, Rng& rng) {
   m.goal = 0;
   m.target = m.p;
   m.reacting = false;
+  m.reaction_over = false;
   m.reacted_s = 0;
   m.legs = 0;
   m.extra_sum_s = m.walked_m = m.walking_s = 0;
@@ -186,30 +211,46 @@ Vec2 Crowd::Desired(int i, const Other* robot, bool* face_robot) {
     const double n = d.norm();
     return n > 1e-9 ? Vec2(d / n * std::min(v, n / m.c.sf.relaxation_s)) : Vec2::Zero();
   };
+  // HuNavSim's IsRobotVisible: within range and within the field of view around the heading.
+  bool visible = false;
   if (robot && r.kind != Reaction::kRegular && r.kind != Reaction::kImpassive && m.phase != Phase::kDone &&
-      m.reacted_s < r.duration_s && (robot->p - m.p).norm() <= r.detection_range_m) {
-    m.reacting = true;
+      !m.reaction_over) {
+    const Vec2 to_robot = robot->p - m.p;
+    const double d = to_robot.norm();
+    visible = d <= r.detection_range_m &&
+              (d < 1e-9 || Heading(m.yaw).dot(to_robot) >= d * std::cos(0.5 * r.fov_deg * kPi / 180.0));
+  }
+  if (visible) {
     m.reacted_s += h_;
-    const Vec2 away = (m.p - robot->p).norm() > 1e-9 ? Vec2((m.p - robot->p).normalized()) : Vec2::UnitX();
+    if (m.reacted_s >= r.duration_s) {  // TimeExpiredCondition: over, or restarted
+      if (r.once)
+        m.reaction_over = true;
+      else
+        m.reacted_s = 0;
+      visible = false;
+    }
+  }
+  if (visible) {
+    m.reacting = true;
+    const double d = (robot->p - m.p).norm();
     switch (r.kind) {
       case Reaction::kSurprised:
         *face_robot = true;
         return Vec2::Zero();  // stops and looks at the robot
       case Reaction::kCurious:
-        target = robot->p + r.curious_distance_m * away;
-        speed *= r.speed_factor;
-        *face_robot = (target - m.p).norm() < m.c.goal_tolerance_m;
-        break;
+        if (d <= r.stop_distance_m) {
+          *face_robot = true;
+          return Vec2::Zero();
+        }
+        return towards(robot->p, r.curious_speed_gain_ps * d);
       case Reaction::kScared:
-        speed *= r.speed_factor;
-        break;
+        return towards(m.target, walking ? r.speed_mps : 0.0);
       case Reaction::kThreatening:
-        target = robot->p + r.threat_distance_m * Heading(robot->yaw);
-        break;
+        *face_robot = d <= r.stop_distance_m;
+        return towards(robot->p + r.threat_distance_m * Heading(robot->yaw), r.speed_mps);
       default:
         break;
     }
-    if (r.kind != Reaction::kScared || walking) return towards(target, speed);
   }
   return walking ? towards(target, speed) : Vec2::Zero();
 }
@@ -246,11 +287,13 @@ Vec2 Crowd::SocialForceVelocity(int i, Vec2 desired, const std::vector<Other>& o
       if (d > 1e-9) f += WallRepulsion(r / d * std::max(0.01, d - o.radius_m), s.wall_strength_m2ps2, s.wall_range_m);
       continue;
     }
-    const double strength =
-        m.c.robot_strength_m2ps2 *
-        (m.reacting && m.c.reaction.kind == Reaction::kScared ? m.c.reaction.repulsion_factor : 1.0);
     f += ViewWeight(e, -r, cos_fov, s.out_of_view_weight) *
-         PedestrianRepulsion(gap(r, o.radius_m), o.v, s.step_s, strength, s.ped_range_m);
+         PedestrianRepulsion(gap(r, o.radius_m), o.v, s.step_s, m.c.robot_strength_m2ps2, s.ped_range_m);
+    if (m.reacting && m.c.reaction.kind == Reaction::kScared) {
+      // HuNavSim's avoidRobot: a push of 20 σ_obstacle / (d − r) away from the robot.
+      const double d = r.norm();
+      if (d > 1e-9) f += m.c.reaction.scared_force_m3ps2 / std::max(0.01, d - m.c.radius_m) * r / d;
+    }
   }
   if (m.c.walls) {
     m.c.walls->Near(m.p, m.c.interaction_range_m, &wall_points_);
@@ -273,7 +316,7 @@ Vec2 Crowd::SocialForceVelocity(int i, Vec2 desired, const std::vector<Other>& o
     }
   }
   Vec2 v = m.v + f * h_;
-  const double v_max = s.max_speed_factor * m.v0_mps;
+  const double v_max = std::max(s.max_speed_factor * m.v0_mps, desired.norm());  // a reaction may hurry
   if (v.norm() > v_max) v *= v_max / v.norm();
   return v;
 }
@@ -284,16 +327,15 @@ Vec2 Crowd::OrcaVelocity(int i, Vec2 desired, const std::vector<Other>& others) 
   Vec2 perturbation = Vec2::Zero();
   if (o.perturbation_mps > 0) perturbation = m.rng.Uniform(0.0, o.perturbation_mps) * Heading(m.rng.Uniform(-kPi, kPi));
   lines_.clear();
-  // Walls first: hard constraints (τ_obst), each nearby wall point a static obstacle.
+  // Obstacles first: hard lines (never relaxed), RVO2's obstacle lines within the distance
+  // reachable in τ_obst at the top speed.
   int hard = 0;
-  if (m.c.walls) {
+  if (m.c.obstacles) {
     const double reach = o.time_horizon_obst_s * m.c.sf.max_speed_factor * m.v0_mps + m.c.radius_m;
-    m.c.walls->Near(m.p, reach, &wall_points_);
-    for (const Vec2& q : wall_points_) {
-      lines_.push_back(
-          OrcaAgentLine(m.v, q - m.p, m.v, m.c.radius_m + o.safety_space_m, o.time_horizon_obst_s, h_, 1.0));
-      ++hard;
-    }
+    m.c.obstacles->Near(m.p, reach, &obstacle_edges_);
+    AppendOrcaObstacleLines(*m.c.obstacles, obstacle_edges_, m.p, m.v, m.c.radius_m + o.safety_space_m,
+                            o.time_horizon_obst_s, &lines_);
+    hard = static_cast<int>(lines_.size());
   }
   // The max_neighbors nearest within neighbor_dist, nearest first.
   grid_.Query(m.p, o.neighbor_dist_m, &near_);
@@ -315,11 +357,11 @@ Vec2 Crowd::OrcaVelocity(int i, Vec2 desired, const std::vector<Other>& others) 
     const Vec2 va = static_robot ? Vec2::Zero() : a.v;
     double gap = o.safety_space_m;
     if (!a.is_human && m.reacting && m.c.reaction.kind == Reaction::kScared)
-      gap += m.c.reaction.repulsion_factor * m.c.sf.ped_range_m;  // keeps a wider berth
+      gap += m.c.reaction.orca_scared_gap_m;  // keeps a wider berth
     lines_.push_back(
         OrcaAgentLine(m.v, a.p - m.p, m.v - va, m.c.radius_m + a.radius_m + gap, o.time_horizon_s, h_, 1.0));
   }
-  return SolveOrca(lines_, hard, m.c.sf.max_speed_factor * m.v0_mps, desired + perturbation);
+  return SolveOrca(lines_, hard, std::max(m.c.sf.max_speed_factor * m.v0_mps, desired.norm()), desired + perturbation);
 }
 
 void Crowd::CountCollisions() {
@@ -364,9 +406,11 @@ void Crowd::Step() {
     face[i] = face_robot;
     next[i] = m.c.model == CrowdModel::kOrca ? OrcaVelocity(static_cast<int>(i), desired, others)
                                              : SocialForceVelocity(static_cast<int>(i), desired, others);
-    if (face_robot && robot) {
+    if (face_robot && robot) {  // turning at most turn_rate_radps (HuNavSim's lookAtTheRobot)
       const Vec2 d = robot->p - m.p;
-      members_[i].yaw = std::atan2(d.y(), d.x());
+      const double turn = WrapAngle(std::atan2(d.y(), d.x()) - m.yaw);
+      const double max_turn = m.c.reaction.turn_rate_radps * h_;
+      members_[i].yaw = WrapAngle(m.yaw + std::clamp(turn, -max_turn, max_turn));
     }
   }
   for (std::size_t i = 0; i < members_.size(); ++i) {

@@ -26,21 +26,44 @@ enum class CrowdModel { kSocialForce, kOrca };
 enum class Reaction { kRegular, kImpassive, kSurprised, kCurious, kScared, kThreatening };
 const char* ReactionName(Reaction r);
 
+// Defaults are HuNavSim's own (robotics-upo/hunav_sim, hunav_agent_manager: the trigger
+// distances and timers of behavior_trees/BT<Reaction>Nav.xml, the speeds and forces of
+// AgentManager::lookAtTheRobot / approximateRobot / avoidRobot / blockRobot); each reaction's
+// set is ReactionDefaults(kind), listed by `hrisim list human_behaviours` (docs/crowds.md).
 struct ReactionParams {
   Reaction kind = Reaction::kRegular;
-  // A reaction starts when a robot comes within this distance and lasts while it stays there,
-  // at most duration_s per trial (HuNavSim: a behaviour `duration`, run `once`).
+  // A reaction runs while a robot is within detection_range_m and inside the field of view
+  // (HuNavSim's IsRobotVisible: distance, then |bearing from the heading| ≤ π/2 + 0.17 rad),
+  // until the robot has been seen for duration_s in all (HuNavSim's TimeExpiredCondition,
+  // accumulated while visible); once: never again after that, otherwise the timer restarts.
   double detection_range_m = 4.0;
-  double duration_s = 40.0;
-  // scared / curious walk at this factor of the preferred speed (HuNavSim's behaviour `vel`
-  // 0.6 m/s against its default desired speed ≈ 1 m/s).
-  double speed_factor = 0.6;
-  // scared: the robot's repulsion strength × this (HuNavSim: other_force_factor 20 against
-  // social_force_factor 5).
-  double repulsion_factor = 4.0;
-  double curious_distance_m = 1.5;  // curious approaches the robot to this distance
-  double threat_distance_m = 1.0;   // threatening aims this far ahead of the robot
+  double fov_deg = 2.0 * (90.0 + 0.17 * 180.0 / kPi);
+  double duration_s = 30.0;
+  bool once = true;
+  // surprised (and curious, threatening close by): the turn towards the robot, at most this
+  // fast (HuNavSim's lookAtTheRobot: π rad/s).
+  double turn_rate_radps = kPi;
+  // scared: walks at speed_mps (HuNavSim's avoidRobot: desired velocity 0.6 m/s) and is pushed
+  // from the robot by scared_force_m3ps2 / (d − r), d the centre distance, r its own radius
+  // (HuNavSim: 20 · forceSigmaObstacle, lightsfm's 0.2 m: 4 m²/s² … per metre of gap);
+  // threatening: walks at speed_mps (blockRobot: 2.0 m/s).
+  double speed_mps = 0.6;
+  double scared_force_m3ps2 = 4.0;
+  // ORCA has no forces (and HuNavSim no ORCA people): a scared ORCA person keeps this extra gap
+  // to the robot instead, the gap at which the push above equals a walking person's largest
+  // driving acceleration v⁰/τ (1.34 / 0.5 ≈ 2.7 m/s²): closer than that the push wins.
+  double orca_scared_gap_m = 1.5;
+  // curious: walks towards the robot at curious_speed_gain_ps · d (HuNavSim's approximateRobot:
+  // 1.8 · d / max_dist_view_ 10 m) and stops facing it within stop_distance_m (1.5 m);
+  // threatening: faces it within stop_distance_m (1.2 m) of a point threat_distance_m (1.1 m)
+  // ahead of the robot, which it walks to.
+  double curious_speed_gain_ps = 0.18;
+  double stop_distance_m = 1.5;
+  double threat_distance_m = 1.1;
 };
+
+// HuNavSim's values for one reaction (docs/crowds.md#reactions-to-robots-hunavsim).
+ReactionParams ReactionDefaults(Reaction kind);
 
 struct OrcaParams {
   // CrowdNav's pedestrians (Chen et al. 2019): neighbour distance 10 m, 10 neighbours, time
@@ -83,7 +106,8 @@ struct CrowdMemberConfig {
   int agent_index = -1;
   Pose2 start;
   double radius_m = 0.25;
-  std::shared_ptr<const ObstacleSegments> walls;
+  std::shared_ptr<const ObstacleSegments> walls;   // social force: the wall term's segments
+  std::shared_ptr<const OrcaObstacles> obstacles;  // ORCA: the static geometry as polygons
 };
 
 class Crowd {
@@ -113,6 +137,7 @@ class Crowd {
     Vec2 p = Vec2::Zero(), v = Vec2::Zero();
     double yaw = 0;
     bool reacting = false;
+    bool reaction_over = false;  // a `once` reaction that has run its duration
     double reacted_s = 0;
     // metrics
     int legs = 0;
@@ -148,6 +173,7 @@ class Crowd {
   std::vector<int> near_;
   std::vector<Vec2> wall_points_;
   std::vector<OrcaLine> lines_;
+  std::vector<std::pair<double, int>> obstacle_edges_;
   std::vector<std::pair<int, int>> touching_, touching_next_;
 };
 

@@ -73,6 +73,51 @@ ObstacleSegments ObstacleSegments::FromWorld(const mjModel* m, double cell_size_
   }
 }
 
+namespace {
+
+double Cross(Vec2 o, Vec2 a, Vec2 b) { return (a - o).x() * (b - o).y() - (a - o).y() * (b - o).x(); }
+
+// Andrew's monotone chain: the convex hull, counter-clockwise, without collinear points.
+std::vector<Vec2> HullCcw(std::vector<Vec2> pts) {
+  std::sort(pts.begin(), pts.end(), [](Vec2 a, Vec2 b) { return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y()); });
+  if (pts.size() < 3) return pts;
+  std::vector<Vec2> h(2 * pts.size());
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    while (k >= 2 && Cross(h[k - 2], h[k - 1], pts[i]) <= 1e-12) --k;
+    h[k++] = pts[i];
+  }
+  for (std::size_t i = pts.size() - 1, t = k + 1; i > 0; --i) {
+    while (k >= t && Cross(h[k - 2], h[k - 1], pts[i - 1]) <= 1e-12) --k;
+    h[k++] = pts[i - 1];
+  }
+  h.resize(k - 1);
+  return h;
+}
+
+}  // namespace
+
+std::vector<std::vector<Vec2>> StaticObstaclePolygons(const mjModel* m, int circle_sides) {
+  const GridConfig cfg;
+  std::vector<std::vector<Vec2>> out;
+  for (const StaticGeomFootprint& g : StaticFootprints(m)) {
+    const Footprint& f = g.footprint;
+    if ((!cfg.include_visual_only && g.visual_only) || f.hull.empty()) continue;
+    if (f.z_max_m < cfg.min_blocking_height_m || f.z_min_m > cfg.max_blocking_height_m) continue;
+    std::vector<Vec2> pts;
+    if (f.radius_m > 0) {
+      const double r = f.radius_m / std::cos(kPi / circle_sides);  // circumscribed
+      for (const Vec2& v : f.hull)
+        for (int k = 0; k < circle_sides; ++k) pts.push_back(v + r * Heading(2 * kPi * (k + 0.5) / circle_sides));
+    } else {
+      pts = f.hull;
+    }
+    std::vector<Vec2> hull = HullCcw(std::move(pts));
+    if (!hull.empty()) out.push_back(std::move(hull));
+  }
+  return out;
+}
+
 void ObstacleSegments::Near(Vec2 p, double range_m, std::vector<Vec2>* closest) const {
   closest->clear();
   if (buckets_.empty()) return;

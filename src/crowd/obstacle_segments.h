@@ -42,6 +42,12 @@ class ObstacleSegments {
   std::vector<std::vector<int>> buckets_;  // per bucket: segments within max_range_m of it
 };
 
+// The static geometry that blocks a base (RasterizeStatic's choice of geoms) as counter-clockwise
+// convex polygons, each footprint exactly (a disc or a capsule's rounded ends as the
+// circumscribed polygon of `circle_sides` sides, so conservative): ORCA's obstacles
+// (crowd/orca.h, RVO2's representation). Empty when the world has none.
+std::vector<std::vector<Vec2>> StaticObstaclePolygons(const mjModel* m, int circle_sides = 16);
+
 // The point of segment [a, b] closest to p.
 Vec2 ClosestOnSegment(Vec2 a_m, Vec2 b_m, Vec2 p_m);
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace hrisim {
 
@@ -128,6 +129,149 @@ OrcaLine OrcaAgentLine(Vec2 my_v, Vec2 p, Vec2 v_rel, double R, double tau, doub
   }
   line.point = my_v + responsibility * u;
   return line;
+}
+
+OrcaObstacles::OrcaObstacles(const std::vector<std::vector<Vec2>>& polygons) {
+  for (const std::vector<Vec2>& poly : polygons) {
+    const int n = static_cast<int>(poly.size());
+    if (n < 2) continue;
+    const int first = static_cast<int>(vertices_.size());
+    for (int k = 0; k < n; ++k) {
+      Vertex v;
+      v.point_m = poly[k];
+      v.next = first + (k + 1) % n;
+      v.previous = first + (k + n - 1) % n;
+      v.direction = (poly[(k + 1) % n] - poly[k]).normalized();
+      // A two-vertex wall has two faces, both convex ends; otherwise convex when the next
+      // vertex turns left (counter-clockwise polygon).
+      v.convex = n == 2 || Det(poly[k] - poly[(k + n - 1) % n], poly[(k + 1) % n] - poly[k]) >= 0;
+      vertices_.push_back(v);
+    }
+  }
+}
+
+void OrcaObstacles::Near(Vec2 p, double range_m, std::vector<std::pair<double, int>>* out) const {
+  out->clear();
+  const double range2 = range_m * range_m;
+  for (std::size_t i = 0; i < vertices_.size(); ++i) {
+    const Vertex& a = vertices_[i];
+    const Vertex& b = vertices_[a.next];
+    // The free side is on the right of a → b.
+    if (Det(b.point_m - a.point_m, p - a.point_m) >= 0) continue;
+    const Vec2 q =
+        a.point_m +
+        std::clamp((p - a.point_m).dot(b.point_m - a.point_m) / (b.point_m - a.point_m).squaredNorm(), 0.0, 1.0) *
+            (b.point_m - a.point_m);
+    const double d2 = (p - q).squaredNorm();
+    if (d2 < range2) out->emplace_back(d2, static_cast<int>(i));
+  }
+  std::sort(out->begin(), out->end());
+}
+
+void AppendOrcaObstacleLines(const OrcaObstacles& obstacles, const std::vector<std::pair<double, int>>& near, Vec2 p,
+                             Vec2 v, double r, double tau, std::vector<OrcaLine>* lines) {
+  const std::vector<OrcaObstacles::Vertex>& vs = obstacles.vertices();
+  const double inv_tau = 1.0 / tau;
+  const double r2 = r * r;
+  const std::size_t begin = lines->size();
+  auto left_tangent = [&](Vec2 rel, double leg) -> Vec2 {  // the left leg's direction from vertex rel
+    return Vec2(rel.x() * leg - rel.y() * r, rel.x() * r + rel.y() * leg) / rel.squaredNorm();
+  };
+  auto right_tangent = [&](Vec2 rel, double leg) -> Vec2 {
+    return Vec2(rel.x() * leg + rel.y() * r, -rel.x() * r + rel.y() * leg) / rel.squaredNorm();
+  };
+  auto push = [&](Vec2 point, Vec2 direction) { lines->push_back({point, direction}); };
+  for (const auto& [d2, index] : near) {
+    const OrcaObstacles::Vertex* o1 = &vs[index];
+    const OrcaObstacles::Vertex* o2 = &vs[o1->next];
+    const Vec2 rel1 = o1->point_m - p, rel2 = o2->point_m - p;
+    // Skip an edge whose truncated obstacle the lines so far already exclude.
+    bool covered = false;
+    for (std::size_t j = begin; j < lines->size() && !covered; ++j) {
+      const OrcaLine& l = (*lines)[j];
+      covered = Det(inv_tau * rel1 - l.point, l.direction) - inv_tau * r >= -kEps &&
+                Det(inv_tau * rel2 - l.point, l.direction) - inv_tau * r >= -kEps;
+    }
+    if (covered) continue;
+    const double dist1 = rel1.squaredNorm(), dist2 = rel2.squaredNorm();
+    const Vec2 edge = o2->point_m - o1->point_m;
+    const double s = (-rel1).dot(edge) / edge.squaredNorm();
+    const double dist_line = (-rel1 - s * edge).squaredNorm();
+    // Already touching: forbid every velocity towards the obstacle (the line through 0).
+    if (s < 0 && dist1 <= r2) {
+      if (o1->convex) push(Vec2::Zero(), Vec2(-rel1.y(), rel1.x()).normalized());
+      continue;
+    }
+    if (s > 1 && dist2 <= r2) {
+      if (o2->convex && Det(rel2, o2->direction) >= 0) push(Vec2::Zero(), Vec2(-rel2.y(), rel2.x()).normalized());
+      continue;
+    }
+    if (s >= 0 && s <= 1 && dist_line <= r2) {
+      push(Vec2::Zero(), -o1->direction);
+      continue;
+    }
+    // The legs of the truncated obstacle; seen obliquely, both come from one vertex.
+    Vec2 left_leg, right_leg;
+    if (s < 0 && dist_line <= r2) {
+      if (!o1->convex) continue;
+      o2 = o1;
+      const double leg = std::sqrt(dist1 - r2);
+      left_leg = left_tangent(rel1, leg);
+      right_leg = right_tangent(rel1, leg);
+    } else if (s > 1 && dist_line <= r2) {
+      if (!o2->convex) continue;
+      o1 = o2;
+      const double leg = std::sqrt(dist2 - r2);
+      left_leg = left_tangent(rel2, leg);
+      right_leg = right_tangent(rel2, leg);
+    } else {
+      left_leg = o1->convex ? left_tangent(rel1, std::sqrt(dist1 - r2)) : Vec2(-o1->direction);
+      right_leg = o2->convex ? right_tangent(rel2, std::sqrt(dist2 - r2)) : o1->direction;
+    }
+    // At a convex vertex a leg pointing into the neighbouring edge is replaced by that edge;
+    // a velocity closest to such a "foreign" leg is constrained by the neighbour instead.
+    bool left_foreign = false, right_foreign = false;
+    const OrcaObstacles::Vertex& left_neighbour = vs[o1->previous];
+    if (o1->convex && Det(left_leg, -left_neighbour.direction) >= 0) {
+      left_leg = -left_neighbour.direction;
+      left_foreign = true;
+    }
+    if (o2->convex && Det(right_leg, o2->direction) <= 0) {
+      right_leg = o2->direction;
+      right_foreign = true;
+    }
+    const Vec2 left_cutoff = inv_tau * (o1->point_m - p), right_cutoff = inv_tau * (o2->point_m - p);
+    const Vec2 cutoff = right_cutoff - left_cutoff;
+    const bool one_vertex = o1 == o2;
+    const double t = one_vertex ? 0.5 : (v - left_cutoff).dot(cutoff) / cutoff.squaredNorm();
+    const double t_left = (v - left_cutoff).dot(left_leg), t_right = (v - right_cutoff).dot(right_leg);
+    auto on_circle = [&](Vec2 centre) {
+      const Vec2 w = (v - centre).normalized();
+      push(centre + r * inv_tau * w, Vec2(w.y(), -w.x()));
+    };
+    if ((t < 0 && t_left < 0) || (one_vertex && t_left < 0 && t_right < 0)) {
+      on_circle(left_cutoff);
+      continue;
+    }
+    if (t > 1 && t_right < 0) {
+      on_circle(right_cutoff);
+      continue;
+    }
+    constexpr double kInf = std::numeric_limits<double>::infinity();
+    const double d_cut = (t < 0 || t > 1 || one_vertex) ? kInf : (v - (left_cutoff + t * cutoff)).squaredNorm();
+    const double d_left = t_left < 0 ? kInf : (v - (left_cutoff + t_left * left_leg)).squaredNorm();
+    const double d_right = t_right < 0 ? kInf : (v - (right_cutoff + t_right * right_leg)).squaredNorm();
+    auto along = [&](Vec2 at, Vec2 direction) {
+      push(at + r * inv_tau * Vec2(-direction.y(), direction.x()), direction);
+    };
+    if (d_cut <= d_left && d_cut <= d_right) {
+      along(left_cutoff, -o1->direction);
+    } else if (d_left <= d_right) {
+      if (!left_foreign) along(left_cutoff, left_leg);
+    } else if (!right_foreign) {
+      along(right_cutoff, -right_leg);
+    }
+  }
 }
 
 Vec2 SolveOrca(const std::vector<OrcaLine>& lines, int num_hard, double max_speed, Vec2 preferred) {

@@ -6,6 +6,36 @@ namespace hrisim {
 
 using C = CrowdMemberConfig;
 
+namespace {
+
+// One row of `hrisim list` per reaction: HuNavSim's values (robotics-upo/hunav_sim,
+// hunav_agent_manager), the defaults of `reaction: {type: NAME}`.
+Param<CrowdMemberConfig> ReactionListing(Reaction kind, const char* what) {
+  const ReactionParams r = ReactionDefaults(kind);
+  std::string values = fmt::format("seen within {:g} m in {:.1f}° for {:g} s{}", r.detection_range_m, r.fov_deg,
+                                   r.duration_s, r.once ? " once" : " (repeating)");
+  switch (kind) {
+    case Reaction::kCurious:
+      values += fmt::format(", gain {:g} 1/s, stops at {:g} m", r.curious_speed_gain_ps, r.stop_distance_m);
+      break;
+    case Reaction::kScared:
+      values += fmt::format(", {:g} m/s, push {:g}/(d − r), ORCA gap {:g} m", r.speed_mps, r.scared_force_m3ps2,
+                            r.orca_scared_gap_m);
+      break;
+    case Reaction::kThreatening:
+      values += fmt::format(", {:g} m/s to {:g} m ahead, faces within {:g} m", r.speed_mps, r.threat_distance_m,
+                            r.stop_distance_m);
+      break;
+    default:
+      values += fmt::format(", turns at most {:.2f} rad/s", r.turn_rate_radps);
+      break;
+  }
+  return ParamComponent<CrowdMemberConfig>(fmt::format("(reaction {})", ReactionName(kind)), values,
+                                           fmt::format("HuNavSim: {}", what));
+}
+
+}  // namespace
+
 std::vector<Param<CrowdMemberConfig>> CrowdMemberCommonParams() {
   return {
       ParamComponent<C>("goal", "(goal or goals)", "where to walk: a site or [x_m, y_m]"),
@@ -27,6 +57,10 @@ std::vector<Param<CrowdMemberConfig>> CrowdMemberCommonParams() {
       ParamComponent<C>(
           "reaction", "regular",
           "HuNavSim reaction to robots: regular, impassive, surprised, curious, scared, threatening, or {type: …, …}"),
+      ReactionListing(Reaction::kSurprised, "stops and turns to face the robot (lookAtTheRobot)"),
+      ReactionListing(Reaction::kCurious, "walks to the robot at gain · d, stops and faces it (approximateRobot)"),
+      ReactionListing(Reaction::kScared, "slows to speed, pushed from the robot (avoidRobot)"),
+      ReactionListing(Reaction::kThreatening, "walks into the robot's path at speed (blockRobot)"),
       ParamField("group", &C::group, "", "walk with the members of this group (Moussaïd et al. 2010)"),
       ParamField("group_spacing_m", &C::group_spacing_m, "m", "lateral slots of a group's targets"),
       ParamField("step_s", &C::step_s, "s", "crowd integration step (the trial's crowd takes the smallest)"),
@@ -39,11 +73,16 @@ namespace {
 const ParamTable<ReactionParams>& ReactionParamTable() {
   using R = ReactionParams;
   static const ParamTable<R> table{
-      ParamField("detection_range_m", &R::detection_range_m, "m", "reacts to a robot within"),
-      ParamField("duration_s", &R::duration_s, "s", "reacts at most this long per trial (HuNavSim duration)"),
-      ParamField("speed_factor", &R::speed_factor, "", "scared, curious: this · preferred speed (HuNavSim vel 0.6)"),
-      ParamField("repulsion_factor", &R::repulsion_factor, "", "scared: robot repulsion × this (HuNavSim 20/5)"),
-      ParamField("curious_distance_m", &R::curious_distance_m, "m", "curious: approaches to"),
+      ParamField("detection_range_m", &R::detection_range_m, "m", "reacts to a robot seen within"),
+      ParamField("fov_deg", &R::fov_deg, "deg", "and inside this field of view around the heading"),
+      ParamField("duration_s", &R::duration_s, "s", "reacts while the robot is seen, this long in all"),
+      ParamField("once", &R::once, "", "never again after duration_s (false: the timer restarts)"),
+      ParamField("turn_rate_radps", &R::turn_rate_radps, "rad/s", "turns to face the robot at most this fast"),
+      ParamField("speed_mps", &R::speed_mps, "m/s", "scared, threatening: walks at this speed"),
+      ParamField("scared_force_m3ps2", &R::scared_force_m3ps2, "m³/s²", "scared: push k / (d − r) from the robot"),
+      ParamField("orca_scared_gap_m", &R::orca_scared_gap_m, "m", "scared ORCA person: extra gap to the robot"),
+      ParamField("curious_speed_gain_ps", &R::curious_speed_gain_ps, "1/s", "curious: walks at this · distance"),
+      ParamField("stop_distance_m", &R::stop_distance_m, "m", "curious: stops, threatening: faces the robot within"),
       ParamField("threat_distance_m", &R::threat_distance_m, "m", "threatening: aims this far ahead of the robot")};
   return table;
 }
@@ -89,9 +128,9 @@ HumanBehaviourMaker PrepareCrowdHuman(const ParamTable<CrowdMemberConfig>& table
   if (params.Has("reaction")) {
     const ConfigNode r = params["reaction"];
     if (r.IsScalar()) {
-      c.reaction.kind = ParseReactionKind(r);
+      c.reaction = ReactionDefaults(ParseReactionKind(r));
     } else {
-      c.reaction.kind = ParseReactionKind(r["type"]);
+      c.reaction = ReactionDefaults(ParseReactionKind(r["type"]));
       ReactionParamTable().Parse(r, &c.reaction);
     }
   }
@@ -121,6 +160,12 @@ HumanBehaviourMaker PrepareCrowdHuman(const ParamTable<CrowdMemberConfig>& table
     c.walls = context.prepared ? std::shared_ptr<const ObstacleSegments>(
                                      context.prepared->GetOrMake<ObstacleSegments>("crowd/walls", build))
                                : std::shared_ptr<const ObstacleSegments>(build());
+    if (model == CrowdModel::kOrca) {
+      auto polygons = [m] { return new OrcaObstacles(StaticObstaclePolygons(m)); };
+      c.obstacles = context.prepared ? std::shared_ptr<const OrcaObstacles>(
+                                           context.prepared->GetOrMake<OrcaObstacles>("crowd/orca_obstacles", polygons))
+                                     : std::shared_ptr<const OrcaObstacles>(polygons());
+    }
   }
   return [c] { return std::make_unique<CrowdHuman>(c); };
 }
