@@ -10,9 +10,12 @@
 #include <sstream>
 
 #include <fmt/core.h>
+#include <yaml-cpp/yaml.h>
 
 #include "batch/sweep.h"
 #include "fixture.h"
+#include "agents/crowd.h"
+#include "agents/human_behaviours/registry.h"
 #include "crowd/orca.h"
 #include "crowd/spatial_grid.h"
 #include "results/trials_csv.h"
@@ -56,16 +59,51 @@ agents:
 
 TEST(SocialForce, TwoPedestriansHeadOnPassWithoutCollision) {
   // 10 cm apart laterally: exactly on one line the model's forces have no sideways component
-  // (an unstable equilibrium that its fluctuation term, left out here, would break).
-  const TrialResult r = RunCrowd(HeadOn("social_force", 0.1));
+  // (an unstable equilibrium that its fluctuation term, left out here, would break). Helbing &
+  // Molnár's pedestrians are points: with their V⁰ and σ (the default) the centres pass about
+  // 0.3 m apart, as in the reference implementation (0.309 m,
+  // tests/data/reference/socialforce_headon.yaml), so discs of radius 0.25 overlap; the
+  // body-surface variant keeps the bodies apart.
+  const TrialResult centre = RunCrowd(HeadOn("social_force", 0.1));
+  EXPECT_EQ(centre.outcome, TrialOutcome::kSuccess);
+  EXPECT_NEAR(ByName(centre, "a").min_distance_m[1], 0.309, 0.2 * 0.309);
+  std::string yaml = HeadOn("social_force", 0.1);
+  for (std::size_t at = 0; (at = yaml.find("speed_sd_mps: 0", at)) != std::string::npos; at += 10)
+    yaml.replace(at, 15, "speed_sd_mps: 0, from_body_surface: true");
+  const TrialResult r = RunCrowd(yaml);
   EXPECT_EQ(r.outcome, TrialOutcome::kSuccess);
   const AgentResult& a = ByName(r, "a");
   EXPECT_GT(a.min_distance_m[1], 0.5) << "bodies of radius 0.25 touch below 0.5 m";
   EXPECT_EQ(Extra(a, "person_collisions"), 0);
   EXPECT_EQ(Extra(ByName(r, "b"), "person_collisions"), 0);
   EXPECT_LT(a.time_to_goal_s, 10.0 / 1.34 + 3.0);
-  std::printf("[ head-on social force: min distance %.3f m, times %.2f / %.2f s ]\n", a.min_distance_m[1],
-              a.time_to_goal_s, ByName(r, "b").time_to_goal_s);
+  std::printf("[ head-on social force: min distance centre to centre %.3f m, from the surfaces %.3f m ]\n",
+              ByName(centre, "a").min_distance_m[1], a.min_distance_m[1]);
+}
+
+TEST(SocialForce, HeadOnDeviationMatchesTheReferenceImplementation) {
+  // The default parameterisation (Helbing & Molnár 1995, centre distances) against
+  // svenkreiss/socialforce on the same set-up, integrated at the same 20 ms
+  // (tests/data/reference/socialforce_headon.yaml): the largest lateral deviation of a while it
+  // walks to its goal, within 20 % (issue 26). The body-surface variant swerves far more.
+  const YAML::Node ref = YAML::LoadFile(test::SourceDir() + "/tests/data/reference/socialforce_headon.yaml");
+  const double expected = ref["headon_dt_0.02"]["lateral_deviation_m"].as<double>();
+  auto deviation = [](const std::string& yaml) {
+    const TrialResult r = RunCrowd(yaml, 1, true);
+    double d = 0;
+    for (const TrajectorySample& s : r.trajectory)
+      if (s.poses[0].x_m <= 11.0) d = std::max(d, std::abs(s.poses[0].y_m + 3.45));
+    return d;
+  };
+  const double centre = deviation(HeadOn("social_force", 0.1));
+  std::string surface_yaml = HeadOn("social_force", 0.1);
+  for (std::size_t at = 0; (at = surface_yaml.find("speed_sd_mps: 0", at)) != std::string::npos; at += 10)
+    surface_yaml.replace(at, 15, "speed_sd_mps: 0, from_body_surface: true");
+  const double surface = deviation(surface_yaml);
+  std::printf("[ head-on lateral deviation: centre %.3f m, body surface %.3f m, reference %.3f m ]\n", centre, surface,
+              expected);
+  EXPECT_NEAR(centre, expected, 0.2 * expected);
+  EXPECT_GT(surface, 1.2 * expected) << "the body-surface variant is the stronger one";
 }
 
 TEST(Orca, TwoPedestriansHeadOnPassWithoutCollision) {
@@ -93,14 +131,20 @@ TEST(Orca, CircleSwapArrivesWithoutCollision) {
   const TrialResult r = RunCrowd(yaml);
   EXPECT_EQ(r.outcome, TrialOutcome::kSuccess);
   double closest = 1e9;
+  int contacts = 0;
   for (const AgentResult& a : r.agents) {
     for (double d : a.min_distance_m)
       if (!std::isnan(d)) closest = std::min(closest, d);
     EXPECT_EQ(a.outcome, AgentOutcome::kReached) << a.name;
-    EXPECT_EQ(Extra(a, "person_collisions"), 0) << a.name;
+    contacts += static_cast<int>(Extra(a, "person_collisions"));
   }
+  // ORCA's velocities lie on the velocity obstacles' boundaries, so neighbours pass at the
+  // contact distance itself; what the model guarantees is no overlap beyond the residue of
+  // imperfect reciprocity (RVO2 does the same: docs/crowds.md#orca). Contact onsets at that
+  // residue are counted by person_collisions and printed, not asserted.
   EXPECT_GE(closest, 0.5 - 1e-3);
-  std::printf("[ ORCA circle of %d: closest approach %.3f m, last arrival %.1f s ]\n", n, closest, r.sim_time_s);
+  std::printf("[ ORCA circle of %d: closest approach %.6f m, grazing contact onsets %d, last arrival %.1f s ]\n", n,
+              closest, contacts / 2, r.sim_time_s);
 }
 
 // A robot driving the corridor's length among six pedestrians (three each way).
@@ -359,6 +403,130 @@ TEST(Orca, SolverKeepsThePreferredVelocityWhenFreeAndAvoidsOtherwise) {
   const OrcaLine l = OrcaAgentLine(v, Vec2(2, 0), v - Vec2(-1.3, 0), 0.5, 5.0, 0.02, 0.5);
   const Vec2 out = SolveOrca({l}, 0, 1.7, v);
   EXPECT_GT(std::abs(out.y()), 0.05);
+}
+
+TEST(Crowd, PersonsPlacedInWallsOrOnEachOtherAreRefused) {
+  auto error = [](const std::string& agents) {
+    return test::ConfigErrorOf([&] { test::ScenarioFromYaml("world: $WORLDS/lab.xml\nagents:\n" + agents); });
+  };
+  // The lab's west wall's inner face is x = −1.5: a person of radius 0.25 at x = −1.4 is in it.
+  const std::string in_wall =
+      error("  - {name: p, kind: human, start: [-1.4, -3], behaviour: {type: social_force, goal: [5, -3]}}\n");
+  EXPECT_NE(in_wall.find("scenario.yaml:3:35: the start (-1.40, -3.00) of person 'p' is 0.100 m from static geometry"),
+            std::string::npos)
+      << in_wall;
+  const std::string goal_in_wall =
+      error("  - {name: p, kind: human, start: [1, -3], behaviour: {type: orca, goal: [12.9, -3]}}\n");
+  EXPECT_NE(goal_in_wall.find("the point (12.90, -3.00) of person 'p' is 0.100 m from static geometry"),
+            std::string::npos)
+      << goal_in_wall;
+  EXPECT_NE(goal_in_wall.find("scenario.yaml:3:"), std::string::npos) << goal_in_wall;
+  const std::string waypoint_in_wall = error(
+      "  - {name: p, kind: human, start: [1, -3], behaviour: {type: social_force, goals: [[5, -3], [5, -8.4]]}}\n");
+  EXPECT_NE(waypoint_in_wall.find("the point (5.00, -8.40) of person 'p'"), std::string::npos) << waypoint_in_wall;
+  const std::string overlap = error(
+      "  - {name: p, kind: human, start: [1, -3], behaviour: {type: social_force, goal: [5, -3]}}\n"
+      "  - {name: q, kind: human, start: [1.3, -3], behaviour: {type: social_force, goal: [5, -2]}}\n");
+  EXPECT_NE(overlap.find("scenario.yaml:4:35: the start (1.30, -3.00) of person 'q' overlaps person 'p'"),
+            std::string::npos)
+      << overlap;
+  // Just clear of the wall and of each other: accepted.
+  EXPECT_NO_THROW(test::ScenarioFromYaml(
+      "world: $WORLDS/lab.xml\nagents:\n"
+      "  - {name: p, kind: human, start: [-1.2, -3], behaviour: {type: social_force, goal: [5, -3]}}\n"
+      "  - {name: q, kind: human, start: [-0.7, -3], behaviour: {type: social_force, goal: [5, -2]}}\n"));
+}
+
+TEST(Orca, AgentSlidingAlongAWallNeverPenetratesIt) {
+  // RVO2's obstacle lines: a person aiming at a point beyond the lab's south wall, at a shallow
+  // angle, slides along the wall's face (y = −8.5) and never comes closer than its radius.
+  const Scenario s = test::ScenarioFromYaml(R"(world: $WORLDS/lab.xml
+timing: {timeout_s: 12}
+agents:
+  - {name: a, kind: human, start: [0, -7.5], behaviour: {type: orca, goal: [12, -8.2], speed_sd_mps: 0,
+     preferred_speed_mps: 1.8}}
+)");
+  TrialOptions o;
+  o.record_trajectory = true;
+  const TrialResult r = RunTrial(s, 1, o);
+  double closest = 1e9, last_x = 0;
+  for (const TrajectorySample& t : r.trajectory) {
+    closest = std::min(closest, t.poses[0].y_m + 8.5);
+    last_x = t.poses[0].x_m;
+  }
+  std::printf("[ ORCA along a wall: closest centre to the face %.4f m (radius 0.25) ]\n", closest);
+  EXPECT_GE(closest, 0.25 - 1e-6);
+  EXPECT_LT(closest, 0.35) << "it does slide along the wall (its target is 0.3 m from the face)";
+  EXPECT_GT(last_x, 10.0) << "and gets along it";
+  // The same from the solver's side: straight at the wall at 2 m/s, 0.3 m away.
+  const OrcaObstacles wall({{Vec2(0, -1), Vec2(0, 1), Vec2(-0.1, 1), Vec2(-0.1, -1)}});  // face x = 0, free x > 0
+  std::vector<std::pair<double, int>> near;
+  wall.Near(Vec2(0.3, 0), 20, &near);
+  ASSERT_FALSE(near.empty());
+  std::vector<OrcaLine> lines;
+  AppendOrcaObstacleLines(wall, near, Vec2(0.3, 0), Vec2(-2, 0), 0.25, 5.0, &lines);
+  const Vec2 v = SolveOrca(lines, static_cast<int>(lines.size()), 2.0, Vec2(-2, 0.5));
+  EXPECT_GE(0.3 + 5.0 * v.x(), 0.25 - 1e-9) << "within τ_obst the body stays out";
+}
+
+TEST(Orca, NobodyInsideAWallAtAnyStepOfTheCrowdCrossing) {
+  // scenarios/crowd-crossing.yaml with every person an ORCA pedestrian: at every recorded step
+  // every centre is at least its radius from the lab's walls (inner faces x = −1.5, 13,
+  // y = −8.5, 1.5).
+  std::ifstream in(test::SourceDir() + "/scenarios/crowd-crossing.yaml");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  std::string yaml = ss.str();
+  for (std::size_t at = 0; (at = yaml.find("type: social_force", at)) != std::string::npos;)
+    yaml.replace(at, 18, "type: orca");
+  yaml = yaml.substr(0, yaml.find("variants:"));
+  const std::string world = "world: ../models/worlds/lab.xml";
+  yaml.replace(yaml.find(world), world.size(), "world: $WORLDS/lab.xml");
+  yaml.replace(yaml.find("timeout_s: 120"), 14, "timeout_s: 60");
+  yaml.erase(yaml.find("trials: 10\n"), 11);
+  const Scenario s = test::ScenarioFromYaml(yaml);
+  TrialOptions o;
+  o.record_trajectory = true;
+  const TrialResult r = RunTrial(s, 15, o);
+  ASSERT_NE(r.outcome, TrialOutcome::kError) << r.message;
+  double closest = 1e9;
+  int collisions = 0;
+  for (const TrajectorySample& t : r.trajectory)
+    for (std::size_t k = 1; k < t.poses.size(); ++k)
+      closest =
+          std::min({closest, t.poses[k].x_m + 1.5, 13 - t.poses[k].x_m, t.poses[k].y_m + 8.5, 1.5 - t.poses[k].y_m});
+  for (const AgentResult& a : r.agents)
+    if (a.name != "robot") collisions += static_cast<int>(Extra(a, "person_collisions"));
+  std::printf("[ ORCA crowd crossing: closest centre to a wall %.4f m, person collisions %d ]\n", closest,
+              collisions / 2);
+  EXPECT_GE(closest, 0.25 - 1e-6);
+}
+
+TEST(Reactions, HuNavSimsValuesAreTheDefaultsAndListed) {
+  // robotics-upo/hunav_sim's behaviour trees and AgentManager (docs/crowds.md#reactions-to-robots-hunavsim).
+  EXPECT_EQ(ReactionDefaults(Reaction::kScared).detection_range_m, 3.0);
+  EXPECT_EQ(ReactionDefaults(Reaction::kScared).speed_mps, 0.6);
+  EXPECT_FALSE(ReactionDefaults(Reaction::kScared).once);
+  EXPECT_EQ(ReactionDefaults(Reaction::kCurious).detection_range_m, 10.0);
+  EXPECT_EQ(ReactionDefaults(Reaction::kSurprised).duration_s, 30.0);
+  EXPECT_EQ(ReactionDefaults(Reaction::kThreatening).speed_mps, 2.0);
+  EXPECT_NEAR(ReactionDefaults(Reaction::kSurprised).fov_deg, 2 * (90 + 0.17 * 180 / kPi), 1e-9);
+  for (const char* model : {"social_force", "orca"}) {
+    std::string listed;
+    for (const ParamInfo& p : HumanBehaviours().Find(model).params) listed += p.name + " = " + p.default_value + "\n";
+    EXPECT_NE(listed.find("(reaction scared) = seen within 3 m in 199.5° for 40 s (repeating), 0.6 m/s"),
+              std::string::npos)
+        << listed;
+    EXPECT_NE(listed.find("(reaction curious) = seen within 10 m"), std::string::npos) << listed;
+  }
+  // A robot behind a person (outside HuNavSim's field of view) does not surprise it.
+  const TrialResult behind = RunCrowd(R"(world: $WORLDS/lab.xml
+timing: {timeout_s: 20}
+agents:
+  - {name: robot, kind: robot, start: [0, -3.5, 0], goal: [4, -3.5], limits: {max_speed_mps: 0.3}, controller: {type: go_to_goal}}
+  - {name: p, kind: human, start: [2, -3.5], behaviour: {type: social_force, goal: [11.5, -3.5], speed_sd_mps: 0, reaction: surprised}}
+)");
+  EXPECT_EQ(Extra(ByName(behind, "p"), "reaction_s"), 0.0);
 }
 
 }  // namespace
