@@ -103,6 +103,14 @@ AgentContext MakeContext(const Scenario& s, std::size_t i, SharedObjects* prepar
   return c;
 }
 
+// Scripted people have prescribed positions, e.g. recorded ones (docs/recordings.md), who walk
+// closer to each other than two model bodies and through the imported obstacle lines: data,
+// not placement errors, so only people whose behaviour moves their body are checked.
+bool IsScripted(const AgentConfig& ac) {
+  const ConfigNode b = ac.node["behaviour"];
+  return b.IsMap() && b.Has("type") && b["type"].AsString() == "script";
+}
+
 std::function<std::unique_ptr<Agent>()> PrepareAgent(const Scenario& s, std::size_t i, SharedObjects* prepared) {
   const AgentConfig& ac = s.agents[i];
   const AgentHandle handle = s.world->agents()[i];
@@ -126,17 +134,18 @@ std::function<std::unique_ptr<Agent>()> PrepareAgent(const Scenario& s, std::siz
   const double radius_m = handle.radius_m;
   const std::string who = ac.name, world_file = s.world->config().world_file;
   auto footprints = std::make_shared<const std::vector<StaticGeomFootprint>>(StaticFootprints(s.world->model()));
-  context.resolve_point = [resolve = context.resolve_point, footprints, radius_m, who,
-                           world_file](const ConfigNode& n) {
-    const Vec2 p = resolve(n);
-    const double clearance = StaticClearance(*footprints, p);
-    if (clearance < radius_m)
-      n.Fail(
-          fmt::format("the point ({:.2f}, {:.2f}) of person '{}' is {:.3f} m from static geometry of {}; its body "
-                      "needs {:.2f} m (its radius)",
-                      p.x(), p.y(), who, clearance, world_file, radius_m));
-    return p;
-  };
+  if (!IsScripted(ac))
+    context.resolve_point = [resolve = context.resolve_point, footprints, radius_m, who,
+                             world_file](const ConfigNode& n) {
+      const Vec2 p = resolve(n);
+      const double clearance = StaticClearance(*footprints, p);
+      if (clearance < radius_m)
+        n.Fail(
+            fmt::format("the point ({:.2f}, {:.2f}) of person '{}' is {:.3f} m from static geometry of {}; its body "
+                        "needs {:.2f} m (its radius)",
+                        p.x(), p.y(), who, clearance, world_file, radius_m));
+      return p;
+    };
   HumanBehaviourMaker behaviour = PrepareHumanBehaviour(ac.node["behaviour"], context);
   return [handle, period_s, behaviour]() -> std::unique_ptr<Agent> {
     return std::make_unique<HumanAgent>(handle, period_s, behaviour());
@@ -433,12 +442,12 @@ void FindUnreachableGoals(const WorldConfig& wc, Scenario* s) {
 
 // A person's start must leave room for its body: clear of static geometry by its radius and of
 // every other person's start by both radii (docs/crowds.md#placement). Robots' starts are
-// checked by FindUnreachableGoals.
+// checked by FindUnreachableGoals; scripted people are not (see IsScripted).
 void CheckPersonStarts(const WorldConfig& wc, Scenario* s) {
   const std::vector<StaticGeomFootprint> footprints = StaticFootprints(s->world->model());
   for (std::size_t i = 0; i < s->agents.size(); ++i) {
     const AgentConfig& ac = s->agents[i];
-    if (ac.kind != AgentKind::kHuman) continue;
+    if (ac.kind != AgentKind::kHuman || IsScripted(ac)) continue;
     const double radius_m = s->world->agents()[i].radius_m;
     const Vec2 start = wc.agents[i].start.position();
     const double clearance = StaticClearance(footprints, start);
@@ -448,7 +457,7 @@ void CheckPersonStarts(const WorldConfig& wc, Scenario* s) {
           "(its radius)",
           start.x(), start.y(), ac.name, clearance, wc.world_file, radius_m));
     for (std::size_t j = 0; j < i; ++j) {
-      if (s->agents[j].kind != AgentKind::kHuman) continue;
+      if (s->agents[j].kind != AgentKind::kHuman || IsScripted(s->agents[j])) continue;
       const Vec2 other = wc.agents[j].start.position();
       const double contact_m = radius_m + s->world->agents()[j].radius_m;
       if ((start - other).norm() < contact_m)
