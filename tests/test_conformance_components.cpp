@@ -130,6 +130,7 @@ const std::map<std::string, std::string> kBehaviourParams = {
     {"walking", "{type: walking, goal: $HG}"},
     {"social_force", "{type: social_force, goal: $HG}"},
     {"orca", "{type: orca, goal: $HG}"},
+    {"power_law", "{type: power_law, goal: $HG}"},
     {"pacing", "{type: pacing, to: $HG, speed_mps: 0.5, laps: 1}"},
 };
 

@@ -322,6 +322,67 @@ Vec2 Crowd::OrcaVelocity(int i, Vec2 desired, const std::vector<Other>& others) 
   return SolveOrca(lines_, hard, m.c.sf.max_speed_factor * m.v0_mps, desired + perturbation);
 }
 
+// Karamouzas et al. (2014): the driving force (v_pref − v)/ξ plus −∇E(τ) from every member,
+// other person and robot within the neighbour distance and every wall segment in range, the sum
+// capped at max_accel (the authors' implementation clamps the acceleration), integrated like the
+// social force. Robots are anticipated like people (their radius, their velocity as perceived),
+// k × repulsion_factor when scared, as standing obstacles when impassive (docs/crowds.md).
+Vec2 Crowd::PowerLawVelocity(int i, Vec2 desired, const std::vector<Other>& others) {
+  const Member& m = members_[i];
+  const PowerLawParams& p = m.c.power_law;
+  Vec2 f = DrivingForce(m.v, desired, p.relaxation_s);
+  grid_.Query(m.p, p.neighbor_dist_m, &near_);
+  for (int j : near_) {
+    if (j == i) continue;
+    f += PowerLawAgentForce(members_[j].p - m.p, m.v - members_[j].v, m.c.radius_m + members_[j].c.radius_m, p);
+  }
+  for (const Other& o : others) {
+    if ((o.p - m.p).norm() > p.neighbor_dist_m) continue;
+    if (o.is_human) {
+      f += PowerLawAgentForce(o.p - m.p, m.v - o.v, m.c.radius_m + o.radius_m, p);
+      continue;
+    }
+    if (m.c.robot_strength_m2ps2 <= 0) continue;  // invisible robot
+    const bool impassive = m.c.reaction.kind == Reaction::kImpassive;
+    PowerLawParams q = p;
+    if (m.reacting && m.c.reaction.kind == Reaction::kScared) q.k_m2 *= m.c.reaction.repulsion_factor;
+    f += PowerLawAgentForce(o.p - m.p, m.v - (impassive ? Vec2::Zero() : o.v), m.c.radius_m + o.radius_m, q);
+  }
+  if (m.c.walls) {
+    m.c.walls->NearSegments(m.p, p.neighbor_dist_m, &wall_segments_);
+    for (int s : wall_segments_)
+      f += PowerLawWallForce(m.p, m.v, m.c.walls->segments()[s], m.c.radius_m, p.neighbor_dist_m, p);
+  }
+  if (m.group >= 0 && m.phase == Phase::kWalking) {
+    const Vec2 e = desired.norm() > 1e-9 ? Vec2(desired.normalized()) : Heading(m.yaw);
+    f += GroupForces(i, e);
+  }
+  if (f.norm() > p.max_accel_mps2) f *= p.max_accel_mps2 / f.norm();
+  Vec2 v = m.v + f * h_;
+  const double v_max = m.c.sf.max_speed_factor * m.v0_mps;
+  if (v.norm() > v_max) v *= v_max / v.norm();
+  return v;
+}
+
+// Moussaïd et al. (2010)'s group terms for member i, as the social force model adds them.
+Vec2 Crowd::GroupForces(int i, Vec2 e) const {
+  const Member& m = members_[i];
+  const std::vector<int>& g = groups_[m.group];
+  if (g.size() < 2) return Vec2::Zero();
+  Vec2 centre = Vec2::Zero(), others_centre = Vec2::Zero();
+  for (int k : g) {
+    centre += members_[k].p;
+    if (k != i) others_centre += members_[k].p;
+  }
+  centre /= static_cast<double>(g.size());
+  others_centre /= static_cast<double>(g.size() - 1);
+  Vec2 f = GroupGaze(m.v, e, others_centre - m.p, m.c.group_forces) +
+           GroupCoherence(centre - m.p, static_cast<int>(g.size()), m.c.group_forces);
+  for (int k : g)
+    if (k != i) f += GroupRepulsion(m.p - members_[k].p, m.c.radius_m + members_[k].c.radius_m, m.c.group_forces);
+  return f;
+}
+
 void Crowd::CountCollisions() {
   touching_next_.clear();
   for (std::size_t i = 0; i < members_.size(); ++i) {
@@ -362,8 +423,17 @@ void Crowd::Step() {
     bool face_robot = false;
     const Vec2 desired = Desired(static_cast<int>(i), robot, &face_robot);
     face[i] = face_robot;
-    next[i] = m.c.model == CrowdModel::kOrca ? OrcaVelocity(static_cast<int>(i), desired, others)
-                                             : SocialForceVelocity(static_cast<int>(i), desired, others);
+    switch (m.c.model) {
+      case CrowdModel::kOrca:
+        next[i] = OrcaVelocity(static_cast<int>(i), desired, others);
+        break;
+      case CrowdModel::kPowerLaw:
+        next[i] = PowerLawVelocity(static_cast<int>(i), desired, others);
+        break;
+      case CrowdModel::kSocialForce:
+        next[i] = SocialForceVelocity(static_cast<int>(i), desired, others);
+        break;
+    }
     if (face_robot && robot) {
       const Vec2 d = robot->p - m.p;
       members_[i].yaw = std::atan2(d.y(), d.x());

@@ -2,7 +2,8 @@
 // by the behaviours of its members (joined through the trial's SharedObjects), so every step
 // computes all members' new velocities from the same state, through one spatial grid rebuilt
 // per step. Models: the social force model (Helbing & Molnár 1995) with group forces
-// (Moussaïd et al. 2010), or ORCA (van den Berg et al. 2011); over either, a HuNavSim reaction
+// (Moussaïd et al. 2010), ORCA (van den Berg et al. 2011), or the anticipatory power law
+// (Karamouzas et al. 2014) with the same group forces; over any of them, a HuNavSim reaction
 // to robots (Pérez-Higueras et al. 2023). Members are kinematic: the crowd integrates their
 // velocities, the trial places their mocap bodies at p_k + v_k (t − t_k), continuous in time.
 #pragma once
@@ -15,12 +16,13 @@
 #include "agents/agent.h"
 #include "crowd/obstacle_segments.h"
 #include "crowd/orca.h"
+#include "crowd/power_law.h"
 #include "crowd/social_force.h"
 #include "crowd/spatial_grid.h"
 
 namespace hrisim {
 
-enum class CrowdModel { kSocialForce, kOrca };
+enum class CrowdModel { kSocialForce, kOrca, kPowerLaw };
 
 // HuNavSim's reactions to a robot (Pérez-Higueras et al. 2023, §III-B).
 enum class Reaction { kRegular, kImpassive, kSurprised, kCurious, kScared, kThreatening };
@@ -61,6 +63,7 @@ struct CrowdMemberConfig {
   SocialForceParams sf;
   GroupForceParams group_forces;
   OrcaParams orca;
+  PowerLawParams power_law;
   ReactionParams reaction;
   // Preferred speed ~ N(mean, sd) per trial, truncated to [0.5, 2] m/s (Helbing & Molnár
   // 1995 / Weidmann 1993: 1.34 ± 0.26 m/s).
@@ -133,6 +136,8 @@ class Crowd {
   Vec2 Desired(int i, const Other* robot, bool* face_robot);
   Vec2 SocialForceVelocity(int i, Vec2 desired, const std::vector<Other>& others);
   Vec2 OrcaVelocity(int i, Vec2 desired, const std::vector<Other>& others);
+  Vec2 PowerLawVelocity(int i, Vec2 desired, const std::vector<Other>& others);
+  Vec2 GroupForces(int i, Vec2 walking_dir) const;
   void CountCollisions();
 
   std::vector<Member> members_;
@@ -147,6 +152,7 @@ class Crowd {
   std::vector<Vec2> positions_;
   std::vector<int> near_;
   std::vector<Vec2> wall_points_;
+  std::vector<int> wall_segments_;
   std::vector<OrcaLine> lines_;
   std::vector<std::pair<int, int>> touching_, touching_next_;
 };

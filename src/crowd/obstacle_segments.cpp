@@ -92,4 +92,18 @@ void ObstacleSegments::Near(Vec2 p, double range_m, std::vector<Vec2>* closest) 
   }
 }
 
+void ObstacleSegments::NearSegments(Vec2 p, double range_m, std::vector<int>* indices) const {
+  indices->clear();
+  if (buckets_.empty()) return;
+  const int bx = static_cast<int>(std::floor((p.x() - origin_m_.x()) / bucket_m_));
+  const int by = static_cast<int>(std::floor((p.y() - origin_m_.y()) / bucket_m_));
+  if (bx < 0 || by < 0 || bx >= width_ || by >= height_) return;
+  const double r = std::min(range_m, max_range_m_);
+  for (int s : buckets_[by * width_ + bx]) {
+    const WallSegment& w = segments_[s];
+    if ((p - w.a_m).dot(w.normal) < -1e-9) continue;  // behind this face
+    if ((ClosestOnSegment(w.a_m, w.b_m, p) - p).norm() <= r) indices->push_back(s);
+  }
+}
+
 }  // namespace hrisim

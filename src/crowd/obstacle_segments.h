@@ -31,6 +31,9 @@ class ObstacleSegments {
   // Segments that may lie within range_m (≤ max_range_m) of p, with their closest points; only
   // segments p is on the free side of.
   void Near(Vec2 p_m, double range_m, std::vector<Vec2>* closest_m) const;
+  // The same segments themselves (indices into segments()), for models that need the whole
+  // segment (the power law's time to collision with it).
+  void NearSegments(Vec2 p_m, double range_m, std::vector<int>* indices) const;
   const std::vector<WallSegment>& segments() const { return segments_; }
   double max_range_m() const { return max_range_m_; }
 

@@ -7,12 +7,14 @@ Registry<HumanBehaviourFactory>::Entry ScriptHumanEntry();       // script.cpp
 Registry<HumanBehaviourFactory>::Entry WalkingHumanEntry();      // walking.cpp
 Registry<HumanBehaviourFactory>::Entry SocialForceHumanEntry();  // social_force.cpp
 Registry<HumanBehaviourFactory>::Entry OrcaHumanEntry();         // orca.cpp
+Registry<HumanBehaviourFactory>::Entry PowerLawHumanEntry();     // power_law.cpp
 
 void RegisterBuiltInHumanBehaviours(Registry<HumanBehaviourFactory>& registry) {
   registry.Add(ScriptHumanEntry());
   registry.Add(WalkingHumanEntry());
   registry.Add(SocialForceHumanEntry());
   registry.Add(OrcaHumanEntry());
+  registry.Add(PowerLawHumanEntry());
 }
 
 }  // namespace hrisim

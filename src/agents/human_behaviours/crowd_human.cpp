@@ -106,8 +106,11 @@ HumanBehaviourMaker PrepareCrowdHuman(const ParamTable<CrowdMemberConfig>& table
       c.orca.neighbor_dist_m <= 0)
     params.Fail("time horizons and neighbor_dist_m must be positive, max_neighbors >= 0");
   if (c.robot_strength_m2ps2 < 0) params.Fail("robot_strength_m2ps2 must be >= 0");
+  if (c.power_law.k_m2 < 0 || c.power_law.tau0_s <= 0 || c.power_law.exponent <= 0 || c.power_law.relaxation_s <= 0 ||
+      c.power_law.neighbor_dist_m <= 0 || c.power_law.max_accel_mps2 <= 0)
+    params.Fail("k_m2 must be >= 0; tau0_s, exponent, relaxation_s, neighbor_dist_m and max_accel_mps2 positive");
   if (model == CrowdModel::kOrca && !c.group.empty())
-    params.Fail("groups need the social_force model (Moussaïd et al. 2010 forces)");
+    params.Fail("groups need the social_force model or the power_law model (Moussaïd et al. 2010 forces)");
   c.agent_index = context.index;
   c.start = context.start;
   c.radius_m = context.radius_m;
