@@ -1,0 +1,259 @@
+#!/usr/bin/env python3
+"""The crowd models' fundamental diagram and lane formation (docs/human-validation.md,
+"Fundamental diagram and lanes"), measured from hrisim trials (MuJoCo, the trial loop, the
+crowd as in any scenario).
+
+One-way flow: the corridor of models/worlds/fd_corridor.xml (4 m wide, 60 m long) is filled over
+x in [2, 34] m with people on a jittered lattice at density rho, all walking east to beyond the
+open end. The measurement area is x in [22, 26] m, the full width (16 m^2), between t = 4 s and
+12 s: far enough behind the front and ahead of the tail that neither end's disturbance has
+reached it (docs/human-validation.md says why). Every 0.1 s the people inside are counted
+(density N/A) and their speeds averaged (space-mean speed; Zhang et al. 2011's method B); the
+table gives the means over the window, next to Weidmann (1993)'s
+v(rho) = 1.34 (1 - exp(-1.913 (1/rho - 1/5.4))) m/s at the measured density.
+
+Two-way flow: the same filling with each person walking east or west (half each, shuffled),
+and Rex & Loewen (2007)'s lane order parameter in the same area and window:
+phi_j = ((n_same - n_opp) / (n_same + n_opp))^2 over the people whose lateral distance to j is
+below one body diameter (0.5 m) and whose longitudinal distance is at most 2 m, Phi the mean of
+phi_j over the people in the area with at least one such neighbour; 1 for pure lanes. Phi at
+t = 0 (the shuffled start) is the mixed reference.
+
+Usage: scripts/fundamental-diagram.py [--hrisim BIN] [--out DIR] [--densities 0.5,1,...]
+       [--models power_law,...] [--jobs J] [--self-test]
+Writes DIR/fundamental_diagram.csv, DIR/lanes.csv, DIR/fundamental_diagram.svg and prints
+Markdown tables. --self-test: one power-law free flow at 0.25 /m^2 (speed_sd 0), writing
+DIR/self_test.txt with the measured density and speed (tests/test_power_law.cpp).
+"""
+import argparse
+import csv
+import math
+import os
+import pathlib
+import random
+import subprocess
+import sys
+
+ROOT = pathlib.Path(__file__).resolve().parent.parent
+WORLD = ROOT / "models" / "worlds" / "fd_corridor.xml"
+
+WIDTH_M = 4.0
+FILL_X_M = (2.0, 34.0)
+AREA_X_M = (22.0, 26.0)
+WINDOW_S = (4.0, 12.0)
+RADIUS_M = 0.25
+SEED = 2014
+
+# Each model as a behaviour (the social force in both of its repulsion variants, docs/crowds.md).
+MODELS = {
+    "social_force": "type: social_force",
+    "social_force_centre": "type: social_force, from_body_surface: false",
+    "orca": "type: orca",
+    "power_law": "type: power_law",
+}
+
+
+def weidmann(rho):
+    return 1.34 * (1.0 - math.exp(-1.913 * (1.0 / rho - 1.0 / 5.4))) if rho > 0 else 1.34
+
+
+def lattice(rho, rng):
+    """Start points filling FILL_X_M x the width at density rho: rows across the width, columns
+    spaced to give rho, each point jittered by up to 2 cm (no two bodies overlap by more)."""
+    rows = max(1, min(int(WIDTH_M / (2 * RADIUS_M)), round(WIDTH_M * math.sqrt(rho))))
+    dy = WIDTH_M / rows
+    dx = 1.0 / (rho * dy)
+    pts = []
+    x = FILL_X_M[0] + 0.5 * dx
+    while x < FILL_X_M[1]:
+        for k in range(rows):
+            y = -0.5 * WIDTH_M + dy * (k + 0.5)
+            pts.append((x + rng.uniform(-0.02, 0.02), y + rng.uniform(-0.02, 0.02)))
+        x += dx
+    return pts
+
+
+def scenario(model, rho, two_way, rng, extra=""):
+    pts = lattice(rho, rng)
+    east = [True] * len(pts)
+    if two_way:
+        east = [k % 2 == 0 for k in range(len(pts))]
+        rng.shuffle(east)
+    timeout = WINDOW_S[1] + 0.05
+    lines = [
+        f"name: fd-{model}-{rho}{'-two-way' if two_way else ''}",
+        f"world: {WORLD}",
+        f"seed: {SEED}",
+        "trials: 1",
+        f"timing: {{timeout_s: {timeout}, record_period_s: 0.1}}",
+        "agents:",
+    ]
+    for k, ((x, y), e) in enumerate(zip(pts, east)):
+        gx = 66.0 if e else -6.0
+        lines.append(
+            f"  - {{name: p{k:04d}, kind: human, start: [{x:.3f}, {y:.3f}, {0 if e else 180}], "
+            f"behaviour: {{{MODELS[model]}, goal: [{gx}, {y:.3f}]{extra}}}}}"
+        )
+    return "\n".join(lines) + "\n", east
+
+
+def run(hrisim, yaml_text, out_dir, jobs):
+    out_dir.mkdir(parents=True, exist_ok=True)
+    path = out_dir / "scenario.yaml"
+    path.write_text(yaml_text)
+    subprocess.run(
+        [hrisim, "run", str(path), "--timeseries", "--jobs", str(jobs), "-q", "--overwrite", "--out", str(out_dir / "run")],
+        check=True,
+    )
+    series = list((out_dir / "run" / "timeseries").glob("*.csv"))
+    if len(series) != 1:
+        raise SystemExit(f"expected one time series in {out_dir}/run/timeseries, found {len(series)}")
+    with open(series[0], newline="") as f:
+        rows = list(csv.reader(f))
+    header = rows[0]
+    names = [h[: -len(".x_m")] for h in header if h.endswith(".x_m")]
+    col = {h: i for i, h in enumerate(header)}
+    samples = []  # (t, [(x, y, speed) per person])
+    for r in rows[1:]:
+        t = float(r[0])
+        people = []
+        for n in names:
+            people.append((float(r[col[n + ".x_m"]]), float(r[col[n + ".y_m"]]), float(r[col[n + ".speed_mps"]])))
+        samples.append((t, people))
+    return samples
+
+
+def in_area(x):
+    return AREA_X_M[0] <= x <= AREA_X_M[1]
+
+
+def measure_speed(samples):
+    area_m2 = (AREA_X_M[1] - AREA_X_M[0]) * WIDTH_M
+    dens, speeds = [], []
+    for t, people in samples:
+        if not (WINDOW_S[0] <= t <= WINDOW_S[1] + 1e-9):
+            continue
+        inside = [s for x, _, s in people if in_area(x)]
+        dens.append(len(inside) / area_m2)
+        if inside:
+            speeds.append(sum(inside) / len(inside))
+    return sum(dens) / len(dens), (sum(speeds) / len(speeds) if speeds else float("nan"))
+
+
+def lane_order(people, east, lateral_m=2 * RADIUS_M, longitudinal_m=2.0):
+    phis = []
+    for j, (xj, yj, _) in enumerate(people):
+        if not in_area(xj):
+            continue
+        same = opp = 0
+        for k, (xk, yk, _) in enumerate(people):
+            if k == j or abs(yk - yj) >= lateral_m or abs(xk - xj) > longitudinal_m:
+                continue
+            if east[k] == east[j]:
+                same += 1
+            else:
+                opp += 1
+        if same + opp:
+            phis.append(((same - opp) / (same + opp)) ** 2)
+    return sum(phis) / len(phis) if phis else float("nan")
+
+
+def measure_lanes(samples, east):
+    start = lane_order(samples[0][1], east)
+    window = [lane_order(p, east) for t, p in samples if WINDOW_S[0] <= t <= WINDOW_S[1] + 1e-9]
+    window = [w for w in window if not math.isnan(w)]
+    return start, (sum(window) / len(window) if window else float("nan")), (window[-1] if window else float("nan"))
+
+
+def svg_plot(path, results, densities):
+    """Speed against density per model, with Weidmann's curve: a plain SVG (no plotting library)."""
+    w, h, m = 560, 380, 50
+    xmax, ymax = 4.5, 1.6
+    X = lambda r: m + (w - 2 * m) * r / xmax  # noqa: E731
+    Y = lambda v: h - m - (h - 2 * m) * v / ymax  # noqa: E731
+    colours = {"social_force": "#4c72b0", "social_force_centre": "#8172b3", "orca": "#55a868", "power_law": "#c44e52"}
+    out = [f'<svg xmlns="http://www.w3.org/2000/svg" width="{w}" height="{h}" font-family="sans-serif" font-size="11">',
+           f'<rect width="{w}" height="{h}" fill="white"/>',
+           f'<line x1="{m}" y1="{h - m}" x2="{w - m}" y2="{h - m}" stroke="black"/>',
+           f'<line x1="{m}" y1="{m}" x2="{m}" y2="{h - m}" stroke="black"/>']
+    for r in range(0, 5):
+        out.append(f'<text x="{X(r)}" y="{h - m + 15}" text-anchor="middle">{r}</text>')
+    for v10 in range(0, 17, 4):
+        out.append(f'<text x="{m - 6}" y="{Y(v10 / 10) + 4}" text-anchor="end">{v10 / 10:.1f}</text>')
+    out.append(f'<text x="{w / 2}" y="{h - 12}" text-anchor="middle">density (persons/m²)</text>')
+    out.append(f'<text x="14" y="{h / 2}" transform="rotate(-90 14 {h / 2})" text-anchor="middle">speed (m/s)</text>')
+    curve = " ".join(f"{X(r / 100):.1f},{Y(weidmann(r / 100)):.1f}" for r in range(20, 451, 5))
+    out.append(f'<polyline points="{curve}" fill="none" stroke="black" stroke-dasharray="4 3"/>')
+    legend = [("Weidmann 1993", "black")] + [(k, c) for k, c in colours.items() if k in results]
+    for i, (name, c) in enumerate(legend):
+        out.append(f'<rect x="{w - m - 150}" y="{m + 14 * i - 8}" width="10" height="10" fill="{c}"/>')
+        out.append(f'<text x="{w - m - 135}" y="{m + 14 * i + 1}">{name}</text>')
+    for model, pts in results.items():
+        c = colours.get(model, "grey")
+        ok = [(r, v) for r, v in pts if not math.isnan(v)]
+        out.append('<polyline points="' + " ".join(f"{X(r):.1f},{Y(v):.1f}" for r, v in ok) + f'" fill="none" stroke="{c}"/>')
+        for r, v in ok:
+            out.append(f'<circle cx="{X(r):.1f}" cy="{Y(v):.1f}" r="3" fill="{c}"/>')
+    out.append("</svg>")
+    pathlib.Path(path).write_text("\n".join(out) + "\n")
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--hrisim", default=str(ROOT / "build" / "hrisim"))
+    ap.add_argument("--out", default=str(ROOT / "results" / "fundamental-diagram"))
+    ap.add_argument("--densities", default="0.5,1,1.5,2,3,4")
+    ap.add_argument("--lane-densities", default="0.5,1,2")
+    ap.add_argument("--models", default=",".join(MODELS))
+    ap.add_argument("--jobs", type=int, default=1)
+    ap.add_argument("--self-test", action="store_true")
+    a = ap.parse_args()
+    out = pathlib.Path(a.out)
+    out.mkdir(parents=True, exist_ok=True)
+    if a.self_test:
+        text, _ = scenario("power_law", 0.25, False, random.Random(SEED), extra=", speed_sd_mps: 0")
+        rho, v = measure_speed(run(a.hrisim, text, out / "self_test", a.jobs))
+        (out / "self_test.txt").write_text(f"{rho:.4f} {v:.4f}\n")
+        print(f"free flow: density {rho:.3f} /m^2, speed {v:.3f} m/s")
+        return 0
+    models = a.models.split(",")
+    densities = [float(d) for d in a.densities.split(",") if d]
+    results = {m: [] for m in models}
+    with open(out / "fundamental_diagram.csv", "w", newline="") as f:
+        wr = csv.writer(f)
+        wr.writerow(["model", "nominal_density_pm2", "density_pm2", "speed_mps", "weidmann_mps", "difference_mps"])
+        for model in models:
+            for rho in densities:
+                text, _ = scenario(model, rho, False, random.Random(SEED))
+                d, v = measure_speed(run(a.hrisim, text, out / f"{model}_{rho}", a.jobs))
+                results[model].append((d, v))
+                wr.writerow([model, rho, f"{d:.3f}", f"{v:.3f}", f"{weidmann(d):.3f}", f"{v - weidmann(d):+.3f}"])
+                f.flush()
+                print(f"{model} rho {rho}: measured {d:.2f} /m^2, {v:.3f} m/s (Weidmann {weidmann(d):.3f})", flush=True)
+    svg_plot(out / "fundamental_diagram.svg", results, densities)
+    lane_rows = []
+    with open(out / "lanes.csv", "w", newline="") as f:
+        wr = csv.writer(f)
+        wr.writerow(["model", "nominal_density_pm2", "phi_start", "phi_window_mean", "phi_end"])
+        for model in models:
+            for rho in [float(d) for d in a.lane_densities.split(",") if d]:
+                text, east = scenario(model, rho, True, random.Random(SEED))
+                s, mean, end = measure_lanes(run(a.hrisim, text, out / f"{model}_{rho}_two_way", a.jobs), east)
+                wr.writerow([model, rho, f"{s:.3f}", f"{mean:.3f}", f"{end:.3f}"])
+                f.flush()
+                lane_rows.append((model, rho, s, mean, end))
+                print(f"{model} two-way rho {rho}: Phi start {s:.3f}, window mean {mean:.3f}, end {end:.3f}", flush=True)
+    print("\n| model | nominal ρ (/m²) | measured ρ (/m²) | speed (m/s) | Weidmann (m/s) | difference |")
+    print("|---|---|---|---|---|---|")
+    for model in models:
+        for rho, (d, v) in zip(densities, results[model]):
+            print(f"| {model} | {rho} | {d:.2f} | {v:.3f} | {weidmann(d):.3f} | {v - weidmann(d):+.3f} |")
+    print("\n| model | ρ (/m²) | Φ at start | Φ window mean | Φ at 12 s |")
+    print("|---|---|---|---|---|")
+    for model, rho, s, mean, end in lane_rows:
+        print(f"| {model} | {rho} | {s:.3f} | {mean:.3f} | {end:.3f} |")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
