@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -109,13 +110,23 @@ TEST(PowerLaw, CorridorTrialsAreIdenticalForAnyNumberOfJobs) {
         k < 6 ? "west_area" : "east_area");
   { std::ofstream(dir + "/pl.yaml") << yaml; }
   for (int jobs : {1, 2}) {
-    const std::string cmd = fmt::format("{} run {}/pl.yaml --jobs {} -q --out {}/j{} > {}/log{}.txt 2>&1",
+    const std::string cmd = fmt::format("{} run {}/pl.yaml --jobs {} --timeseries -q --out {}/j{} > {}/log{}.txt 2>&1",
                                         HRISIM_BINARY, dir, jobs, dir, jobs, dir, jobs);
     ASSERT_EQ(std::system(cmd.c_str()), 0) << ReadAll(fmt::format("{}/log{}.txt", dir, jobs));
   }
+  // Twelve people get the crowd's aggregate columns; the time series hold every position.
   const std::string a = ReadAll(dir + "/j1/trials.csv");
-  EXPECT_GT(a.size(), 500u);
+  EXPECT_NE(a.find("crowd.mean_speed_mps"), std::string::npos);
   EXPECT_EQ(a, ReadAll(dir + "/j2/trials.csv"));
+  int files = 0;
+  for (const auto& f : std::filesystem::directory_iterator(dir + "/j1/timeseries")) {
+    const std::string name = f.path().filename().string();
+    const std::string series = ReadAll(f.path().string());
+    EXPECT_GT(series.size(), 10000u) << name;
+    EXPECT_EQ(series, ReadAll(dir + "/j2/timeseries/" + name)) << name;
+    ++files;
+  }
+  EXPECT_EQ(files, 3);
 }
 
 TEST(FundamentalDiagram, FreeFlowMeasuresThePreferredSpeed) {
