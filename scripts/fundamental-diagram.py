@@ -158,11 +158,24 @@ def lane_order(people, east, lateral_m=2 * RADIUS_M, longitudinal_m=2.0):
     return sum(phis) / len(phis) if phis else float("nan")
 
 
+def mixed(people, east, min_share=0.3):
+    """Both directions present in the area, the smaller at least min_share of the people there:
+    the two halves of an open column also separate along the corridor (east-walkers ahead,
+    west-walkers behind), which would make Phi = 1 without any lane."""
+    dirs = [e for (x, _, _), e in zip(people, east) if in_area(x)]
+    return bool(dirs) and min(sum(dirs), len(dirs) - sum(dirs)) >= min_share * len(dirs)
+
+
 def measure_lanes(samples, east):
+    """Phi at the start, its mean over the window's mixed samples, the last mixed sample's Phi and
+    the time of that sample."""
     start = lane_order(samples[0][1], east)
-    window = [lane_order(p, east) for t, p in samples if WINDOW_S[0] <= t <= WINDOW_S[1] + 1e-9]
-    window = [w for w in window if not math.isnan(w)]
-    return start, (sum(window) / len(window) if window else float("nan")), (window[-1] if window else float("nan"))
+    window = [(t, lane_order(p, east)) for t, p in samples
+              if WINDOW_S[0] <= t <= WINDOW_S[1] + 1e-9 and mixed(p, east)]
+    window = [(t, w) for t, w in window if not math.isnan(w)]
+    if not window:
+        return start, float("nan"), float("nan"), float("nan")
+    return start, sum(w for _, w in window) / len(window), window[-1][1], window[-1][0]
 
 
 def svg_plot(path, results, densities):
@@ -234,24 +247,25 @@ def main():
     lane_rows = []
     with open(out / "lanes.csv", "w", newline="") as f:
         wr = csv.writer(f)
-        wr.writerow(["model", "nominal_density_pm2", "phi_start", "phi_window_mean", "phi_end"])
+        wr.writerow(["model", "nominal_density_pm2", "phi_start", "phi_window_mean", "phi_last", "last_mixed_s"])
         for model in models:
             for rho in [float(d) for d in a.lane_densities.split(",") if d]:
                 text, east = scenario(model, rho, True, random.Random(SEED))
-                s, mean, end = measure_lanes(run(a.hrisim, text, out / f"{model}_{rho}_two_way", a.jobs), east)
-                wr.writerow([model, rho, f"{s:.3f}", f"{mean:.3f}", f"{end:.3f}"])
+                s, mean, end, t_end = measure_lanes(run(a.hrisim, text, out / f"{model}_{rho}_two_way", a.jobs), east)
+                wr.writerow([model, rho, f"{s:.3f}", f"{mean:.3f}", f"{end:.3f}", f"{t_end:.1f}"])
                 f.flush()
-                lane_rows.append((model, rho, s, mean, end))
-                print(f"{model} two-way rho {rho}: Phi start {s:.3f}, window mean {mean:.3f}, end {end:.3f}", flush=True)
+                lane_rows.append((model, rho, s, mean, end, t_end))
+                print(f"{model} two-way rho {rho}: Phi start {s:.3f}, mixed-window mean {mean:.3f}, "
+                      f"last mixed {end:.3f} at {t_end:.1f} s", flush=True)
     print("\n| model | nominal ρ (/m²) | measured ρ (/m²) | speed (m/s) | Weidmann (m/s) | difference |")
     print("|---|---|---|---|---|---|")
     for model in models:
         for rho, (d, v) in zip(densities, results[model]):
             print(f"| {model} | {rho} | {d:.2f} | {v:.3f} | {weidmann(d):.3f} | {v - weidmann(d):+.3f} |")
-    print("\n| model | ρ (/m²) | Φ at start | Φ window mean | Φ at 12 s |")
-    print("|---|---|---|---|---|")
-    for model, rho, s, mean, end in lane_rows:
-        print(f"| {model} | {rho} | {s:.3f} | {mean:.3f} | {end:.3f} |")
+    print("\n| model | ρ (/m²) | Φ at start | Φ mean (mixed samples) | Φ last mixed | at (s) |")
+    print("|---|---|---|---|---|---|")
+    for model, rho, s, mean, end, t_end in lane_rows:
+        print(f"| {model} | {rho} | {s:.3f} | {mean:.3f} | {end:.3f} | {t_end:.1f} |")
     return 0
 
 
