@@ -8,6 +8,7 @@ Registry<HumanBehaviourFactory>::Entry WalkingHumanEntry();      // walking.cpp
 Registry<HumanBehaviourFactory>::Entry SocialForceHumanEntry();  // social_force.cpp
 Registry<HumanBehaviourFactory>::Entry OrcaHumanEntry();         // orca.cpp
 Registry<HumanBehaviourFactory>::Entry ReplayHumanEntry();       // replay.cpp
+Registry<HumanBehaviourFactory>::Entry PowerLawHumanEntry();     // power_law.cpp
 
 void RegisterBuiltInHumanBehaviours(Registry<HumanBehaviourFactory>& registry) {
   registry.Add(ScriptHumanEntry());
@@ -15,6 +16,7 @@ void RegisterBuiltInHumanBehaviours(Registry<HumanBehaviourFactory>& registry) {
   registry.Add(SocialForceHumanEntry());
   registry.Add(OrcaHumanEntry());
   registry.Add(ReplayHumanEntry());
+  registry.Add(PowerLawHumanEntry());
 }
 
 }  // namespace hrisim
