@@ -368,7 +368,7 @@ Vec2 Crowd::OrcaVelocity(int i, Vec2 desired, const std::vector<Other>& others) 
 // other person and robot within the neighbour distance and every wall segment in range, the sum
 // capped at max_accel (the authors' implementation clamps the acceleration), integrated like the
 // social force. Robots are anticipated like people (their radius, their velocity as perceived),
-// k × repulsion_factor when scared, as standing obstacles when impassive (docs/crowds.md).
+// with HuNavSim's scared push when scared, as standing obstacles when impassive (docs/crowds.md).
 Vec2 Crowd::PowerLawVelocity(int i, Vec2 desired, const std::vector<Other>& others) {
   const Member& m = members_[i];
   const PowerLawParams& p = m.c.power_law;
@@ -386,9 +386,13 @@ Vec2 Crowd::PowerLawVelocity(int i, Vec2 desired, const std::vector<Other>& othe
     }
     if (m.c.robot_strength_m2ps2 <= 0) continue;  // invisible robot
     const bool impassive = m.c.reaction.kind == Reaction::kImpassive;
-    PowerLawParams q = p;
-    if (m.reacting && m.c.reaction.kind == Reaction::kScared) q.k_m2 *= m.c.reaction.repulsion_factor;
-    f += PowerLawAgentForce(o.p - m.p, m.v - (impassive ? Vec2::Zero() : o.v), m.c.radius_m + o.radius_m, q);
+    f += PowerLawAgentForce(o.p - m.p, m.v - (impassive ? Vec2::Zero() : o.v), m.c.radius_m + o.radius_m, p);
+    if (m.reacting && m.c.reaction.kind == Reaction::kScared) {
+      // HuNavSim's avoidRobot push, as the social force model adds it.
+      const Vec2 r = m.p - o.p;
+      const double d = r.norm();
+      if (d > 1e-9) f += m.c.reaction.scared_force_m3ps2 / std::max(0.01, d - m.c.radius_m) * r / d;
+    }
   }
   if (m.c.walls) {
     m.c.walls->NearSegments(m.p, p.neighbor_dist_m, &wall_segments_);
