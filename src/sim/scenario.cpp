@@ -103,12 +103,15 @@ AgentContext MakeContext(const Scenario& s, std::size_t i, SharedObjects* prepar
   return c;
 }
 
-// Scripted people have prescribed positions, e.g. recorded ones (docs/recordings.md), who walk
-// closer to each other than two model bodies and through the imported obstacle lines: data,
-// not placement errors, so only people whose behaviour moves their body are checked.
+// Scripted and replayed people have prescribed positions, e.g. recorded ones
+// (docs/recordings.md), who walk closer to each other than two model bodies and through the
+// imported obstacle lines: data, not placement errors, so only people whose behaviour moves
+// their body are checked.
 bool IsScripted(const AgentConfig& ac) {
   const ConfigNode b = ac.node["behaviour"];
-  return b.IsMap() && b.Has("type") && b["type"].AsString() == "script";
+  if (!b.IsMap() || !b.Has("type")) return false;
+  const std::string type = b["type"].AsString();
+  return type == "script" || type == "replay";
 }
 
 std::function<std::unique_ptr<Agent>()> PrepareAgent(const Scenario& s, std::size_t i, SharedObjects* prepared) {
