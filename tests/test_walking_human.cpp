@@ -73,7 +73,7 @@ Outcome Cross(WalkingHumanConfig config, const Scripted& other, double cross_x, 
     if (out.t_person_cross_s < 0 && me.x_m >= cross_x) out.t_person_cross_s = t + dt;
     if (out.t_other_cross_s < 0 && other_y_prev > 0 && o2.y() <= 0) out.t_other_cross_s = t + dt;
     other_y_prev = o2.y();
-    if (h.done()) break;
+    if (h.Status().done) break;
   }
   return out;
 }

@@ -28,8 +28,7 @@ class Cautious final : public RobotController {
     if (PersonAhead(perception, perception.agents[perception.self].pose)) c.v_mps = 0.0;
     return c;
   }
-  bool has_goal() const override { return drive_.has_goal(); }
-  bool done() const override { return drive_.done(); }
+  AgentStatus Status() const override { return drive_.Status(); }
 
  private:
   bool PersonAhead(const Perception& perception, const Pose2& self) const {

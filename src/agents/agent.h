@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include <mujoco/mujoco.h>
@@ -45,6 +46,29 @@ struct BaseCommand {
   double omega_radps = 0.0;
 };
 
+// An agent's status at one moment (RobotController::Status and HumanBehaviour::Status fill
+// it; RobotAgent and HumanAgent hand it on).
+struct AgentStatus {
+  bool has_goal = false;
+  bool done = false;    // reached its last goal / finished its script
+  bool failed = false;  // gave up: no path to its goal for fail_timeout_s (trial outcome no_path, Fig 3.9)
+  // The plan being followed, if the agent plans (renders, time series), and its id (-1 without
+  // one; it changes with every adopted plan). Owned by the agent, valid until it next acts.
+  const std::vector<Vec2>* plan = nullptr;
+  int plan_id = -1;
+  const char* state = "";           // a state name (a static string); "" without one
+  const char* velocity_phase = "";  // the velocity mode's phase (cruise / brake / wait / restart, Fig 3.26)
+  // Where a human ends up, when known (crossing metrics, docs/metrics.md).
+  std::optional<Vec2> destination = std::nullopt;
+};
+
+// An agent's own metrics at the end of a trial: numbers and text (a task's sequence of
+// locations, its class), each in the order the agent appends them.
+struct AgentMetrics {
+  std::vector<std::pair<std::string, double>> values;
+  std::vector<std::pair<std::string, std::string>> text;
+};
+
 class Agent {
  public:
   virtual ~Agent() = default;
@@ -60,20 +84,12 @@ class Agent {
   // Before each physics step; t_s is the time at the end of that step.
   virtual void Actuate(mjData* d, double t_s, double dt_s) = 0;
   virtual double control_period_s() const = 0;
-  virtual bool has_goal() const = 0;
-  virtual bool done() const = 0;                 // reached its last goal / finished its script
-  virtual bool failed() const { return false; }  // gave up: no path to its goal (trial outcome no_path)
-  // Behaviour-specific metrics (replans, plan changes, ...): the same names in every trial.
-  virtual void AppendMetrics(std::vector<std::pair<std::string, double>>* /*out*/) const {}
-  // Text metrics (a task's sequence of locations, its class): the same names in every trial.
-  virtual void AppendTextMetrics(std::vector<std::pair<std::string, std::string>>* /*out*/) const {}
-  // The plan being followed, if any (renders, time series), its id and a state name.
-  virtual const std::vector<Vec2>* plan() const { return nullptr; }
-  virtual int plan_id() const { return -1; }
-  virtual const char* state() const { return ""; }
-  // The velocity mode's phase (cruise / brake / wait / restart, Fig 3.26); "" without one.
-  virtual const char* velocity_phase() const { return ""; }
-  virtual std::optional<Vec2> destination() const { return std::nullopt; }
+  // What the agent is doing now, in one call: the trial reads it every step (goals, the
+  // outcome) and every record period (the time series). Cheap and allocation-free.
+  virtual AgentStatus Status() const = 0;
+  // Behaviour-specific metrics (replans, plan changes, a task's sequence of locations, ...):
+  // the same names in every trial, fresh agents included (trials.csv's columns).
+  virtual void AppendMetrics(AgentMetrics* /*out*/) const {}
 };
 
 // What a factory needs to build an agent; goals and points already resolved from sites.

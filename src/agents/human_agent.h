@@ -2,8 +2,6 @@
 // scripted human follows its script exactly and the robot cannot push it off (docs/models.md#human-body).
 #pragma once
 
-#include <optional>
-
 #include "agents/agent.h"
 #include "agents/human_behaviours/human_behaviour.h"
 
@@ -17,13 +15,8 @@ class HumanAgent : public Agent {
   void Control(const Perception& perception) override { behaviour_->Observe(perception); }
   void Actuate(mjData* d, double t_s, double dt_s) override;
   double control_period_s() const override { return control_period_s_; }
-  bool has_goal() const override { return behaviour_->has_goal(); }
-  bool done() const override { return behaviour_->done(); }
-  void AppendMetrics(std::vector<std::pair<std::string, double>>* out) const override {
-    behaviour_->AppendMetrics(out);
-  }
-  const char* state() const override { return behaviour_->state(); }
-  std::optional<Vec2> destination() const override { return behaviour_->destination(); }
+  AgentStatus Status() const override { return behaviour_->Status(); }
+  void AppendMetrics(AgentMetrics* out) const override { behaviour_->AppendMetrics(out); }
 
  private:
   AgentHandle handle_;

@@ -27,19 +27,8 @@ class RobotAgent : public Agent {
   void Control(const Perception& perception) override;
   void Actuate(mjData* d, double t_s, double dt_s) override;
   double control_period_s() const override { return control_period_s_; }
-  bool has_goal() const override { return controller_->has_goal(); }
-  bool done() const override { return controller_->done(); }
-  bool failed() const override { return controller_->failed(); }
-  void AppendMetrics(std::vector<std::pair<std::string, double>>* out) const override {
-    controller_->AppendMetrics(out);
-  }
-  void AppendTextMetrics(std::vector<std::pair<std::string, std::string>>* out) const override {
-    controller_->AppendTextMetrics(out);
-  }
-  const std::vector<Vec2>* plan() const override { return controller_->plan(); }
-  int plan_id() const override { return controller_->plan_id(); }
-  const char* state() const override { return controller_->state(); }
-  const char* velocity_phase() const override { return controller_->velocity_phase(); }
+  AgentStatus Status() const override { return controller_->Status(); }
+  void AppendMetrics(AgentMetrics* out) const override { controller_->AppendMetrics(out); }
 
  private:
   AgentHandle handle_;

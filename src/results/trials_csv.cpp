@@ -34,14 +34,10 @@ std::vector<MetricValue> FlattenMetrics(const Scenario& s, const TrialResult& r)
   const std::size_t n = s.agents.size();
   // The names of the controllers' own metrics come from fresh agents, so that a trial that
   // errored before producing any result still gets every column.
-  std::vector<std::vector<std::pair<std::string, double>>> extra_names(n);
-  std::vector<std::vector<std::pair<std::string, std::string>>> text_names(n);
+  std::vector<AgentMetrics> fresh_metrics(n);
   if (r.agents.size() != n) {
     const auto fresh = BuildAgents(s);
-    for (std::size_t i = 0; i < n; ++i) {
-      fresh[i]->AppendMetrics(&extra_names[i]);
-      fresh[i]->AppendTextMetrics(&text_names[i]);
-    }
+    for (std::size_t i = 0; i < n; ++i) fresh[i]->AppendMetrics(&fresh_metrics[i]);
   }
   // With a crowd, people get no columns of their own and robots no per-person pair columns:
   // aggregates instead (results/crowd_columns.h).
@@ -117,8 +113,8 @@ std::vector<MetricValue> FlattenMetrics(const Scenario& s, const TrialResult& r)
       num("cf_extra_rotation_rad", a.cf_extra_rotation_rad);
       num("cf_min_speed_drop_mps", a.cf_min_speed_drop_mps);
     }
-    for (const auto& [metric, value] : have ? a.extra : extra_names[i]) num(metric, value);
-    for (const auto& [metric, text] : have ? a.extra_text : text_names[i])
+    for (const auto& [metric, value] : have ? a.extra : fresh_metrics[i].values) num(metric, value);
+    for (const auto& [metric, text] : have ? a.extra_text : fresh_metrics[i].text)
       out.push_back(Text(name + "." + metric, have ? text : ""));
   }
   if (crowd) AppendCrowdColumns(s, r, r.agents.size() == n, &out);

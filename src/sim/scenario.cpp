@@ -422,7 +422,7 @@ void ComputeReferencePaths(const WorldConfig& wc, Scenario* s) {
     std::vector<Vec2> goals;
     for (const Pose2& g : ac.goals) goals.push_back(g.position());
     if (goals.empty())
-      if (const auto d = ac.make()->destination()) goals.push_back(*d);
+      if (const auto d = ac.make()->Status().destination) goals.push_back(*d);
     if (goals.empty()) continue;
     const Pose2 start = wc.agents[i].start;
     std::vector<Vec2> points = goals;

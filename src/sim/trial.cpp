@@ -21,7 +21,7 @@ MotionMetrics MakeMotionMetrics(const Scenario& s, const std::vector<std::unique
     if (!s.agents[i].goals.empty())
       goals.push_back(s.agents[i].goals.back().position());
     else
-      goals.push_back(agents[i]->destination().value_or(none));
+      goals.push_back(agents[i]->Status().destination.value_or(none));
   }
   return MotionMetrics(c, starts, goals);
 }
@@ -60,6 +60,7 @@ Trial::Trial(const Scenario& scenario, uint64_t seed, TrialOptions options)
   mj_resetData(m_, d_);
   motion_every_steps_ = std::max(1L, std::lround(motion_.period_s() / m_->opt.timestep));
   motion_sample_.resize(agents_.size());
+  status_.resize(agents_.size());
   const std::size_t n = agents_.size();
   const auto& handles = scenario.world->agents();
   perception_.agents.resize(n);
@@ -100,6 +101,7 @@ Trial::Trial(const Scenario& scenario, uint64_t seed, TrialOptions options)
     poses_[i] = ReadAgentPose(handles[i], d_);
     progress_anchor_[i] = poses_[i].position();
   }
+  ReadStatus();
   UpdateMetrics();
   SampleMotion();
   if (options_.record_trajectory) Record();
@@ -143,11 +145,15 @@ void Trial::SampleMotion() {
   for (std::size_t i = 0; i < agents_.size(); ++i) {
     motion_sample_[i].pose = poses_[i];
     motion_sample_[i].is_human = scenario_.agents[i].kind == AgentKind::kHuman;
-    motion_sample_[i].goal_open = agents_[i]->has_goal() && !agents_[i]->done();
-    motion_sample_[i].has_goal = agents_[i]->has_goal();
+    motion_sample_[i].goal_open = status_[i].has_goal && !status_[i].done;
+    motion_sample_[i].has_goal = status_[i].has_goal;
     motion_sample_[i].radius_m = perception_.agents[i].radius_m;
   }
   motion_.Sample(d_->time, motion_sample_);
+}
+
+void Trial::ReadStatus() {
+  for (std::size_t i = 0; i < agents_.size(); ++i) status_[i] = agents_[i]->Status();
 }
 
 Trial::~Trial() {
@@ -196,6 +202,7 @@ bool Trial::Step() {
     results_[i].path_length_m += delta.norm();
     poses_[i] = p;
   }
+  ReadStatus();
   UpdateMetrics();
   CountContacts();
   if (steps_ % motion_every_steps_ == 0) SampleMotion();
@@ -223,9 +230,10 @@ void Trial::UpdateMetrics() {
       if (overlap && !was) ++r.radius_overlaps, ++results_[j].radius_overlaps;
       was = overlap;
     }
-    const bool open = agents_[i]->has_goal() && !agents_[i]->done();
+    const AgentStatus& status = status_[i];
+    const bool open = status.has_goal && !status.done;
     if (open && velocities_[i].norm() < scenario_.timing.stop_speed_mps) r.stopped_time_s += dt;
-    if (agents_[i]->has_goal() && agents_[i]->done() && std::isnan(r.time_to_goal_s)) r.time_to_goal_s = d_->time;
+    if (status.has_goal && status.done && std::isnan(r.time_to_goal_s)) r.time_to_goal_s = d_->time;
   }
 }
 
@@ -264,14 +272,13 @@ void Trial::Record() {
   for (const Vec2& v : velocities_) s.speeds_mps.push_back(v.norm());
   recorded_plan_id_.resize(agents_.size(), -1);
   for (std::size_t i = 0; i < agents_.size(); ++i) {
-    const Agent& a = *agents_[i];
-    s.plan_ids.push_back(a.plan_id());
-    s.states.push_back(a.state());
-    s.velocity_phases.push_back(a.velocity_phase());
-    const std::vector<Vec2>* plan = a.plan();
-    if (plan && a.plan_id() != recorded_plan_id_[i] && (!plan->empty() || recorded_plan_id_[i] >= 0)) {
-      s.new_plans.emplace_back(i, *plan);
-      recorded_plan_id_[i] = a.plan_id();
+    const AgentStatus& a = status_[i];
+    s.plan_ids.push_back(a.plan_id);
+    s.states.push_back(a.state);
+    s.velocity_phases.push_back(a.velocity_phase);
+    if (a.plan && a.plan_id != recorded_plan_id_[i] && (!a.plan->empty() || recorded_plan_id_[i] >= 0)) {
+      s.new_plans.emplace_back(i, *a.plan);
+      recorded_plan_id_[i] = a.plan_id;
     }
   }
   trajectory_.push_back(std::move(s));
@@ -287,7 +294,7 @@ void Trial::CheckEnd() {
     }
   }
   for (std::size_t i = 0; i < agents_.size(); ++i) {
-    if (agents_[i]->failed()) {
+    if (status_[i].failed) {
       outcome_ = TrialOutcome::kNoPath;
       message_ = fmt::format("{} gave up: no path to its goal (t={:.1f} s)", scenario_.agents[i].name, d_->time);
       return;
@@ -296,11 +303,11 @@ void Trial::CheckEnd() {
   bool any_goal = false, all_done = true, all_stuck = true, any_open_robot = false;
   const TimingConfig& timing = scenario_.timing;
   for (std::size_t i = 0; i < agents_.size(); ++i) {
-    if (!agents_[i]->has_goal()) continue;
+    if (!status_[i].has_goal) continue;
     any_goal = true;
-    all_done = all_done && agents_[i]->done();
+    all_done = all_done && status_[i].done;
     // Deadlock watches robots only: a scripted human's waiting is its script, not a deadlock.
-    if (agents_[i]->done() || scenario_.agents[i].kind != AgentKind::kRobot) continue;
+    if (status_[i].done || scenario_.agents[i].kind != AgentKind::kRobot) continue;
     any_open_robot = true;
     if ((poses_[i].position() - progress_anchor_[i]).norm() > timing.deadlock_progress_m) {
       progress_anchor_[i] = poses_[i].position();
@@ -331,14 +338,16 @@ TrialResult Trial::Result() const {
   for (std::size_t i = 0; i < r.agents.size(); ++i) {
     AgentResult& a = r.agents[i];
     a.motion = motion[i];
-    agents_[i]->AppendMetrics(&a.extra);
-    agents_[i]->AppendTextMetrics(&a.extra_text);
-    const std::vector<Vec2>* plan = agents_[i]->plan();
-    r.final_plans.push_back(plan ? *plan : std::vector<Vec2>{});
-    if (!agents_[i]->has_goal())
+    AgentMetrics own;
+    agents_[i]->AppendMetrics(&own);
+    a.extra = std::move(own.values);
+    a.extra_text = std::move(own.text);
+    const AgentStatus status = agents_[i]->Status();  // after End, too
+    r.final_plans.push_back(status.plan ? *status.plan : std::vector<Vec2>{});
+    if (!status.has_goal)
       a.outcome = AgentOutcome::kNoGoal;
     else
-      a.outcome = agents_[i]->done() ? AgentOutcome::kReached : AgentOutcome::kNotReached;
+      a.outcome = status.done ? AgentOutcome::kReached : AgentOutcome::kNotReached;
     StandardMetrics(scenario_, i, &a);
   }
   r.trajectory = trajectory_;

@@ -99,6 +99,7 @@ class Trial {
 
  private:
   void Perceive();
+  void ReadStatus();  // status_ from every agent, after the agents have acted
   void SampleMotion();
   void Record();
   void UpdateMetrics();
@@ -116,6 +117,7 @@ class Trial {
   uint64_t seed_;
   TrialOptions options_;
   std::vector<std::unique_ptr<Agent>> agents_;
+  std::vector<AgentStatus> status_;  // per agent, since its last Actuate (metrics, end checks, records)
   std::vector<long> control_every_steps_;
   std::vector<long> control_phase_steps_;  // TimingConfig::control_phase_jitter
   Perception perception_;

@@ -29,8 +29,7 @@ class Pacing final : public HumanBehaviour {
     const Vec2 dir = back ? -d : d;
     return {p.x(), p.y(), std::atan2(dir.y(), dir.x())};
   }
-  bool has_goal() const override { return false; }
-  bool done() const override { return done_; }
+  AgentStatus Status() const override { return {.has_goal = false, .done = done_}; }
 
  private:
   Vec2 start_;

@@ -144,15 +144,18 @@ void CrowdHuman::Observe(const Perception& perception) {
 
 Pose2 CrowdHuman::PoseAt(double t_s, double) { return crowd_->PoseAt(member_, t_s); }
 
-void CrowdHuman::AppendMetrics(std::vector<std::pair<std::string, double>>* out) const {
-  if (crowd_) return crowd_->AppendMetrics(member_, out);
+void CrowdHuman::AppendMetrics(AgentMetrics* out) const {
+  if (crowd_) return crowd_->AppendMetrics(member_, &out->values);
   Crowd alone;  // never joined or reset: the same names, from a fresh member
-  alone.AppendMetrics(alone.Join(config_), out);
+  alone.AppendMetrics(alone.Join(config_), &out->values);
 }
 
-std::optional<Vec2> CrowdHuman::destination() const {
-  if (config_.cycle || config_.goals_m.empty()) return std::nullopt;
-  return config_.goals_m.back();
+AgentStatus CrowdHuman::Status() const {
+  const bool has_goal = !config_.cycle && !config_.goals_m.empty();
+  AgentStatus s{.has_goal = has_goal, .done = crowd_ && crowd_->done(member_)};
+  if (crowd_) s.state = crowd_->state(member_);
+  if (has_goal) s.destination = config_.goals_m.back();
+  return s;
 }
 
 }  // namespace hrisim

@@ -19,11 +19,8 @@ class CrowdHuman : public HumanBehaviour {
   void Reset(Rng& rng) override;
   void Observe(const Perception& perception) override;
   Pose2 PoseAt(double t_s, double dt_s) override;
-  bool has_goal() const override { return !config_.cycle && !config_.goals_m.empty(); }
-  bool done() const override { return crowd_ && crowd_->done(member_); }
-  const char* state() const override { return crowd_ ? crowd_->state(member_) : ""; }
-  void AppendMetrics(std::vector<std::pair<std::string, double>>* out) const override;
-  std::optional<Vec2> destination() const override;
+  AgentStatus Status() const override;
+  void AppendMetrics(AgentMetrics* out) const override;
 
  private:
   CrowdMemberConfig config_;

@@ -27,12 +27,9 @@ class HumanBehaviour {
   virtual void Observe(const Perception& /*perception*/) {}
   // Every physics step, with non-decreasing t_s.
   virtual Pose2 PoseAt(double t_s, double dt_s) = 0;
-  virtual bool has_goal() const = 0;
-  virtual bool done() const = 0;
-  virtual void AppendMetrics(std::vector<std::pair<std::string, double>>* /*out*/) const {}
-  virtual const char* state() const { return ""; }
-  // Where the behaviour ends up, when known (crossing metrics).
-  virtual std::optional<Vec2> destination() const { return std::nullopt; }
+  // Agent::Status: with its destination when known (crossing metrics); no plan.
+  virtual AgentStatus Status() const = 0;
+  virtual void AppendMetrics(AgentMetrics* /*out*/) const {}  // Agent::AppendMetrics
 };
 
 using HumanBehaviourMaker = std::function<std::unique_ptr<HumanBehaviour>()>;

@@ -4,7 +4,10 @@
 
 namespace hrisim {
 
-HumanScript::HumanScript(Pose2 start, HumanScriptConfig config) : start_(start), config_(std::move(config)) {}
+HumanScript::HumanScript(Pose2 start, HumanScriptConfig config) : start_(start), config_(std::move(config)) {
+  for (auto it = config_.steps.rbegin(); it != config_.steps.rend() && !destination_; ++it)
+    if (it->kind == ScriptStep::Kind::kMove) destination_ = it->target_m;
+}
 
 void HumanScript::Reset(Rng& rng) {
   double t = config_.start_delay_s + (config_.start_jitter_s > 0 ? rng.Uniform(0.0, config_.start_jitter_s) : 0.0);
@@ -27,12 +30,6 @@ void HumanScript::Reset(Rng& rng) {
   }
   cursor_ = 0;
   done_ = false;
-}
-
-std::optional<Vec2> HumanScript::destination() const {
-  for (auto it = config_.steps.rbegin(); it != config_.steps.rend(); ++it)
-    if (it->kind == ScriptStep::Kind::kMove) return it->target_m;
-  return std::nullopt;
 }
 
 Pose2 HumanScript::PoseAt(double t_s, double /*dt_s*/) {

@@ -28,9 +28,9 @@ class HumanScript : public HumanBehaviour {
   HumanScript(Pose2 start, HumanScriptConfig config);
   void Reset(Rng& rng) override;
   Pose2 PoseAt(double t_s, double dt_s) override;
-  bool has_goal() const override { return !config_.steps.empty(); }
-  bool done() const override { return done_; }
-  std::optional<Vec2> destination() const override;
+  AgentStatus Status() const override {
+    return {.has_goal = !config_.steps.empty(), .done = done_, .destination = destination_};
+  }
 
  private:
   struct Segment {
@@ -43,6 +43,7 @@ class HumanScript : public HumanBehaviour {
   std::vector<Segment> segments_;  // timed from the (jittered) start
   std::size_t cursor_ = 0;
   bool done_ = false;
+  std::optional<Vec2> destination_;  // the last move's target
 };
 
 const ParamTable<HumanScriptConfig>& HumanScriptParamTable();

@@ -298,18 +298,13 @@ Pose2 WalkingHuman::PoseAt(double t_s, double dt_s) {
   return {pos_.x(), pos_.y(), yaw_};
 }
 
-const char* WalkingHuman::state() const {
-  switch (role_) {
-    case Role::kFirst:
-      return "going_first";
-    case Role::kBehind:
-      return "yielding";
-    default:
-      return "walking";
-  }
+AgentStatus WalkingHuman::Status() const {
+  const char* state = role_ == Role::kFirst ? "going_first" : role_ == Role::kBehind ? "yielding" : "walking";
+  return {.has_goal = true, .done = done_, .state = state, .destination = config_.goal_m};
 }
 
-void WalkingHuman::AppendMetrics(std::vector<std::pair<std::string, double>>* out) const {
+void WalkingHuman::AppendMetrics(AgentMetrics* metrics) const {
+  std::vector<std::pair<std::string, double>>* out = &metrics->values;
   out->emplace_back("preferred_speed_mps", preferred_mps_);
   out->emplace_back("min_walking_speed_mps", min_speed_mps_);
   out->emplace_back("accepted_margin_m", margin_m_);

@@ -88,11 +88,8 @@ class WalkingHuman : public HumanBehaviour {
   void Reset(Rng& rng) override;
   void Observe(const Perception& perception) override;
   Pose2 PoseAt(double t_s, double dt_s) override;
-  bool has_goal() const override { return true; }
-  bool done() const override { return done_; }
-  std::optional<Vec2> destination() const override { return config_.goal_m; }
-  const char* state() const override;
-  void AppendMetrics(std::vector<std::pair<std::string, double>>* out) const override;
+  AgentStatus Status() const override;
+  void AppendMetrics(AgentMetrics* out) const override;
 
   Role role() const { return role_; }
   double accepted_margin_m() const { return margin_m_; }

@@ -207,10 +207,10 @@ BaseCommand ForeignController::Compute(const Perception& p) {
   return {f.v_mps, f.omega_radps};
 }
 
-void ForeignController::AppendMetrics(std::vector<std::pair<std::string, double>>* out) const {
-  out->emplace_back("planner_steps", static_cast<double>(step_));
-  out->emplace_back("velocity_replies", velocity_replies_);
-  out->emplace_back("path_changes", paths_);
+void ForeignController::AppendMetrics(AgentMetrics* out) const {
+  out->values.emplace_back("planner_steps", static_cast<double>(step_));
+  out->values.emplace_back("velocity_replies", velocity_replies_);
+  out->values.emplace_back("path_changes", paths_);
 }
 
 }  // namespace hrisim

@@ -125,14 +125,18 @@ class ForeignController : public RobotController {
   void Begin(const TrialInfo& trial) override;
   void End(std::string_view outcome) override;
   BaseCommand Compute(const Perception& perception) override;
-  bool has_goal() const override { return !shared_->trial.goals.empty(); }
-  bool done() const override { return goal_ >= shared_->trial.goals.size(); }
-  void AppendMetrics(std::vector<std::pair<std::string, double>>* out) const override;
-  const std::vector<Vec2>* plan() const override { return &follower_.path(); }
-  int plan_id() const override { return paths_; }
-  const char* state() const override { return state_; }
+  AgentStatus Status() const override {
+    return {.has_goal = !shared_->trial.goals.empty(),
+            .done = done(),
+            .plan = &follower_.path(),
+            .plan_id = paths_,
+            .state = state_};
+  }
+  void AppendMetrics(AgentMetrics* out) const override;
 
  private:
+  bool done() const { return goal_ >= shared_->trial.goals.size(); }
+
   std::shared_ptr<const ForeignShared> shared_;
   std::unique_ptr<ForeignPlanner> planner_;
   ForeignTrial trial_;

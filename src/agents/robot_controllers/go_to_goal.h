@@ -22,10 +22,11 @@ class GoToGoal : public RobotController {
  public:
   GoToGoal(GoToGoalConfig config, std::vector<Pose2> goals);
   BaseCommand Compute(const Perception& perception) override;
-  bool has_goal() const override { return !goals_.empty(); }
-  bool done() const override { return next_ >= goals_.size(); }
+  AgentStatus Status() const override { return {.has_goal = !goals_.empty(), .done = done()}; }
 
  private:
+  bool done() const { return next_ >= goals_.size(); }
+
   GoToGoalConfig config_;
   std::vector<Pose2> goals_;
   std::size_t next_ = 0;

@@ -61,7 +61,18 @@ BaseCommand HanpController::Compute(const Perception& p) {
   return {f.v_mps, f.omega_radps};
 }
 
-void HanpController::AppendMetrics(std::vector<std::pair<std::string, double>>* out) const {
+AgentStatus HanpController::Status() const {
+  return {.has_goal = !goals_.empty(),
+          .done = done(),
+          .failed = failed_,
+          .plan = &executor_.path(),
+          .plan_id = plan_id_offset_ + executor_.plan_id(),
+          .state = ExecutionStateName(executor_.state()),
+          .velocity_phase = VelocityPhaseName(executor_.velocity_phase())};
+}
+
+void HanpController::AppendMetrics(AgentMetrics* metrics) const {
+  std::vector<std::pair<std::string, double>>* out = &metrics->values;
   ExecutionStats all = total_;
   if (!done()) all += executor_.stats();  // at its last goal the executor's stats went into total_
   AppendExecutionMetrics(all, out);

@@ -49,17 +49,13 @@ class HanpController : public RobotController {
   HanpController(std::shared_ptr<const HanpShared> shared, int self, std::vector<Pose2> goals);
   void Reset(Rng& rng) override;
   BaseCommand Compute(const Perception& perception) override;
-  bool has_goal() const override { return !goals_.empty(); }
-  bool done() const override { return next_goal_ >= goals_.size(); }
-  bool failed() const override { return failed_; }
-  void AppendMetrics(std::vector<std::pair<std::string, double>>* out) const override;
-  const std::vector<Vec2>* plan() const override { return &executor_.path(); }
-  int plan_id() const override { return plan_id_offset_ + executor_.plan_id(); }
-  const char* state() const override { return ExecutionStateName(executor_.state()); }
-  const char* velocity_phase() const override { return VelocityPhaseName(executor_.velocity_phase()); }
+  AgentStatus Status() const override;
+  void AppendMetrics(AgentMetrics* out) const override;
   const PlanExecutor& executor() const { return executor_; }
 
  private:
+  bool done() const { return next_goal_ >= goals_.size(); }
+
   std::shared_ptr<const HanpShared> shared_;
   int self_;
   std::vector<Pose2> goals_;

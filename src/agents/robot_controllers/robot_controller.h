@@ -27,18 +27,11 @@ class RobotController {
   // Before each physics step, after the base command is written: controllers that move things
   // in the world (grippers holding items, src/tasks/grippers.h) write them here.
   virtual void Actuate(mjData* /*d*/, double /*t_s*/, double /*dt_s*/) {}
-  virtual bool has_goal() const = 0;
-  virtual bool done() const = 0;
-  // Gave up on its goal: its planner found no path to it for fail_timeout_s (Fig 3.9's failure).
-  virtual bool failed() const { return false; }
-  // Controller-specific metrics (replans, plan changes, ...): the same names in every trial.
-  virtual void AppendMetrics(std::vector<std::pair<std::string, double>>* /*out*/) const {}
-  virtual void AppendTextMetrics(std::vector<std::pair<std::string, std::string>>* /*out*/) const {}
-  // The plan being followed, if the controller plans (renders, time series).
-  virtual const std::vector<Vec2>* plan() const { return nullptr; }
-  virtual int plan_id() const { return -1; }
-  virtual const char* state() const { return ""; }
-  virtual const char* velocity_phase() const { return ""; }
+  // Agent::Status (its destination unset); `failed` when its planner found no path to its goal
+  // for fail_timeout_s (Fig 3.9's failure).
+  virtual AgentStatus Status() const = 0;
+  // Agent::AppendMetrics: controller-specific metrics (replans, plan changes, ...).
+  virtual void AppendMetrics(AgentMetrics* /*out*/) const {}
 };
 
 using RobotControllerMaker = std::function<std::unique_ptr<RobotController>()>;

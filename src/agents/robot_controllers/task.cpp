@@ -230,7 +230,16 @@ void TaskRobotController::Actuate(mjData* d, double /*t_s*/, double /*dt_s*/) {
   grippers_.Apply(d, ReadAgentPose(handle_, d));
 }
 
-const char* TaskRobotController::state() const {
+AgentStatus TaskRobotController::Status() const {
+  return {.has_goal = !shared_->goals.empty(),
+          .done = phase_ == Phase::kDone,
+          .plan = &executor_.path(),
+          .plan_id = plan_id_offset_ + executor_.plan_id(),
+          .state = StateName(),
+          .velocity_phase = VelocityPhaseName(executor_.velocity_phase())};
+}
+
+const char* TaskRobotController::StateName() const {
   switch (phase_) {
     case Phase::kIdle:
       return "idle";
@@ -250,8 +259,10 @@ const char* TaskRobotController::state() const {
   return "?";
 }
 
-void TaskRobotController::AppendMetrics(std::vector<std::pair<std::string, double>>* out) const {
-  const int code = ClassifySequence(log_.sequence(), shared_->config.sequence_classes);
+void TaskRobotController::AppendMetrics(AgentMetrics* metrics) const {
+  std::vector<std::pair<std::string, double>>* out = &metrics->values;
+  const std::string seq = log_.sequence();
+  const int code = ClassifySequence(seq, shared_->config.sequence_classes);
   out->emplace_back("task_done_s", log_.done_s());
   out->emplace_back("task_distance_m", log_.distance_m());
   out->emplace_back("picks", log_.picks());
@@ -273,13 +284,8 @@ void TaskRobotController::AppendMetrics(std::vector<std::pair<std::string, doubl
     const std::vector<double>& done = log_.goal_done_s();
     out->emplace_back(fmt::format("done_{}_s", shared_->goals[k].item_name), k < done.size() ? done[k] : kNaN);
   }
-}
-
-void TaskRobotController::AppendTextMetrics(std::vector<std::pair<std::string, std::string>>* out) const {
-  const std::string seq = log_.sequence();
-  const int code = ClassifySequence(seq, shared_->config.sequence_classes);
-  out->emplace_back("task_sequence", seq);
-  out->emplace_back("task_class", code >= 0 ? shared_->config.sequence_classes[code] : "other");
+  metrics->text.emplace_back("task_sequence", seq);
+  metrics->text.emplace_back("task_class", code >= 0 ? shared_->config.sequence_classes[code] : "other");
 }
 
 namespace {

@@ -54,14 +54,9 @@ class TaskRobotController : public RobotController {
   void Reset(Rng& rng) override;
   BaseCommand Compute(const Perception& perception) override;
   void Actuate(mjData* d, double t_s, double dt_s) override;
-  bool has_goal() const override { return !shared_->goals.empty(); }
-  bool done() const override { return phase_ == Phase::kDone; }
-  void AppendMetrics(std::vector<std::pair<std::string, double>>* out) const override;
-  void AppendTextMetrics(std::vector<std::pair<std::string, std::string>>* out) const override;
-  const std::vector<Vec2>* plan() const override { return &executor_.path(); }
-  int plan_id() const override { return plan_id_offset_ + executor_.plan_id(); }
-  const char* state() const override;
-  const char* velocity_phase() const override { return VelocityPhaseName(executor_.velocity_phase()); }
+  AgentStatus Status() const override;
+  // Numbers, and the sequence of locations with its class as text.
+  void AppendMetrics(AgentMetrics* out) const override;
 
   const Sequencer& sequencer() const { return sequencer_; }
   const TaskLog& log() const { return log_; }
@@ -73,6 +68,7 @@ class TaskRobotController : public RobotController {
   void Observe(const Perception& p);
   void Select(const Perception& p);
   void StartDriving(const Pose2& target);
+  const char* StateName() const;
   void Fail(const std::string& why, double t_s);
   void Finish(const GripperOutcome& outcome, double t_s);
   void AccumulateStats();
