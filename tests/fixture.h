@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include "common/config_error.h"
 #include "sim/scenario.h"
 #include "world/mujoco_errors.h"
 

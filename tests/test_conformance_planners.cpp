@@ -11,6 +11,7 @@
 #include <fmt/core.h>
 
 #include "common/config.h"
+#include "common/config_error.h"
 #include "common/params.h"
 #include "planning/cost_models/registry.h"
 #include "planning/global_planners/astar.h"

@@ -17,6 +17,7 @@
 
 #include <gtest/gtest.h>
 
+#include "common/config_error.h"
 #include "fixture.h"
 #include "fuzz/parse_one.h"
 

@@ -5,6 +5,7 @@
 #include <fmt/core.h>
 
 #include "common/config.h"
+#include "common/config_error.h"
 #include "common/params.h"
 #include "planning/human_tracker.h"
 #include "execution/plan_execution.h"

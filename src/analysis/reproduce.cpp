@@ -13,6 +13,7 @@
 
 #include "common/build_info.h"
 #include "common/config.h"
+#include "common/config_error.h"
 #include "common/io.h"
 #include "common/json.h"
 #include "batch/manifest.h"

@@ -9,6 +9,7 @@
 #include "batch/manifest.h"
 #include "batch/sweep.h"
 #include "common/config.h"
+#include "common/config_error.h"
 #include "common/io.h"
 #include "common/json.h"
 #include "planning/grid.h"

@@ -11,6 +11,7 @@
 
 #include "common/build_info.h"
 #include "common/config.h"
+#include "common/config_error.h"
 
 namespace hrisim {
 namespace {

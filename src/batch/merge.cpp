@@ -8,7 +8,7 @@
 
 #include <fmt/core.h>
 
-#include "common/config.h"
+#include "common/config_error.h"
 #include "common/io.h"
 #include "results/csv_table.h"
 #include "batch/manifest.h"

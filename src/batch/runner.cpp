@@ -12,7 +12,7 @@
 
 #include <fmt/core.h>
 
-#include "common/config.h"
+#include "common/config_error.h"
 #include "common/io.h"
 #include "batch/result_store.h"
 #include "batch/worker_pool.h"

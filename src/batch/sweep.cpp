@@ -1,5 +1,6 @@
 #include "batch/sweep.h"
 
+#include "common/config_error.h"
 #include "common/io.h"
 
 #include <algorithm>

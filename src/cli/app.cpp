@@ -8,7 +8,7 @@
 
 #include "cli/commands.h"
 #include "common/build_info.h"
-#include "common/config.h"
+#include "common/config_error.h"
 #include "world/mujoco_errors.h"
 
 namespace hrisim {

@@ -10,7 +10,7 @@
 #include "analysis/planner_view.h"
 #include "batch/sweep.h"
 #include "cli/commands.h"
-#include "common/config.h"
+#include "common/config_error.h"
 #include "sim/trial.h"
 
 namespace hrisim {

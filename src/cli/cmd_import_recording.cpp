@@ -11,7 +11,7 @@
 
 #include "batch/sweep.h"
 #include "cli/commands.h"
-#include "common/config.h"
+#include "common/config_error.h"
 #include "common/data_dir.h"
 #include "common/io.h"
 #include "recordings/import.h"

@@ -10,7 +10,7 @@
 
 #include "agents/components.h"
 #include "cli/commands.h"
-#include "common/config.h"
+#include "common/config_error.h"
 
 namespace hrisim {
 CommandAction AddListCommand(CLI::App& app) {

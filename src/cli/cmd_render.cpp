@@ -13,7 +13,7 @@
 #include "cli/commands.h"
 #include "cli/overlays.h"
 #include "render/png_encoder.h"
-#include "common/config.h"
+#include "common/config_error.h"
 #include "batch/sweep.h"
 #include "sim/trial.h"
 #include "render/renderer.h"

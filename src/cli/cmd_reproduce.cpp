@@ -17,7 +17,7 @@
 #include <fmt/core.h>
 
 #include "cli/commands.h"
-#include "common/config.h"
+#include "common/config_error.h"
 #include "common/data_dir.h"
 #include "analysis/reproduce.h"
 

@@ -17,7 +17,7 @@
 
 #include "cli/commands.h"
 #include "cli/overlays.h"
-#include "common/config.h"
+#include "common/config_error.h"
 #include "common/io.h"
 #include "batch/runner.h"
 #include "batch/sweep.h"

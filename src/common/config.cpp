@@ -13,6 +13,7 @@
 
 #include <fmt/core.h>
 
+#include "common/config_error.h"
 #include "common/io.h"
 
 namespace hrisim {

@@ -5,19 +5,14 @@
 
 #include <cstdint>
 #include <memory>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include <yaml-cpp/yaml.h>
 
-namespace hrisim {
+#include "common/config_error.h"
 
-// Bad user input: scenario files, CLI arguments, model files. The message is complete.
-class ConfigError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+namespace hrisim {
 
 inline constexpr std::size_t kMaxNameLength = 64;
 // True when `name` is a valid name (see ConfigNode::AsName).

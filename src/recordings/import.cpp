@@ -7,6 +7,7 @@
 #include <fmt/core.h>
 
 #include "common/config.h"
+#include "common/config_error.h"
 
 namespace hrisim {
 namespace {

@@ -10,7 +10,7 @@
 
 #include <fmt/core.h>
 
-#include "common/config.h"
+#include "common/config_error.h"
 #include "common/io.h"
 
 namespace hrisim {

@@ -1,8 +1,6 @@
 #include "results/trials_csv.h"
 
 #include <algorithm>
-#include "results/crowd_columns.h"
-
 #include <cmath>
 #include <limits>
 #include <set>
@@ -10,6 +8,9 @@
 #include <unordered_set>
 
 #include <fmt/core.h>
+
+#include "common/config_error.h"
+#include "results/crowd_columns.h"
 
 // GCC 12 warns -Wrestrict inside std::string's operator+ (the inlined char_traits::copy of
 // `"," + field`), a known false positive of that compiler (GCC bug 105651); CI builds with

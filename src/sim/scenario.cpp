@@ -12,6 +12,7 @@
 #include "agents/human_behaviours/registry.h"
 #include "agents/robot_agent.h"
 #include "agents/robot_controllers/registry.h"
+#include "common/config_error.h"
 #include "common/data_dir.h"
 #include "planning/grid.h"
 

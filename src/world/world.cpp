@@ -11,7 +11,7 @@
 
 #include <fmt/core.h>
 
-#include "common/config.h"
+#include "common/config_error.h"
 #include "common/rng.h"
 #include "world/mujoco_errors.h"
 

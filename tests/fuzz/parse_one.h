@@ -17,6 +17,7 @@
 #include "analysis/check.h"
 #include "batch/sweep.h"
 #include "common/config.h"
+#include "common/config_error.h"
 #include "results/csv_table.h"
 
 namespace hrisim::fuzz {
