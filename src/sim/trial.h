@@ -99,6 +99,7 @@ class Trial {
 
  private:
   void Perceive();
+  void ReadStatus();  // status_ from every agent, after the agents have acted
   void SampleMotion();
   void Record();
   void UpdateMetrics();
@@ -116,11 +117,12 @@ class Trial {
   uint64_t seed_;
   TrialOptions options_;
   std::vector<std::unique_ptr<Agent>> agents_;
+  std::vector<AgentStatus> status_;  // per agent, since its last Actuate (metrics, end checks, records)
   std::vector<long> control_every_steps_;
   std::vector<long> control_phase_steps_;  // TimingConfig::control_phase_jitter
   Perception perception_;
   std::vector<Pose2> poses_;
-  std::vector<uint8_t> present_;  // Agent::present() after the last step (absent: no motion, no distances)
+  std::vector<uint8_t> present_;  // AgentStatus::present after the last step (absent: no motion, no distances)
   std::vector<Vec2> velocities_;
   std::vector<AgentResult> results_;
   std::vector<Vec2> progress_anchor_;

@@ -63,7 +63,7 @@ Pose2 ReplayHuman::PoseAt(double t_s, double dt_s) {
     reacted_s_ = t_s - react_t_s_;
     present_s_ += t_s - last_t_s_;
     last_t_s_ = t_s;
-    if (reactive_->done()) {  // arrived at its last recorded position: it leaves
+    if (reactive_->Status().done) {  // arrived at its last recorded position: it leaves
       present_ = false;
       left_ = true;
     }
@@ -85,12 +85,17 @@ Pose2 ReplayHuman::PoseAt(double t_s, double dt_s) {
   return pose_;
 }
 
-const char* ReplayHuman::state() const {
-  if (reactive_ && !left_) return "reacting";
-  return present_ ? "replay" : (left_ ? "left" : "absent");
+AgentStatus ReplayHuman::Status() const {
+  AgentStatus s{.done = left_, .present = present_};  // no goal: it ends where its track ends
+  if (reactive_ && !left_)
+    s.state = "reacting";
+  else
+    s.state = present_ ? "replay" : (left_ ? "left" : "absent");
+  return s;
 }
 
-void ReplayHuman::AppendMetrics(std::vector<std::pair<std::string, double>>* out) const {
+void ReplayHuman::AppendMetrics(AgentMetrics* metrics) const {
+  std::vector<std::pair<std::string, double>>* out = &metrics->values;
   const double nan = std::numeric_limits<double>::quiet_NaN();
   out->emplace_back("track", config_.person->id);
   out->emplace_back("group", config_.group);

@@ -1,8 +1,8 @@
 // A recorded person replayed (issue 25 parts 2 and 3; docs/recordings.md#replay): it follows its
 // recorded track (recordings/recording.h TrackAt: cubic Hermite through the samples, heading
 // from the velocity), kinematic like a script, so nothing the robot does moves it. It exists
-// from its first recorded sample to its last; outside that span it is absent (present() is
-// false): its body is parked out of the world and the trial leaves it out of the others'
+// from its first recorded sample to its last; outside that span it is absent (its
+// AgentStatus::present is false): its body is parked out of the world and the trial leaves it out of the others'
 // perception and of the metrics (sim/trial.cpp, docs/recordings.md#absent-people).
 //
 // Recorded people cannot react to a robot. With react_within_m > 0, once a robot comes that
@@ -54,11 +54,8 @@ class ReplayHuman : public HumanBehaviour {
   void Reset(Rng& rng) override;
   void Observe(const Perception& perception) override;
   Pose2 PoseAt(double t_s, double dt_s) override;
-  bool present() const override { return present_; }
-  bool has_goal() const override { return false; }
-  bool done() const override { return left_; }
-  const char* state() const override;
-  void AppendMetrics(std::vector<std::pair<std::string, double>>* out) const override;
+  AgentStatus Status() const override;
+  void AppendMetrics(AgentMetrics* out) const override;
 
   int group() const { return config_.group; }
   const Track& track() const { return *config_.person; }
