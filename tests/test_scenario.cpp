@@ -110,6 +110,24 @@ TEST(Scenario, ParsesAValidFile) {
   EXPECT_DOUBLE_EQ(s.world->config().agents[0].start.y_m, 2.4);
 }
 
+// Placement checks follow what the behaviour declares (HumanBehaviour::prescribed), not its
+// name: a script's positions are given, so a point in the lab's west wall (inner face x = −1.5)
+// is its author's to choose; the pacing plugin chooses nothing either but does not declare it,
+// so the same point is refused, and the two overlapping scripted starts are accepted.
+TEST(Scenario, PlacementChecksFollowTheBehavioursDeclaration) {
+  const std::string lab = "world: $WORLDS/lab.xml\nagents:\n";
+  const Scenario s = ScenarioFromYaml(
+      lab +
+      "  - {name: p, kind: human, start: [1, -3], behaviour: {type: script, steps: [{move_to: [-1.4, -3], "
+      "speed_mps: 0.5}]}}\n"
+      "  - {name: q, kind: human, start: [1.2, -3], behaviour: {type: script, steps: [{wait_s: 1}]}}\n");
+  EXPECT_TRUE(s.agents[0].prescribed);
+  EXPECT_TRUE(s.agents[1].prescribed);
+  const std::string msg =
+      ErrorOf(lab + "  - {name: p, kind: human, start: [1, -3], behaviour: {type: pacing, to: [-1.4, -3]}}\n");
+  ExpectAt(msg, 3, "the point (-1.40, -3.00) of person 'p' is 0.100 m from static geometry");
+}
+
 // The command line: bad input → exit status 2, a message naming the place, nothing written.
 TEST(Cli, BadScenarioExitsWithStatus2AndWritesNothing) {
   const std::string dir = test::TempDir();

@@ -104,19 +104,10 @@ AgentContext MakeContext(const Scenario& s, std::size_t i, SharedObjects* prepar
   return c;
 }
 
-// Scripted and replayed people have prescribed positions, e.g. recorded ones
-// (docs/recordings.md), who walk closer to each other than two model bodies and through the
-// imported obstacle lines: data, not placement errors, so only people whose behaviour moves
-// their body are checked.
-bool IsScripted(const AgentConfig& ac) {
-  const ConfigNode b = ac.node["behaviour"];
-  if (!b.IsMap() || !b.Has("type")) return false;
-  const std::string type = b["type"].AsString();
-  return type == "script" || type == "replay";
-}
-
-std::function<std::unique_ptr<Agent>()> PrepareAgent(const Scenario& s, std::size_t i, SharedObjects* prepared) {
-  const AgentConfig& ac = s.agents[i];
+// Sets s->agents[i].make (and .prescribed for a person).
+void PrepareAgent(std::size_t i, SharedObjects* prepared, Scenario* scenario) {
+  const Scenario& s = *scenario;
+  AgentConfig& ac = scenario->agents[i];
   const AgentHandle handle = s.world->agents()[i];
   AgentContext context = MakeContext(s, i, prepared);
   context.radius_m = handle.radius_m;
@@ -128,30 +119,36 @@ std::function<std::unique_ptr<Agent>()> PrepareAgent(const Scenario& s, std::siz
     context.max_turn_rate_radps = limits.max_turn_rate_radps;
     context.max_turn_accel_radps2 = limits.max_turn_accel_radps2;
     RobotControllerMaker controller = PrepareRobotController(ac.node["controller"], context);
-    return [handle, limits, period_s, controller]() -> std::unique_ptr<Agent> {
+    ac.make = [handle, limits, period_s, controller]() -> std::unique_ptr<Agent> {
       return std::make_unique<RobotAgent>(handle, limits, period_s, controller());
     };
+    return;
   }
   if (handle.kind != BodyKind::kKinematic)
     ac.node.Fail(fmt::format("human '{}' needs a kinematic (mocap) model such as 'human'", ac.name));
-  // Every point a behaviour walks to must leave room for the body (docs/crowds.md#placement).
-  const double radius_m = handle.radius_m;
-  const std::string who = ac.name, world_file = s.world->config().world_file;
-  auto footprints = std::make_shared<const std::vector<StaticGeomFootprint>>(StaticFootprints(s.world->model()));
-  if (!IsScripted(ac))
-    context.resolve_point = [resolve = context.resolve_point, footprints, radius_m, who,
-                             world_file](const ConfigNode& n) {
-      const Vec2 p = resolve(n);
-      const double clearance = StaticClearance(*footprints, p);
-      if (clearance < radius_m)
-        n.Fail(
+  // Every point a behaviour walks to must leave room for the body (docs/crowds.md#placement),
+  // unless the behaviour's positions are prescribed (HumanBehaviour::prescribed): the points are
+  // noted while the factory resolves them and checked once it says which.
+  auto points = std::make_shared<std::vector<std::pair<ConfigNode, Vec2>>>();
+  context.resolve_point = [resolve = context.resolve_point, points](const ConfigNode& n) {
+    const Vec2 p = resolve(n);
+    points->emplace_back(n, p);
+    return p;
+  };
+  HumanBehaviourMaker behaviour = PrepareHumanBehaviour(ac.node["behaviour"], context);
+  ac.prescribed = behaviour()->prescribed();
+  if (!ac.prescribed) {
+    const std::vector<StaticGeomFootprint> footprints = StaticFootprints(s.world->model());
+    for (const auto& [node, p] : *points) {
+      const double clearance = StaticClearance(footprints, p);
+      if (clearance < handle.radius_m)
+        node.Fail(
             fmt::format("the point ({:.2f}, {:.2f}) of person '{}' is {:.3f} m from static geometry of {}; its body "
                         "needs {:.2f} m (its radius)",
-                        p.x(), p.y(), who, clearance, world_file, radius_m));
-      return p;
-    };
-  HumanBehaviourMaker behaviour = PrepareHumanBehaviour(ac.node["behaviour"], context);
-  return [handle, period_s, behaviour]() -> std::unique_ptr<Agent> {
+                        p.x(), p.y(), ac.name, clearance, s.world->config().world_file, handle.radius_m));
+    }
+  }
+  ac.make = [handle, period_s, behaviour]() -> std::unique_ptr<Agent> {
     return std::make_unique<HumanAgent>(handle, period_s, behaviour());
   };
 }
@@ -446,12 +443,13 @@ void FindUnreachableGoals(const WorldConfig& wc, Scenario* s) {
 
 // A person's start must leave room for its body: clear of static geometry by its radius and of
 // every other person's start by both radii (docs/crowds.md#placement). Robots' starts are
-// checked by FindUnreachableGoals; scripted people are not (see IsScripted).
+// checked by FindUnreachableGoals; people with prescribed positions are not
+// (HumanBehaviour::prescribed).
 void CheckPersonStarts(const WorldConfig& wc, Scenario* s) {
   const std::vector<StaticGeomFootprint> footprints = StaticFootprints(s->world->model());
   for (std::size_t i = 0; i < s->agents.size(); ++i) {
     const AgentConfig& ac = s->agents[i];
-    if (ac.kind != AgentKind::kHuman || IsScripted(ac)) continue;
+    if (ac.kind != AgentKind::kHuman || ac.prescribed) continue;
     const double radius_m = s->world->agents()[i].radius_m;
     const Vec2 start = wc.agents[i].start.position();
     const double clearance = StaticClearance(footprints, start);
@@ -461,7 +459,7 @@ void CheckPersonStarts(const WorldConfig& wc, Scenario* s) {
           "(its radius)",
           start.x(), start.y(), ac.name, clearance, wc.world_file, radius_m));
     for (std::size_t j = 0; j < i; ++j) {
-      if (s->agents[j].kind != AgentKind::kHuman || IsScripted(s->agents[j])) continue;
+      if (s->agents[j].kind != AgentKind::kHuman || s->agents[j].prescribed) continue;
       const Vec2 other = wc.agents[j].start.position();
       const double contact_m = radius_m + s->world->agents()[j].radius_m;
       if ((start - other).norm() < contact_m)
@@ -521,10 +519,10 @@ Scenario ParseScenario(const ConfigNode& root, const std::string& base_dir, Worl
 
   ResolveGoals(&s);
   FindUnreachableGoals(wc, &s);
-  CheckPersonStarts(wc, &s);
   // Every controller/behaviour parameter error surfaces now, before anything runs.
   SharedObjects prepared;  // read-only data the factories of this configuration share
-  for (std::size_t i = 0; i < s.agents.size(); ++i) s.agents[i].make = PrepareAgent(s, i, &prepared);
+  for (std::size_t i = 0; i < s.agents.size(); ++i) PrepareAgent(i, &prepared, &s);
+  CheckPersonStarts(wc, &s);
   ComputeReferencePaths(wc, &s);
   if (root.Has("counterfactual")) ParseCounterfactual(root, base_dir, cache, &s);
   return s;

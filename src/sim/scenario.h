@@ -51,6 +51,9 @@ struct AgentConfig {
   // trial then ends at once with outcome no_path and this message (docs/architecture.md#trial-outcomes).
   std::string unreachable;
   std::function<std::unique_ptr<Agent>()> make;  // prepared once at load, called per trial
+  // A person whose positions are given, not chosen by a model (HumanBehaviour::prescribed: a
+  // script, a recording): placement checks leave it alone (docs/crowds.md#placement).
+  bool prescribed = false;
   // The shortest collision-free path through its goals (or its behaviour's destination) in the
   // static map, for path efficiency, SPL and path irregularity (docs/metrics.md#efficiency).
   ReferencePath reference;

@@ -30,6 +30,11 @@ class HumanBehaviour {
   // Agent::Status: with its destination when known (crossing metrics); no plan.
   virtual AgentStatus Status() const = 0;
   virtual void AppendMetrics(AgentMetrics* /*out*/) const {}  // Agent::AppendMetrics
+  // True when the positions are given rather than chosen by a model (a script, a recording):
+  // recorded people walk closer to each other than two model bodies and through imported
+  // obstacle lines, which is data, not a placement error, so the scenario's placement checks
+  // leave such a person alone (docs/crowds.md#placement).
+  virtual bool prescribed() const { return false; }
 };
 
 using HumanBehaviourMaker = std::function<std::unique_ptr<HumanBehaviour>()>;

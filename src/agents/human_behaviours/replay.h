@@ -56,6 +56,7 @@ class ReplayHuman : public HumanBehaviour {
   Pose2 PoseAt(double t_s, double dt_s) override;
   AgentStatus Status() const override;
   void AppendMetrics(AgentMetrics* out) const override;
+  bool prescribed() const override { return true; }  // its recorded track (a reacting person too)
 
   int group() const { return config_.group; }
   const Track& track() const { return *config_.person; }

@@ -31,6 +31,7 @@ class HumanScript : public HumanBehaviour {
   AgentStatus Status() const override {
     return {.has_goal = !config_.steps.empty(), .done = done_, .destination = destination_};
   }
+  bool prescribed() const override { return true; }
 
  private:
   struct Segment {
