@@ -12,6 +12,7 @@ constexpr double kMinMovingMps = 0.05;  // slower agents are standing (no crossi
 constexpr double kVelocityWindowS = 0.3;
 constexpr double kBrakingWindowS = 0.6;
 constexpr double kAimLookaheadM = 1.0;  // the aim point runs this far ahead along the offset line
+constexpr double kMinClosingMps = 0.1;  // slower gains along my line are keeping pace, not passing
 }  // namespace
 
 WalkingHuman::WalkingHuman(Pose2 start, double radius_m, int self, WalkingHumanConfig config)
@@ -42,25 +43,29 @@ void WalkingHuman::Reset(Rng& rng) {
   first_role_ = Role::kNone;
   seen_.clear();
   started_ = false;
+  pass_other_ = -1;
+  pass_side_ = kNoPass;
   min_speed_mps_ = std::numeric_limits<double>::quiet_NaN();
   first_pass_m_ = std::numeric_limits<double>::quiet_NaN();
+}
+
+Vec2 WalkingHuman::SeenVelocity(const Perception& p, int j) const {
+  // From what was seen over the last kVelocityWindowS: people read motion, not a single frame.
+  const std::deque<Seen>& h = seen_[j];
+  for (std::size_t i = 0; i + 1 < h.size(); ++i) {
+    const double dt = h.back().t_s - h[i].t_s;
+    if (dt <= kVelocityWindowS + 1e-9) return dt > 1e-6 ? Vec2((h.back().p - h[i].p) / dt) : p.agents[j].velocity_mps;
+  }
+  return p.agents[j].velocity_mps;
 }
 
 WalkingHuman::Conflict WalkingHuman::Assess(const Perception& p, int j, bool committed) const {
   Conflict k;
   const AgentView& o = p.agents[j];
   const std::deque<Seen>& h = seen_[j];
-  // Velocity from what was seen over the last kVelocityWindowS (people read motion, not a
-  // single frame), and the speed kBrakingWindowS ago for deceleration.
-  Vec2 v = o.velocity_mps;
+  // The speed kBrakingWindowS ago, for deceleration.
+  const Vec2 v = SeenVelocity(p, j);
   double speed_before = -1.0;
-  for (std::size_t i = 0; i + 1 < h.size(); ++i) {
-    const double dt = h.back().t_s - h[i].t_s;
-    if (dt <= kVelocityWindowS + 1e-9) {
-      if (dt > 1e-6) v = (h.back().p - h[i].p) / dt;
-      break;
-    }
-  }
   for (std::size_t i = 0; i + 1 < h.size(); ++i) {
     const double t_mid = h.back().t_s - kBrakingWindowS;
     if (h[i].t_s >= t_mid - 1e-9 && i + 1 < h.size() && h[i + 1].t_s - h[i].t_s > 1e-6) {
@@ -84,6 +89,9 @@ WalkingHuman::Conflict WalkingHuman::Assess(const Perception& p, int j, bool com
   }
   const double un = n.dot(v);
   const bool approaching = speed >= kMinMovingMps && e * un < 0 && std::abs(un) > 1e-6;
+  // A path nearly parallel to mine has no crossing to decide an order on: it is passed side by
+  // side (PassBeside).
+  if (!committed && approaching && std::abs(un) < speed * std::sin(config_.pass_angle_deg * kPi / 180.0)) return k;
   if (!approaching) {
     if (!committed) return k;
     k = last_;
@@ -147,6 +155,98 @@ WalkingHuman::Conflict WalkingHuman::Assess(const Perception& p, int j, bool com
   k.lead_s = t_at_c - k.t_me_s;
   k.t_out_s = (std::abs(e) + k.clear_m + config_.behind_gap_m) / std::abs(un);
   return k;
+}
+
+WalkingHuman::Beside WalkingHuman::AssessBeside(const Perception& p, int j, bool committed) const {
+  Beside b;
+  const AgentView& o = p.agents[j];
+  const Vec2 v = SeenVelocity(p, j);
+  const double speed = v.norm();
+  const Vec2 n(-dir_.y(), dir_.x());
+  const double clear_m = radius_m_ + o.radius_m;
+  b.need_m = clear_m + config_.pass_gap_m;
+  b.along_m = dir_.dot(o.pose.position() - start_.position());
+  b.lateral_m = n.dot(o.pose.position() - start_.position());
+  const double ahead_m = b.along_m - dir_.dot(pos_ - start_.position());
+  const bool standing = speed < kMinMovingMps;
+  const double u_along = standing ? 0.0 : dir_.dot(v);
+  b.head_on = u_along < 0;
+  // I gain on it along my line at this rate (it keeps pace or walks away: nothing to pass,
+  // e.g. a group walking together).
+  const double closing_mps = preferred_mps_ - u_along;
+  if (committed) {
+    // Over once it is behind me by the sideways distance (I may then return to my line), or it
+    // walks away from me.
+    b.exists = ahead_m > -b.need_m && (closing_mps >= kMinClosingMps || ahead_m < clear_m);
+    return b;
+  }
+  if (ahead_m <= 0 || closing_mps < kMinClosingMps) return b;
+  if (!standing && std::abs(n.dot(v)) >= speed * std::sin(config_.pass_angle_deg * kPi / 180.0)) return b;
+  b.t_level_s = std::max(0.0, ahead_m - clear_m) / closing_mps;
+  if (b.t_level_s > config_.decision_horizon_s) return b;
+  // Its sideways distance from me when level, at constant velocity, me walking straight along
+  // my line: a conflict below contact + conflict_margin_m (Olivier et al. 2012), as for crossings.
+  const double lateral_level_m = b.lateral_m + (standing ? 0.0 : n.dot(v)) * b.t_level_s;
+  const double mine_m = n.dot(pos_ - start_.position());
+  b.exists = std::abs(lateral_level_m - mine_m) < clear_m + config_.conflict_margin_m;
+  return b;
+}
+
+double WalkingHuman::BesideTarget(const Beside& b, int side) const {
+  // My lateral position (from my line) passing it on `side`: my line if that is far enough,
+  // else just far enough.
+  return side == kOnMyLeft ? std::min(0.0, b.lateral_m - b.need_m) : std::max(0.0, b.lateral_m + b.need_m);
+}
+
+int WalkingHuman::ChooseSide(const Beside& b) const {
+  // The side needing the shorter sideways step, the preferred side and the side already chosen
+  // each counting hysteresis_m in favour: a person does not cross the other's path to keep a
+  // convention, and does not change sides on a small change (people commit).
+  const bool right = config_.passing_side == "right";
+  // Head-on the other passes on my left when I keep right; overtaking (or walking around a
+  // standing agent) I go by on its left, it on my right.
+  const int preferred = (b.head_on == right) ? kOnMyLeft : kOnMyRight;
+  const double mine_m = Vec2(-dir_.y(), dir_.x()).dot(pos_ - start_.position());
+  double best_cost = kInf;
+  int best = preferred;
+  for (int side : {preferred, -preferred}) {
+    double cost = std::abs(BesideTarget(b, side) - mine_m);
+    if (side == preferred) cost -= config_.hysteresis_m;
+    if (side == pass_side_) cost -= config_.hysteresis_m;
+    if (cost < best_cost) {
+      best_cost = cost;
+      best = side;
+    }
+  }
+  return best;
+}
+
+void WalkingHuman::PassBeside(const Perception& p) {
+  if (pass_other_ >= 0 && !AssessBeside(p, pass_other_, true).exists) {
+    pass_other_ = -1;
+    pass_side_ = kNoPass;
+  }
+  if (pass_other_ < 0) {
+    // The encounter nearest in time is the one passed now; a later one is decided when this
+    // one is over.
+    double t_best_s = kInf;
+    for (std::size_t j = 0; j < p.agents.size(); ++j) {
+      if (static_cast<int>(j) == self_) continue;
+      const Beside b = AssessBeside(p, static_cast<int>(j), false);
+      if (b.exists && b.t_level_s < t_best_s) {
+        t_best_s = b.t_level_s;
+        pass_other_ = static_cast<int>(j);
+      }
+    }
+    if (pass_other_ < 0) return;
+  }
+  const Beside b = AssessBeside(p, pass_other_, false);
+  pass_side_ = ChooseSide(b);
+  // Aim at my sideways target where I come level with it (at least kAimLookaheadM ahead), then
+  // walk beside it until it is behind me.
+  const double along_me_m = dir_.dot(pos_ - start_.position());
+  const double ahead_m = std::max(kAimLookaheadM, std::min(b.along_m - along_me_m, preferred_mps_ * b.t_level_s));
+  aim_ = start_.position() + (along_me_m + ahead_m) * dir_ + BesideTarget(b, pass_side_) * Vec2(-dir_.y(), dir_.x());
 }
 
 double WalkingHuman::Required(const Conflict& k) const {
@@ -265,6 +365,7 @@ void WalkingHuman::Observe(const Perception& p) {
       if (along_me > k.along_c_m) aim_ = config_.goal_m;
     }
   }
+  PassBeside(p);
   target_mps_ = SafeSpeed(p, target_mps_);
 }
 
@@ -299,7 +400,10 @@ Pose2 WalkingHuman::PoseAt(double t_s, double dt_s) {
 }
 
 AgentStatus WalkingHuman::Status() const {
-  const char* state = role_ == Role::kFirst ? "going_first" : role_ == Role::kBehind ? "yielding" : "walking";
+  const char* state = pass_side_ != kNoPass    ? "passing"
+                      : role_ == Role::kFirst  ? "going_first"
+                      : role_ == Role::kBehind ? "yielding"
+                                               : "walking";
   return {.has_goal = true, .done = done_, .state = state, .destination = config_.goal_m};
 }
 
@@ -350,7 +454,12 @@ const ParamTable<WalkingHumanConfig>& WalkingHumanParamTable() {
       ParamField("steer_b", &C::steer_b, "1/s", "Fajen & Warren (2003) damping b"),
       ParamField("steer_kg", &C::steer_kg, "1/s²", "Fajen & Warren (2003) goal stiffness k_g"),
       ParamField("steer_c1", &C::steer_c1, "1/m", "Fajen & Warren (2003) c1"),
-      ParamField("steer_c2", &C::steer_c2, "", "Fajen & Warren (2003) c2")};
+      ParamField("steer_c2", &C::steer_c2, "", "Fajen & Warren (2003) c2"),
+      ParamField("passing_side", &C::passing_side, "",
+                 "right or left: head-on steps to this side, overtakes on the other (Moussaïd et al. 2009)"),
+      ParamField("pass_angle_deg", &C::pass_angle_deg, "deg",
+                 "paths within this of parallel are passed side by side, not crossed in order"),
+      ParamField("pass_gap_m", &C::pass_gap_m, "m", "sideways body gap passing beside an agent (§3.4.4)")};
   return table;
 }
 
@@ -366,6 +475,10 @@ std::function<std::unique_ptr<HumanBehaviour>()> PrepareWalkingHuman(const Confi
   if (c.margin_sd_m < 0 || c.hysteresis_m < 0 || c.max_offset_m < 0 || c.rotation_window_s < 0 || c.steer_b <= 0 ||
       c.steer_kg <= 0)
     params.Fail("margin_sd_m, hysteresis_m, max_offset_m and rotation_window_s must be >= 0, steer_b and steer_kg > 0");
+  if (c.passing_side != "right" && c.passing_side != "left")
+    params["passing_side"].Fail("passing_side must be right or left");
+  if (!(c.pass_angle_deg >= 0 && c.pass_angle_deg < 90) || c.pass_gap_m < 0)
+    params.Fail("pass_angle_deg must be in [0, 90), pass_gap_m >= 0");
   const Pose2 start = context.start;
   const double radius = context.radius_m;
   const int self = context.index;

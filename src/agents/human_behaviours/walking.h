@@ -20,11 +20,17 @@
 //  - Speed: going first, at least the preferred speed (up to max_speed_factor); passing
 //    behind, the speed that reaches the other's lane just as its centre has left mine by
 //    contact + behind_gap_m.
+//  - Side by side (docs/human-model.md#passing-side-by-side): an agent met head-on, one slower
+//    ahead on my way, or one standing in it is not crossed in order but passed beside it, just
+//    far enough sideways for contact + pass_gap_m, on the side the other already leaves open,
+//    else the preferred side (passing_side: right, Moussaïd et al. 2009; overtaking on the
+//    other side). A standing robot gives way: the person goes and walks around it.
 #pragma once
 
 #include <deque>
 #include <functional>
 #include <limits>
+#include <string>
 
 #include "agents/human_agent.h"
 #include "common/params.h"
@@ -81,11 +87,24 @@ struct WalkingHumanConfig {
   double steer_c1 = 0.4;
   double steer_c2 = 0.4;
   double goal_tolerance_m = 0.05;
+  // -- passing side by side (head-on, overtaking, standing in my way)
+  // Head-on, step to this side ("right" or "left"); overtaking or passing a standing agent, go
+  // by on the other side. Walkers in France and Germany prefer the right (Moussaïd et al. 2009's
+  // head-on avoidance experiments; Helbing 1991 models it as an asymmetric avoidance).
+  std::string passing_side = "right";
+  // Paths within this angle of parallel (or antiparallel) are passed side by side: there is no
+  // crossing point to decide an order on. Not measured: between head-on (0°) and the 45°
+  // crossings that are crossed in order (docs/human-model.md).
+  double pass_angle_deg = 30.0;
+  // Sideways body gap kept passing beside an agent (§3.4.4: people dislike being passed close).
+  double pass_gap_m = 0.2;
 };
 
 class WalkingHuman : public HumanBehaviour {
  public:
   enum class Role { kNone, kFirst, kBehind };
+  // The side of me an agent passed side by side is on (kNoPass: none).
+  static constexpr int kNoPass = 0, kOnMyLeft = 1, kOnMyRight = -1;
 
   WalkingHuman(Pose2 start, double radius_m, int self, WalkingHumanConfig config);
   void Reset(Rng& rng) override;
@@ -95,6 +114,7 @@ class WalkingHuman : public HumanBehaviour {
   void AppendMetrics(AgentMetrics* out) const override;
 
   Role role() const { return role_; }
+  int pass_side() const { return pass_side_; }  // kOnMyLeft / kOnMyRight while passing, else kNoPass
   double accepted_margin_m() const { return margin_m_; }
   double last_pass_m() const { return pass_m_; }
   Pose2 pose() const { return {pos_.x(), pos_.y(), yaw_}; }
@@ -119,8 +139,23 @@ class WalkingHuman : public HumanBehaviour {
     double t_out_s = 0;     // its centre has left my lane by clear_m + behind_gap_m
     bool robot = false;
   };
+  struct Beside {  // another agent passed side by side, in my line's frame
+    bool exists = false;
+    bool head_on = false;  // it comes towards me (else it goes my way slower, or stands)
+    double along_m = 0;    // its position along my line, from my start
+    double lateral_m = 0;  // its position across my line (+: left of my direction)
+    double t_level_s = std::numeric_limits<double>::infinity();  // until its body and mine overlap along my line
+    double need_m = 0;  // centre distance to keep sideways: contact + pass_gap_m
+  };
+  // The velocity of agent j over the last moments seen.
+  Vec2 SeenVelocity(const Perception& p, int j) const;
   // committed: about the agent already decided on (no distance test; standing = giving way).
   Conflict Assess(const Perception& p, int j, bool committed) const;
+  // committed: about the agent being passed (no conflict test, only whether it is behind me).
+  Beside AssessBeside(const Perception& p, int j, bool committed) const;
+  double BesideTarget(const Beside& b, int side) const;  // my lateral position passing on `side`
+  int ChooseSide(const Beside& b) const;
+  void PassBeside(const Perception& p);      // the nearest side-by-side encounter steers the aim
   double Required(const Conflict& k) const;  // passing distance needed to go first
   double SafeSpeed(const Perception& p, double v_wanted) const;
 
@@ -150,6 +185,8 @@ class WalkingHuman : public HumanBehaviour {
   std::vector<std::deque<Seen>> seen_;
   double min_speed_mps_ = 0.0;
   bool started_ = false;
+  int pass_other_ = -1;      // the agent being passed side by side
+  int pass_side_ = kNoPass;  // which side of me it is on
 };
 
 const ParamTable<WalkingHumanConfig>& WalkingHumanParamTable();
