@@ -249,6 +249,32 @@ void WalkingHuman::PassBeside(const Perception& p) {
   aim_ = start_.position() + (along_me_m + ahead_m) * dir_ + BesideTarget(b, pass_side_) * Vec2(-dir_.y(), dir_.x());
 }
 
+int WalkingHuman::NearestConflict(const Perception& p, int skip, Conflict* best) const {
+  int best_j = -1;
+  for (std::size_t j = 0; j < p.agents.size(); ++j) {
+    if (static_cast<int>(j) == self_ || (role_ != Role::kNone && static_cast<int>(j) == skip)) continue;
+    const Conflict k = Assess(p, static_cast<int>(j), false);
+    if (k.exists && k.t_me_s <= config_.decision_horizon_s && (best_j < 0 || k.t_me_s < best->t_me_s)) {
+      *best = k;
+      best_j = static_cast<int>(j);
+    }
+  }
+  return best_j;
+}
+
+void WalkingHuman::Decide(const Perception& p, int j, const Conflict& k) {
+  role_ = k.pass_m >= Required(k) ? Role::kFirst : Role::kBehind;
+  other_ = j;
+  last_ = k;
+  side_ = (p.agents[j].pose.position() - start_.position()).dot(Vec2(-dir_.y(), dir_.x())) >= 0 ? 1.0 : -1.0;
+  pass_m_ = k.pass_m;
+  ++decisions_;
+  if (first_role_ == Role::kNone) {
+    first_role_ = role_;
+    first_pass_m_ = k.pass_m;
+  }
+}
+
 double WalkingHuman::Required(const Conflict& k) const {
   // Between people the one who would arrive first passes first (Olivier et al. 2012): any
   // positive passing distance. A robot: only without touching it, plus my accepted margin.
@@ -296,31 +322,12 @@ void WalkingHuman::Observe(const Perception& p) {
   if (p.t_s < start_s_ || done_) return;
 
   const double along_me = dir_.dot(pos_ - start_.position());
-  if (role_ == Role::kNone) {
-    // The nearest conflict within the decision horizon is decided now, once.
-    Conflict best;
-    int best_j = -1;
-    for (std::size_t j = 0; j < p.agents.size(); ++j) {
-      if (static_cast<int>(j) == self_) continue;
-      const Conflict k = Assess(p, static_cast<int>(j), false);
-      if (k.exists && k.t_me_s <= config_.decision_horizon_s && (best_j < 0 || k.t_me_s < best.t_me_s)) {
-        best = k;
-        best_j = static_cast<int>(j);
-      }
-    }
-    if (best_j >= 0) {
-      role_ = best.pass_m >= Required(best) ? Role::kFirst : Role::kBehind;
-      other_ = best_j;
-      last_ = best;
-      side_ = (p.agents[best_j].pose.position() - start_.position()).dot(Vec2(-dir_.y(), dir_.x())) >= 0 ? 1.0 : -1.0;
-      pass_m_ = best.pass_m;
-      ++decisions_;
-      if (first_role_ == Role::kNone) {
-        first_role_ = role_;
-        first_pass_m_ = best.pass_m;
-      }
-    }
-  }
+  // The nearest conflict within the decision horizon is decided now, once; with several agents,
+  // one nearer in time than the one decided is decided in its place (the other is decided
+  // anew once this one is over).
+  Conflict nearest;
+  const int nearest_j = NearestConflict(p, other_, &nearest);
+  if (nearest_j >= 0 && (role_ == Role::kNone || nearest.t_me_s < last_.t_me_s)) Decide(p, nearest_j, nearest);
 
   target_mps_ = preferred_mps_;
   aim_ = config_.goal_m;
@@ -366,6 +373,9 @@ void WalkingHuman::Observe(const Perception& p) {
     }
   }
   PassBeside(p);
+  // Never aim beyond the goal along my line: a crossing point computed from an agent that now
+  // moves nearly along my line can lie far off.
+  if (dir_.dot(aim_ - config_.goal_m) > 0) aim_ = config_.goal_m;
   target_mps_ = SafeSpeed(p, target_mps_);
 }
 
@@ -387,7 +397,12 @@ Pose2 WalkingHuman::PoseAt(double t_s, double dt_s) {
     const double dv = std::clamp(target - v_mps_, -config_.max_accel_mps2 * dt_s, config_.max_accel_mps2 * dt_s);
     v_mps_ = std::max(0.0, v_mps_ + dv);
     pos_ += v_mps_ * dt_s * Heading(yaw_);
-    if ((config_.goal_m - pos_).norm() <= std::max(config_.goal_tolerance_m, v_mps_ * dt_s)) {
+    // Arrived: at the goal, or past it (along my line) within my body radius — a person coming
+    // back to its line after passing someone may reach the goal a little to the side, and the
+    // steering dynamics would circle it.
+    const Vec2 left = config_.goal_m - pos_;
+    if (left.norm() <= std::max(config_.goal_tolerance_m, v_mps_ * dt_s) ||
+        (dir_.dot(left) <= 0 && left.norm() <= radius_m_)) {
       pos_ = config_.goal_m;
       v_mps_ = 0.0;
       done_ = true;

@@ -157,6 +157,10 @@ class WalkingHuman : public HumanBehaviour {
   int ChooseSide(const Beside& b) const;
   void PassBeside(const Perception& p);      // the nearest side-by-side encounter steers the aim
   double Required(const Conflict& k) const;  // passing distance needed to go first
+  // The agent (not `skip` while a decision stands) I would reach the crossing with first
+  // within the decision horizon, and its conflict; -1 without one.
+  int NearestConflict(const Perception& p, int skip, Conflict* best) const;
+  void Decide(const Perception& p, int j, const Conflict& k);  // my role against j, from k
   double SafeSpeed(const Perception& p, double v_wanted) const;
 
   Pose2 start_;
