@@ -3,14 +3,14 @@
 // robot and walks around a standing one, a robot that stops for it is given way to (the person
 // goes), several crossings are decided nearest first, and the trials are the same for any
 // number of jobs.
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
-#include <fstream>
-#include <sstream>
 #include <string>
 
 #include <gtest/gtest.h>
 
+#include "common/io.h"
 #include "fixture.h"
 #include "sim/trial.h"
 
@@ -170,13 +170,6 @@ TEST(WalkingEncounters, AGroupWalkingAbreastKeepsItsLines) {
   }
 }
 
-std::string ReadText(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 TEST(WalkingEncounters, EncounterTrialsAreTheSameForAnyNumberOfJobs) {
   const std::string dir = test::TempDir();
   for (const char* jobs : {"1", "2"}) {
@@ -185,9 +178,9 @@ TEST(WalkingEncounters, EncounterTrialsAreTheSameForAnyNumberOfJobs) {
                             "/j" + jobs + " >/dev/null 2>&1";
     ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
   }
-  const std::string a = ReadText(dir + "/j1/trials.csv");
+  const std::string a = ReadFile(dir + "/j1/trials.csv");
   EXPECT_FALSE(a.empty());
-  EXPECT_EQ(a, ReadText(dir + "/j2/trials.csv"));
+  EXPECT_EQ(a, ReadFile(dir + "/j2/trials.csv"));
 }
 
 }  // namespace
