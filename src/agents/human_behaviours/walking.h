@@ -12,6 +12,8 @@
 //    lane is giving way (§3.4.1). Against a person I go first iff I would pass in front
 //    (Olivier et al. 2012); against a robot iff I would pass in front without touching it,
 //    plus a margin drawn per trial (walkers give way to robots: Vassallo et al. 2017).
+//  - Several agents: the crossing I would reach first is decided; one reached sooner replaces
+//    a standing decision, the displaced one is decided anew afterwards.
 //  - Commitment: the choice is kept until the passing distance crosses the bar by
 //    hysteresis_m the other way, and a change to going first only while short of its lane.
 //  - Steering: Fajen & Warren (2003) goal dynamics towards an aim point at the crossing,
