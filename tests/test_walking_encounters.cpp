@@ -12,6 +12,7 @@
 
 #include "common/io.h"
 #include "fixture.h"
+#include "results/csv_table.h"
 #include "sim/trial.h"
 
 namespace hrisim {
@@ -170,7 +171,7 @@ TEST(WalkingEncounters, AGroupWalkingAbreastKeepsItsLines) {
   }
 }
 
-TEST(WalkingEncounters, EncounterTrialsAreTheSameForAnyNumberOfJobs) {
+TEST(WalkingEncounters, TwoPeopleCrossingTheRobotGetThroughTheSameForAnyNumberOfJobs) {
   const std::string dir = test::TempDir();
   for (const char* jobs : {"1", "2"}) {
     const std::string cmd = std::string(HRISIM_BINARY) + " run " + test::SourceDir() +
@@ -179,8 +180,12 @@ TEST(WalkingEncounters, EncounterTrialsAreTheSameForAnyNumberOfJobs) {
     ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
   }
   const std::string a = ReadFile(dir + "/j1/trials.csv");
-  EXPECT_FALSE(a.empty());
   EXPECT_EQ(a, ReadFile(dir + "/j2/trials.csv"));
+  // Both people get past the robot and each other (2 trials × 2 variants), with either planner.
+  const CsvTable t = ParseCsv(a, "trials.csv");
+  ASSERT_EQ(t.rows.size(), 4u);
+  const std::size_t outcome = std::find(t.header.begin(), t.header.end(), "outcome") - t.header.begin();
+  for (const auto& row : t.rows) EXPECT_EQ(row.fields.at(outcome), "success") << row.fields[0];
 }
 
 }  // namespace
