@@ -12,5 +12,5 @@ trials_csv_fnv1a64:
   e4-opportunism: "d14862520e4aa931"
   e5-lab-crossing: "4dacb41c2317ef5d"
   crowd-crossing: "d55cf3ca345be825"
-  encounters-one-person: "3e3c70b315752a2e"
-  encounters-two-people: "da26aa4dab58fe62"
+  encounters-one-person: "76d2bf80bf922a82"
+  encounters-two-people: "1c36143ca261a376"
