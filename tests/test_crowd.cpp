@@ -57,37 +57,48 @@ agents:
                      -3.5 + 0.5 * lateral_m, type, -3.5 - 0.5 * lateral_m);
 }
 
+// HeadOn's two people with `extra` added to both behaviours (e.g. "force_model: helbing_molnar1995").
+std::string HeadOnWith(const std::string& type, double lateral_m, const std::string& extra) {
+  std::string yaml = HeadOn(type, lateral_m);
+  for (std::size_t at = 0; (at = yaml.find("speed_sd_mps: 0", at)) != std::string::npos; at += 10)
+    yaml.replace(at, 15, "speed_sd_mps: 0, " + extra);
+  return yaml;
+}
+
 TEST(SocialForce, TwoPedestriansHeadOnPassWithoutCollision) {
   // 10 cm apart laterally: exactly on one line the model's forces have no sideways component
-  // (an unstable equilibrium that its fluctuation term, left out here, would break). Helbing &
-  // Molnár's pedestrians are points: with their V⁰ and σ (the default) the centres pass about
-  // 0.3 m apart, as in the reference implementation (0.309 m,
-  // tests/data/reference/socialforce_headon.yaml), so discs of radius 0.25 overlap; the
-  // body-surface variant keeps the bodies apart.
-  const TrialResult centre = RunCrowd(HeadOn("social_force", 0.1));
-  EXPECT_EQ(centre.outcome, TrialOutcome::kSuccess);
-  EXPECT_NEAR(ByName(centre, "a").min_distance_m[1], 0.309, 0.2 * 0.309);
-  std::string yaml = HeadOn("social_force", 0.1);
-  for (std::size_t at = 0; (at = yaml.find("speed_sd_mps: 0", at)) != std::string::npos; at += 10)
-    yaml.replace(at, 15, "speed_sd_mps: 0, from_body_surface: true");
-  const TrialResult r = RunCrowd(yaml);
+  // (an unstable equilibrium that its fluctuation term, left out here, would break). The
+  // default, Helbing, Farkas & Vicsek (2000), repels bodies from their gap: they pass without
+  // touching, as in the reference integration of the paper (0.508 m,
+  // tests/data/reference/helbing2000_headon.yaml). Helbing & Molnár (1995)'s pedestrians are
+  // points: their centres pass about 0.3 m apart, as in svenkreiss/socialforce (0.309 m,
+  // tests/data/reference/socialforce_headon.yaml), so discs of radius 0.25 overlap.
+  const TrialResult r = RunCrowd(HeadOn("social_force", 0.1));
   EXPECT_EQ(r.outcome, TrialOutcome::kSuccess);
   const AgentResult& a = ByName(r, "a");
   EXPECT_GT(a.min_distance_m[1], 0.5) << "bodies of radius 0.25 touch below 0.5 m";
   EXPECT_EQ(Extra(a, "person_collisions"), 0);
   EXPECT_EQ(Extra(ByName(r, "b"), "person_collisions"), 0);
   EXPECT_LT(a.time_to_goal_s, 10.0 / 1.34 + 3.0);
-  std::printf("[ head-on social force: min distance centre to centre %.3f m, from the surfaces %.3f m ]\n",
-              ByName(centre, "a").min_distance_m[1], a.min_distance_m[1]);
+  const TrialResult points = RunCrowd(HeadOnWith("social_force", 0.1, "force_model: helbing_molnar1995"));
+  EXPECT_EQ(points.outcome, TrialOutcome::kSuccess);
+  EXPECT_NEAR(ByName(points, "a").min_distance_m[1], 0.309, 0.2 * 0.309);
+  std::printf("[ head-on social force: closest centres %.3f m (Helbing et al. 2000), %.3f m (Helbing & Molnár) ]\n",
+              a.min_distance_m[1], ByName(points, "a").min_distance_m[1]);
 }
 
-TEST(SocialForce, HeadOnDeviationMatchesTheReferenceImplementation) {
-  // The default parameterisation (Helbing & Molnár 1995, centre distances) against
-  // svenkreiss/socialforce on the same set-up, integrated at the same 20 ms
-  // (tests/data/reference/socialforce_headon.yaml): the largest lateral deviation of a while it
-  // walks to its goal, within 20 % (issue 26). The body-surface variant swerves far more.
-  const YAML::Node ref = YAML::LoadFile(test::SourceDir() + "/tests/data/reference/socialforce_headon.yaml");
-  const double expected = ref["headon_dt_0.02"]["lateral_deviation_m"].as<double>();
+TEST(SocialForce, HeadOnDeviationMatchesTheReferenceImplementations) {
+  // Each parameterisation against a reference on the same set-up, integrated at hrisim's crowd
+  // step: the largest lateral deviation of a while it walks to its goal, within 20 % (issue 26).
+  // Helbing, Farkas & Vicsek (2000, the default) against a numpy integration of the paper's
+  // equations (tests/data/reference/helbing2000_headon.yaml); Helbing & Molnár (1995) against
+  // svenkreiss/socialforce (tests/data/reference/socialforce_headon.yaml). The body-surface
+  // variant of the 1995 model swerves far more.
+  const std::string refs = test::SourceDir() + "/tests/data/reference/";
+  const double hfv_ref =
+      YAML::LoadFile(refs + "helbing2000_headon.yaml")["headon_dt_0.02"]["lateral_deviation_m"].as<double>();
+  const double hm_ref =
+      YAML::LoadFile(refs + "socialforce_headon.yaml")["headon_dt_0.02"]["lateral_deviation_m"].as<double>();
   auto deviation = [](const std::string& yaml) {
     const TrialResult r = RunCrowd(yaml, 1, true);
     double d = 0;
@@ -95,15 +106,16 @@ TEST(SocialForce, HeadOnDeviationMatchesTheReferenceImplementation) {
       if (s.poses[0].x_m <= 11.0) d = std::max(d, std::abs(s.poses[0].y_m + 3.45));
     return d;
   };
-  const double centre = deviation(HeadOn("social_force", 0.1));
-  std::string surface_yaml = HeadOn("social_force", 0.1);
-  for (std::size_t at = 0; (at = surface_yaml.find("speed_sd_mps: 0", at)) != std::string::npos; at += 10)
-    surface_yaml.replace(at, 15, "speed_sd_mps: 0, from_body_surface: true");
-  const double surface = deviation(surface_yaml);
-  std::printf("[ head-on lateral deviation: centre %.3f m, body surface %.3f m, reference %.3f m ]\n", centre, surface,
-              expected);
-  EXPECT_NEAR(centre, expected, 0.2 * expected);
-  EXPECT_GT(surface, 1.2 * expected) << "the body-surface variant is the stronger one";
+  const double hfv = deviation(HeadOn("social_force", 0.1));
+  const double hm = deviation(HeadOnWith("social_force", 0.1, "force_model: helbing_molnar1995"));
+  const double surface = deviation(HeadOnWith("social_force", 0.1, "from_body_surface: true"));
+  std::printf(
+      "[ head-on lateral deviation: Helbing et al. 2000 %.3f m (reference %.3f), Helbing & Molnár %.3f m (reference "
+      "%.3f), body surface %.3f m ]\n",
+      hfv, hfv_ref, hm, hm_ref, surface);
+  EXPECT_NEAR(hfv, hfv_ref, 0.2 * hfv_ref);
+  EXPECT_NEAR(hm, hm_ref, 0.2 * hm_ref);
+  EXPECT_GT(surface, 1.2 * hm_ref) << "the body-surface variant is the stronger one";
 }
 
 TEST(Orca, TwoPedestriansHeadOnPassWithoutCollision) {

@@ -220,15 +220,14 @@ TEST(HumanValidation, APersonWalkingAloneOnAStraightLineScoresAboutZero) {
     SCOPED_TRACE(m);
     const PersonScore& p = Only(s, m);
     EXPECT_EQ(p.outcome, "success");
-    // ORCA since its walls became RVO2's obstacle lines: ADE 0.062 m and a path ratio of 0.98
-    // measured, i.e. it walks on past the arrival radius; the cause is not yet examined (the
-    // session note of 2026-12-21), so its bounds are wider until it is.
-    const bool orca = m == "orca";
-    EXPECT_LT(p.ade_m, orca ? 0.07 : 0.06);
+    // ORCA too: with CrowdNav's obstacle horizon of 5 s the scene's corner posts capped its
+    // speed towards them at (d − r)/5 s, so it slowed from metres before its goal (ADE 0.062 m);
+    // with 0.15 s (docs/crowds.md#orca) it walks the line like the others.
+    EXPECT_LT(p.ade_m, 0.06);
     EXPECT_LT(p.fde_m, 0.6);
     EXPECT_FALSE(p.stuck);
     // PathLengthRatio stops the simulated path at arrival, 0.5 m short of the end: (12 − 0.5) / 12.
-    EXPECT_NEAR(p.path_ratio, 11.5 / 12.0, orca ? 0.03 : 0.01);
+    EXPECT_NEAR(p.path_ratio, 11.5 / 12.0, 0.01);
     EXPECT_TRUE(std::isinf(p.proximity.min_any_m));  // alone
   }
 }

@@ -255,12 +255,52 @@ Vec2 Crowd::Desired(int i, const Other* robot, bool* face_robot) {
   return walking ? towards(target, speed) : Vec2::Zero();
 }
 
-Vec2 Crowd::SocialForceVelocity(int i, Vec2 desired, const std::vector<Other>& others) {
+namespace {
+
+// HuNavSim's avoidRobot: a push of 20 σ_obstacle / (d − r) away from the robot, d the centre
+// distance, r the person's own radius (robotics-upo/hunav_sim, AgentManager::avoidRobot).
+Vec2 ScaredPush(Vec2 person_m, double person_radius_m, Vec2 robot_m, double force_m3ps2) {
+  const Vec2 r = person_m - robot_m;
+  const double d = r.norm();
+  return d > 1e-9 ? Vec2(force_m3ps2 / std::max(0.01, d - person_radius_m) * r / d) : Vec2::Zero();
+}
+
+}  // namespace
+
+// Helbing, Farkas & Vicsek (2000): every person, robot and wall point in range acts on i through
+// Eqs. 2–3 (isotropic; the paper has no field of view). A robot acts as a person (its radius and
+// perceived velocity); an impassive person takes it as a wall at its surface.
+Vec2 Crowd::BodyForces(int i, const std::vector<Other>& others) {
+  const Member& m = members_[i];
+  const BodyForceParams& b = m.c.sf.body;
+  Vec2 f = Vec2::Zero();
+  grid_.Query(m.p, m.c.interaction_range_m, &near_);
+  for (int j : near_)
+    if (j != i) f += BodyForce(m.p - members_[j].p, m.v, members_[j].v, m.c.radius_m + members_[j].c.radius_m, b);
+  for (const Other& o : others) {
+    const Vec2 r = m.p - o.p;
+    if (r.norm() > m.c.interaction_range_m || (!o.is_human && m.c.robot_strength_m2ps2 <= 0)) continue;
+    if (!o.is_human && m.c.reaction.kind == Reaction::kImpassive) {
+      const double d = r.norm();
+      if (d > 1e-9) f += BodyWallForce(r / d * (d - o.radius_m), m.v, m.c.radius_m, b);
+      continue;
+    }
+    f += BodyForce(r, m.v, o.v, m.c.radius_m + o.radius_m, b);
+  }
+  if (m.c.walls) {
+    m.c.walls->Near(m.p, m.c.interaction_range_m, &wall_points_);
+    for (const Vec2& q : wall_points_) f += BodyWallForce(m.p - q, m.v, m.c.radius_m, b);
+  }
+  return f;
+}
+
+// Helbing & Molnár (1995): the elliptical potential of every person and robot in range, weighed
+// by the field of view around the desired direction e, and the walls' potential.
+Vec2 Crowd::MolnarForces(int i, Vec2 e, const std::vector<Other>& others) {
   const Member& m = members_[i];
   const SocialForceParams& s = m.c.sf;
-  const Vec2 e = desired.norm() > 1e-9 ? Vec2(desired.normalized()) : Heading(m.yaw);
   const double cos_fov = std::cos(0.5 * s.fov_deg * kPi / 180.0);
-  Vec2 f = DrivingForce(m.v, desired, s.relaxation_s);
+  Vec2 f = Vec2::Zero();
   auto gap = [&](Vec2 r, double other_radius_m) {
     return s.from_body_surface ? SurfaceGap(r, m.c.radius_m + other_radius_m) : r;
   };
@@ -275,50 +315,48 @@ Vec2 Crowd::SocialForceVelocity(int i, Vec2 desired, const std::vector<Other>& o
   for (const Other& o : others) {
     const Vec2 r = m.p - o.p;
     if (r.norm() > m.c.interaction_range_m) continue;
-    if (o.is_human) {
-      f += ViewWeight(e, -r, cos_fov, s.out_of_view_weight) *
-           PedestrianRepulsion(gap(r, o.radius_m), o.v, s.step_s, s.ped_strength_m2ps2, s.ped_range_m);
-      continue;
-    }
-    if (m.c.robot_strength_m2ps2 <= 0) continue;  // invisible robot
-    if (m.c.reaction.kind == Reaction::kImpassive) {
+    const bool robot = !o.is_human;
+    if (robot && m.c.robot_strength_m2ps2 <= 0) continue;  // invisible robot
+    if (robot && m.c.reaction.kind == Reaction::kImpassive) {
       // A static obstacle: the wall term from its surface.
       const double d = r.norm();
       if (d > 1e-9) f += WallRepulsion(r / d * std::max(0.01, d - o.radius_m), s.wall_strength_m2ps2, s.wall_range_m);
       continue;
     }
     f += ViewWeight(e, -r, cos_fov, s.out_of_view_weight) *
-         PedestrianRepulsion(gap(r, o.radius_m), o.v, s.step_s, m.c.robot_strength_m2ps2, s.ped_range_m);
-    if (m.reacting && m.c.reaction.kind == Reaction::kScared) {
-      // HuNavSim's avoidRobot: a push of 20 σ_obstacle / (d − r) away from the robot.
-      const double d = r.norm();
-      if (d > 1e-9) f += m.c.reaction.scared_force_m3ps2 / std::max(0.01, d - m.c.radius_m) * r / d;
-    }
+         PedestrianRepulsion(gap(r, o.radius_m), o.v, s.step_s, robot ? m.c.robot_strength_m2ps2 : s.ped_strength_m2ps2,
+                             s.ped_range_m);
   }
   if (m.c.walls) {
     m.c.walls->Near(m.p, m.c.interaction_range_m, &wall_points_);
     for (const Vec2& q : wall_points_) f += WallRepulsion(m.p - q, s.wall_strength_m2ps2, s.wall_range_m);
   }
-  if (m.group >= 0 && m.phase == Phase::kWalking) {
-    const std::vector<int>& g = groups_[m.group];
-    Vec2 centre = Vec2::Zero(), others_centre = Vec2::Zero();
-    for (int k : g) {
-      centre += members_[k].p;
-      if (k != i) others_centre += members_[k].p;
-    }
-    centre /= static_cast<double>(g.size());
-    if (g.size() > 1) {
-      others_centre /= static_cast<double>(g.size() - 1);
-      f += GroupGaze(m.v, e, others_centre - m.p, m.c.group_forces);
-      f += GroupCoherence(centre - m.p, static_cast<int>(g.size()), m.c.group_forces);
-      for (int k : g)
-        if (k != i) f += GroupRepulsion(m.p - members_[k].p, m.c.radius_m + members_[k].c.radius_m, m.c.group_forces);
-    }
-  }
+  return f;
+}
+
+Vec2 Crowd::SocialForceVelocity(int i, Vec2 desired, const std::vector<Other>& others) {
+  const Member& m = members_[i];
+  const SocialForceParams& s = m.c.sf;
+  const Vec2 e = desired.norm() > 1e-9 ? Vec2(desired.normalized()) : Heading(m.yaw);
+  Vec2 f = DrivingForce(m.v, desired, s.relaxation_s);
+  f += s.model == SocialForceModel::kHelbingFarkasVicsek2000 ? BodyForces(i, others) : MolnarForces(i, e, others);
+  f += ScaredPushes(i, others, m.c.interaction_range_m);
+  if (m.group >= 0 && m.phase == Phase::kWalking) f += GroupForces(i, e);
   Vec2 v = m.v + f * h_;
   const double v_max = std::max(s.max_speed_factor * m.v0_mps, desired.norm());  // a reaction may hurry
   if (v.norm() > v_max) v *= v_max / v.norm();
   return v;
+}
+
+// A scared person's push from every robot within range_m (social force and power law).
+Vec2 Crowd::ScaredPushes(int i, const std::vector<Other>& others, double range_m) const {
+  const Member& m = members_[i];
+  Vec2 f = Vec2::Zero();
+  if (!m.reacting || m.c.reaction.kind != Reaction::kScared || m.c.robot_strength_m2ps2 <= 0) return f;
+  for (const Other& o : others)
+    if (!o.is_human && (o.p - m.p).norm() <= range_m)
+      f += ScaredPush(m.p, m.c.radius_m, o.p, m.c.reaction.scared_force_m3ps2);
+  return f;
 }
 
 Vec2 Crowd::OrcaVelocity(int i, Vec2 desired, const std::vector<Other>& others) {
@@ -387,13 +425,8 @@ Vec2 Crowd::PowerLawVelocity(int i, Vec2 desired, const std::vector<Other>& othe
     if (m.c.robot_strength_m2ps2 <= 0) continue;  // invisible robot
     const bool impassive = m.c.reaction.kind == Reaction::kImpassive;
     f += PowerLawAgentForce(o.p - m.p, m.v - (impassive ? Vec2::Zero() : o.v), m.c.radius_m + o.radius_m, p);
-    if (m.reacting && m.c.reaction.kind == Reaction::kScared) {
-      // HuNavSim's avoidRobot push, as the social force model adds it.
-      const Vec2 r = m.p - o.p;
-      const double d = r.norm();
-      if (d > 1e-9) f += m.c.reaction.scared_force_m3ps2 / std::max(0.01, d - m.c.radius_m) * r / d;
-    }
   }
+  f += ScaredPushes(i, others, p.neighbor_dist_m);
   if (m.c.walls) {
     m.c.walls->NearSegments(m.p, p.neighbor_dist_m, &wall_segments_);
     for (int s : wall_segments_)

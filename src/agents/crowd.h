@@ -1,7 +1,7 @@
 // The pedestrians of one trial stepped together (docs/crowds.md): one Crowd per trial, shared
 // by the behaviours of its members (joined through the trial's SharedObjects), so every step
 // computes all members' new velocities from the same state, through one spatial grid rebuilt
-// per step. Models: the social force model (Helbing & Molnár 1995) with group forces
+// per step. Models: the social force model (Helbing, Farkas & Vicsek 2000, or Helbing & Molnár 1995) with group forces
 // (Moussaïd et al. 2010), ORCA (van den Berg et al. 2011), or the anticipatory power law
 // (Karamouzas et al. 2014) with the same group forces; over any of them, a HuNavSim reaction
 // to robots (Pérez-Higueras et al. 2023). Members are kinematic: the crowd integrates their
@@ -69,11 +69,15 @@ ReactionParams ReactionDefaults(Reaction kind);
 
 struct OrcaParams {
   // CrowdNav's pedestrians (Chen et al. 2019): neighbour distance 10 m, 10 neighbours, time
-  // horizons 5 s for agents and obstacles.
+  // horizon 5 s against agents.
   double neighbor_dist_m = 10.0;
   int max_neighbors = 10;
   double time_horizon_s = 5.0;
-  double time_horizon_obst_s = 5.0;
+  // Against walls: CrowdNav's 5 s was never used on a wall (its worlds have none), and a hard
+  // obstacle line of horizon τ_obst caps the speed towards a wall d away at (d − r)/τ_obst: with
+  // 5 s a person slows from 6 m before a wall, and crawls into a goal by it (docs/crowds.md#orca).
+  // 0.15 s: the ORCA default of FusionCrowd (a Menge derivative, its ORCAComponent).
+  double time_horizon_obst_s = 0.15;
   double safety_space_m = 0.0;
   // The preferred velocity plus a random vector of at most this length, drawn per step from the
   // member's stream: perfectly symmetric situations (a circle swap) are equilibria of ORCA,
@@ -163,6 +167,9 @@ class Crowd {
   void Depart(int i);
   Vec2 Desired(int i, const Other* robot, bool* face_robot);
   Vec2 SocialForceVelocity(int i, Vec2 desired, const std::vector<Other>& others);
+  Vec2 BodyForces(int i, const std::vector<Other>& others);
+  Vec2 MolnarForces(int i, Vec2 desired_dir, const std::vector<Other>& others);
+  Vec2 ScaredPushes(int i, const std::vector<Other>& others, double range_m) const;
   Vec2 OrcaVelocity(int i, Vec2 desired, const std::vector<Other>& others);
   Vec2 PowerLawVelocity(int i, Vec2 desired, const std::vector<Other>& others);
   Vec2 GroupForces(int i, Vec2 walking_dir) const;

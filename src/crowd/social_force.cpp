@@ -29,6 +29,24 @@ Vec2 PedestrianRepulsion(Vec2 r, Vec2 v_b, double step_s, double strength, doubl
   return (strength / range) * std::exp(-b / range) * db * grad_dir;
 }
 
+Vec2 BodyForce(Vec2 r, Vec2 v_i, Vec2 v_j, double radii, const BodyForceParams& p) {
+  const double d = r.norm();
+  if (d < 1e-9) return Vec2::Zero();  // coincident: no direction to push along
+  const Vec2 n = r / d, t(-n.y(), n.x());
+  const double overlap = std::max(0.0, radii - d);
+  const double normal = p.strength_N * std::exp((radii - d) / p.range_m) + p.stiffness_kgps2 * overlap;
+  return (normal * n + p.friction_kgpmps * overlap * (v_j - v_i).dot(t) * t) / p.mass_kg;
+}
+
+Vec2 BodyWallForce(Vec2 r, Vec2 v_i, double radius, const BodyForceParams& p) {
+  const double d = r.norm();
+  if (d < 1e-9) return Vec2::Zero();
+  const Vec2 n = r / d, t(-n.y(), n.x());
+  const double overlap = std::max(0.0, radius - d);
+  const double normal = p.strength_N * std::exp((radius - d) / p.range_m) + p.stiffness_kgps2 * overlap;
+  return (normal * n - p.friction_kgpmps * overlap * v_i.dot(t) * t) / p.mass_kg;
+}
+
 Vec2 WallRepulsion(Vec2 r, double strength, double range) {
   const double d = r.norm();
   if (d < 1e-9) return Vec2::Zero();

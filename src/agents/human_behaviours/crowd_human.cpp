@@ -71,7 +71,29 @@ std::vector<Param<CrowdMemberConfig>> CrowdMemberCommonParams() {
   };
 }
 
+std::vector<Param<C>> GroupForceParamList() {
+  std::vector<Param<C>> p;
+  auto g = [&](const char* name, double GroupForceParams::*m, const char* unit, const char* d) {
+    p.push_back(ParamAt<C>(
+        name, [m](C& c) -> double& { return c.group_forces.*m; }, unit, d));
+  };
+  g("group_gaze", &GroupForceParams::gaze_strength, "1/s", "β1 (Moussaïd et al. 2010: 4)");
+  g("group_coherence", &GroupForceParams::coherence_strength, "m/s²", "β2 (3)");
+  g("group_repulsion", &GroupForceParams::repulsion_strength, "m/s²", "β3 (1)");
+  g("group_vision_deg", &GroupForceParams::vision_half_angle_deg, "deg", "head turn limit φ (90)");
+  g("group_repulsion_gap_m", &GroupForceParams::repulsion_gap_m, "m", "members closer than bodies + this repel");
+  return p;
+}
+
 namespace {
+
+SocialForceModel ParseForceModel(const ConfigNode& n) {
+  const std::string name = n.AsString();
+  if (name == "helbing2000") return SocialForceModel::kHelbingFarkasVicsek2000;
+  if (name == "helbing_molnar1995") return SocialForceModel::kHelbingMolnar1995;
+  n.Fail(fmt::format("unknown force_model '{}'; expected helbing2000 or helbing_molnar1995", name));
+  return SocialForceModel::kHelbingFarkasVicsek2000;
+}
 
 const ParamTable<ReactionParams>& ReactionParamTable() {
   using R = ReactionParams;
@@ -143,6 +165,16 @@ HumanBehaviourMaker PrepareCrowdHuman(const ParamTable<CrowdMemberConfig>& table
       ReactionParamTable().Parse(r, &c.reaction);
     }
   }
+  // from_body_surface is a key of the 1995 model: given alone it selects that model.
+  if (params.Has("force_model"))
+    c.sf.model = ParseForceModel(params["force_model"]);
+  else if (params.Has("from_body_surface"))
+    c.sf.model = SocialForceModel::kHelbingMolnar1995;
+  if (c.sf.model == SocialForceModel::kHelbingFarkasVicsek2000 && params.Has("from_body_surface"))
+    params["from_body_surface"].Fail("from_body_surface belongs to force_model helbing_molnar1995");
+  const BodyForceParams& b = c.sf.body;
+  if (b.mass_kg <= 0 || b.strength_N < 0 || b.range_m <= 0 || b.stiffness_kgps2 < 0 || b.friction_kgpmps < 0)
+    params.Fail("mass_kg and range_m must be positive, strength_N, body_stiffness_kgps2 and friction_kgpmps >= 0");
   if (c.preferred_speed_mps <= 0 || c.speed_sd_mps < 0 || c.sf.max_speed_factor < 1)
     params.Fail("preferred_speed_mps must be positive, speed_sd_mps >= 0, max_speed_factor >= 1");
   if (c.step_s <= 0 || c.step_s > 0.2) params.Fail("step_s must be in (0, 0.2]");

@@ -31,6 +31,8 @@ class CrowdHuman : public HumanBehaviour {
 
 // The keys both crowd models read (goals, waits, the interaction range).
 std::vector<Param<CrowdMemberConfig>> CrowdMemberCommonParams();
+// Moussaïd et al. (2010)'s group keys (social force and power law).
+std::vector<Param<CrowdMemberConfig>> GroupForceParamList();
 // Parses a crowd member with `table` (the model's keys and the common ones) and checks it.
 HumanBehaviourMaker PrepareCrowdHuman(const ParamTable<CrowdMemberConfig>& table, CrowdModel model,
                                       const ConfigNode& params, const AgentContext& context);

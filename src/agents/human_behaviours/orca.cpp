@@ -16,7 +16,8 @@ std::vector<Param<C>> OrcaParamsList() {
   p.push_back(ParamAt<C>(
       "time_horizon_s", [](C& c) -> double& { return c.orca.time_horizon_s; }, "s", "τ against agents (5)"));
   p.push_back(ParamAt<C>(
-      "time_horizon_obst_s", [](C& c) -> double& { return c.orca.time_horizon_obst_s; }, "s", "τ against walls (5)"));
+      "time_horizon_obst_s", [](C& c) -> double& { return c.orca.time_horizon_obst_s; }, "s",
+      "τ against walls (FusionCrowd: 0.15)"));
   p.push_back(ParamAt<C>(
       "perturbation_mps", [](C& c) -> double& { return c.orca.perturbation_mps; }, "m/s",
       "random preferred-velocity perturbation per step, breaks symmetric equilibria (RVO2's examples: 1e-4)"));

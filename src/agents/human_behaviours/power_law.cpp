@@ -21,15 +21,7 @@ std::vector<Param<C>> PowerLawParamList() {
   pl("neighbor_dist_m", &PowerLawParams::neighbor_dist_m, "m",
      "people, robots and walls farther are ignored (the authors' code: 10; walls at most 6)");
   pl("max_accel_mps2", &PowerLawParams::max_accel_mps2, "m/s²", "the total force per unit mass is capped (20)");
-  auto g = [&](const char* name, double GroupForceParams::*m, const char* unit, const char* d) {
-    p.push_back(ParamAt<C>(
-        name, [m](C& c) -> double& { return c.group_forces.*m; }, unit, d));
-  };
-  g("group_gaze", &GroupForceParams::gaze_strength, "1/s", "β1 (Moussaïd et al. 2010: 4)");
-  g("group_coherence", &GroupForceParams::coherence_strength, "m/s²", "β2 (3)");
-  g("group_repulsion", &GroupForceParams::repulsion_strength, "m/s²", "β3 (1)");
-  g("group_vision_deg", &GroupForceParams::vision_half_angle_deg, "deg", "head turn limit φ (90)");
-  g("group_repulsion_gap_m", &GroupForceParams::repulsion_gap_m, "m", "members closer than bodies + this repel");
+  for (Param<C>& g : GroupForceParamList()) p.push_back(std::move(g));
   return p;
 }
 
