@@ -204,14 +204,15 @@ TEST(SocialForce, RobotWithStrengthZeroLeavesTrajectoriesIdentical) {
 }
 
 // One person walking +x along y = −3.5 and a robot driving −x towards them, `offset_m` to the side.
-TrialResult Encounter(const std::string& reaction, double offset_m, uint64_t seed = 1) {
+// `extra` is added to the person's behaviour.
+TrialResult Encounter(const std::string& reaction, double offset_m, uint64_t seed = 1, const std::string& extra = "") {
   return RunCrowd(fmt::format(R"(world: $WORLDS/lab.xml
 timing: {{timeout_s: 30}}
 agents:
   - {{name: robot, kind: robot, start: [11, {0}, 180], goal: [0, {0}], limits: {{max_speed_mps: 0.5}}, controller: {{type: go_to_goal}}}}
-  - {{name: p, kind: human, start: [0.5, -3.5], behaviour: {{type: social_force, goal: [11.5, -3.5], speed_sd_mps: 0, reaction: {1}}}}}
+  - {{name: p, kind: human, start: [0.5, -3.5], behaviour: {{type: social_force, goal: [11.5, -3.5], speed_sd_mps: 0, reaction: {1}{2}}}}}
 )",
-                              -3.5 + offset_m, reaction),
+                              -3.5 + offset_m, reaction, extra),
                   seed, true);
 }
 
@@ -238,7 +239,12 @@ TEST(Reactions, EachShowsItsEffect) {
   EXPECT_GT(Extra(ByName(surprised, "p"), "reaction_s"), 1.0);
   EXPECT_LT(dist(curious), dist(regular_far) - 0.8);      // comes closer
   EXPECT_LT(dist(threatening), dist(regular_far) - 1.5);  // steps into its path
-  EXPECT_NE(dist(impassive), dist(regular));              // the robot as a static obstacle
+  // Helbing et al. (2000)'s repulsion does not depend on the other's velocity, so a robot taken as
+  // a static obstacle (a wall at its surface) acts the same as a person until they touch; under
+  // Helbing & Molnár (1995) the elliptical potential sees a moving robot differently.
+  EXPECT_NEAR(dist(impassive), dist(regular), 1e-9);
+  const std::string hm = ", force_model: helbing_molnar1995";
+  EXPECT_NE(dist(Encounter("impassive", 0.6, 1, hm)), dist(Encounter("regular", 0.6, 1, hm)));
   EXPECT_EQ(Extra(ByName(regular, "p"), "reaction_s"), 0.0);
 }
 

@@ -11,6 +11,6 @@ trials_csv_fnv1a64:
   e3-kitchen: "25d18582f8ff130e"
   e4-opportunism: "d14862520e4aa931"
   e5-lab-crossing: "4dacb41c2317ef5d"
-  crowd-crossing: "d55cf3ca345be825"
+  crowd-crossing: "0b3e8f4c498fe168"
   encounters-one-person: "3e3c70b315752a2e"
   encounters-two-people: "da26aa4dab58fe62"
