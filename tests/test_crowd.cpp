@@ -17,6 +17,7 @@
 #include "agents/crowd.h"
 #include "agents/human_behaviours/registry.h"
 #include "crowd/orca.h"
+#include "crowd/social_force.h"
 #include "crowd/spatial_grid.h"
 #include "results/trials_csv.h"
 #include "sim/trial.h"
@@ -63,6 +64,23 @@ std::string HeadOnWith(const std::string& type, double lateral_m, const std::str
   for (std::size_t at = 0; (at = yaml.find("speed_sd_mps: 0", at)) != std::string::npos; at += 10)
     yaml.replace(at, 15, "speed_sd_mps: 0, " + extra);
   return yaml;
+}
+
+TEST(SocialForce, BodyForcesAreHelbingFarkasVicseksEquations) {
+  // Eq. 2 by hand: bodies 0.4 m apart (0.1 m overlap), j sliding past at 1 m/s:
+  // normal (2000 e^{0.1/0.08} + 1.2e5 · 0.1) / 80, friction 2.4e5 · 0.1 · 1 / 80 along t = (0, 1).
+  const BodyForceParams p;
+  const Vec2 f = BodyForce(Vec2(0.4, 0), Vec2::Zero(), Vec2(0, 1), 0.5, p);
+  EXPECT_NEAR(f.x(), (2000 * std::exp(0.1 / 0.08) + 1.2e5 * 0.1) / 80, 1e-9);
+  EXPECT_NEAR(f.y(), 2.4e5 * 0.1 / 80, 1e-9);
+  // Apart, only the exponential acts, along the line of centres.
+  const Vec2 apart = BodyForce(Vec2(0, -0.7), Vec2(1, 0), Vec2(-1, 0), 0.5, p);
+  EXPECT_NEAR(apart.x(), 0, 1e-12);
+  EXPECT_NEAR(apart.y(), -2000 * std::exp(-0.2 / 0.08) / 80, 1e-9);
+  // Eq. 3: a wall point 0.2 m from a body of radius 0.25 walking along it at 1 m/s.
+  const Vec2 w = BodyWallForce(Vec2(0.2, 0), Vec2(0, 1), 0.25, p);
+  EXPECT_NEAR(w.x(), (2000 * std::exp(0.05 / 0.08) + 1.2e5 * 0.05) / 80, 1e-9);
+  EXPECT_NEAR(w.y(), -2.4e5 * 0.05 / 80, 1e-9);
 }
 
 TEST(SocialForce, TwoPedestriansHeadOnPassWithoutCollision) {
