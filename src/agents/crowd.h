@@ -96,8 +96,9 @@ struct CrowdMemberConfig {
   // 1995 / Weidmann 1993: 1.34 ± 0.26 m/s).
   double preferred_speed_mps = 1.34;
   double speed_sd_mps = 0.26;
-  // Robots act on me with this V⁰ (social force; 0: I do not see robots, CrowdNav's
-  // invisible robot). ORCA: any value > 0 makes robots a non-reciprocating neighbour.
+  // Robots act on me with this V⁰ (Helbing & Molnár 1995; 0: I do not see robots, CrowdNav's
+  // invisible robot). Helbing et al. 2000 and the power law: any value > 0 makes a robot act as
+  // a person; ORCA: a non-reciprocating neighbour.
   double robot_strength_m2ps2 = 2.1;
   std::vector<Vec2> goals_m;
   bool cycle = false;                         // walk the goals forever (enter and leave, the pool)
