@@ -17,6 +17,7 @@
 #include "agents/crowd.h"
 #include "agents/human_behaviours/registry.h"
 #include "crowd/orca.h"
+#include "crowd/social_force.h"
 #include "crowd/spatial_grid.h"
 #include "results/trials_csv.h"
 #include "sim/trial.h"
@@ -57,37 +58,65 @@ agents:
                      -3.5 + 0.5 * lateral_m, type, -3.5 - 0.5 * lateral_m);
 }
 
+// HeadOn's two people with `extra` added to both behaviours (e.g. "force_model: helbing_molnar1995").
+std::string HeadOnWith(const std::string& type, double lateral_m, const std::string& extra) {
+  std::string yaml = HeadOn(type, lateral_m);
+  for (std::size_t at = 0; (at = yaml.find("speed_sd_mps: 0", at)) != std::string::npos; at += 10)
+    yaml.replace(at, 15, "speed_sd_mps: 0, " + extra);
+  return yaml;
+}
+
+TEST(SocialForce, BodyForcesAreHelbingFarkasVicseksEquations) {
+  // Eq. 2 by hand: bodies 0.4 m apart (0.1 m overlap), j sliding past at 1 m/s:
+  // normal (2000 e^{0.1/0.08} + 1.2e5 · 0.1) / 80, friction 2.4e5 · 0.1 · 1 / 80 along t = (0, 1).
+  const BodyForceParams p;
+  const Vec2 f = BodyForce(Vec2(0.4, 0), Vec2::Zero(), Vec2(0, 1), 0.5, p);
+  EXPECT_NEAR(f.x(), (2000 * std::exp(0.1 / 0.08) + 1.2e5 * 0.1) / 80, 1e-9);
+  EXPECT_NEAR(f.y(), 2.4e5 * 0.1 / 80, 1e-9);
+  // Apart, only the exponential acts, along the line of centres.
+  const Vec2 apart = BodyForce(Vec2(0, -0.7), Vec2(1, 0), Vec2(-1, 0), 0.5, p);
+  EXPECT_NEAR(apart.x(), 0, 1e-12);
+  EXPECT_NEAR(apart.y(), -2000 * std::exp(-0.2 / 0.08) / 80, 1e-9);
+  // Eq. 3: a wall point 0.2 m from a body of radius 0.25 walking along it at 1 m/s.
+  const Vec2 w = BodyWallForce(Vec2(0.2, 0), Vec2(0, 1), 0.25, p);
+  EXPECT_NEAR(w.x(), (2000 * std::exp(0.05 / 0.08) + 1.2e5 * 0.05) / 80, 1e-9);
+  EXPECT_NEAR(w.y(), -2.4e5 * 0.05 / 80, 1e-9);
+}
+
 TEST(SocialForce, TwoPedestriansHeadOnPassWithoutCollision) {
   // 10 cm apart laterally: exactly on one line the model's forces have no sideways component
-  // (an unstable equilibrium that its fluctuation term, left out here, would break). Helbing &
-  // Molnár's pedestrians are points: with their V⁰ and σ (the default) the centres pass about
-  // 0.3 m apart, as in the reference implementation (0.309 m,
-  // tests/data/reference/socialforce_headon.yaml), so discs of radius 0.25 overlap; the
-  // body-surface variant keeps the bodies apart.
-  const TrialResult centre = RunCrowd(HeadOn("social_force", 0.1));
-  EXPECT_EQ(centre.outcome, TrialOutcome::kSuccess);
-  EXPECT_NEAR(ByName(centre, "a").min_distance_m[1], 0.309, 0.2 * 0.309);
-  std::string yaml = HeadOn("social_force", 0.1);
-  for (std::size_t at = 0; (at = yaml.find("speed_sd_mps: 0", at)) != std::string::npos; at += 10)
-    yaml.replace(at, 15, "speed_sd_mps: 0, from_body_surface: true");
-  const TrialResult r = RunCrowd(yaml);
+  // (an unstable equilibrium that its fluctuation term, left out here, would break). The
+  // default, Helbing, Farkas & Vicsek (2000), repels bodies from their gap: they pass without
+  // touching, as in the reference integration of the paper (0.508 m,
+  // tests/data/reference/helbing2000_headon.yaml). Helbing & Molnár (1995)'s pedestrians are
+  // points: their centres pass about 0.3 m apart, as in svenkreiss/socialforce (0.309 m,
+  // tests/data/reference/socialforce_headon.yaml), so discs of radius 0.25 overlap.
+  const TrialResult r = RunCrowd(HeadOn("social_force", 0.1));
   EXPECT_EQ(r.outcome, TrialOutcome::kSuccess);
   const AgentResult& a = ByName(r, "a");
   EXPECT_GT(a.min_distance_m[1], 0.5) << "bodies of radius 0.25 touch below 0.5 m";
   EXPECT_EQ(Extra(a, "person_collisions"), 0);
   EXPECT_EQ(Extra(ByName(r, "b"), "person_collisions"), 0);
   EXPECT_LT(a.time_to_goal_s, 10.0 / 1.34 + 3.0);
-  std::printf("[ head-on social force: min distance centre to centre %.3f m, from the surfaces %.3f m ]\n",
-              ByName(centre, "a").min_distance_m[1], a.min_distance_m[1]);
+  const TrialResult points = RunCrowd(HeadOnWith("social_force", 0.1, "force_model: helbing_molnar1995"));
+  EXPECT_EQ(points.outcome, TrialOutcome::kSuccess);
+  EXPECT_NEAR(ByName(points, "a").min_distance_m[1], 0.309, 0.2 * 0.309);
+  std::printf("[ head-on social force: closest centres %.3f m (Helbing et al. 2000), %.3f m (Helbing & Molnár) ]\n",
+              a.min_distance_m[1], ByName(points, "a").min_distance_m[1]);
 }
 
-TEST(SocialForce, HeadOnDeviationMatchesTheReferenceImplementation) {
-  // The default parameterisation (Helbing & Molnár 1995, centre distances) against
-  // svenkreiss/socialforce on the same set-up, integrated at the same 20 ms
-  // (tests/data/reference/socialforce_headon.yaml): the largest lateral deviation of a while it
-  // walks to its goal, within 20 % (issue 26). The body-surface variant swerves far more.
-  const YAML::Node ref = YAML::LoadFile(test::SourceDir() + "/tests/data/reference/socialforce_headon.yaml");
-  const double expected = ref["headon_dt_0.02"]["lateral_deviation_m"].as<double>();
+TEST(SocialForce, HeadOnDeviationMatchesTheReferenceImplementations) {
+  // Each parameterisation against a reference on the same set-up, integrated at hrisim's crowd
+  // step: the largest lateral deviation of a while it walks to its goal, within 20 % (issue 26).
+  // Helbing, Farkas & Vicsek (2000, the default) against a numpy integration of the paper's
+  // equations (tests/data/reference/helbing2000_headon.yaml); Helbing & Molnár (1995) against
+  // svenkreiss/socialforce (tests/data/reference/socialforce_headon.yaml). The body-surface
+  // variant of the 1995 model swerves far more.
+  const std::string refs = test::SourceDir() + "/tests/data/reference/";
+  const double hfv_ref =
+      YAML::LoadFile(refs + "helbing2000_headon.yaml")["headon_dt_0.02"]["lateral_deviation_m"].as<double>();
+  const double hm_ref =
+      YAML::LoadFile(refs + "socialforce_headon.yaml")["headon_dt_0.02"]["lateral_deviation_m"].as<double>();
   auto deviation = [](const std::string& yaml) {
     const TrialResult r = RunCrowd(yaml, 1, true);
     double d = 0;
@@ -95,15 +124,16 @@ TEST(SocialForce, HeadOnDeviationMatchesTheReferenceImplementation) {
       if (s.poses[0].x_m <= 11.0) d = std::max(d, std::abs(s.poses[0].y_m + 3.45));
     return d;
   };
-  const double centre = deviation(HeadOn("social_force", 0.1));
-  std::string surface_yaml = HeadOn("social_force", 0.1);
-  for (std::size_t at = 0; (at = surface_yaml.find("speed_sd_mps: 0", at)) != std::string::npos; at += 10)
-    surface_yaml.replace(at, 15, "speed_sd_mps: 0, from_body_surface: true");
-  const double surface = deviation(surface_yaml);
-  std::printf("[ head-on lateral deviation: centre %.3f m, body surface %.3f m, reference %.3f m ]\n", centre, surface,
-              expected);
-  EXPECT_NEAR(centre, expected, 0.2 * expected);
-  EXPECT_GT(surface, 1.2 * expected) << "the body-surface variant is the stronger one";
+  const double hfv = deviation(HeadOn("social_force", 0.1));
+  const double hm = deviation(HeadOnWith("social_force", 0.1, "force_model: helbing_molnar1995"));
+  const double surface = deviation(HeadOnWith("social_force", 0.1, "from_body_surface: true"));
+  std::printf(
+      "[ head-on lateral deviation: Helbing et al. 2000 %.3f m (reference %.3f), Helbing & Molnár %.3f m (reference "
+      "%.3f), body surface %.3f m ]\n",
+      hfv, hfv_ref, hm, hm_ref, surface);
+  EXPECT_NEAR(hfv, hfv_ref, 0.2 * hfv_ref);
+  EXPECT_NEAR(hm, hm_ref, 0.2 * hm_ref);
+  EXPECT_GT(surface, 1.2 * hm_ref) << "the body-surface variant is the stronger one";
 }
 
 TEST(Orca, TwoPedestriansHeadOnPassWithoutCollision) {
@@ -192,14 +222,15 @@ TEST(SocialForce, RobotWithStrengthZeroLeavesTrajectoriesIdentical) {
 }
 
 // One person walking +x along y = −3.5 and a robot driving −x towards them, `offset_m` to the side.
-TrialResult Encounter(const std::string& reaction, double offset_m, uint64_t seed = 1) {
+// `extra` is added to the person's behaviour.
+TrialResult Encounter(const std::string& reaction, double offset_m, uint64_t seed = 1, const std::string& extra = "") {
   return RunCrowd(fmt::format(R"(world: $WORLDS/lab.xml
 timing: {{timeout_s: 30}}
 agents:
   - {{name: robot, kind: robot, start: [11, {0}, 180], goal: [0, {0}], limits: {{max_speed_mps: 0.5}}, controller: {{type: go_to_goal}}}}
-  - {{name: p, kind: human, start: [0.5, -3.5], behaviour: {{type: social_force, goal: [11.5, -3.5], speed_sd_mps: 0, reaction: {1}}}}}
+  - {{name: p, kind: human, start: [0.5, -3.5], behaviour: {{type: social_force, goal: [11.5, -3.5], speed_sd_mps: 0, reaction: {1}{2}}}}}
 )",
-                              -3.5 + offset_m, reaction),
+                              -3.5 + offset_m, reaction, extra),
                   seed, true);
 }
 
@@ -226,7 +257,12 @@ TEST(Reactions, EachShowsItsEffect) {
   EXPECT_GT(Extra(ByName(surprised, "p"), "reaction_s"), 1.0);
   EXPECT_LT(dist(curious), dist(regular_far) - 0.8);      // comes closer
   EXPECT_LT(dist(threatening), dist(regular_far) - 1.5);  // steps into its path
-  EXPECT_NE(dist(impassive), dist(regular));              // the robot as a static obstacle
+  // Helbing et al. (2000)'s repulsion does not depend on the other's velocity, so a robot taken as
+  // a static obstacle (a wall at its surface) acts the same as a person until they touch; under
+  // Helbing & Molnár (1995) the elliptical potential sees a moving robot differently.
+  EXPECT_NEAR(dist(impassive), dist(regular), 1e-9);
+  const std::string hm = ", force_model: helbing_molnar1995";
+  EXPECT_NE(dist(Encounter("impassive", 0.6, 1, hm)), dist(Encounter("regular", 0.6, 1, hm)));
   EXPECT_EQ(Extra(ByName(regular, "p"), "reaction_s"), 0.0);
 }
 
