@@ -27,12 +27,35 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 MetricValue Num(std::string name, double v) { return {std::move(name), v, "", false}; }
 MetricValue Text(std::string name, std::string t) { return {std::move(name), kNaN, std::move(t), true}; }
 
+// Who stood at the end of a deadlock or a timeout (docs/metrics.md#freezing): names joined by
+// '+' ("none" when nobody stood), empty for other outcomes. With a crowd, whose people have no
+// columns of their own, the people are a count.
+std::string StandingAtEnd(const Scenario& s, const TrialResult& r, bool crowd) {
+  if (!r.finished || (r.outcome != TrialOutcome::kDeadlock && r.outcome != TrialOutcome::kTimeout)) return "";
+  std::string out;
+  int people = 0;
+  for (const std::string& name : r.standing_at_end) {
+    const bool person = std::any_of(s.agents.begin(), s.agents.end(), [&](const AgentConfig& a) {
+      return a.name == name && a.kind == AgentKind::kHuman;
+    });
+    if (crowd && person) {
+      ++people;
+      continue;
+    }
+    out += (out.empty() ? "" : "+") + name;
+  }
+  if (people > 0) out += fmt::format("{}{}_people", out.empty() ? "" : "+", people);
+  return out.empty() ? "none" : out;
+}
+
 }  // namespace
 
 std::vector<MetricValue> FlattenMetrics(const Scenario& s, const TrialResult& r) {
   std::vector<MetricValue> out;
   out.push_back(Num("sim_time_s", r.sim_time_s));
   const std::size_t n = s.agents.size();
+  const bool crowd = UsesCrowdColumns(s);
+  out.push_back(Text("standing_at_end", StandingAtEnd(s, r, crowd)));
   // The names of the controllers' own metrics come from fresh agents, so that a trial that
   // errored before producing any result still gets every column.
   std::vector<AgentMetrics> fresh_metrics(n);
@@ -42,7 +65,6 @@ std::vector<MetricValue> FlattenMetrics(const Scenario& s, const TrialResult& r)
   }
   // With a crowd, people get no columns of their own and robots no per-person pair columns:
   // aggregates instead (results/crowd_columns.h).
-  const bool crowd = UsesCrowdColumns(s);
   auto pair_column = [&](std::size_t j) { return !crowd || s.agents[j].kind != AgentKind::kHuman; };
   for (std::size_t i = 0; i < n; ++i) {
     const std::string& name = s.agents[i].name;
@@ -91,6 +113,8 @@ std::vector<MetricValue> FlattenMetrics(const Scenario& s, const TrialResult& r)
     num("jerk_max_mps3", m.jerk_max_mps3);
     num("failure_to_progress", m.failure_to_progress);
     if (s.agents[i].kind == AgentKind::kRobot) {
+      num("freezing_s", a.freezing_s);  // the freezing robot (docs/metrics.md#freezing)
+      num("frozen_at_end", a.frozen_at_end);
       const ProximityStats& p = m.proximity;
       const double observed = p.observed_s > 0 ? p.observed_s : kNaN;
       num("min_distance_to_humans_m", a.min_distance_to_humans_m);

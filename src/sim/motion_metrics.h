@@ -119,6 +119,9 @@ class MotionMetrics {
   MotionMetrics(MotionMetricsConfig config, std::vector<Vec2> starts, std::vector<Vec2> goals);
   void Sample(double t_s, const std::vector<AgentMotion>& agents);
   std::vector<MotionSummary> Summaries() const;
+  // Agent i is in a failure-to-progress episode now: its goal open, it has stayed within
+  // progress_m for progress_window_s (docs/metrics.md#progress).
+  bool Stalled(std::size_t i) const { return tracks_[i].progress_open && tracks_[i].progress_failed; }
   double period_s() const { return config_.sample_period_s; }
 
  private:

@@ -485,7 +485,9 @@ void ComputeReferencePaths(const WorldConfig& wc, Scenario* s) {
     const Pose2 start = wc.agents[i].start;
     std::vector<Vec2> points = goals;
     points.push_back(start.position());
-    ac.reference = ShortestPath(PathGrid(*s->world, s->world->agents()[i].radius_m, points), start, goals);
+    auto grid = std::make_shared<const OccupancyGrid>(PathGrid(*s->world, s->world->agents()[i].radius_m, points));
+    ac.reference = ShortestPath(*grid, start, goals);
+    if (ac.kind == AgentKind::kRobot && !ac.goals.empty()) ac.path_grid = std::move(grid);
   }
 }
 

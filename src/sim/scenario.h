@@ -54,6 +54,9 @@ struct AgentConfig {
   // The shortest collision-free path through its goals (or its behaviour's destination) in the
   // static map, for path efficiency, SPL and path irregularity (docs/metrics.md#efficiency).
   ReferencePath reference;
+  // The grid that reference was searched on; kept for robots with goals, whose freezing check
+  // plans on it (sim/freezing.h, docs/metrics.md#freezing).
+  std::shared_ptr<const OccupancyGrid> path_grid;
 };
 
 struct Scenario {

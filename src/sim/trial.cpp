@@ -72,6 +72,8 @@ Trial::Trial(const Scenario& scenario, uint64_t seed, TrialOptions options)
   in_contact_.assign((n + 1) * (n + 1), 0);
   touching_.assign((n + 1) * (n + 1), 0);
   overlapping_.assign(n * n, 0);
+  path_checks_.resize(n);
+  freezing_.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     // Each agent's own stream, from the trial's seed and its name: reordering, adding or
     // removing an agent does not change another's draws (docs/architecture.md).
@@ -89,6 +91,8 @@ Trial::Trial(const Scenario& scenario, uint64_t seed, TrialOptions options)
     }
     control_phase_steps_.push_back(phase);
     perception_.agents[i].radius_m = handles[i].radius_m;
+    if (scenario.agents[i].path_grid)
+      path_checks_[i] = std::make_unique<PathCheck>(scenario.agents[i].path_grid, handles[i].radius_m);
     perception_.agents[i].is_human = scenario.agents[i].kind == AgentKind::kHuman;
     results_[i].name = handles[i].name;
     results_[i].min_distance_m.assign(n, std::numeric_limits<double>::infinity());
@@ -214,7 +218,10 @@ bool Trial::Step() {
   if (steps_ % motion_every_steps_ == 0) SampleMotion();
   if (options_.record_trajectory && d_->time + 1e-9 >= next_record_s_) Record();
   CheckEnd();
-  if (finished()) NotifyEnd();
+  if (finished()) {
+    AttributeEnd();
+    NotifyEnd();
+  }
   return !finished();
 }
 
@@ -239,8 +246,28 @@ void Trial::UpdateMetrics() {
     }
     const AgentStatus& status = status_[i];
     const bool open = status.has_goal && !status.done;
-    if (open && velocities_[i].norm() < scenario_.timing.stop_speed_mps) r.stopped_time_s += dt;
+    const bool standing = open && velocities_[i].norm() < scenario_.timing.stop_speed_mps;
+    if (standing) r.stopped_time_s += dt;
+    if (path_checks_[i]) freezing_[i].Observe(d_->time, dt, standing, [&] { return PathExistsNow(i); });
     if (status.has_goal && status.done && std::isnan(r.time_to_goal_s)) r.time_to_goal_s = d_->time;
+  }
+}
+
+bool Trial::PathExistsNow(std::size_t robot) {
+  others_.clear();
+  for (std::size_t j = 0; j < agents_.size(); ++j)
+    if (j != robot && present_[j])
+      others_.push_back({.position_m = poses_[j].position(), .radius_m = perception_.agents[j].radius_m});
+  return path_checks_[robot]->PathExists(poses_[robot].position(), scenario_.agents[robot].goals.back().position(),
+                                         others_);
+}
+
+void Trial::AttributeEnd() {
+  if (outcome_ != TrialOutcome::kDeadlock && outcome_ != TrialOutcome::kTimeout) return;
+  for (std::size_t i = 0; i < agents_.size(); ++i) {
+    const bool stood = motion_.Stalled(i);
+    if (stood) standing_at_end_.push_back(scenario_.agents[i].name);
+    if (path_checks_[i]) results_[i].frozen_at_end = stood && PathExistsNow(i) ? 1.0 : 0.0;
   }
 }
 
@@ -341,10 +368,12 @@ TrialResult Trial::Result() const {
   r.sim_time_s = d_->time;
   r.steps = steps_;
   r.agents = results_;
+  r.standing_at_end = standing_at_end_;
   const std::vector<MotionSummary> motion = motion_.Summaries();
   for (std::size_t i = 0; i < r.agents.size(); ++i) {
     AgentResult& a = r.agents[i];
     a.motion = motion[i];
+    if (path_checks_[i]) a.freezing_s = freezing_[i].freezing_s();
     AgentMetrics own;
     agents_[i]->AppendMetrics(&own);
     a.extra = std::move(own.values);

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/freezing.h"
 #include "sim/motion_metrics.h"
 #include "sim/outcome.h"
 #include "sim/scenario.h"
@@ -36,6 +37,11 @@ struct AgentResult {
   double spl = std::numeric_limits<double>::quiet_NaN();  // success × path efficiency (Anderson et al. 2018)
   double path_irregularity_rad = std::numeric_limits<double>::quiet_NaN();     // rotation beyond the reference's
   double min_distance_to_humans_m = std::numeric_limits<double>::quiet_NaN();  // robots: to the closest human
+  // The freezing robot (docs/metrics.md#freezing), robots with goals: time standing although a
+  // path existed; and, after a deadlock or a timeout, 1 when it stood at the end although a path
+  // existed then (0 when none did or it did not stand).
+  double freezing_s = std::numeric_limits<double>::quiet_NaN();
+  double frozen_at_end = std::numeric_limits<double>::quiet_NaN();
   // Counterfactual cost (docs/metrics.md#counterfactual): this run minus the same seed's run
   // without the agents under study; NaN when not run or not applicable.
   double cf_extra_time_to_goal_s = std::numeric_limits<double>::quiet_NaN();
@@ -69,6 +75,9 @@ struct TrialResult {
   std::vector<AgentResult> agents;
   std::vector<TrajectorySample> trajectory;    // when TrialOptions::record_trajectory
   std::vector<std::vector<Vec2>> final_plans;  // per agent, the plan it followed last (may be empty)
+  // After a deadlock or a timeout: the agents with an open goal that stood at the end (in a
+  // failure-to-progress episode, docs/metrics.md#freezing), in the world's order.
+  std::vector<std::string> standing_at_end;
 };
 
 struct TrialOptions {
@@ -105,6 +114,9 @@ class Trial {
   void UpdateMetrics();
   void CountContacts();
   void CheckEnd();
+  // Who stood when a deadlock or a timeout ended the trial, and which robots were frozen then.
+  void AttributeEnd();
+  bool PathExistsNow(std::size_t robot);  // the freezing check for agent `robot` (it has a PathCheck)
   // Ends the trial as `error`, the message naming the trial, the step and the agent.
   void Fail(std::size_t agent, const std::string& what);
   void NotifyEnd();  // Agent::End with the outcome
@@ -133,6 +145,10 @@ class Trial {
   std::vector<TrajectorySample> trajectory_;
   std::vector<int> recorded_plan_id_;  // per agent, the plan id of its last recorded plan
   MotionMetrics motion_;
+  std::vector<std::unique_ptr<PathCheck>> path_checks_;  // per agent; null without a freezing check
+  std::vector<FreezingMeter> freezing_;
+  std::vector<HumanEstimate> others_;  // the other agents' discs, reused by every check
+  std::vector<std::string> standing_at_end_;
   std::vector<AgentMotion> motion_sample_;
   long motion_every_steps_ = 1;
   double next_record_s_ = 0.0;
