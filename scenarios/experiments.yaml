@@ -33,3 +33,26 @@ experiments:
     thesis: §3.4, Table 3.1, Fig 3.24, 3.28, 3.29
     trials: {full: 80, quick: 30, ci: 12}
     timeseries: {full: all, quick: 10, ci: 3}
+# The encounter suite (issue 26): encounters the thesis' experiments do not contain, with E5's
+# robot and walking person (§3.4) and three planners each (Static, ContextCost, go_to_goal); their
+# baselines are measured values (scripts/update-suite-baselines.sh), not the thesis'.
+  - id: encounter-suite-corridor
+    title: Encounter suite, 3 m corridor (head-on, overtaking, a standing robot)
+    thesis: not in the thesis; E5's models (§3.4)
+    trials: {full: 30, quick: 10, ci: 3}
+  - id: encounter-suite-crossings
+    title: Encounter suite, crossings at 45°, 90° and 135°
+    thesis: not in the thesis; E5's models and lab (§3.4)
+    trials: {full: 30, quick: 10, ci: 3}
+  - id: encounter-suite-two-people
+    title: Encounter suite, two people crossing
+    thesis: not in the thesis; E5's models and lab (§3.4)
+    trials: {full: 30, quick: 10, ci: 3}
+  - id: encounter-suite-group
+    title: Encounter suite, a group of three in the 3 m corridor
+    thesis: not in the thesis; E5's models (§3.4)
+    trials: {full: 30, quick: 10, ci: 3}
+  - id: encounter-suite-people
+    title: Encounter suite, person versus person head-on
+    thesis: not in the thesis; the walking person (docs/human-model.md)
+    trials: {full: 30, quick: 10, ci: 3}

@@ -172,12 +172,13 @@ TEST(Reproduce, UnknownExperimentIsABadOption) {
   o.only = {"e9-nothing"};
   EXPECT_EQ(test::ConfigErrorOf([&] { RunReproduction(o); }),
             "--only: unknown experiment 'e9-nothing'; known: e1-crossing, e2a-corridor, e2b-curved-room, "
-            "e3-kitchen, e4-opportunism, e5-lab-crossing");
+            "e3-kitchen, e4-opportunism, e5-lab-crossing, encounter-suite-corridor, encounter-suite-crossings, "
+            "encounter-suite-two-people, encounter-suite-group, encounter-suite-people");
 }
 
 TEST(Reproduce, ModesKeepTheThesisCountsForFull) {
   const std::vector<ExperimentPlan> plans = LoadExperiments(ExperimentsFile(test::SourceDir() + "/scenarios"));
-  ASSERT_EQ(plans.size(), 6u);
+  ASSERT_EQ(plans.size(), 11u);  // E1–E5, then the encounter suite's five
   EXPECT_EQ(plans[0].title, "E1 crossing");
   for (const ExperimentPlan& p : plans) {
     EXPECT_LE(p.ci.trials, p.quick.trials) << p.id;

@@ -501,6 +501,26 @@ THESIS_RESULTS = {
 }
 
 
+def suite_claims(d):
+    raise Skip("not a thesis experiment (the encounter suite, issue 26): its baselines are measured values")
+
+
+# The encounter suite (scenarios/experiments.yaml): no thesis claims; outcomes, collisions and the
+# freezing robot (docs/metrics.md#freezing) per variant.
+SUITE_RESULTS = {
+    "claims": suite_claims,
+    "pairs": lambda names: [],
+    "metrics": [
+        ("success (0/1)", outcome_metric("success")),
+        ("deadlock (0/1)", outcome_metric("deadlock")),
+        ("timeout (0/1)", outcome_metric("timeout")),
+        ("robot collision (0/1)", column_metric("collision")),
+        ("freezing time [s]", column_metric("freezing_s")),
+        ("stopped time [s]", column_metric("stopped_time_s")),
+        ("time to goal [s]", column_metric("time_to_goal_s")),
+    ],
+}
+
 # The standard set of docs/metrics.md (Francis et al. 2023, Table 1): label, column suffix of the
 # main robot (or of the human, "{human}."), and "mean" for per-trial 0/1 columns whose mean is a
 # rate (success rate, collision rate, SPL).
@@ -605,7 +625,7 @@ def experiment_section(results, experiment, title, thesis, run_info):
         out += [f"No results: {experiment}/trials.csv not found"
                 + (f" ({run_info['note']})" if run_info and run_info.get("note") else "") + ".", ""]
         return out
-    spec = THESIS_RESULTS[experiment]
+    spec = THESIS_RESULTS.get(experiment, SUITE_RESULTS)
     notes = []
     try:
         d = Data(t, spec.get("label", lambda s: s))
