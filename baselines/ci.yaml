@@ -24,6 +24,8 @@
 # this file in the same commit; `hrisim check` prints the measured values next to each band.
 # 2026-12-15 (issue 13): checks on the standard set (docs/metrics.md) added for E1 and E5 from the
 # same CI trials (metrics only: no trial changed).
+# 2026-12-21 (issue 26): the encounter suite's block at the end (encounter-suite-*) holds measured
+# values, not the thesis', written by scripts/update-suite-baselines.sh; re-measure with it.
 scenarios:
   e1-crossing:                        # thesis §3.3, Fig 3.17, 3.22, 3.23
     - {rate: "*.outcome = success", at_least: 0.95}
@@ -104,3 +106,135 @@ scenarios:
     - {order: context.robot.path_irregularity_rad < static.robot.path_irregularity_rad}        # 0.16 < 2.1
     - {median: context.robot.share_personal, at_most: 0.05}                     # 0: keeps 1.3 m (keep_distance)
     - {order: context.robot.share_personal < static.robot.share_personal}      # 0 < 0.062
+  # encounter suite (issue 26): begin; written by scripts/update-suite-baselines.sh, do not edit by hand
+  # Measured 2026-12-21 at git 117cfa8-dirty (`hrisim reproduce --ci`);
+  # bands: scripts/suite_baselines.py. The values are this code's, not targets: issue 26 asks for
+  # 0 collisions and no deadlock or timeout the person causes.
+  encounter-suite-corridor:
+    - {rate: headon-static.outcome = success, within: [0.9, 1]}   # 3/3
+    - {rate: headon-static.outcome = deadlock, within: [0, 0.1]}   # 0/3
+    - {rate: headon-static.outcome = timeout, within: [0, 0.1]}   # 0/3
+    - {rate: headon-static.robot.collision = 1, within: [0.23, 0.44]}   # 1/3
+    - {median: headon-static.robot.freezing_s, within: [0, 15.6]}   # 0.66
+    - {rate: headon-context.outcome = success, within: [0, 0.1]}   # 0/3
+    - {rate: headon-context.outcome = deadlock, within: [0.9, 1]}   # 3/3
+    - {rate: headon-context.outcome = timeout, within: [0, 0.1]}   # 0/3
+    - {rate: headon-context.robot.collision = 1, within: [0, 0.1]}   # 0/3
+    - {median: headon-context.robot.freezing_s, within: [26.5, 32.6]}   # 29.55
+    - {rate: headon-go_to_goal.outcome = success, within: [0.9, 1]}   # 3/3
+    - {rate: headon-go_to_goal.outcome = deadlock, within: [0, 0.1]}   # 0/3
+    - {rate: headon-go_to_goal.outcome = timeout, within: [0, 0.1]}   # 0/3
+    - {rate: headon-go_to_goal.robot.collision = 1, within: [0.9, 1]}   # 3/3
+    - {median: headon-go_to_goal.robot.freezing_s, within: [0, 0.6]}   # 0.03
+    - {rate: overtake-static.outcome = success, within: [0, 0.1]}   # 0/3
+    - {rate: overtake-static.outcome = deadlock, within: [0, 0.1]}   # 0/3
+    - {rate: overtake-static.outcome = timeout, within: [0.9, 1]}   # 3/3
+    - {rate: overtake-static.robot.collision = 1, within: [0, 0.1]}   # 0/3
+    - {median: overtake-static.robot.freezing_s, within: [0, 0.6]}   # 0.08
+    - {rate: overtake-context.outcome = success, within: [0, 0.1]}   # 0/3
+    - {rate: overtake-context.outcome = deadlock, within: [0.9, 1]}   # 3/3
+    - {rate: overtake-context.outcome = timeout, within: [0, 0.1]}   # 0/3
+    - {rate: overtake-context.robot.collision = 1, within: [0, 0.1]}   # 0/3
+    - {median: overtake-context.robot.freezing_s, within: [26.4, 32.4]}   # 29.41
+    - {rate: overtake-go_to_goal.outcome = success, within: [0, 0.1]}   # 0/3
+    - {rate: overtake-go_to_goal.outcome = deadlock, within: [0, 0.1]}   # 0/3
+    - {rate: overtake-go_to_goal.outcome = timeout, within: [0.9, 1]}   # 3/3
+    - {rate: overtake-go_to_goal.robot.collision = 1, within: [0, 0.1]}   # 0/3
+    - {median: overtake-go_to_goal.robot.freezing_s, within: [0, 0.6]}   # 0.03
+    - {rate: standing.outcome = success, within: [0, 0.1]}   # 0/3
+    - {rate: standing.outcome = deadlock, within: [0, 0.1]}   # 0/3
+    - {rate: standing.outcome = timeout, within: [0.9, 1]}   # 3/3
+    - {rate: standing.robot.collision = 1, within: [0, 0.1]}   # 0/3
+    - {median: standing.robot.freezing_s, within: [0, 0.5]}   # 0.00
+    - {rate: "*.human.collision = 1", within: [0.09, 0.3]}   # 4/21
+  encounter-suite-crossings:
+    - {rate: cross45-static.outcome = success, within: [0.9, 1]}   # 3/3
+    - {rate: cross45-static.outcome = deadlock, within: [0, 0.1]}   # 0/3
+    - {rate: cross45-static.outcome = timeout, within: [0, 0.1]}   # 0/3
+    - {rate: cross45-static.robot.collision = 1, within: [0, 0.1]}   # 0/3
+    - {median: cross45-static.robot.freezing_s, within: [0, 3.4]}   # 1.40
+    - {rate: cross45-context.outcome = success, within: [0.9, 1]}   # 3/3
+    - {rate: cross45-context.outcome = deadlock, within: [0, 0.1]}   # 0/3
+    - {rate: cross45-context.outcome = timeout, within: [0, 0.1]}   # 0/3
+    - {rate: cross45-context.robot.collision = 1, within: [0, 0.1]}   # 0/3
+    - {median: cross45-context.robot.freezing_s, within: [0, 2.1]}   # 0.92
+    - {rate: cross45-go_to_goal.outcome = success, within: [0.9, 1]}   # 3/3
+    - {rate: cross45-go_to_goal.outcome = deadlock, within: [0, 0.1]}   # 0/3
+    - {rate: cross45-go_to_goal.outcome = timeout, within: [0, 0.1]}   # 0/3
+    - {rate: cross45-go_to_goal.robot.collision = 1, within: [0, 0.1]}   # 0/3
+    - {median: cross45-go_to_goal.robot.freezing_s, within: [0, 0.6]}   # 0.03
+    - {rate: cross90-static.outcome = success, within: [0.9, 1]}   # 3/3
+    - {rate: cross90-static.outcome = deadlock, within: [0, 0.1]}   # 0/3
+    - {rate: cross90-static.outcome = timeout, within: [0, 0.1]}   # 0/3
+    - {rate: cross90-static.robot.collision = 1, within: [0, 0.1]}   # 0/3
+    - {median: cross90-static.robot.freezing_s, within: [0, 2]}   # 0.70
+    - {rate: cross90-context.outcome = success, within: [0.9, 1]}   # 3/3
+    - {rate: cross90-context.outcome = deadlock, within: [0, 0.1]}   # 0/3
+    - {rate: cross90-context.outcome = timeout, within: [0, 0.1]}   # 0/3
+    - {rate: cross90-context.robot.collision = 1, within: [0, 0.1]}   # 0/3
+    - {median: cross90-context.robot.freezing_s, within: [0, 0.7]}   # 0.19
+    - {rate: cross90-go_to_goal.outcome = success, within: [0.9, 1]}   # 3/3
+    - {rate: cross90-go_to_goal.outcome = deadlock, within: [0, 0.1]}   # 0/3
+    - {rate: cross90-go_to_goal.outcome = timeout, within: [0, 0.1]}   # 0/3
+    - {rate: cross90-go_to_goal.robot.collision = 1, within: [0, 0.1]}   # 0/3
+    - {median: cross90-go_to_goal.robot.freezing_s, within: [0, 0.6]}   # 0.03
+    - {rate: cross135-static.outcome = success, within: [0.9, 1]}   # 3/3
+    - {rate: cross135-static.outcome = deadlock, within: [0, 0.1]}   # 0/3
+    - {rate: cross135-static.outcome = timeout, within: [0, 0.1]}   # 0/3
+    - {rate: cross135-static.robot.collision = 1, within: [0, 0.1]}   # 0/3
+    - {median: cross135-static.robot.freezing_s, within: [0, 2.4]}   # 1.13
+    - {rate: cross135-context.outcome = success, within: [0.9, 1]}   # 3/3
+    - {rate: cross135-context.outcome = deadlock, within: [0, 0.1]}   # 0/3
+    - {rate: cross135-context.outcome = timeout, within: [0, 0.1]}   # 0/3
+    - {rate: cross135-context.robot.collision = 1, within: [0, 0.1]}   # 0/3
+    - {median: cross135-context.robot.freezing_s, within: [2.8, 4.2]}   # 3.53
+    - {rate: cross135-go_to_goal.outcome = success, within: [0.9, 1]}   # 3/3
+    - {rate: cross135-go_to_goal.outcome = deadlock, within: [0, 0.1]}   # 0/3
+    - {rate: cross135-go_to_goal.outcome = timeout, within: [0, 0.1]}   # 0/3
+    - {rate: cross135-go_to_goal.robot.collision = 1, within: [0, 0.1]}   # 0/3
+    - {median: cross135-go_to_goal.robot.freezing_s, within: [0, 0.6]}   # 0.03
+    - {rate: "*.human.collision = 1", within: [0, 0.1]}   # 0/27
+  encounter-suite-two-people:
+    - {rate: static.outcome = success, within: [0.56, 0.77]}   # 2/3
+    - {rate: static.outcome = deadlock, within: [0, 0.1]}   # 0/3
+    - {rate: static.outcome = timeout, within: [0.23, 0.44]}   # 1/3
+    - {rate: static.robot.collision = 1, within: [0, 0.1]}   # 0/3
+    - {median: static.robot.freezing_s, within: [0.1, 4.8]}   # 2.42
+    - {rate: context.outcome = success, within: [0, 0.1]}   # 0/3
+    - {rate: context.outcome = deadlock, within: [0.9, 1]}   # 3/3
+    - {rate: context.outcome = timeout, within: [0, 0.1]}   # 0/3
+    - {rate: context.robot.collision = 1, within: [0, 0.1]}   # 0/3
+    - {median: context.robot.freezing_s, within: [26.5, 32.5]}   # 29.51
+    - {rate: go_to_goal.outcome = success, within: [0.9, 1]}   # 3/3
+    - {rate: go_to_goal.outcome = deadlock, within: [0, 0.1]}   # 0/3
+    - {rate: go_to_goal.outcome = timeout, within: [0, 0.1]}   # 0/3
+    - {rate: go_to_goal.robot.collision = 1, within: [0, 0.1]}   # 0/3
+    - {median: go_to_goal.robot.freezing_s, within: [0, 0.6]}   # 0.03
+    - {rate: "*.west.collision = 1", within: [0, 0.1]}   # 0/9
+    - {rate: "*.east.collision = 1", within: [0, 0.1]}   # 0/9
+  encounter-suite-group:
+    - {rate: static.outcome = success, within: [0.9, 1]}   # 3/3
+    - {rate: static.outcome = deadlock, within: [0, 0.1]}   # 0/3
+    - {rate: static.outcome = timeout, within: [0, 0.1]}   # 0/3
+    - {rate: static.robot.collision = 1, within: [0.23, 0.44]}   # 1/3
+    - {median: static.robot.freezing_s, within: [0, 23.2]}   # 5.90
+    - {rate: context.outcome = success, within: [0, 0.1]}   # 0/3
+    - {rate: context.outcome = deadlock, within: [0.9, 1]}   # 3/3
+    - {rate: context.outcome = timeout, within: [0, 0.1]}   # 0/3
+    - {rate: context.robot.collision = 1, within: [0, 0.1]}   # 0/3
+    - {median: context.robot.freezing_s, within: [26.4, 32.3]}   # 29.36
+    - {rate: go_to_goal.outcome = success, within: [0.9, 1]}   # 3/3
+    - {rate: go_to_goal.outcome = deadlock, within: [0, 0.1]}   # 0/3
+    - {rate: go_to_goal.outcome = timeout, within: [0, 0.1]}   # 0/3
+    - {rate: go_to_goal.robot.collision = 1, within: [0.9, 1]}   # 3/3
+    - {median: go_to_goal.robot.freezing_s, within: [0, 0.6]}   # 0.03
+    - {rate: "*.g1.collision = 1", within: [0.34, 0.55]}   # 4/9
+    - {rate: "*.g2.collision = 1", within: [0, 0.1]}   # 0/9
+    - {rate: "*.g3.collision = 1", within: [0, 0.1]}   # 0/9
+  encounter-suite-people:
+    - {rate: headon.outcome = success, within: [0, 0.1]}   # 0/3
+    - {rate: headon.outcome = deadlock, within: [0, 0.1]}   # 0/3
+    - {rate: headon.outcome = timeout, within: [0.9, 1]}   # 3/3
+    - {rate: "*.west.collision = 1", within: [0, 0.1]}   # 0/3
+    - {rate: "*.east.collision = 1", within: [0, 0.1]}   # 0/3
+  # encounter suite: end

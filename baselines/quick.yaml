@@ -15,6 +15,8 @@
 # Re-measured 2026-12-15 (quick run at git 8a4b85d+): HANP's cost functions (E1 Static 35.9 s,
 # thesis-size band 34–46 s; E2b A/B detour more), the walking human's crossing decision (E5
 # Static robot first 8/30, band around the thesis' 25 %), E4 from the kitchen's own robot_start.
+# 2026-12-21 (issue 26): the encounter suite's block at the end (encounter-suite-*) holds measured
+# values, not the thesis', written by scripts/update-suite-baselines.sh; re-measure with it.
 scenarios:
   e1-crossing:                        # thesis §3.3, Fig 3.17, 3.22, 3.23
     - {rate: "*.outcome = success", at_least: 0.95}
@@ -93,3 +95,135 @@ scenarios:
     - {order: context.robot.path_irregularity_rad < static.robot.path_irregularity_rad}        # 0.16 < 2.0
     - {median: context.robot.share_personal, at_most: 0.05}                     # 0: keeps 1.3 m (keep_distance)
     - {order: context.robot.share_personal < static.robot.share_personal}      # 0 < 0.066
+  # encounter suite (issue 26): begin; written by scripts/update-suite-baselines.sh, do not edit by hand
+  # Measured 2026-12-21 at git cb1b123-dirty (`hrisim reproduce --quick`);
+  # bands: scripts/suite_baselines.py. The values are this code's, not targets: issue 26 asks for
+  # 0 collisions and no deadlock or timeout the person causes.
+  encounter-suite-corridor:
+    - {rate: headon-static.outcome = success, within: [0.9, 1]}   # 10/10
+    - {rate: headon-static.outcome = deadlock, within: [0, 0.1]}   # 0/10
+    - {rate: headon-static.outcome = timeout, within: [0, 0.1]}   # 0/10
+    - {rate: headon-static.robot.collision = 1, within: [0.1, 0.31]}   # 2/10
+    - {median: headon-static.robot.freezing_s, within: [0, 1.4]}   # 0.54
+    - {rate: headon-context.outcome = success, within: [0, 0.1]}   # 0/10
+    - {rate: headon-context.outcome = deadlock, within: [0.9, 1]}   # 10/10
+    - {rate: headon-context.outcome = timeout, within: [0, 0.1]}   # 0/10
+    - {rate: headon-context.robot.collision = 1, within: [0, 0.1]}   # 0/10
+    - {median: headon-context.robot.freezing_s, within: [26.5, 32.5]}   # 29.47
+    - {rate: headon-go_to_goal.outcome = success, within: [0.9, 1]}   # 10/10
+    - {rate: headon-go_to_goal.outcome = deadlock, within: [0, 0.1]}   # 0/10
+    - {rate: headon-go_to_goal.outcome = timeout, within: [0, 0.1]}   # 0/10
+    - {rate: headon-go_to_goal.robot.collision = 1, within: [0.9, 1]}   # 10/10
+    - {median: headon-go_to_goal.robot.freezing_s, within: [0, 0.6]}   # 0.03
+    - {rate: overtake-static.outcome = success, within: [0, 0.2]}   # 1/10
+    - {rate: overtake-static.outcome = deadlock, within: [0, 0.1]}   # 0/10
+    - {rate: overtake-static.outcome = timeout, within: [0.8, 1]}   # 9/10
+    - {rate: overtake-static.robot.collision = 1, within: [0, 0.1]}   # 0/10
+    - {median: overtake-static.robot.freezing_s, within: [0, 0.6]}   # 0.08
+    - {rate: overtake-context.outcome = success, within: [0, 0.1]}   # 0/10
+    - {rate: overtake-context.outcome = deadlock, within: [0.9, 1]}   # 10/10
+    - {rate: overtake-context.outcome = timeout, within: [0, 0.1]}   # 0/10
+    - {rate: overtake-context.robot.collision = 1, within: [0, 0.1]}   # 0/10
+    - {median: overtake-context.robot.freezing_s, within: [26.4, 32.4]}   # 29.43
+    - {rate: overtake-go_to_goal.outcome = success, within: [0, 0.1]}   # 0/10
+    - {rate: overtake-go_to_goal.outcome = deadlock, within: [0, 0.1]}   # 0/10
+    - {rate: overtake-go_to_goal.outcome = timeout, within: [0.9, 1]}   # 10/10
+    - {rate: overtake-go_to_goal.robot.collision = 1, within: [0, 0.1]}   # 0/10
+    - {median: overtake-go_to_goal.robot.freezing_s, within: [0, 0.6]}   # 0.03
+    - {rate: standing.outcome = success, within: [0, 0.1]}   # 0/10
+    - {rate: standing.outcome = deadlock, within: [0, 0.1]}   # 0/10
+    - {rate: standing.outcome = timeout, within: [0.9, 1]}   # 10/10
+    - {rate: standing.robot.collision = 1, within: [0, 0.1]}   # 0/10
+    - {median: standing.robot.freezing_s, within: [0, 0.5]}   # 0.00
+    - {rate: "*.human.collision = 1", within: [0.07, 0.28]}   # 12/70
+  encounter-suite-crossings:
+    - {rate: cross45-static.outcome = success, within: [0.9, 1]}   # 10/10
+    - {rate: cross45-static.outcome = deadlock, within: [0, 0.1]}   # 0/10
+    - {rate: cross45-static.outcome = timeout, within: [0, 0.1]}   # 0/10
+    - {rate: cross45-static.robot.collision = 1, within: [0, 0.1]}   # 0/10
+    - {median: cross45-static.robot.freezing_s, within: [0, 4.4]}   # 1.34
+    - {rate: cross45-context.outcome = success, within: [0.9, 1]}   # 10/10
+    - {rate: cross45-context.outcome = deadlock, within: [0, 0.1]}   # 0/10
+    - {rate: cross45-context.outcome = timeout, within: [0, 0.1]}   # 0/10
+    - {rate: cross45-context.robot.collision = 1, within: [0, 0.1]}   # 0/10
+    - {median: cross45-context.robot.freezing_s, within: [0, 2.6]}   # 0.85
+    - {rate: cross45-go_to_goal.outcome = success, within: [0.9, 1]}   # 10/10
+    - {rate: cross45-go_to_goal.outcome = deadlock, within: [0, 0.1]}   # 0/10
+    - {rate: cross45-go_to_goal.outcome = timeout, within: [0, 0.1]}   # 0/10
+    - {rate: cross45-go_to_goal.robot.collision = 1, within: [0, 0.1]}   # 0/10
+    - {median: cross45-go_to_goal.robot.freezing_s, within: [0, 0.6]}   # 0.03
+    - {rate: cross90-static.outcome = success, within: [0.9, 1]}   # 10/10
+    - {rate: cross90-static.outcome = deadlock, within: [0, 0.1]}   # 0/10
+    - {rate: cross90-static.outcome = timeout, within: [0, 0.1]}   # 0/10
+    - {rate: cross90-static.robot.collision = 1, within: [0, 0.2]}   # 1/10
+    - {median: cross90-static.robot.freezing_s, within: [0, 1.5]}   # 0.73
+    - {rate: cross90-context.outcome = success, within: [0.9, 1]}   # 10/10
+    - {rate: cross90-context.outcome = deadlock, within: [0, 0.1]}   # 0/10
+    - {rate: cross90-context.outcome = timeout, within: [0, 0.1]}   # 0/10
+    - {rate: cross90-context.robot.collision = 1, within: [0, 0.1]}   # 0/10
+    - {median: cross90-context.robot.freezing_s, within: [0, 0.7]}   # 0.19
+    - {rate: cross90-go_to_goal.outcome = success, within: [0.9, 1]}   # 10/10
+    - {rate: cross90-go_to_goal.outcome = deadlock, within: [0, 0.1]}   # 0/10
+    - {rate: cross90-go_to_goal.outcome = timeout, within: [0, 0.1]}   # 0/10
+    - {rate: cross90-go_to_goal.robot.collision = 1, within: [0, 0.1]}   # 0/10
+    - {median: cross90-go_to_goal.robot.freezing_s, within: [0, 0.6]}   # 0.03
+    - {rate: cross135-static.outcome = success, within: [0.9, 1]}   # 10/10
+    - {rate: cross135-static.outcome = deadlock, within: [0, 0.1]}   # 0/10
+    - {rate: cross135-static.outcome = timeout, within: [0, 0.1]}   # 0/10
+    - {rate: cross135-static.robot.collision = 1, within: [0.1, 0.31]}   # 2/10
+    - {median: cross135-static.robot.freezing_s, within: [0, 2.6]}   # 1.03
+    - {rate: cross135-context.outcome = success, within: [0.9, 1]}   # 10/10
+    - {rate: cross135-context.outcome = deadlock, within: [0, 0.1]}   # 0/10
+    - {rate: cross135-context.outcome = timeout, within: [0, 0.1]}   # 0/10
+    - {rate: cross135-context.robot.collision = 1, within: [0, 0.1]}   # 0/10
+    - {median: cross135-context.robot.freezing_s, within: [0.8, 4.5]}   # 2.67
+    - {rate: cross135-go_to_goal.outcome = success, within: [0.9, 1]}   # 10/10
+    - {rate: cross135-go_to_goal.outcome = deadlock, within: [0, 0.1]}   # 0/10
+    - {rate: cross135-go_to_goal.outcome = timeout, within: [0, 0.1]}   # 0/10
+    - {rate: cross135-go_to_goal.robot.collision = 1, within: [0, 0.2]}   # 1/10
+    - {median: cross135-go_to_goal.robot.freezing_s, within: [0, 0.6]}   # 0.03
+    - {rate: "*.human.collision = 1", within: [0, 0.15]}   # 4/90
+  encounter-suite-two-people:
+    - {rate: static.outcome = success, within: [0.3, 0.5]}   # 4/10
+    - {rate: static.outcome = deadlock, within: [0, 0.1]}   # 0/10
+    - {rate: static.outcome = timeout, within: [0.5, 0.7]}   # 6/10
+    - {rate: static.robot.collision = 1, within: [0, 0.1]}   # 0/10
+    - {median: static.robot.freezing_s, within: [0, 5.7]}   # 1.67
+    - {rate: context.outcome = success, within: [0, 0.1]}   # 0/10
+    - {rate: context.outcome = deadlock, within: [0.9, 1]}   # 10/10
+    - {rate: context.outcome = timeout, within: [0, 0.1]}   # 0/10
+    - {rate: context.robot.collision = 1, within: [0, 0.1]}   # 0/10
+    - {median: context.robot.freezing_s, within: [26.7, 32.8]}   # 29.76
+    - {rate: go_to_goal.outcome = success, within: [0.7, 0.9]}   # 8/10
+    - {rate: go_to_goal.outcome = deadlock, within: [0, 0.1]}   # 0/10
+    - {rate: go_to_goal.outcome = timeout, within: [0.1, 0.31]}   # 2/10
+    - {rate: go_to_goal.robot.collision = 1, within: [0, 0.1]}   # 0/10
+    - {median: go_to_goal.robot.freezing_s, within: [0, 0.6]}   # 0.03
+    - {rate: "*.west.collision = 1", within: [0, 0.1]}   # 0/30
+    - {rate: "*.east.collision = 1", within: [0, 0.1]}   # 0/30
+  encounter-suite-group:
+    - {rate: static.outcome = success, within: [0.9, 1]}   # 10/10
+    - {rate: static.outcome = deadlock, within: [0, 0.1]}   # 0/10
+    - {rate: static.outcome = timeout, within: [0, 0.1]}   # 0/10
+    - {rate: static.robot.collision = 1, within: [0.2, 0.4]}   # 3/10
+    - {median: static.robot.freezing_s, within: [0, 12.8]}   # 5.08
+    - {rate: context.outcome = success, within: [0, 0.1]}   # 0/10
+    - {rate: context.outcome = deadlock, within: [0.9, 1]}   # 10/10
+    - {rate: context.outcome = timeout, within: [0, 0.1]}   # 0/10
+    - {rate: context.robot.collision = 1, within: [0, 0.1]}   # 0/10
+    - {median: context.robot.freezing_s, within: [26.4, 32.4]}   # 29.40
+    - {rate: go_to_goal.outcome = success, within: [0.9, 1]}   # 10/10
+    - {rate: go_to_goal.outcome = deadlock, within: [0, 0.1]}   # 0/10
+    - {rate: go_to_goal.outcome = timeout, within: [0, 0.1]}   # 0/10
+    - {rate: go_to_goal.robot.collision = 1, within: [0.9, 1]}   # 10/10
+    - {median: go_to_goal.robot.freezing_s, within: [0, 0.6]}   # 0.03
+    - {rate: "*.g1.collision = 1", within: [0.33, 0.54]}   # 13/30
+    - {rate: "*.g2.collision = 1", within: [0, 0.1]}   # 0/30
+    - {rate: "*.g3.collision = 1", within: [0, 0.1]}   # 0/30
+  encounter-suite-people:
+    - {rate: headon.outcome = success, within: [0, 0.1]}   # 0/10
+    - {rate: headon.outcome = deadlock, within: [0, 0.1]}   # 0/10
+    - {rate: headon.outcome = timeout, within: [0.9, 1]}   # 10/10
+    - {rate: "*.west.collision = 1", within: [0, 0.1]}   # 0/10
+    - {rate: "*.east.collision = 1", within: [0, 0.1]}   # 0/10
+  # encounter suite: end
