@@ -55,7 +55,6 @@ std::vector<MetricValue> FlattenMetrics(const Scenario& s, const TrialResult& r)
   out.push_back(Num("sim_time_s", r.sim_time_s));
   const std::size_t n = s.agents.size();
   const bool crowd = UsesCrowdColumns(s);
-  out.push_back(Text("standing_at_end", StandingAtEnd(s, r, crowd)));
   // The names of the controllers' own metrics come from fresh agents, so that a trial that
   // errored before producing any result still gets every column.
   std::vector<AgentMetrics> fresh_metrics(n);
@@ -143,6 +142,8 @@ std::vector<MetricValue> FlattenMetrics(const Scenario& s, const TrialResult& r)
       out.push_back(Text(name + "." + metric, have ? text : ""));
   }
   if (crowd) AppendCrowdColumns(s, r, r.agents.size() == n, &out);
+  // Last, so the columns before it keep their places (docs/metrics.md#freezing).
+  out.push_back(Text("standing_at_end", StandingAtEnd(s, r, crowd)));
   return out;
 }
 
