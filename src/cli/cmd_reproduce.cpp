@@ -2,8 +2,6 @@
 // then scripts/plots/report.py, which draws the figures into DIR/plots/ and writes DIR/REPORT.md,
 // then DIR/index.html, the results browser (docs/results-browser.md).
 #include <signal.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <atomic>
@@ -19,6 +17,7 @@
 #include "cli/commands.h"
 #include "common/config_error.h"
 #include "common/data_dir.h"
+#include "common/subprocess.h"
 #include "analysis/reproduce.h"
 
 namespace fs = std::filesystem;
@@ -53,24 +52,6 @@ void OnInterrupt(int) { g_interrupted.store(true); }
 std::string DefaultDir(const std::string& relative) {
   if (fs::is_directory(relative)) return relative;
   return (fs::path(DataDir()) / relative).string();
-}
-
-// Runs argv without a shell; its exit status, or -1 if it could not be started.
-int Spawn(const std::vector<std::string>& argv) {
-  std::vector<char*> args;
-  for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-  args.push_back(nullptr);
-  const pid_t pid = fork();
-  if (pid < 0) return -1;
-  if (pid == 0) {
-    execv(args[0], args.data());
-    _exit(127);
-  }
-  int status = 0;
-  while (waitpid(pid, &status, 0) < 0) {
-    if (errno != EINTR) return -1;
-  }
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
 int Reproduce(const ReproduceCommandOptions& c) {
@@ -118,7 +99,7 @@ int Reproduce(const ReproduceCommandOptions& c) {
   int status = failed > 0 ? 1 : 0;
   if (!c.no_plots) {
     std::fflush(stdout);
-    const int rc = Spawn({c.python, report_script, o.out_dir});
+    const int rc = RunToCompletion({c.python, report_script, o.out_dir});
     if (rc != 0) {
       std::fprintf(stderr, "error: %s %s %s exited with %d\n", c.python.c_str(), report_script.c_str(),
                    o.out_dir.c_str(), rc);

@@ -67,4 +67,10 @@ class ChildProcess {
   std::string stderr_tail_;
 };
 
+// Runs argv to completion without a shell (argv[0] is a path, not searched in PATH), with our
+// stdin, stdout and stderr, started with posix_spawn like ChildProcess (no fork of a threaded
+// process); waits for it. Its exit status, or -1 when it could not be started or did not exit
+// (killed by a signal).
+int RunToCompletion(const std::vector<std::string>& argv);
+
 }  // namespace hrisim
