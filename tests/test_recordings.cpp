@@ -276,7 +276,7 @@ TEST(RecordingScores, StraightLineBaselineScoresZeroOnAStraightWalker) {
   const Track line = StraightLineBaseline(rec);
   EXPECT_NEAR(AverageDisplacementError(line, rec), 0.0, 1e-9);
   EXPECT_NEAR(FinalDisplacementError(line, rec), 0.0, 1e-9);
-  EXPECT_NEAR(PathLengthRatio(line, rec), 1.0 - 0.5 / 13.0, 1e-9);  // stops counting within 0.5 m of the goal
+  EXPECT_NEAR(PathLengthRatio(line, rec), 1.0, 1e-9);  // both paths end within 0.5 m of the goal
   EXPECT_NEAR(ArrivalTimeError(line, rec), -0.5 / 1.3, 1e-9);
   EXPECT_NEAR(ArrivalTimeError(line, rec, 1e-9), 0.0, 1e-6);
   EXPECT_NEAR(AverageDisplacementError(ConstantVelocityBaseline(rec), rec), 0.0, 1e-9);

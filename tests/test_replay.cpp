@@ -227,8 +227,8 @@ TEST(HumanValidation, APersonWalkingAloneOnAStraightLineScoresAboutZero) {
     EXPECT_LT(p.ade_m, orca ? 0.07 : 0.06);
     EXPECT_LT(p.fde_m, 0.6);
     EXPECT_FALSE(p.stuck);
-    // PathLengthRatio stops the simulated path at arrival, 0.5 m short of the end: (12 − 0.5) / 12.
-    EXPECT_NEAR(p.path_ratio, 11.5 / 12.0, orca ? 0.03 : 0.01);
+    // PathLengthRatio stops both paths 0.5 m short of the end: the recorded line's length.
+    EXPECT_NEAR(p.path_ratio, 1.0, orca ? 0.03 : 0.01);
     EXPECT_TRUE(std::isinf(p.proximity.min_any_m));  // alone
   }
 }

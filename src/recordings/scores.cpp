@@ -39,6 +39,19 @@ double FirstTimeWithin(const Track& sim, const Vec2& p, double radius_m, std::si
   return kNaN;
 }
 
+// The path length of a track up to its first time within radius of p (linear between samples),
+// or all of it if it never comes that close.
+double PathLengthUntilWithin(const Track& track, const Vec2& p, double radius_m) {
+  std::size_t k = 0;
+  const double t = FirstTimeWithin(track, p, radius_m, &k);
+  const std::vector<TrackSample>& q = track.samples;
+  double length = 0.0;
+  const std::size_t last = std::isnan(t) ? q.size() - 1 : k;
+  for (std::size_t i = 1; i <= last; ++i) length += (q[i].pos_m - q[i - 1].pos_m).norm();
+  if (!std::isnan(t)) length += (SimulatedPositionAt(track, t) - q[k].pos_m).norm();
+  return length;
+}
+
 }  // namespace
 
 Vec2 SimulatedPositionAt(const Track& simulated, double t_s) {
@@ -66,16 +79,11 @@ double ArrivalTimeError(const Track& simulated, const Track& recorded, double ar
 }
 
 double PathLengthRatio(const Track& simulated, const Track& recorded, double arrival_radius_m) {
-  const double recorded_m = PathLength(recorded);
+  // Both paths end where they first come within the arrival radius of the recorded end, so a
+  // simulated person walking the recorded path scores 1 (the recorded one walks on to its end).
+  const double recorded_m = PathLengthUntilWithin(recorded, recorded.samples.back().pos_m, arrival_radius_m);
   if (!(recorded_m > 0)) return kNaN;
-  std::size_t k = 0;
-  const double t = FirstTimeWithin(simulated, recorded.samples.back().pos_m, arrival_radius_m, &k);
-  const std::vector<TrackSample>& q = simulated.samples;
-  double length = 0.0;
-  const std::size_t last = std::isnan(t) ? q.size() - 1 : k;
-  for (std::size_t i = 1; i <= last; ++i) length += (q[i].pos_m - q[i - 1].pos_m).norm();
-  if (!std::isnan(t)) length += (SimulatedPositionAt(simulated, t) - q[k].pos_m).norm();
-  return length / recorded_m;
+  return PathLengthUntilWithin(simulated, recorded.samples.back().pos_m, arrival_radius_m) / recorded_m;
 }
 
 double KolmogorovSmirnov(std::vector<double> a, std::vector<double> b) {

@@ -32,8 +32,10 @@ double FinalDisplacementError(const Track& simulated, const Track& recorded);
 // between its samples). NaN when it never arrives.
 double ArrivalTimeError(const Track& simulated, const Track& recorded, double arrival_radius_m = kArrivalRadius_m);
 
-// Simulated path length (up to its arrival, or all of it if it never arrives) over the
-// recorded path length. NaN when the recorded person did not move.
+// Simulated path length over the recorded path length, each up to its first time within
+// arrival_radius_m of the recorded last position (all of the simulated one if it never gets
+// there): a simulated person walking the recorded path scores 1. NaN when the recorded person
+// did not move.
 double PathLengthRatio(const Track& simulated, const Track& recorded, double arrival_radius_m = kArrivalRadius_m);
 
 // The two-sample Kolmogorov–Smirnov statistic sup_x |F_a(x) − F_b(x)| of two empirical
