@@ -43,9 +43,9 @@ std::string ModelBehaviour(const std::string& model, Vec2 goal, double speed_mps
         "{{type: social_force, goal: {}, preferred_speed_mps: {}, speed_sd_mps: 0, initial_velocity_mps: {}, "
         "from_body_surface: {}}}",
         g, v, v0, model == "social_force_surface" ? "true" : "false");
-  if (model == "orca")
-    return fmt::format("{{type: orca, goal: {}, preferred_speed_mps: {}, speed_sd_mps: 0, initial_velocity_mps: {}}}",
-                       g, v, v0);
+  if (model == "orca" || model == "power_law")
+    return fmt::format("{{type: {}, goal: {}, preferred_speed_mps: {}, speed_sd_mps: 0, initial_velocity_mps: {}}}",
+                       model, g, v, v0);
   throw ConfigError(fmt::format("unknown human model '{}'", model));
 }
 
@@ -96,6 +96,16 @@ std::vector<const Track*> PresentDuring(const Recording& rec, const Track& self)
   return out;
 }
 
+// Those of `present` who replay around the subject in its trial.
+std::vector<const Track*> Replayed(const std::vector<const Track*>& present, const Track& self, ReplayOthers who) {
+  std::vector<const Track*> out;
+  for (const Track* t : present) {
+    const bool mate = self.group >= 0 && t->group == self.group;
+    if (who == ReplayOthers::kEveryone || (who == ReplayOthers::kStrangers && !mate)) out.push_back(t);
+  }
+  return out;
+}
+
 // The scenario of one scored trial: the subject first, then everyone else present replaying
 // their tracks, trial time 0 at the subject's first sample.
 std::string TrialYaml(const Recording& rec, const std::string& recording_dir, const Track& self,
@@ -110,7 +120,7 @@ std::string TrialYaml(const Recording& rec, const std::string& recording_dir, co
                    Exact(first.pos_m.x()), Exact(first.pos_m.y()), Exact(first.heading_rad * 180.0 / M_PI),
                    Exact(kScoringRadius_m),
                    ModelBehaviour(model, goal, std::max(MeanSpeed(self), 0.05), self.samples.front().vel_mps));
-  for (const Track* t : PresentDuring(rec, self)) {
+  for (const Track* t : Replayed(PresentDuring(rec, self), self, o.replay_others)) {
     const TrackState s = TrackAt(*t, t->start_s());
     y += fmt::format(
         "  - name: p{:03d}\n    kind: human\n    start: [{}, {}, 0]\n    radius_m: {}\n"
@@ -119,6 +129,20 @@ std::string TrialYaml(const Recording& rec, const std::string& recording_dir, co
         Exact(self.start_s()));
   }
   return y;
+}
+
+// A model's start and goal must leave room for its body (scenario placement checks,
+// docs/crowds.md#placement); a recorded person who starts or ends closer than that to the
+// imported walls or pillars (the obstacle lines are the annotators' approximations) cannot be
+// walked by a model and is left out of every model's and baseline's score alike.
+bool RoomForABody(const Recording& rec, const Track& t) {
+  // The import's walls are boxes half a thickness longer than their line at each end; the
+  // clearance from the line's capsule is up to 0.021 m more than from the box's corner.
+  constexpr double kCornerSlack_m = 0.025;
+  const double half_wall_m = ImportOptions{}.wall_thickness_m / 2;
+  for (const Vec2& p : {t.samples.front().pos_m, t.samples.back().pos_m})
+    if (ObstacleClearance(rec, p, half_wall_m) < kScoringRadius_m + kCornerSlack_m) return false;
+  return true;
 }
 
 PersonScore Score(const Track& sim, const Track& self, const std::vector<const Track*>& others,
@@ -153,7 +177,8 @@ Track SimulatedTrack(const TrialResult& r, const Track& self) {
 }  // namespace
 
 const std::vector<std::string>& HumanModelNames() {
-  static const std::vector<std::string> names = {"walking", "social_force_surface", "social_force_centre", "orca"};
+  static const std::vector<std::string> names = {"walking", "social_force_surface", "social_force_centre", "orca",
+                                                 "power_law"};
   return names;
 }
 
@@ -178,13 +203,19 @@ SceneScores ScoreScene(const Recording& rec, const std::string& recording_dir, c
     if (!IsBaseline(m) && std::find(HumanModelNames().begin(), HumanModelNames().end(), m) == HumanModelNames().end())
       throw ConfigError(
           fmt::format("--models: unknown '{}'; expected constant_velocity, straight_line, walking, "
-                      "social_force_surface, social_force_centre or orca",
+                      "social_force_surface, social_force_centre, orca or power_law",
                       m));
   SceneScores out;
   out.scene = rec.name;
   std::vector<const Track*> scored;
-  for (const Track& t : rec.tracks)
-    if (t.duration_s() >= o.min_track_s - 1e-9) scored.push_back(&t);
+  for (const Track& t : rec.tracks) {
+    if (t.duration_s() < o.min_track_s - 1e-9) continue;
+    if (!RoomForABody(rec, t)) {
+      ++out.left_out_at_obstacles;
+      continue;
+    }
+    scored.push_back(&t);
+  }
   out.people = static_cast<int>(scored.size());
   for (const Track* t : scored) {
     PersonScore p;

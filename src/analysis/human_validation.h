@@ -17,10 +17,18 @@ namespace hrisim {
 // The models under test, by name: `walking` (E5's walking person, docs/human-model.md),
 // `social_force_surface` and `social_force_centre` (the social force with the pedestrian
 // potential at the bodies' gap, Helbing et al. 2000, or centre to centre, Helbing & Molnár
-// 1995), `orca`; the baselines `constant_velocity` and `straight_line`.
+// 1995), `orca`, `power_law` (Karamouzas, Skinner & Guy 2014); the baselines
+// `constant_velocity` and `straight_line`.
 const std::vector<std::string>& HumanModelNames();
 const std::vector<std::string>& BaselineNames();
 bool IsBaseline(const std::string& model);
+
+// Who replays around the scored person. The protocol replays everyone; the other two are
+// diagnostics that take the others' influence apart: the model alone (its locomotion: start,
+// speed, arrival) and without its recorded group mates (the models have no group forces
+// towards people who are not crowd members). The scores still measure closeness to everyone
+// as recorded.
+enum class ReplayOthers { kEveryone, kStrangers, kNobody };
 
 struct HumanValidationOptions {
   std::vector<std::string> models;  // empty: every model and baseline
@@ -39,6 +47,7 @@ struct HumanValidationOptions {
   // k_g = 7.5/s²). 10 ms instead of the scenarios' 2 ms (kept for the robot's wheel servos)
   // makes a scene 5× cheaper to score.
   double physics_dt_s = 0.01;
+  ReplayOthers replay_others = ReplayOthers::kEveryone;
 };
 
 struct PersonScore {
@@ -61,6 +70,7 @@ struct ModelScores {
 struct SceneScores {
   std::string scene;
   int people = 0;                     // scored (≥ min_track_s)
+  int left_out_at_obstacles = 0;      // ≥ min_track_s, but starting or ending without room for a body
   std::vector<PersonScore> recorded;  // the recorded people themselves (proximity only)
   std::vector<ModelScores> models;
   double wall_s = 0;  // measured, not part of any result file
@@ -68,7 +78,7 @@ struct SceneScores {
 
 // One scene: every scored person under every model. `recording_dir` is the scene's folder as
 // the trials' scenarios name it. Results depend only on the recording and the options' models,
-// min_track_s, stuck_factor and physics_dt_s, never on jobs.
+// min_track_s, stuck_factor, physics_dt_s and replay_others, never on jobs.
 SceneScores ScoreScene(const Recording& recording, const std::string& recording_dir,
                        const HumanValidationOptions& options);
 

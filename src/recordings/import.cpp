@@ -30,18 +30,10 @@ double DistanceToSegment(const Vec2& p, const Vec2& a, const Vec2& b) {
   return (p - (a + u * d)).norm();
 }
 
-double Clearance(const Recording& rec, const Vec2& p, double wall_half_thickness_m) {
-  double c = std::numeric_limits<double>::infinity();
-  for (const LineObstacle& l : rec.obstacles)
-    c = std::min(c, DistanceToSegment(p, l.a_m, l.b_m) - wall_half_thickness_m);
-  for (const CircleObstacle& o : rec.pillars) c = std::min(c, (p - o.centre_m).norm() - o.radius_m);
-  return c;
-}
-
 // From p towards centre in 0.1 m steps until clear of every obstacle (at most to the centre).
 Vec2 Clear(const Recording& rec, Vec2 p, const Vec2& centre, double half_thickness_m) {
   const double d = (centre - p).norm();
-  for (int i = 0; i * 0.1 < d && Clearance(rec, p, half_thickness_m) < kRobotClearance_m; ++i)
+  for (int i = 0; i * 0.1 < d && ObstacleClearance(rec, p, half_thickness_m) < kRobotClearance_m; ++i)
     p += (centre - p).normalized() * std::min(0.1, (centre - p).norm());
   return p;
 }
@@ -207,6 +199,14 @@ std::string ScenarioYaml(const Recording& full, const Recording& rec, const Impo
 }
 
 }  // namespace
+
+double ObstacleClearance(const Recording& rec, const Vec2& p, double wall_half_thickness_m) {
+  double c = std::numeric_limits<double>::infinity();
+  for (const LineObstacle& l : rec.obstacles)
+    c = std::min(c, DistanceToSegment(p, l.a_m, l.b_m) - wall_half_thickness_m);
+  for (const CircleObstacle& o : rec.pillars) c = std::min(c, (p - o.centre_m).norm() - o.radius_m);
+  return c;
+}
 
 void ChooseCrossing(const Recording& rec, Vec2* main_flow, Vec2* start_m, Vec2* goal_m) {
   double sxx = 0, sxy = 0, syy = 0;

@@ -58,6 +58,10 @@ struct ImportedScene {
 // towards the middle until kRobotClearance_m from every obstacle.
 void ChooseCrossing(const Recording& recording, Vec2* main_flow, Vec2* start_m, Vec2* goal_m);
 
+// The distance from p to the nearest obstacle surface as the import builds them: a line's wall
+// (half its thickness either side of the line) or a pillar.
+double ObstacleClearance(const Recording& recording, const Vec2& p, double wall_half_thickness_m);
+
 // Throws ConfigError for a window without people, a bad option, or a start/goal too close.
 ImportedScene ImportRecording(const Recording& recording, const ImportOptions& options);
 
