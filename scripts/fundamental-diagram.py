@@ -73,7 +73,7 @@ def lattice(rho, rng):
     return pts
 
 
-def scenario(model, rho, two_way, rng, extra=""):
+def scenario(model, rho, two_way, rng, extra="", seed=SEED):
     pts = lattice(rho, rng)
     east = [True] * len(pts)
     if two_way:
@@ -83,7 +83,7 @@ def scenario(model, rho, two_way, rng, extra=""):
     lines = [
         f"name: fd-{model}-{rho}{'-two-way' if two_way else ''}",
         f"world: {WORLD}",
-        f"seed: {SEED}",
+        f"seed: {seed}",
         "trials: 1",
         f"timing: {{timeout_s: {timeout}, record_period_s: 0.1}}",
         "agents:",
@@ -219,6 +219,8 @@ def main():
     ap.add_argument("--lane-densities", default="0.5,1,2")
     ap.add_argument("--models", default=",".join(MODELS))
     ap.add_argument("--jobs", type=int, default=1)
+    ap.add_argument("--seeds", default=str(SEED),
+                    help="comma-separated; each seed draws its own lattice jitter, shuffle and preferred speeds")
     ap.add_argument("--self-test", action="store_true")
     a = ap.parse_args()
     out = pathlib.Path(a.out)
@@ -231,19 +233,30 @@ def main():
         return 0
     models = a.models.split(",")
     densities = [float(d) for d in a.densities.split(",") if d]
+    seeds = [int(x) for x in a.seeds.split(",") if x]
     results = {m: [] for m in models}
     with open(out / "fundamental_diagram.csv", "w", newline="") as f:
         wr = csv.writer(f)
-        wr.writerow(["model", "nominal_density_pm2", "density_pm2", "speed_mps", "weidmann_mps", "difference_mps"])
+        wr.writerow(["model", "nominal_density_pm2", "seed", "density_pm2", "speed_mps", "weidmann_mps",
+                     "difference_mps"])
         for model in models:
             for rho in densities:
-                text, _ = scenario(model, rho, False, random.Random(SEED))
-                d, v = measure_speed(run(a.hrisim, text, out / f"{model}_{rho}", a.jobs))
-                results[model].append((d, v))
-                wr.writerow([model, rho, f"{d:.3f}", f"{v:.3f}", f"{weidmann(d):.3f}", f"{v - weidmann(d):+.3f}"])
-                f.flush()
-                print(f"{model} rho {rho}: measured {d:.2f} /m^2, {v:.3f} m/s (Weidmann {weidmann(d):.3f})", flush=True)
-    svg_plot(out / "fundamental_diagram.svg", results, densities)
+                per_seed = []
+                for seed in seeds:
+                    text, _ = scenario(model, rho, False, random.Random(seed), seed=seed)
+                    tag = f"{model}_{rho}" + (f"_s{seed}" if seed != SEED else "")
+                    d, v = measure_speed(run(a.hrisim, text, out / tag, a.jobs))
+                    per_seed.append((d, v))
+                    wr.writerow([model, rho, seed, f"{d:.3f}", f"{v:.3f}", f"{weidmann(d):.3f}",
+                                 f"{v - weidmann(d):+.3f}"])
+                    f.flush()
+                    print(f"{model} rho {rho} seed {seed}: measured {d:.2f} /m^2, {v:.3f} m/s "
+                          f"(Weidmann {weidmann(d):.3f})", flush=True)
+                # The cell: the means over the seeds (each seed's own Weidmann difference kept in the csv).
+                results[model].append((sum(d for d, _ in per_seed) / len(per_seed),
+                                       sum(v for _, v in per_seed) / len(per_seed),
+                                       max(v for _, v in per_seed) - min(v for _, v in per_seed)))
+    svg_plot(out / "fundamental_diagram.svg", {m: [(d, v) for d, v, _ in r] for m, r in results.items()}, densities)
     lane_rows = []
     with open(out / "lanes.csv", "w", newline="") as f:
         wr = csv.writer(f)
@@ -257,11 +270,12 @@ def main():
                 lane_rows.append((model, rho, s, mean, end, t_end))
                 print(f"{model} two-way rho {rho}: Phi start {s:.3f}, mixed-window mean {mean:.3f}, "
                       f"last mixed {end:.3f} at {t_end:.1f} s", flush=True)
-    print("\n| model | nominal ρ (/m²) | measured ρ (/m²) | speed (m/s) | Weidmann (m/s) | difference |")
-    print("|---|---|---|---|---|---|")
+    print(f"\n{len(seeds)} seed(s) per cell: means, and the range of the speeds over the seeds")
+    print("| model | nominal ρ (/m²) | measured ρ (/m²) | speed (m/s) | speed range | Weidmann (m/s) | difference |")
+    print("|---|---|---|---|---|---|---|")
     for model in models:
-        for rho, (d, v) in zip(densities, results[model]):
-            print(f"| {model} | {rho} | {d:.2f} | {v:.3f} | {weidmann(d):.3f} | {v - weidmann(d):+.3f} |")
+        for rho, (d, v, spread) in zip(densities, results[model]):
+            print(f"| {model} | {rho} | {d:.2f} | {v:.3f} | {spread:.3f} | {weidmann(d):.3f} | {v - weidmann(d):+.3f} |")
     print("\n| model | ρ (/m²) | Φ at start | Φ mean (mixed samples) | Φ last mixed | at (s) |")
     print("|---|---|---|---|---|---|")
     for model, rho, s, mean, end, t_end in lane_rows:

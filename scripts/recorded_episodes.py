@@ -4,8 +4,10 @@
 Episodes = time windows of a recorded scene x robot start/goal pairs across its main flow (the
 pair `hrisim import-recording` chooses, both ways), listed in OUT/episodes.csv with their seed.
 Each episode is imported (people `replay`, each handed to a social-force walker once the robot
-is within --react-within metres), and run with three variants of the robot: hanp with ContextCost
-(keep-distance 1.3 m, E5's), hanp with Static (stop-in-front 1.0 m, E5's), and go_to_goal. The
+is within --react-within metres), and run with four variants of the robot: hanp with ContextCost
+(keep-distance 1.3 m, E5's), hanp with Static (stop-in-front 1.0 m, E5's), go_to_goal, and the
+external planner (controller type external running examples/planners/straight_to_goal.py,
+docs/external-planners.md). The
 standard metrics land in OUT/<episode>/results/trials.csv; OUT/summary.csv has one row per
 episode and variant (outcome, robot success, time to goal, min distance to people, how many
 people reacted and for how long).
@@ -30,7 +32,13 @@ variants:
     agents.robot.controller.velocity_mode: {type: stop_in_front, stop_distance_m: 1.0}
   go_to_goal:
     agents.robot.controller: {type: go_to_goal}
+  external:
+    agents.robot.controller: {type: external, command: [python3, %s]}
 """
+
+# The repository's example outside planner (standard library only).
+EXTERNAL_PLANNER = os.path.join(os.path.dirname(os.path.abspath(__file__)), os.pardir, "examples", "planners",
+                                "straight_to_goal.py")
 
 
 def run(cmd):
@@ -81,7 +89,7 @@ def main():
             text = re.sub(r"(t0_s: [-\d.e]+)", r"\1, react_within_m: %g, react_as: {type: social_force}" % a.react_within,
                           text)
         with open(path, "w", encoding="utf-8") as f:
-            f.write(text + VARIANTS)
+            f.write(text + VARIANTS % os.path.normpath(EXTERNAL_PLANNER))
         run([a.hrisim, "run", path, "--out", os.path.join(d, "results"), "--jobs", str(a.jobs), "--overwrite"])
         with open(os.path.join(d, "results", "trials.csv"), encoding="utf-8") as f:
             for r in csv.DictReader(f):
