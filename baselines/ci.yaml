@@ -107,46 +107,46 @@ scenarios:
     - {median: context.robot.share_personal, at_most: 0.05}                     # 0: keeps 1.3 m (keep_distance)
     - {order: context.robot.share_personal < static.robot.share_personal}      # 0 < 0.062
   # encounter suite (issue 26): begin; written by scripts/update-suite-baselines.sh, do not edit by hand
-  # Measured 2026-12-21 at git 117cfa8-dirty (`hrisim reproduce --ci`);
+  # Measured 2026-12-21 at git 6298dd7 (`hrisim reproduce --ci`);
   # bands: scripts/suite_baselines.py. The values are this code's, not targets: issue 26 asks for
   # 0 collisions and no deadlock or timeout the person causes.
   encounter-suite-corridor:
     - {rate: headon-static.outcome = success, within: [0.9, 1]}   # 3/3
     - {rate: headon-static.outcome = deadlock, within: [0, 0.1]}   # 0/3
     - {rate: headon-static.outcome = timeout, within: [0, 0.1]}   # 0/3
-    - {rate: headon-static.robot.collision = 1, within: [0.23, 0.44]}   # 1/3
-    - {median: headon-static.robot.freezing_s, within: [0, 15.6]}   # 0.66
-    - {rate: headon-context.outcome = success, within: [0, 0.1]}   # 0/3
-    - {rate: headon-context.outcome = deadlock, within: [0.9, 1]}   # 3/3
+    - {rate: headon-static.robot.collision = 1, within: [0, 0.1]}   # 0/3
+    - {median: headon-static.robot.freezing_s, within: [0, 1.5]}   # 0.37
+    - {rate: headon-context.outcome = success, within: [0.9, 1]}   # 3/3
+    - {rate: headon-context.outcome = deadlock, within: [0, 0.1]}   # 0/3
     - {rate: headon-context.outcome = timeout, within: [0, 0.1]}   # 0/3
     - {rate: headon-context.robot.collision = 1, within: [0, 0.1]}   # 0/3
-    - {median: headon-context.robot.freezing_s, within: [26.5, 32.6]}   # 29.55
+    - {median: headon-context.robot.freezing_s, within: [5.3, 6.9]}   # 6.13
     - {rate: headon-go_to_goal.outcome = success, within: [0.9, 1]}   # 3/3
     - {rate: headon-go_to_goal.outcome = deadlock, within: [0, 0.1]}   # 0/3
     - {rate: headon-go_to_goal.outcome = timeout, within: [0, 0.1]}   # 0/3
-    - {rate: headon-go_to_goal.robot.collision = 1, within: [0.9, 1]}   # 3/3
+    - {rate: headon-go_to_goal.robot.collision = 1, within: [0, 0.1]}   # 0/3
     - {median: headon-go_to_goal.robot.freezing_s, within: [0, 0.6]}   # 0.03
-    - {rate: overtake-static.outcome = success, within: [0, 0.1]}   # 0/3
+    - {rate: overtake-static.outcome = success, within: [0.9, 1]}   # 3/3
     - {rate: overtake-static.outcome = deadlock, within: [0, 0.1]}   # 0/3
-    - {rate: overtake-static.outcome = timeout, within: [0.9, 1]}   # 3/3
+    - {rate: overtake-static.outcome = timeout, within: [0, 0.1]}   # 0/3
     - {rate: overtake-static.robot.collision = 1, within: [0, 0.1]}   # 0/3
-    - {median: overtake-static.robot.freezing_s, within: [0, 0.6]}   # 0.08
+    - {median: overtake-static.robot.freezing_s, within: [0.2, 1.3]}   # 0.73
     - {rate: overtake-context.outcome = success, within: [0, 0.1]}   # 0/3
-    - {rate: overtake-context.outcome = deadlock, within: [0.9, 1]}   # 3/3
-    - {rate: overtake-context.outcome = timeout, within: [0, 0.1]}   # 0/3
+    - {rate: overtake-context.outcome = deadlock, within: [0, 0.1]}   # 0/3
+    - {rate: overtake-context.outcome = timeout, within: [0.9, 1]}   # 3/3
     - {rate: overtake-context.robot.collision = 1, within: [0, 0.1]}   # 0/3
-    - {median: overtake-context.robot.freezing_s, within: [26.4, 32.4]}   # 29.41
-    - {rate: overtake-go_to_goal.outcome = success, within: [0, 0.1]}   # 0/3
+    - {median: overtake-context.robot.freezing_s, within: [26, 31.9]}   # 28.96
+    - {rate: overtake-go_to_goal.outcome = success, within: [0.9, 1]}   # 3/3
     - {rate: overtake-go_to_goal.outcome = deadlock, within: [0, 0.1]}   # 0/3
-    - {rate: overtake-go_to_goal.outcome = timeout, within: [0.9, 1]}   # 3/3
+    - {rate: overtake-go_to_goal.outcome = timeout, within: [0, 0.1]}   # 0/3
     - {rate: overtake-go_to_goal.robot.collision = 1, within: [0, 0.1]}   # 0/3
     - {median: overtake-go_to_goal.robot.freezing_s, within: [0, 0.6]}   # 0.03
-    - {rate: standing.outcome = success, within: [0, 0.1]}   # 0/3
+    - {rate: standing.outcome = success, within: [0.9, 1]}   # 3/3
     - {rate: standing.outcome = deadlock, within: [0, 0.1]}   # 0/3
-    - {rate: standing.outcome = timeout, within: [0.9, 1]}   # 3/3
+    - {rate: standing.outcome = timeout, within: [0, 0.1]}   # 0/3
     - {rate: standing.robot.collision = 1, within: [0, 0.1]}   # 0/3
     - {median: standing.robot.freezing_s, within: [0, 0.5]}   # 0.00
-    - {rate: "*.human.collision = 1", within: [0.09, 0.3]}   # 4/21
+    - {rate: "*.human.collision = 1", within: [0, 0.1]}   # 0/21
   encounter-suite-crossings:
     - {rate: cross45-static.outcome = success, within: [0.9, 1]}   # 3/3
     - {rate: cross45-static.outcome = deadlock, within: [0, 0.1]}   # 0/3
@@ -182,7 +182,7 @@ scenarios:
     - {rate: cross135-static.outcome = deadlock, within: [0, 0.1]}   # 0/3
     - {rate: cross135-static.outcome = timeout, within: [0, 0.1]}   # 0/3
     - {rate: cross135-static.robot.collision = 1, within: [0, 0.1]}   # 0/3
-    - {median: cross135-static.robot.freezing_s, within: [0, 2.4]}   # 1.13
+    - {median: cross135-static.robot.freezing_s, within: [0, 2.9]}   # 1.13
     - {rate: cross135-context.outcome = success, within: [0.9, 1]}   # 3/3
     - {rate: cross135-context.outcome = deadlock, within: [0, 0.1]}   # 0/3
     - {rate: cross135-context.outcome = timeout, within: [0, 0.1]}   # 0/3
@@ -195,16 +195,16 @@ scenarios:
     - {median: cross135-go_to_goal.robot.freezing_s, within: [0, 0.6]}   # 0.03
     - {rate: "*.human.collision = 1", within: [0, 0.1]}   # 0/27
   encounter-suite-two-people:
-    - {rate: static.outcome = success, within: [0.56, 0.77]}   # 2/3
+    - {rate: static.outcome = success, within: [0.9, 1]}   # 3/3
     - {rate: static.outcome = deadlock, within: [0, 0.1]}   # 0/3
-    - {rate: static.outcome = timeout, within: [0.23, 0.44]}   # 1/3
+    - {rate: static.outcome = timeout, within: [0, 0.1]}   # 0/3
     - {rate: static.robot.collision = 1, within: [0, 0.1]}   # 0/3
-    - {median: static.robot.freezing_s, within: [0.1, 4.8]}   # 2.42
-    - {rate: context.outcome = success, within: [0, 0.1]}   # 0/3
-    - {rate: context.outcome = deadlock, within: [0.9, 1]}   # 3/3
+    - {median: static.robot.freezing_s, within: [0, 3.3]}   # 1.07
+    - {rate: context.outcome = success, within: [0.9, 1]}   # 3/3
+    - {rate: context.outcome = deadlock, within: [0, 0.1]}   # 0/3
     - {rate: context.outcome = timeout, within: [0, 0.1]}   # 0/3
     - {rate: context.robot.collision = 1, within: [0, 0.1]}   # 0/3
-    - {median: context.robot.freezing_s, within: [26.5, 32.5]}   # 29.51
+    - {median: context.robot.freezing_s, within: [0, 1.9]}   # 0.37
     - {rate: go_to_goal.outcome = success, within: [0.9, 1]}   # 3/3
     - {rate: go_to_goal.outcome = deadlock, within: [0, 0.1]}   # 0/3
     - {rate: go_to_goal.outcome = timeout, within: [0, 0.1]}   # 0/3
@@ -216,25 +216,25 @@ scenarios:
     - {rate: static.outcome = success, within: [0.9, 1]}   # 3/3
     - {rate: static.outcome = deadlock, within: [0, 0.1]}   # 0/3
     - {rate: static.outcome = timeout, within: [0, 0.1]}   # 0/3
-    - {rate: static.robot.collision = 1, within: [0.23, 0.44]}   # 1/3
-    - {median: static.robot.freezing_s, within: [0, 23.2]}   # 5.90
+    - {rate: static.robot.collision = 1, within: [0, 0.1]}   # 0/3
+    - {median: static.robot.freezing_s, within: [0, 4]}   # 0.92
     - {rate: context.outcome = success, within: [0, 0.1]}   # 0/3
     - {rate: context.outcome = deadlock, within: [0.9, 1]}   # 3/3
     - {rate: context.outcome = timeout, within: [0, 0.1]}   # 0/3
     - {rate: context.robot.collision = 1, within: [0, 0.1]}   # 0/3
-    - {median: context.robot.freezing_s, within: [26.4, 32.3]}   # 29.36
+    - {median: context.robot.freezing_s, within: [26.4, 32.4]}   # 29.41
     - {rate: go_to_goal.outcome = success, within: [0.9, 1]}   # 3/3
     - {rate: go_to_goal.outcome = deadlock, within: [0, 0.1]}   # 0/3
     - {rate: go_to_goal.outcome = timeout, within: [0, 0.1]}   # 0/3
-    - {rate: go_to_goal.robot.collision = 1, within: [0.9, 1]}   # 3/3
+    - {rate: go_to_goal.robot.collision = 1, within: [0, 0.1]}   # 0/3
     - {median: go_to_goal.robot.freezing_s, within: [0, 0.6]}   # 0.03
-    - {rate: "*.g1.collision = 1", within: [0.34, 0.55]}   # 4/9
+    - {rate: "*.g1.collision = 1", within: [0, 0.1]}   # 0/9
     - {rate: "*.g2.collision = 1", within: [0, 0.1]}   # 0/9
     - {rate: "*.g3.collision = 1", within: [0, 0.1]}   # 0/9
   encounter-suite-people:
-    - {rate: headon.outcome = success, within: [0, 0.1]}   # 0/3
+    - {rate: headon.outcome = success, within: [0.9, 1]}   # 3/3
     - {rate: headon.outcome = deadlock, within: [0, 0.1]}   # 0/3
-    - {rate: headon.outcome = timeout, within: [0.9, 1]}   # 3/3
+    - {rate: headon.outcome = timeout, within: [0, 0.1]}   # 0/3
     - {rate: "*.west.collision = 1", within: [0, 0.1]}   # 0/3
     - {rate: "*.east.collision = 1", within: [0, 0.1]}   # 0/3
   # encounter suite: end

@@ -96,46 +96,46 @@ scenarios:
     - {median: context.robot.share_personal, at_most: 0.05}                     # 0: keeps 1.3 m (keep_distance)
     - {order: context.robot.share_personal < static.robot.share_personal}      # 0 < 0.066
   # encounter suite (issue 26): begin; written by scripts/update-suite-baselines.sh, do not edit by hand
-  # Measured 2026-12-21 at git cb1b123-dirty (`hrisim reproduce --quick`);
+  # Measured 2026-12-21 at git 6298dd7-dirty (`hrisim reproduce --quick`);
   # bands: scripts/suite_baselines.py. The values are this code's, not targets: issue 26 asks for
   # 0 collisions and no deadlock or timeout the person causes.
   encounter-suite-corridor:
     - {rate: headon-static.outcome = success, within: [0.9, 1]}   # 10/10
     - {rate: headon-static.outcome = deadlock, within: [0, 0.1]}   # 0/10
     - {rate: headon-static.outcome = timeout, within: [0, 0.1]}   # 0/10
-    - {rate: headon-static.robot.collision = 1, within: [0.1, 0.31]}   # 2/10
-    - {median: headon-static.robot.freezing_s, within: [0, 1.4]}   # 0.54
-    - {rate: headon-context.outcome = success, within: [0, 0.1]}   # 0/10
-    - {rate: headon-context.outcome = deadlock, within: [0.9, 1]}   # 10/10
+    - {rate: headon-static.robot.collision = 1, within: [0, 0.1]}   # 0/10
+    - {median: headon-static.robot.freezing_s, within: [0, 0.8]}   # 0.24
+    - {rate: headon-context.outcome = success, within: [0.9, 1]}   # 10/10
+    - {rate: headon-context.outcome = deadlock, within: [0, 0.1]}   # 0/10
     - {rate: headon-context.outcome = timeout, within: [0, 0.1]}   # 0/10
     - {rate: headon-context.robot.collision = 1, within: [0, 0.1]}   # 0/10
-    - {median: headon-context.robot.freezing_s, within: [26.5, 32.5]}   # 29.47
+    - {median: headon-context.robot.freezing_s, within: [4.9, 7.6]}   # 6.21
     - {rate: headon-go_to_goal.outcome = success, within: [0.9, 1]}   # 10/10
     - {rate: headon-go_to_goal.outcome = deadlock, within: [0, 0.1]}   # 0/10
     - {rate: headon-go_to_goal.outcome = timeout, within: [0, 0.1]}   # 0/10
-    - {rate: headon-go_to_goal.robot.collision = 1, within: [0.9, 1]}   # 10/10
+    - {rate: headon-go_to_goal.robot.collision = 1, within: [0, 0.1]}   # 0/10
     - {median: headon-go_to_goal.robot.freezing_s, within: [0, 0.6]}   # 0.03
-    - {rate: overtake-static.outcome = success, within: [0, 0.2]}   # 1/10
+    - {rate: overtake-static.outcome = success, within: [0.9, 1]}   # 10/10
     - {rate: overtake-static.outcome = deadlock, within: [0, 0.1]}   # 0/10
-    - {rate: overtake-static.outcome = timeout, within: [0.8, 1]}   # 9/10
+    - {rate: overtake-static.outcome = timeout, within: [0, 0.1]}   # 0/10
     - {rate: overtake-static.robot.collision = 1, within: [0, 0.1]}   # 0/10
-    - {median: overtake-static.robot.freezing_s, within: [0, 0.6]}   # 0.08
+    - {median: overtake-static.robot.freezing_s, within: [0, 1.5]}   # 0.74
     - {rate: overtake-context.outcome = success, within: [0, 0.1]}   # 0/10
-    - {rate: overtake-context.outcome = deadlock, within: [0.9, 1]}   # 10/10
-    - {rate: overtake-context.outcome = timeout, within: [0, 0.1]}   # 0/10
+    - {rate: overtake-context.outcome = deadlock, within: [0, 0.1]}   # 0/10
+    - {rate: overtake-context.outcome = timeout, within: [0.9, 1]}   # 10/10
     - {rate: overtake-context.robot.collision = 1, within: [0, 0.1]}   # 0/10
-    - {median: overtake-context.robot.freezing_s, within: [26.4, 32.4]}   # 29.43
-    - {rate: overtake-go_to_goal.outcome = success, within: [0, 0.1]}   # 0/10
+    - {median: overtake-context.robot.freezing_s, within: [25, 32.4]}   # 28.69
+    - {rate: overtake-go_to_goal.outcome = success, within: [0.9, 1]}   # 10/10
     - {rate: overtake-go_to_goal.outcome = deadlock, within: [0, 0.1]}   # 0/10
-    - {rate: overtake-go_to_goal.outcome = timeout, within: [0.9, 1]}   # 10/10
+    - {rate: overtake-go_to_goal.outcome = timeout, within: [0, 0.1]}   # 0/10
     - {rate: overtake-go_to_goal.robot.collision = 1, within: [0, 0.1]}   # 0/10
     - {median: overtake-go_to_goal.robot.freezing_s, within: [0, 0.6]}   # 0.03
-    - {rate: standing.outcome = success, within: [0, 0.1]}   # 0/10
+    - {rate: standing.outcome = success, within: [0.9, 1]}   # 10/10
     - {rate: standing.outcome = deadlock, within: [0, 0.1]}   # 0/10
-    - {rate: standing.outcome = timeout, within: [0.9, 1]}   # 10/10
+    - {rate: standing.outcome = timeout, within: [0, 0.1]}   # 0/10
     - {rate: standing.robot.collision = 1, within: [0, 0.1]}   # 0/10
     - {median: standing.robot.freezing_s, within: [0, 0.5]}   # 0.00
-    - {rate: "*.human.collision = 1", within: [0.07, 0.28]}   # 12/70
+    - {rate: "*.human.collision = 1", within: [0, 0.1]}   # 0/70
   encounter-suite-crossings:
     - {rate: cross45-static.outcome = success, within: [0.9, 1]}   # 10/10
     - {rate: cross45-static.outcome = deadlock, within: [0, 0.1]}   # 0/10
@@ -171,7 +171,7 @@ scenarios:
     - {rate: cross135-static.outcome = deadlock, within: [0, 0.1]}   # 0/10
     - {rate: cross135-static.outcome = timeout, within: [0, 0.1]}   # 0/10
     - {rate: cross135-static.robot.collision = 1, within: [0.1, 0.31]}   # 2/10
-    - {median: cross135-static.robot.freezing_s, within: [0, 2.6]}   # 1.03
+    - {median: cross135-static.robot.freezing_s, within: [0, 4.5]}   # 1.24
     - {rate: cross135-context.outcome = success, within: [0.9, 1]}   # 10/10
     - {rate: cross135-context.outcome = deadlock, within: [0, 0.1]}   # 0/10
     - {rate: cross135-context.outcome = timeout, within: [0, 0.1]}   # 0/10
@@ -184,19 +184,19 @@ scenarios:
     - {median: cross135-go_to_goal.robot.freezing_s, within: [0, 0.6]}   # 0.03
     - {rate: "*.human.collision = 1", within: [0, 0.15]}   # 4/90
   encounter-suite-two-people:
-    - {rate: static.outcome = success, within: [0.3, 0.5]}   # 4/10
+    - {rate: static.outcome = success, within: [0.9, 1]}   # 10/10
     - {rate: static.outcome = deadlock, within: [0, 0.1]}   # 0/10
-    - {rate: static.outcome = timeout, within: [0.5, 0.7]}   # 6/10
+    - {rate: static.outcome = timeout, within: [0, 0.1]}   # 0/10
     - {rate: static.robot.collision = 1, within: [0, 0.1]}   # 0/10
-    - {median: static.robot.freezing_s, within: [0, 5.7]}   # 1.67
-    - {rate: context.outcome = success, within: [0, 0.1]}   # 0/10
-    - {rate: context.outcome = deadlock, within: [0.9, 1]}   # 10/10
+    - {median: static.robot.freezing_s, within: [0, 7.7]}   # 2.06
+    - {rate: context.outcome = success, within: [0.9, 1]}   # 10/10
+    - {rate: context.outcome = deadlock, within: [0, 0.1]}   # 0/10
     - {rate: context.outcome = timeout, within: [0, 0.1]}   # 0/10
     - {rate: context.robot.collision = 1, within: [0, 0.1]}   # 0/10
-    - {median: context.robot.freezing_s, within: [26.7, 32.8]}   # 29.76
-    - {rate: go_to_goal.outcome = success, within: [0.7, 0.9]}   # 8/10
+    - {median: context.robot.freezing_s, within: [0, 4.3]}   # 0.33
+    - {rate: go_to_goal.outcome = success, within: [0.9, 1]}   # 10/10
     - {rate: go_to_goal.outcome = deadlock, within: [0, 0.1]}   # 0/10
-    - {rate: go_to_goal.outcome = timeout, within: [0.1, 0.31]}   # 2/10
+    - {rate: go_to_goal.outcome = timeout, within: [0, 0.1]}   # 0/10
     - {rate: go_to_goal.robot.collision = 1, within: [0, 0.1]}   # 0/10
     - {median: go_to_goal.robot.freezing_s, within: [0, 0.6]}   # 0.03
     - {rate: "*.west.collision = 1", within: [0, 0.1]}   # 0/30
@@ -205,25 +205,25 @@ scenarios:
     - {rate: static.outcome = success, within: [0.9, 1]}   # 10/10
     - {rate: static.outcome = deadlock, within: [0, 0.1]}   # 0/10
     - {rate: static.outcome = timeout, within: [0, 0.1]}   # 0/10
-    - {rate: static.robot.collision = 1, within: [0.2, 0.4]}   # 3/10
-    - {median: static.robot.freezing_s, within: [0, 12.8]}   # 5.08
+    - {rate: static.robot.collision = 1, within: [0, 0.1]}   # 0/10
+    - {median: static.robot.freezing_s, within: [0, 4.2]}   # 1.26
     - {rate: context.outcome = success, within: [0, 0.1]}   # 0/10
     - {rate: context.outcome = deadlock, within: [0.9, 1]}   # 10/10
     - {rate: context.outcome = timeout, within: [0, 0.1]}   # 0/10
     - {rate: context.robot.collision = 1, within: [0, 0.1]}   # 0/10
-    - {median: context.robot.freezing_s, within: [26.4, 32.4]}   # 29.40
+    - {median: context.robot.freezing_s, within: [26.5, 32.5]}   # 29.47
     - {rate: go_to_goal.outcome = success, within: [0.9, 1]}   # 10/10
     - {rate: go_to_goal.outcome = deadlock, within: [0, 0.1]}   # 0/10
     - {rate: go_to_goal.outcome = timeout, within: [0, 0.1]}   # 0/10
-    - {rate: go_to_goal.robot.collision = 1, within: [0.9, 1]}   # 10/10
+    - {rate: go_to_goal.robot.collision = 1, within: [0, 0.1]}   # 0/10
     - {median: go_to_goal.robot.freezing_s, within: [0, 0.6]}   # 0.03
-    - {rate: "*.g1.collision = 1", within: [0.33, 0.54]}   # 13/30
+    - {rate: "*.g1.collision = 1", within: [0, 0.17]}   # 2/30
     - {rate: "*.g2.collision = 1", within: [0, 0.1]}   # 0/30
-    - {rate: "*.g3.collision = 1", within: [0, 0.1]}   # 0/30
+    - {rate: "*.g3.collision = 1", within: [0, 0.17]}   # 2/30
   encounter-suite-people:
-    - {rate: headon.outcome = success, within: [0, 0.1]}   # 0/10
+    - {rate: headon.outcome = success, within: [0.9, 1]}   # 10/10
     - {rate: headon.outcome = deadlock, within: [0, 0.1]}   # 0/10
-    - {rate: headon.outcome = timeout, within: [0.9, 1]}   # 10/10
+    - {rate: headon.outcome = timeout, within: [0, 0.1]}   # 0/10
     - {rate: "*.west.collision = 1", within: [0, 0.1]}   # 0/10
     - {rate: "*.east.collision = 1", within: [0, 0.1]}   # 0/10
   # encounter suite: end
