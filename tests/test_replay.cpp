@@ -189,6 +189,57 @@ TEST(Replay, HandsThePersonToAReactiveModelOnceAtTheStatedDistance) {
   EXPECT_GT(after, 0.01);  // the social force pushes it off the recorded line
 }
 
+// A scored model in its recorded group (as score-humans scores it, RECORDING#GROUP) walks with its
+// replayed mate (Moussaïd et al. 2010's coherence, docs/crowds.md#groups); without the group it
+// takes the mate for a stranger and keeps its distance.
+TEST(Replay, AModelWalksWithItsReplayedGroupMate) {
+  // The mate (track 2) walks +x at 1 m/s 1.4 m beside the scored person's start, for 10 s.
+  const std::string dir = Scene(Walker(1, 0, 250, {-5, 0}, {1, 0}) + Walker(2, 0, 250, {-5, 1.4}, {1, 0}), "1 2\n");
+  const Recording rec = LoadRecording(dir);
+  ImportOptions io;
+  io.models_dir = test::SourceDir() + "/models";
+  io.recording_path = dir;
+  const std::string out = test::TempDir();
+  test::WriteFile(out, "world.xml", ImportRecording(rec, io).world_xml);
+  // Mean distance to the mate over the walk.
+  auto mean_gap = [&](const std::string& model, const std::string& group) {
+    const std::string yaml = fmt::format(R"(
+world: world.xml
+models_dir: {0}
+timing: {{timeout_s: 12}}
+agents:
+  - name: subject
+    kind: human
+    start: [-5, 0, 0]
+    behaviour: {{type: {1}, goal: [5, 0], preferred_speed_mps: 1, speed_sd_mps: 0, initial_velocity_mps: [1, 0]{2}}}
+  - name: mate
+    kind: human
+    start: [-5, 1.4, 0]
+    behaviour: {{type: replay, recording: {3}, track: 2, t0_s: 0}}
+)",
+                                         io.models_dir, model, group, dir);
+    const Scenario s = LoadScenario(test::WriteFile(out, "scenario.yaml", yaml));
+    TrialOptions o;
+    o.record_trajectory = true;
+    const TrialResult r = RunTrial(s, 1, o);
+    EXPECT_NE(r.outcome, TrialOutcome::kError) << r.message;
+    double sum = 0;
+    int n = 0;
+    for (const TrajectorySample& q : r.trajectory)
+      if (q.t_s > 1.0 && q.t_s < 9.0) sum += (q.poses[0].position() - q.poses[1].position()).norm(), ++n;
+    return n ? sum / n : 0.0;
+  };
+  const std::string group = fmt::format(R"(, group: "{}")", ReplayGroupName(dir, rec.Find(2)->group));
+  for (const std::string model : {"social_force", "power_law"}) {
+    SCOPED_TRACE(model);
+    const double stranger = mean_gap(model, "");
+    const double mate = mean_gap(model, group);
+    // Coherence pulls it within (N − 1)/2 = 0.5 m of the pair's centre: a gap near 1 m.
+    EXPECT_LT(mate, stranger - 0.2) << "mate " << mate << " m, stranger " << stranger << " m";
+    EXPECT_GT(mate, 0.5);  // the bodies stay apart
+  }
+}
+
 HumanValidationOptions Options(const std::vector<std::string>& models, int jobs = 1) {
   HumanValidationOptions o;
   o.models = models;

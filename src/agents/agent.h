@@ -27,6 +27,10 @@ struct AgentView {
   Vec2 velocity_mps = Vec2::Zero();
   double radius_m = 0.0;
   bool is_human = false;
+  // The scenario's group it walks with (Agent::group_name, numbered by the trial in the order
+  // the names first appear); -1 alone or absent. Crowd models walk with perceived mates
+  // (Moussaïd et al. 2010, docs/crowds.md#groups).
+  int group = -1;
 };
 
 struct Perception {
@@ -95,6 +99,8 @@ class Agent {
   // Behaviour-specific metrics (replans, plan changes, a task's sequence of locations, ...):
   // the same names in every trial, fresh agents included (trials.csv's columns).
   virtual void AppendMetrics(AgentMetrics* /*out*/) const {}
+  // The scenario-level name of the group it walks with ("" alone; AgentView::group).
+  virtual std::string group_name() const { return {}; }
 };
 
 // What a factory needs to build an agent; goals and points already resolved from sites.

@@ -63,6 +63,7 @@ int Crowd::Join(const CrowdMemberConfig& config) {
       it = group_names_.end() - 1;
     }
     m.group = static_cast<int>(it - group_names_.begin());
+    group_ids_.resize(groups_.size(), -1);
     m.slot = static_cast<int>(groups_[m.group].size());
     groups_[m.group].push_back(static_cast<int>(members_.size()));
   }
@@ -108,7 +109,13 @@ void Crowd::Perceive(const Perception& p) {
   for (std::size_t j = 0; j < p.agents.size(); ++j) {
     if (j < member_of_agent_.size() && member_of_agent_[j] >= 0) continue;
     const AgentView& a = p.agents[j];
-    seen_.push_back({static_cast<int>(j), a.pose.position(), a.velocity_mps, a.pose.yaw_rad, a.radius_m, a.is_human});
+    seen_.push_back(
+        {static_cast<int>(j), a.pose.position(), a.velocity_mps, a.pose.yaw_rad, a.radius_m, a.is_human, a.group});
+  }
+  // Each group's number in the trial, as its first member is seen: others with it are mates.
+  for (std::size_t g = 0; g < groups_.size(); ++g) {
+    const int agent = members_[groups_[g].front()].c.agent_index;
+    group_ids_[g] = agent >= 0 && agent < static_cast<int>(p.agents.size()) ? p.agents[agent].group : -1;
   }
 }
 
@@ -167,7 +174,8 @@ void Crowd::Transitions() {
   for (std::size_t i = 0; i < members_.size(); ++i) {
     Member& m = members_[i];
     if (m.phase == Phase::kWalking) {
-      const double slack = m.group >= 0 ? 0.5 * m.c.group_spacing_m : 0.0;
+      // The lateral slots' slack, in a crowd group of several (its targets differ).
+      const double slack = m.group >= 0 && groups_[m.group].size() > 1 ? 0.5 * m.c.group_spacing_m : 0.0;
       if ((m.target - m.p).norm() > m.c.goal_tolerance_m + slack) continue;
       ++m.legs;
       m.extra_sum_s += (t_k_ - m.leg_start_s) - m.leg_free_s;
@@ -341,7 +349,7 @@ Vec2 Crowd::SocialForceVelocity(int i, Vec2 desired, const std::vector<Other>& o
   Vec2 f = DrivingForce(m.v, desired, s.relaxation_s);
   f += s.model == SocialForceModel::kHelbingFarkasVicsek2000 ? BodyForces(i, others) : MolnarForces(i, e, others);
   f += ScaredPushes(i, others, m.c.interaction_range_m);
-  if (m.group >= 0 && m.phase == Phase::kWalking) f += GroupForces(i, e);
+  if (m.group >= 0 && m.phase == Phase::kWalking) f += GroupForces(i, e, others);
   Vec2 v = m.v + f * h_;
   const double v_max = std::max(s.max_speed_factor * m.v0_mps, desired.norm());  // a reaction may hurry
   if (v.norm() > v_max) v *= v_max / v.norm();
@@ -434,7 +442,7 @@ Vec2 Crowd::PowerLawVelocity(int i, Vec2 desired, const std::vector<Other>& othe
   }
   if (m.group >= 0 && m.phase == Phase::kWalking) {
     const Vec2 e = desired.norm() > 1e-9 ? Vec2(desired.normalized()) : Heading(m.yaw);
-    f += GroupForces(i, e);
+    f += GroupForces(i, e, others);
   }
   if (f.norm() > p.max_accel_mps2) f *= p.max_accel_mps2 / f.norm();
   Vec2 v = m.v + f * h_;
@@ -443,22 +451,30 @@ Vec2 Crowd::PowerLawVelocity(int i, Vec2 desired, const std::vector<Other>& othe
   return v;
 }
 
-// Moussaïd et al. (2010)'s group terms for member i, as the social force model adds them.
-Vec2 Crowd::GroupForces(int i, Vec2 e) const {
+// Moussaïd et al. (2010)'s group terms for member i, as the social force model adds them: its
+// group is the crowd's members of it and the others perceived in it (replayed mates).
+Vec2 Crowd::GroupForces(int i, Vec2 e, const std::vector<Other>& others) const {
   const Member& m = members_[i];
   const std::vector<int>& g = groups_[m.group];
-  if (g.size() < 2) return Vec2::Zero();
+  const int id = group_ids_[m.group];
+  auto mate = [id](const Other& o) { return id >= 0 && o.group == id; };
+  const std::size_t n = g.size() + static_cast<std::size_t>(std::count_if(others.begin(), others.end(), mate));
+  if (n < 2) return Vec2::Zero();
   Vec2 centre = Vec2::Zero(), others_centre = Vec2::Zero();
   for (int k : g) {
     centre += members_[k].p;
     if (k != i) others_centre += members_[k].p;
   }
-  centre /= static_cast<double>(g.size());
-  others_centre /= static_cast<double>(g.size() - 1);
+  for (const Other& o : others)
+    if (mate(o)) centre += o.p, others_centre += o.p;
+  centre /= static_cast<double>(n);
+  others_centre /= static_cast<double>(n - 1);
   Vec2 f = GroupGaze(m.v, e, others_centre - m.p, m.c.group_forces) +
-           GroupCoherence(centre - m.p, static_cast<int>(g.size()), m.c.group_forces);
+           GroupCoherence(centre - m.p, static_cast<int>(n), m.c.group_forces);
   for (int k : g)
     if (k != i) f += GroupRepulsion(m.p - members_[k].p, m.c.radius_m + members_[k].c.radius_m, m.c.group_forces);
+  for (const Other& o : others)
+    if (mate(o)) f += GroupRepulsion(m.p - o.p, m.c.radius_m + o.radius_m, m.c.group_forces);
   return f;
 }
 

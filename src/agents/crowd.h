@@ -162,6 +162,7 @@ class Crowd {
     Vec2 p = Vec2::Zero(), v = Vec2::Zero();
     double yaw = 0, radius_m = 0;
     bool is_human = false;
+    int group = -1;  // AgentView::group
   };
   void Step();
   void Transitions();
@@ -173,13 +174,14 @@ class Crowd {
   Vec2 ScaredPushes(int i, const std::vector<Other>& others, double range_m) const;
   Vec2 OrcaVelocity(int i, Vec2 desired, const std::vector<Other>& others);
   Vec2 PowerLawVelocity(int i, Vec2 desired, const std::vector<Other>& others);
-  Vec2 GroupForces(int i, Vec2 walking_dir) const;
+  Vec2 GroupForces(int i, Vec2 walking_dir, const std::vector<Other>& others) const;
   void CountCollisions();
 
   std::vector<Member> members_;
   std::vector<std::vector<int>> groups_;
   std::vector<std::string> group_names_;
-  std::vector<Other> seen_;  // non-members at their last perception
+  std::vector<int> group_ids_;  // per group: its AgentView::group in the trial (-1: unknown)
+  std::vector<Other> seen_;     // non-members at their last perception
   double seen_t_s_ = -1;
   std::vector<int> member_of_agent_;
   double t_k_ = 0, h_ = 0.02, range_m_ = 3.0;

@@ -17,6 +17,7 @@ class HumanAgent : public Agent {
   double control_period_s() const override { return control_period_s_; }
   AgentStatus Status() const override { return behaviour_->Status(); }
   void AppendMetrics(AgentMetrics* out) const override { behaviour_->AppendMetrics(out); }
+  std::string group_name() const override { return behaviour_->group_name(); }
 
  private:
   AgentHandle handle_;

@@ -11,6 +11,7 @@
 
 #include <fmt/core.h>
 
+#include "agents/human_behaviours/replay.h"
 #include "common/config.h"
 #include "common/io.h"
 #include "recordings/import.h"
@@ -31,21 +32,29 @@ std::string Exact(double v) { return fmt::format("{:.17g}", v); }
 
 // The behaviour map of a model walking from the recorded person's start to `goal` at `speed`.
 // It starts with the recorded first velocity (walking: the first speed, towards the goal).
-std::string ModelBehaviour(const std::string& model, Vec2 goal, double speed_mps, Vec2 v0_mps) {
+// Social force and power law walk with the person's replayed mates: in their recorded group,
+// `group` (Moussaïd et al. 2010's forces, docs/crowds.md#groups; "" alone).
+std::string ModelBehaviour(const std::string& model, Vec2 goal, double speed_mps, Vec2 v0_mps,
+                           const std::string& group) {
   const std::string g = fmt::format("[{}, {}]", Exact(goal.x()), Exact(goal.y()));
   const std::string v = Exact(speed_mps);
   const std::string v0 = fmt::format("[{}, {}]", Exact(v0_mps.x()), Exact(v0_mps.y()));
+  const std::string in_group = group.empty() ? "" : fmt::format(", group: \"{}\"", group);
   if (model == "walking")
     return fmt::format("{{type: walking, goal: {}, preferred_speed_mps: {}, initial_speed_mps: {}}}", g, v,
                        Exact(v0_mps.norm()));
   if (model == "social_force_surface" || model == "social_force_centre")
     return fmt::format(
         "{{type: social_force, goal: {}, preferred_speed_mps: {}, speed_sd_mps: 0, initial_velocity_mps: {}, "
-        "from_body_surface: {}}}",
-        g, v, v0, model == "social_force_surface" ? "true" : "false");
-  if (model == "orca" || model == "power_law")
-    return fmt::format("{{type: {}, goal: {}, preferred_speed_mps: {}, speed_sd_mps: 0, initial_velocity_mps: {}}}",
-                       model, g, v, v0);
+        "from_body_surface: {}{}}}",
+        g, v, v0, model == "social_force_surface" ? "true" : "false", in_group);
+  if (model == "orca")  // no groups
+    return fmt::format("{{type: orca, goal: {}, preferred_speed_mps: {}, speed_sd_mps: 0, initial_velocity_mps: {}}}",
+                       g, v, v0);
+  if (model == "power_law")
+    return fmt::format(
+        "{{type: power_law, goal: {}, preferred_speed_mps: {}, speed_sd_mps: 0, initial_velocity_mps: {}{}}}", g, v, v0,
+        in_group);
   throw ConfigError(fmt::format("unknown human model '{}'", model));
 }
 
@@ -119,7 +128,8 @@ std::string TrialYaml(const Recording& rec, const std::string& recording_dir, co
   y += fmt::format("  - name: subject\n    kind: human\n    start: [{}, {}, {}]\n    radius_m: {}\n    behaviour: {}\n",
                    Exact(first.pos_m.x()), Exact(first.pos_m.y()), Exact(first.heading_rad * 180.0 / M_PI),
                    Exact(kScoringRadius_m),
-                   ModelBehaviour(model, goal, std::max(MeanSpeed(self), 0.05), self.samples.front().vel_mps));
+                   ModelBehaviour(model, goal, std::max(MeanSpeed(self), 0.05), self.samples.front().vel_mps,
+                                  ReplayGroupName(recording_dir, self.group)));
   for (const Track* t : Replayed(PresentDuring(rec, self), self, o.replay_others)) {
     const TrackState s = TrackAt(*t, t->start_s());
     y += fmt::format(

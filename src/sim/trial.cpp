@@ -64,6 +64,16 @@ Trial::Trial(const Scenario& scenario, uint64_t seed, TrialOptions options)
   const std::size_t n = agents_.size();
   const auto& handles = scenario.world->agents();
   perception_.agents.resize(n);
+  // Each group name its number, in the order the names first appear (AgentView::group).
+  std::vector<std::string> group_names;
+  group_of_agent_.assign(n, -1);
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::string name = agents_[i]->group_name();
+    if (name.empty()) continue;
+    auto it = std::find(group_names.begin(), group_names.end(), name);
+    if (it == group_names.end()) it = group_names.insert(group_names.end(), name);
+    group_of_agent_[i] = static_cast<int>(it - group_names.begin());
+  }
   poses_.resize(n);
   velocities_.assign(n, Vec2::Zero());
   results_.resize(n);
@@ -173,6 +183,7 @@ void Trial::Perceive() {
   for (std::size_t i = 0; i < agents_.size(); ++i) {
     perception_.agents[i].pose = poses_[i];
     perception_.agents[i].velocity_mps = velocities_[i];
+    perception_.agents[i].group = present_[i] ? group_of_agent_[i] : -1;  // an absent mate walks with no one
   }
 }
 

@@ -133,6 +133,7 @@ class Trial {
   std::vector<long> control_every_steps_;
   std::vector<long> control_phase_steps_;  // TimingConfig::control_phase_jitter
   Perception perception_;
+  std::vector<int> group_of_agent_;  // AgentView::group while present
   std::vector<Pose2> poses_;
   std::vector<uint8_t> present_;  // AgentStatus::present after the last step (absent: no motion, no distances)
   std::vector<Vec2> velocities_;

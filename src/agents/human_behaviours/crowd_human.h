@@ -21,6 +21,7 @@ class CrowdHuman : public HumanBehaviour {
   Pose2 PoseAt(double t_s, double dt_s) override;
   AgentStatus Status() const override;
   void AppendMetrics(AgentMetrics* out) const override;
+  std::string group_name() const override { return config_.group; }
   const CrowdMemberConfig& config() const { return config_; }
 
  private:

@@ -35,6 +35,7 @@ class HumanBehaviour {
   // obstacle lines, which is data, not a placement error, so the scenario's placement checks
   // leave such a person alone (docs/crowds.md#placement).
   virtual bool prescribed() const { return false; }
+  virtual std::string group_name() const { return {}; }  // Agent::group_name
 };
 
 using HumanBehaviourMaker = std::function<std::unique_ptr<HumanBehaviour>()>;

@@ -106,6 +106,10 @@ void ReplayHuman::AppendMetrics(AgentMetrics* metrics) const {
   out->emplace_back("react_distance_m", reactive_ ? react_distance_m_ : nan);
 }
 
+std::string ReplayGroupName(const std::string& recording, int group) {
+  return group >= 0 ? fmt::format("{}#{}", recording, group) : std::string();
+}
+
 const ParamTable<ReplayConfig>& ReplayParamTable() {
   using C = ReplayConfig;
   static const ParamTable<C> table{
@@ -113,7 +117,8 @@ const ParamTable<ReplayConfig>& ReplayParamTable() {
                  "the recorded scene's folder (models/recordings/eth, ...), relative to the scenario file"),
       ParamField("track", &C::track, "", "the person's id in obsmat.txt"),
       ParamField("t0_s", &C::t0_s, "s", "the recording's time at trial time 0 (the window's start)"),
-      ParamField("group", &C::group, "", "its recorded group (−1: alone); default: the recording's"),
+      ParamField("group", &C::group, "",
+                 "its recorded group (−1: alone), the scenario's group RECORDING#GROUP; default: the recording's"),
       ParamField("react_within_m", &C::react_within_m, "m",
                  "hand the person to react_as once a robot is this close (0: never)"),
       ParamComponent<C>("react_as", "(none)",

@@ -34,6 +34,10 @@ Vec2 ParkingSpot(int agent_index);
 // time is a multiple of 0.4 s.
 inline constexpr double kReplayTimeTolerance_s = 1e-6;
 
+// A recorded group's scenario-level name, RECORDING#GROUP (the recording as written,
+// docs/recordings.md#replay); "" for -1 (alone).
+std::string ReplayGroupName(const std::string& recording, int group);
+
 struct ReplayConfig {
   std::string recording;        // the scene folder (obsmat.txt, groups.txt, ...), relative to the scenario file
   int track = -1;               // obsmat's pedestrian id
@@ -58,6 +62,8 @@ class ReplayHuman : public HumanBehaviour {
   void AppendMetrics(AgentMetrics* out) const override;
   bool prescribed() const override { return true; }  // its recorded track (a reacting person too)
 
+  // A crowd member in this group walks with the replayed mates (Agent::group_name).
+  std::string group_name() const override { return ReplayGroupName(config_.recording, config_.group); }
   int group() const { return config_.group; }
   const Track& track() const { return *config_.person; }
   bool reacted() const { return reactive_ != nullptr; }
