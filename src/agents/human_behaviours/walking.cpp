@@ -24,7 +24,9 @@ WalkingHuman::WalkingHuman(Pose2 start, double radius_m, int self, WalkingHumanC
 void WalkingHuman::Reset(Rng& rng) {
   preferred_mps_ = Jittered(config_.preferred_speed_mps, config_.speed_jitter, rng);
   start_s_ = config_.start_delay_s + (config_.start_jitter_s > 0 ? rng.Uniform(0.0, config_.start_jitter_s) : 0.0);
-  margin_m_ = config_.margin_sd_m > 0 ? rng.Normal(config_.margin_mean_m, config_.margin_sd_m) : config_.margin_mean_m;
+  // A margin below 0 would accept touching the robot, which the rule excludes (docs/human-model.md).
+  margin_m_ = std::max(
+      0.0, config_.margin_sd_m > 0 ? rng.Normal(config_.margin_mean_m, config_.margin_sd_m) : config_.margin_mean_m);
   const double u = config_.max_offset_m > 0 ? rng.Uniform(0.0, 1.0) : 0.0;
   offset_m_ = config_.max_offset_m * u * u;
   pos_ = start_.position();
@@ -79,15 +81,29 @@ WalkingHuman::Conflict WalkingHuman::Assess(const Perception& p, int j, bool com
   const Vec2 n(-dir_.y(), dir_.x());
   const double e = n.dot(o.pose.position() - start_.position());  // its side of my line
   const double along_me = dir_.dot(pos_ - start_.position());
+  const double un = n.dot(v);
   if (committed) {
-    // Resolved once its centre has crossed my line or I have crossed its lane; until then a standing or
-    // receding agent keeps the conflict open, giving way (lead ∞).
-    if (e * side_ < 0 || along_me > last_.along_c_m + k.clear_m) {
+    // Resolved once I have crossed its lane or its centre has crossed my line (§3.3.2: people
+    // walk on, and pass behind close). A robot may brake or stop in my lane just after its
+    // centre crossed it, so against a robot the crossing is over once its body has left my lane
+    // by the behind gap; one standing there is walked around (PassBeside). Until its centre
+    // crosses my line a standing or receding agent keeps the conflict open, giving way (lead ∞).
+    const double beyond_m = -e * side_;  // how far its centre is past my line
+    const double out_m = k.robot ? k.clear_m + config_.behind_gap_m : 0.0;
+    if (along_me > last_.along_c_m + k.clear_m || (beyond_m > 0 && (beyond_m >= out_m || speed < kMinMovingMps))) {
       k.passed = true;
       return k;
     }
+    if (beyond_m > 0) {
+      // Still clearing my lane: whoever waits keeps waiting until it is out (t_out_s).
+      k = last_;
+      k.exists = true;
+      k.t_in_s = 0.0;
+      k.lead_s = k.pass_m = -kInf;
+      k.t_out_s = (out_m - beyond_m) / std::max(std::abs(un), kMinMovingMps);
+      return k;
+    }
   }
-  const double un = n.dot(v);
   const bool approaching = speed >= kMinMovingMps && e * un < 0 && std::abs(un) > 1e-6;
   // A path nearly parallel to mine has no crossing to decide an order on: it is passed side by
   // side (PassBeside).
@@ -283,33 +299,46 @@ double WalkingHuman::Required(const Conflict& k) const {
 
 double WalkingHuman::SafeSpeed(const Perception& p, double v_wanted) const {
   // Last-resort contact avoidance along the current heading, 1 s ahead: the highest speed
-  // <= v_wanted whose predicted distance to everyone stays above contact.
+  // <= v_wanted whose predicted distance to everyone stays above contact. When none is, e.g.
+  // an agent that does not give way comes at me, the speed up to my fastest that keeps the
+  // largest predicted clearance: standing still in its way is not safe either.
   const Vec2 head = Heading(yaw_);
   constexpr int kCandidates = 20;
-  for (int c = kCandidates; c >= 0; --c) {
-    const double v = v_wanted * c / kCandidates;
-    bool ok = true;
-    for (std::size_t j = 0; j < p.agents.size() && ok; ++j) {
+  // The smallest predicted clearance beyond contact at speed v (+∞ when nobody comes closer
+  // than contact while approaching me).
+  auto clearance = [&](double v) {
+    double worst = kInf;
+    for (std::size_t j = 0; j < p.agents.size(); ++j) {
       if (static_cast<int>(j) == self_) continue;
       const AgentView& o = p.agents[j];
       const double need = radius_m_ + o.radius_m + 0.02;
+      const double now = (pos_ - o.pose.position()).norm();
       for (double t = config_.step_s; t <= 1.0 + 1e-9; t += config_.step_s) {
         const double ramp = std::min(t, std::abs(v - v_mps_) / config_.max_accel_mps2);
         const double vr = v_mps_ + (v > v_mps_ ? 1 : -1) * config_.max_accel_mps2 * ramp;
         const double s = 0.5 * (v_mps_ + vr) * ramp + v * (t - ramp);
-        const Vec2 me = pos_ + s * head;
-        const Vec2 them = o.pose.position() + t * o.velocity_mps;
-        const double now = (pos_ - o.pose.position()).norm();
+        const double d = (pos_ + s * head - (o.pose.position() + t * o.velocity_mps)).norm();
         // Moving apart from an already close agent is always allowed.
-        if ((me - them).norm() < need && (me - them).norm() < now) {
-          ok = false;
-          break;
-        }
+        if (d < need && d < now) worst = std::min(worst, d - need);
       }
     }
-    if (ok) return v;
+    return worst;
+  };
+  for (int c = kCandidates; c >= 0; --c) {
+    const double v = v_wanted * c / kCandidates;
+    if (clearance(v) == kInf) return v;
   }
-  return 0.0;
+  const double v_max = config_.max_speed_factor * preferred_mps_;
+  double best_v = 0.0, best = -kInf;
+  for (int c = 0; c <= kCandidates; ++c) {
+    const double v = v_max * c / kCandidates;
+    const double cl = clearance(v);
+    if (cl > best + 1e-9) {
+      best = cl;
+      best_v = v;
+    }
+  }
+  return best_v;
 }
 
 void WalkingHuman::Observe(const Perception& p) {
