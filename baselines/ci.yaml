@@ -107,7 +107,7 @@ scenarios:
     - {median: context.robot.share_personal, at_most: 0.05}                     # 0: keeps 1.3 m (keep_distance)
     - {order: context.robot.share_personal < static.robot.share_personal}      # 0 < 0.062
   # encounter suite (issue 26): begin; written by scripts/update-suite-baselines.sh, do not edit by hand
-  # Measured 2026-12-21 at git 6298dd7 (`hrisim reproduce --ci`);
+  # Measured 2026-12-22 at git fe085dc-dirty (`hrisim reproduce --ci`);
   # bands: scripts/suite_baselines.py. The values are this code's, not targets: issue 26 asks for
   # 0 collisions and no deadlock or timeout the person causes.
   encounter-suite-corridor:
@@ -152,7 +152,7 @@ scenarios:
     - {rate: cross45-static.outcome = deadlock, within: [0, 0.1]}   # 0/3
     - {rate: cross45-static.outcome = timeout, within: [0, 0.1]}   # 0/3
     - {rate: cross45-static.robot.collision = 1, within: [0, 0.1]}   # 0/3
-    - {median: cross45-static.robot.freezing_s, within: [0, 3.4]}   # 1.40
+    - {median: cross45-static.robot.freezing_s, within: [0, 3.8]}   # 1.53
     - {rate: cross45-context.outcome = success, within: [0.9, 1]}   # 3/3
     - {rate: cross45-context.outcome = deadlock, within: [0, 0.1]}   # 0/3
     - {rate: cross45-context.outcome = timeout, within: [0, 0.1]}   # 0/3
@@ -167,7 +167,7 @@ scenarios:
     - {rate: cross90-static.outcome = deadlock, within: [0, 0.1]}   # 0/3
     - {rate: cross90-static.outcome = timeout, within: [0, 0.1]}   # 0/3
     - {rate: cross90-static.robot.collision = 1, within: [0, 0.1]}   # 0/3
-    - {median: cross90-static.robot.freezing_s, within: [0, 2]}   # 0.70
+    - {median: cross90-static.robot.freezing_s, within: [0, 2.6]}   # 0.97
     - {rate: cross90-context.outcome = success, within: [0.9, 1]}   # 3/3
     - {rate: cross90-context.outcome = deadlock, within: [0, 0.1]}   # 0/3
     - {rate: cross90-context.outcome = timeout, within: [0, 0.1]}   # 0/3
@@ -182,7 +182,7 @@ scenarios:
     - {rate: cross135-static.outcome = deadlock, within: [0, 0.1]}   # 0/3
     - {rate: cross135-static.outcome = timeout, within: [0, 0.1]}   # 0/3
     - {rate: cross135-static.robot.collision = 1, within: [0, 0.1]}   # 0/3
-    - {median: cross135-static.robot.freezing_s, within: [0, 2.9]}   # 1.13
+    - {median: cross135-static.robot.freezing_s, within: [0, 4.2]}   # 1.01
     - {rate: cross135-context.outcome = success, within: [0.9, 1]}   # 3/3
     - {rate: cross135-context.outcome = deadlock, within: [0, 0.1]}   # 0/3
     - {rate: cross135-context.outcome = timeout, within: [0, 0.1]}   # 0/3
@@ -204,7 +204,7 @@ scenarios:
     - {rate: context.outcome = deadlock, within: [0, 0.1]}   # 0/3
     - {rate: context.outcome = timeout, within: [0, 0.1]}   # 0/3
     - {rate: context.robot.collision = 1, within: [0, 0.1]}   # 0/3
-    - {median: context.robot.freezing_s, within: [0, 1.9]}   # 0.37
+    - {median: context.robot.freezing_s, within: [0, 2.1]}   # 0.37
     - {rate: go_to_goal.outcome = success, within: [0.9, 1]}   # 3/3
     - {rate: go_to_goal.outcome = deadlock, within: [0, 0.1]}   # 0/3
     - {rate: go_to_goal.outcome = timeout, within: [0, 0.1]}   # 0/3

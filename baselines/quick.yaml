@@ -96,7 +96,7 @@ scenarios:
     - {median: context.robot.share_personal, at_most: 0.05}                     # 0: keeps 1.3 m (keep_distance)
     - {order: context.robot.share_personal < static.robot.share_personal}      # 0 < 0.066
   # encounter suite (issue 26): begin; written by scripts/update-suite-baselines.sh, do not edit by hand
-  # Measured 2026-12-21 at git 6298dd7-dirty (`hrisim reproduce --quick`);
+  # Measured 2026-12-22 at git fe085dc-dirty (`hrisim reproduce --quick`);
   # bands: scripts/suite_baselines.py. The values are this code's, not targets: issue 26 asks for
   # 0 collisions and no deadlock or timeout the person causes.
   encounter-suite-corridor:
@@ -141,12 +141,12 @@ scenarios:
     - {rate: cross45-static.outcome = deadlock, within: [0, 0.1]}   # 0/10
     - {rate: cross45-static.outcome = timeout, within: [0, 0.1]}   # 0/10
     - {rate: cross45-static.robot.collision = 1, within: [0, 0.1]}   # 0/10
-    - {median: cross45-static.robot.freezing_s, within: [0, 4.4]}   # 1.34
+    - {median: cross45-static.robot.freezing_s, within: [0, 5.6]}   # 1.23
     - {rate: cross45-context.outcome = success, within: [0.9, 1]}   # 10/10
     - {rate: cross45-context.outcome = deadlock, within: [0, 0.1]}   # 0/10
     - {rate: cross45-context.outcome = timeout, within: [0, 0.1]}   # 0/10
     - {rate: cross45-context.robot.collision = 1, within: [0, 0.1]}   # 0/10
-    - {median: cross45-context.robot.freezing_s, within: [0, 2.6]}   # 0.85
+    - {median: cross45-context.robot.freezing_s, within: [0, 2.6]}   # 0.83
     - {rate: cross45-go_to_goal.outcome = success, within: [0.9, 1]}   # 10/10
     - {rate: cross45-go_to_goal.outcome = deadlock, within: [0, 0.1]}   # 0/10
     - {rate: cross45-go_to_goal.outcome = timeout, within: [0, 0.1]}   # 0/10
@@ -155,8 +155,8 @@ scenarios:
     - {rate: cross90-static.outcome = success, within: [0.9, 1]}   # 10/10
     - {rate: cross90-static.outcome = deadlock, within: [0, 0.1]}   # 0/10
     - {rate: cross90-static.outcome = timeout, within: [0, 0.1]}   # 0/10
-    - {rate: cross90-static.robot.collision = 1, within: [0, 0.2]}   # 1/10
-    - {median: cross90-static.robot.freezing_s, within: [0, 1.5]}   # 0.73
+    - {rate: cross90-static.robot.collision = 1, within: [0, 0.1]}   # 0/10
+    - {median: cross90-static.robot.freezing_s, within: [0, 1.7]}   # 0.78
     - {rate: cross90-context.outcome = success, within: [0.9, 1]}   # 10/10
     - {rate: cross90-context.outcome = deadlock, within: [0, 0.1]}   # 0/10
     - {rate: cross90-context.outcome = timeout, within: [0, 0.1]}   # 0/10
@@ -170,19 +170,19 @@ scenarios:
     - {rate: cross135-static.outcome = success, within: [0.9, 1]}   # 10/10
     - {rate: cross135-static.outcome = deadlock, within: [0, 0.1]}   # 0/10
     - {rate: cross135-static.outcome = timeout, within: [0, 0.1]}   # 0/10
-    - {rate: cross135-static.robot.collision = 1, within: [0.1, 0.31]}   # 2/10
-    - {median: cross135-static.robot.freezing_s, within: [0, 4.5]}   # 1.24
+    - {rate: cross135-static.robot.collision = 1, within: [0, 0.1]}   # 0/10
+    - {median: cross135-static.robot.freezing_s, within: [0, 4.6]}   # 1.89
     - {rate: cross135-context.outcome = success, within: [0.9, 1]}   # 10/10
     - {rate: cross135-context.outcome = deadlock, within: [0, 0.1]}   # 0/10
     - {rate: cross135-context.outcome = timeout, within: [0, 0.1]}   # 0/10
     - {rate: cross135-context.robot.collision = 1, within: [0, 0.1]}   # 0/10
-    - {median: cross135-context.robot.freezing_s, within: [0.8, 4.5]}   # 2.67
+    - {median: cross135-context.robot.freezing_s, within: [0.6, 4.7]}   # 2.67
     - {rate: cross135-go_to_goal.outcome = success, within: [0.9, 1]}   # 10/10
     - {rate: cross135-go_to_goal.outcome = deadlock, within: [0, 0.1]}   # 0/10
     - {rate: cross135-go_to_goal.outcome = timeout, within: [0, 0.1]}   # 0/10
-    - {rate: cross135-go_to_goal.robot.collision = 1, within: [0, 0.2]}   # 1/10
+    - {rate: cross135-go_to_goal.robot.collision = 1, within: [0, 0.1]}   # 0/10
     - {median: cross135-go_to_goal.robot.freezing_s, within: [0, 0.6]}   # 0.03
-    - {rate: "*.human.collision = 1", within: [0, 0.15]}   # 4/90
+    - {rate: "*.human.collision = 1", within: [0, 0.1]}   # 0/90
   encounter-suite-two-people:
     - {rate: static.outcome = success, within: [0.9, 1]}   # 10/10
     - {rate: static.outcome = deadlock, within: [0, 0.1]}   # 0/10
@@ -193,7 +193,7 @@ scenarios:
     - {rate: context.outcome = deadlock, within: [0, 0.1]}   # 0/10
     - {rate: context.outcome = timeout, within: [0, 0.1]}   # 0/10
     - {rate: context.robot.collision = 1, within: [0, 0.1]}   # 0/10
-    - {median: context.robot.freezing_s, within: [0, 4.3]}   # 0.33
+    - {median: context.robot.freezing_s, within: [0, 4.4]}   # 0.33
     - {rate: go_to_goal.outcome = success, within: [0.9, 1]}   # 10/10
     - {rate: go_to_goal.outcome = deadlock, within: [0, 0.1]}   # 0/10
     - {rate: go_to_goal.outcome = timeout, within: [0, 0.1]}   # 0/10
@@ -206,7 +206,7 @@ scenarios:
     - {rate: static.outcome = deadlock, within: [0, 0.1]}   # 0/10
     - {rate: static.outcome = timeout, within: [0, 0.1]}   # 0/10
     - {rate: static.robot.collision = 1, within: [0, 0.1]}   # 0/10
-    - {median: static.robot.freezing_s, within: [0, 4.2]}   # 1.26
+    - {median: static.robot.freezing_s, within: [0, 3.8]}   # 1.26
     - {rate: context.outcome = success, within: [0, 0.1]}   # 0/10
     - {rate: context.outcome = deadlock, within: [0.9, 1]}   # 10/10
     - {rate: context.outcome = timeout, within: [0, 0.1]}   # 0/10
