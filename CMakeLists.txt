@@ -117,11 +117,12 @@ target_link_libraries(hrisim_agents PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlo
 add_dependencies(hrisim_common hrisim_build_info)
 
 file(GLOB CLI_FILES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/cli/*.cpp ${CMAKE_SOURCE_DIR}/src/cli/*.h)
+file(GLOB HRISIM_PYTHON_LAYER_FILES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/python/*.cpp ${CMAKE_SOURCE_DIR}/src/python/*.h)
 add_custom_command(
   OUTPUT ${CMAKE_BINARY_DIR}/check_layers.stamp
   COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/check-layers.sh ${CMAKE_SOURCE_DIR}/src
   COMMAND ${CMAKE_COMMAND} -E touch ${CMAKE_BINARY_DIR}/check_layers.stamp
-  DEPENDS ${HRISIM_ALL_SOURCES} ${CLI_FILES} ${CMAKE_SOURCE_DIR}/scripts/check-layers.sh
+  DEPENDS ${HRISIM_ALL_SOURCES} ${CLI_FILES} ${HRISIM_PYTHON_LAYER_FILES} ${CMAKE_SOURCE_DIR}/scripts/check-layers.sh
   COMMENT "Checking that no layer includes a higher one")
 add_custom_target(check_layers ALL DEPENDS ${CMAKE_BINARY_DIR}/check_layers.stamp)
 foreach(layer ${HRISIM_LAYERS})
@@ -206,6 +207,51 @@ target_link_libraries(hrisim_bench PRIVATE hrisim_core benchmark::benchmark)
 target_compile_options(hrisim_bench PRIVATE ${HRISIM_WARNINGS})
 add_dependencies(hrisim_bench straight_to_goal_planner)
 target_compile_definitions(hrisim_bench PRIVATE HRISIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+# The Python module (src/python/, docs/python.md): `hrisim` with the C++ core `hrisim._core`,
+# built wherever pybind11 is found (Debian: pybind11-dev). Importable from the build tree with
+# PYTHONPATH=build/python; installed into lib/python3/dist-packages/hrisim (the .deb's /usr).
+# Debian's interpreter, whose numpy and pytest install-deps installs (not a pyenv or venv one
+# earlier on PATH); -DPython_EXECUTABLE=... chooses another.
+if(NOT Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python_EXECUTABLE /usr/bin/python3)
+endif()
+set(PYBIND11_FINDPYTHON ON)
+find_package(Python 3 COMPONENTS Interpreter Development.Module)
+if(Python_FOUND)
+  find_package(pybind11 2.10 CONFIG QUIET)
+endif()
+if(pybind11_FOUND)
+  set(HRISIM_PYTHON_DIR ${CMAKE_BINARY_DIR}/python/hrisim)
+  file(GLOB HRISIM_PYTHON_CPP CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/python/*.cpp ${CMAKE_SOURCE_DIR}/src/python/*.h)
+  file(GLOB HRISIM_PYTHON_PY CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/python/hrisim/*.py)
+  pybind11_add_module(hrisim_python MODULE ${HRISIM_PYTHON_CPP})
+  target_link_libraries(hrisim_python PRIVATE hrisim_batch hrisim_render)
+  target_compile_options(hrisim_python PRIVATE ${HRISIM_WARNINGS})
+  set_target_properties(hrisim_python PROPERTIES OUTPUT_NAME _core LIBRARY_OUTPUT_DIRECTORY ${HRISIM_PYTHON_DIR})
+  add_dependencies(hrisim_python check_layers)
+  set(HRISIM_PYTHON_COPIES)
+  foreach(py ${HRISIM_PYTHON_PY})
+    get_filename_component(name ${py} NAME)
+    add_custom_command(OUTPUT ${HRISIM_PYTHON_DIR}/${name} COMMAND ${CMAKE_COMMAND} -E copy ${py} ${HRISIM_PYTHON_DIR}/${name}
+                       DEPENDS ${py} VERBATIM)
+    list(APPEND HRISIM_PYTHON_COPIES ${HRISIM_PYTHON_DIR}/${name})
+  endforeach()
+  add_custom_target(hrisim_python_sources ALL DEPENDS ${HRISIM_PYTHON_COPIES})
+  add_dependencies(hrisim_python hrisim_python_sources)
+  # The build-tree package finds models/ and scenarios/ through this file (hrisim/__init__.py),
+  # as the build-tree binary does through build/hrisim-source-dir.
+  file(WRITE ${HRISIM_PYTHON_DIR}/hrisim-source-dir "${CMAKE_SOURCE_DIR}\n")
+  set(HRISIM_PYTHON_DEST lib/python3/dist-packages/hrisim)
+  install(TARGETS hrisim_python LIBRARY DESTINATION ${HRISIM_PYTHON_DEST})
+  install(FILES ${HRISIM_PYTHON_PY} DESTINATION ${HRISIM_PYTHON_DEST})
+  # The pytest suite (tests/python/), against the build tree's package and binary.
+  add_test(NAME python COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${CMAKE_BINARY_DIR}/python
+           HRISIM_BINARY=$<TARGET_FILE:hrisim> ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_SOURCE_DIR}/tests/python)
+  set_tests_properties(python PROPERTIES TIMEOUT 300)
+else()
+  message(STATUS "pybind11 not found: no Python module (install pybind11-dev, scripts/install-deps.sh)")
+endif()
 
 include(scripts/cmake/install.cmake)
 

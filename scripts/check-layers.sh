@@ -19,6 +19,7 @@ declare -A allowed=(
   [analysis]="common world planning execution crowd tasks agents sim results batch render recordings"
   [cli]="common world render planning execution crowd tasks agents sim results batch analysis recordings"
   [view]=""  # the results browser's HTML, JavaScript and CSS (no C++; embedded into analysis)
+  [python]="common world render planning execution crowd tasks agents sim results batch recordings"  # the Python module (docs/python.md)
 )
 status=0
 for dir in "$src"/*/; do

@@ -22,6 +22,7 @@ class RobotAgent : public Agent {
   RobotAgent(const AgentHandle& handle, RobotLimits limits, double control_period_s,
              std::unique_ptr<RobotController> controller);
   void Reset(Rng& rng) override;
+  void Join(SharedObjects& trial) override { controller_->Join(trial); }
   void Begin(const TrialInfo& trial) override { controller_->Begin(trial); }
   void End(std::string_view outcome) override { controller_->End(outcome); }
   void Control(const Perception& perception) override;

@@ -536,12 +536,13 @@ Scenario LoadScenario(const std::string& path) {
   return ParseScenario(root, fs::path(path).parent_path().string());
 }
 
-std::vector<std::unique_ptr<Agent>> BuildAgents(const Scenario& s) {
+std::vector<std::unique_ptr<Agent>> BuildAgents(const Scenario& s, SharedObjects* trial_objects) {
   std::vector<std::unique_ptr<Agent>> out;
   for (const AgentConfig& a : s.agents) out.push_back(a.make());
   // The trial's shared objects (its crowd), joined in the world's order; the agents keep what
   // they joined alive.
-  SharedObjects trial;
+  SharedObjects fresh;
+  SharedObjects& trial = trial_objects ? *trial_objects : fresh;
   for (auto& a : out) a->Join(trial);
   return out;
 }

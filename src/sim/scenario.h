@@ -82,7 +82,9 @@ Scenario LoadScenario(const std::string& path);
 // With a cache, configurations that compose the same model share one compiled World.
 Scenario ParseScenario(const ConfigNode& root, const std::string& base_dir, WorldCache* cache = nullptr);
 
-// Fresh agents for one trial, in the world's order. Thread-safe.
-std::vector<std::unique_ptr<Agent>> BuildAgents(const Scenario& scenario);
+// Fresh agents for one trial, in the world's order. Thread-safe. They join `trial_objects`
+// (the trial's shared objects, Agent::Join) when given, e.g. seeded by an in-process driver
+// (agents/robot_controllers/in_process.h), else a fresh store.
+std::vector<std::unique_ptr<Agent>> BuildAgents(const Scenario& scenario, SharedObjects* trial_objects = nullptr);
 
 }  // namespace hrisim

@@ -53,7 +53,7 @@ Trial::Trial(const Scenario& scenario, uint64_t seed, TrialOptions options)
       stepper_(m_, scenario.timing.integrator),
       seed_(seed),
       options_(options),
-      agents_(BuildAgents(scenario)),
+      agents_(BuildAgents(scenario, options.objects)),
       motion_(MakeMotionMetrics(scenario, agents_)) {
   InstallMujocoHandlers();
   d_ = mj_makeData(m_);

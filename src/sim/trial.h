@@ -82,6 +82,9 @@ struct TrialResult {
 
 struct TrialOptions {
   bool record_trajectory = false;
+  // The store the trial's agents join (BuildAgents), when its runner shares something with them:
+  // an in-process driver's slot (agents/robot_controllers/in_process.h, docs/python.md).
+  SharedObjects* objects = nullptr;
 };
 
 class Trial {
@@ -96,6 +99,16 @@ class Trial {
   // Steps until sim time reaches t_s or the trial ends.
   void RunUntil(double t_s);
   bool finished() const { return outcome_.has_value(); }
+  // True when the next Step() runs agent i's Control (its control rate and phase): a driver
+  // deciding for that agent pauses here (docs/python.md).
+  bool ControlDue(std::size_t agent) const {
+    return !finished() && steps_ % control_every_steps_[agent] == control_phase_steps_[agent];
+  }
+  // Agent i's metrics so far (collisions, radius overlaps, path length, minimum distances).
+  const AgentResult& running_result(std::size_t agent) const { return results_[agent]; }
+  const Scenario& scenario() const { return scenario_; }
+  long steps() const { return steps_; }
+  std::optional<TrialOutcome> outcome() const { return outcome_; }  // set once finished
   double time_s() const;
   const mjData* data() const { return d_; }
   const ItemSleep& item_sleep() const { return sleep_; }

@@ -129,6 +129,7 @@ void ForeignController::Reset(Rng& rng) {
   velocity_replies_ = 0;
   last_limit_mps_ = 0.0;
   state_ = "idle";
+  observed_ = false;
 }
 
 void ForeignController::Begin(const TrialInfo& info) {
@@ -146,32 +147,51 @@ void ForeignController::End(std::string_view outcome) {
   planner_->End(outcome);
 }
 
-BaseCommand ForeignController::Compute(const Perception& p) {
+bool ForeignController::Observe(const Perception& p) {
   const AgentView& me = p.agents[shared_->self];
   const std::vector<HumanEstimate>& others = tracker_.Observe(p, shared_->self, rng_);
   const std::vector<Pose2>& goals = trial_.goals;
   while (goal_ < goals.size() &&
          (goals[goal_].position() - me.pose.position()).norm() < shared_->config.goal_tolerance_m)
     ++goal_;
-  if (done()) {
+  observed_ = true;
+  open_ = !done();
+  if (!open_) {
     state_ = "done";
-    return {};
+    return false;
   }
-  ForeignState s;
+  ForeignState& s = state_now_;
   s.step = step_++;
   s.t_s = p.t_s;
   s.pose = me.pose;
   s.velocity_mps = me.velocity_mps;
   s.speed_mps = me.velocity_mps.dot(Heading(me.pose.yaw_rad));
   s.goal_index = goal_;
-  s.others.reserve(others.size());
+  s.others.resize(others.size());
   for (std::size_t j = 0, k = 0; j < p.agents.size(); ++j) {
     if (static_cast<int>(j) == shared_->self) continue;
-    const HumanEstimate& e = others[k++];
-    s.others.push_back(
-        {shared_->names[j], e.position_m, e.velocity_mps, e.yaw_rad, p.agents[j].radius_m, p.agents[j].is_human});
+    const HumanEstimate& e = others[k];
+    ForeignOther& o = s.others[k++];
+    o.name = shared_->names[j];
+    o.position_m = e.position_m;
+    o.velocity_mps = e.velocity_mps;
+    o.yaw_rad = e.yaw_rad;
+    o.radius_m = p.agents[j].radius_m;
+    o.is_human = p.agents[j].is_human;
   }
-  ForeignReply r = planner_->Step(trial_, s);
+  return true;
+}
+
+BaseCommand ForeignController::Compute(const Perception& p) {
+  const bool open = observed_ ? open_ : Observe(p);
+  observed_ = false;
+  if (!open) return {};
+  return Answer(planner_->Step(trial_, state_now_), p);
+}
+
+BaseCommand ForeignController::Answer(ForeignReply r, const Perception& p) {
+  const AgentView& me = p.agents[shared_->self];
+  const std::vector<HumanEstimate>& others = tracker_.others();
   if (!r.has_path) {
     CheckFinite(r.v_mps, "v_mps");
     CheckFinite(r.omega_radps, "omega_radps");
@@ -195,7 +215,7 @@ BaseCommand ForeignController::Compute(const Perception& p) {
   const std::vector<Vec2> remaining = follower_.Remaining(me.pose);
   VelocityInput in;
   in.pose = me.pose;
-  in.speed_mps = s.speed_mps;
+  in.speed_mps = state_now_.speed_mps;
   in.command_mps = last_limit_mps_;
   in.max_speed_mps = trial_.limits.max_speed_mps;
   in.max_accel_mps2 = trial_.limits.max_accel_mps2;

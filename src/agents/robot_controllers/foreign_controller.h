@@ -124,7 +124,15 @@ class ForeignController : public RobotController {
   void Reset(Rng& rng) override;
   void Begin(const TrialInfo& trial) override;
   void End(std::string_view outcome) override;
+  // Observe, the planner's Step on what was observed, then Answer.
   BaseCommand Compute(const Perception& perception) override;
+  // Compute in two halves, for a driver that decides between them (in_process.h): what the
+  // planner is told at this control tick (the others tracked, the goal advanced; false once the
+  // last goal is reached), and the command from its reply. The next Compute uses this
+  // observation instead of observing again, so a tick is observed once either way.
+  bool Observe(const Perception& perception);
+  const ForeignState& state() const { return state_now_; }
+  const ForeignTrial& trial() const { return trial_; }
   AgentStatus Status() const override {
     return {.has_goal = !shared_->trial.goals.empty(),
             .done = done(),
@@ -136,6 +144,7 @@ class ForeignController : public RobotController {
 
  private:
   bool done() const { return goal_ >= shared_->trial.goals.size(); }
+  BaseCommand Answer(ForeignReply reply, const Perception& perception);
 
   std::shared_ptr<const ForeignShared> shared_;
   std::unique_ptr<ForeignPlanner> planner_;
@@ -151,6 +160,9 @@ class ForeignController : public RobotController {
   double last_limit_mps_ = 0.0;
   bool begun_ = false, ended_ = false;
   const char* state_ = "idle";
+  ForeignState state_now_;  // the last observation (its others' vector reused tick to tick)
+  bool observed_ = false;   // Observe ran for the coming Compute ...
+  bool open_ = false;       // ... and found a goal open
 };
 
 // The registry entries (builtin.cpp): `external` (external.cpp) and `plugin`
