@@ -15,6 +15,7 @@ packages=(
   python3 python3-matplotlib python3-numpy python3-yaml  # plot scripts (run with /usr/bin/python3)
   chromium                            # the results browser's test (tests/browser/, headless)
   python3-jsonschema                  # the tests validate the planner protocol against its schema
+  python3-dev pybind11-dev python3-pybind11 python3-pytest  # the Python module and its tests (docs/python.md)
 )
 # Node.js and npm for that test's puppeteer-core (tests/browser/package.json); a Node.js already
 # on PATH (e.g. from nodesource, which bundles npm and conflicts with Debian's npm) is kept.

@@ -82,6 +82,15 @@ std::shared_ptr<const LoadedScenario> LoadEnvScenario(const EnvOptions& o) {
   const Scenario& s = loaded->configuration->scenario;
   loaded->agent = FindRobot(s, o.agent);
   loaded->path_actions = o.path_actions;
+  {  // a fresh robot, joined to a slot of its own, tells its limits and map
+    SharedObjects objects;
+    const std::unique_ptr<Agent> robot = s.agents[loaded->agent].make();
+    robot->Join(objects);
+    const auto slot = objects.GetOrMake<InProcessSlot>(InProcessSlotKey(o.agent), [] { return std::make_shared<InProcessSlot>(); });
+    if (!slot->controller) throw std::logic_error(fmt::format("agent '{}' did not join as in_process", o.agent));
+    loaded->limits = slot->controller->trial().limits;
+    loaded->map = slot->controller->trial().map;
+  }
   const int others = static_cast<int>(s.agents.size()) - 1;
   loaded->max_others = o.max_others < 0 ? others : o.max_others;
   return loaded;
@@ -91,13 +100,6 @@ EnvCore::EnvCore(std::shared_ptr<const LoadedScenario> loaded, RewardConfig rewa
     : loaded_(std::move(loaded)), reward_(reward) {}
 
 EnvCore::~EnvCore() = default;
-
-const OccupancyGrid* EnvCore::map() const { return slot_ && slot_->controller ? slot_->controller->trial().map : nullptr; }
-
-const RobotLimits& EnvCore::limits() const {
-  if (!slot_ || !slot_->controller) throw std::logic_error("call reset() first");
-  return slot_->controller->trial().limits;
-}
 
 const TrialResult& EnvCore::result() const {
   if (!finished()) throw std::logic_error("the episode has not ended");

@@ -81,6 +81,9 @@ struct LoadedScenario {
   std::size_t agent = 0;  // the decided-for robot's index
   bool path_actions = false;
   int max_others = 0;
+  // From a fresh controller of the robot: what every trial's controller is given.
+  RobotLimits limits;
+  const OccupancyGrid* map = nullptr;  // owned by the configuration's controller maker; null without a map
 };
 
 std::shared_ptr<const LoadedScenario> LoadEnvScenario(const EnvOptions& options);
@@ -96,14 +99,15 @@ class EnvCore {
   // Answers the current control tick: (v, ω) or, with path actions, `path` (points x, y).
   StepReport Step(double v_mps, double omega_radps, const std::vector<Vec2>& path, const ObservationView& out);
 
+  bool started() const { return trial_ != nullptr; }
   bool finished() const { return trial_ && trial_->finished(); }
   uint64_t seed() const { return seed_; }
   double time_s() const { return trial_ ? trial_->time_s() : 0.0; }
   const LoadedScenario& loaded() const { return *loaded_; }
   const Scenario& scenario() const { return loaded_->configuration->scenario; }
   int max_others() const { return loaded_->max_others; }
-  const OccupancyGrid* map() const;  // the static map the controller was given; null with map_cell_size_m 0
-  const RobotLimits& limits() const;
+  const OccupancyGrid* map() const { return loaded_->map; }  // the controller's static map; null with map_cell_size_m 0
+  const RobotLimits& limits() const { return loaded_->limits; }
   // After the episode's end: the trial's result and trials.csv's columns of it.
   const TrialResult& result() const;
   const std::vector<MetricValue>& metrics() const { return metrics_; }

@@ -23,6 +23,7 @@
 #include "render/renderer.h"
 
 namespace py = pybind11;
+using namespace pybind11::literals;
 
 namespace hrisim {
 namespace {
@@ -281,7 +282,7 @@ class PyEnv {
   }
 
   py::array_t<uint8_t> Render(int width_px, int height_px, const std::string& camera) {
-    if (!core_.finished() && core_.time_s() == 0.0 && !started()) throw std::logic_error("call reset() before render()");
+    if (!core_.started()) throw std::logic_error("call reset() before render()");
     CameraView view;
     if (!ParseCameraView(camera, &view)) throw py::value_error(fmt::format("camera: 'top' or 'perspective', got '{}'", camera));
     if (!renderer_ || renderer_->width_px() != width_px || renderer_->height_px() != height_px) {
@@ -301,7 +302,6 @@ class PyEnv {
     return d;
   }
 
-  bool started() const { return maps_.size() > 0 || core_.map() != nullptr || core_.seed() != 0; }
   EnvCore& core() { return core_; }
 
  private:
@@ -456,38 +456,41 @@ class PyVectorEnv {
   py::dict maps_;
 };
 
-std::string Run(const std::string& scenario, std::optional<int> trials, int jobs, const std::vector<std::string>& sets,
-                const std::string& out, bool overwrite) {
+// `hrisim run` without its printing: the runner's report (the files are in `out`).
+py::dict Run(const std::string& scenario, std::optional<int> trials, int jobs, const std::vector<std::string>& sets,
+             const std::string& out, bool overwrite) {
   if (jobs < 1) throw ConfigError(fmt::format("jobs: must be >= 1, got {}", jobs));
-  py::gil_scoped_release release;
-  const Sweep sweep = LoadSweep(scenario, {sets, trials, std::nullopt, false});
-  RunnerOptions ro;
-  ro.out_dir = out;
-  ro.jobs = jobs;
-  ro.overwrite = overwrite;
-  ro.progress = false;
-  const RunnerReport r = RunSweep(sweep, ro);
-  return fmt::format("{} of {} trials in {:.1f} s", r.ran + r.resumed, r.total, r.wall_s);
+  RunnerReport r;
+  {
+    py::gil_scoped_release release;
+    const Sweep sweep = LoadSweep(scenario, {sets, trials, std::nullopt, false});
+    RunnerOptions ro;
+    ro.out_dir = out;
+    ro.jobs = jobs;
+    ro.overwrite = overwrite;
+    ro.progress = false;
+    r = RunSweep(sweep, ro);
+  }
+  py::dict d;
+  d["total"] = r.total;
+  d["ran"] = r.ran;
+  d["errors"] = r.errors;
+  d["wall_s"] = r.wall_s;
+  d["trial_wall_s"] = r.trial_wall_s;
+  d["sim_s"] = r.sim_s;
+  return d;
 }
 
 }  // namespace
 }  // namespace hrisim
-
-using namespace pybind11::literals;
 
 PYBIND11_MODULE(_core, m) {
   using namespace hrisim;
   m.doc() = "hrisim's simulation core (docs/python.md); use the hrisim package, not this module";
   RegisterBuiltIns();
   RobotControllers().Add(InProcessControllerEntry());
-  static py::exception<ConfigError> config_error(m, "ConfigError", PyExc_ValueError);
-  py::register_exception_translator([](std::exception_ptr p) {
-    try {
-      if (p) std::rethrow_exception(p);
-    } catch (const ConfigError& e) {
-      config_error(e.what());
-    }
-  });
+  // A scenario's error, its message naming file:line:col, as hrisim.ConfigError (a ValueError).
+  py::register_exception<ConfigError>(m, "ConfigError", PyExc_ValueError);
 
   py::class_<PyEnv>(m, "Env")
       .def(py::init<const std::string&, const std::string&, const std::string&, const std::string&,

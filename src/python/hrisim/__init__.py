@@ -234,13 +234,17 @@ def _yaml(v):
     return str(v)
 
 
-def run(scenario, trials=None, jobs=1, sets=None, out=None, overwrite=False):
+def run(scenario, trials=None, jobs=1, sets=None, out=None, overwrite=False, report=None):
     """Runs a scenario or sweep as `hrisim run` does and returns trials.csv's rows (a list of
     dicts, numbers as floats); with `out`, the usual files stay there (trials.csv, summary.csv,
-    manifest.yaml)."""
+    manifest.yaml). With a dict `report`, it receives the runner's timings (wall_s,
+    trial_wall_s: the trials' own, sim_s)."""
     target = out if out is not None else tempfile.mkdtemp(prefix="hrisim-run-")
     try:
-        _core.run(os.fspath(scenario), trials, int(jobs), _sets(sets), os.fspath(target), bool(overwrite or out is None))
+        r = _core.run(os.fspath(scenario), trials, int(jobs), _sets(sets), os.fspath(target),
+                      bool(overwrite or out is None))
+        if report is not None:
+            report.update(r)
         with open(os.path.join(target, "trials.csv"), newline="") as f:
             return [{k: _number(v) for k, v in row.items()} for row in csv.DictReader(f)]
     finally:
