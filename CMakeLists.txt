@@ -247,7 +247,7 @@ if(pybind11_FOUND)
   install(FILES ${HRISIM_PYTHON_PY} DESTINATION ${HRISIM_PYTHON_DEST})
   # The pytest suite (tests/python/), against the build tree's package and binary.
   add_test(NAME python COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${CMAKE_BINARY_DIR}/python
-           HRISIM_BINARY=$<TARGET_FILE:hrisim> ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_SOURCE_DIR}/tests/python)
+           ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_SOURCE_DIR}/tests/python)
   set_tests_properties(python PROPERTIES TIMEOUT 300)
 else()
   message(STATUS "pybind11 not found: no Python module (install pybind11-dev, scripts/install-deps.sh)")

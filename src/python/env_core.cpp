@@ -86,7 +86,8 @@ std::shared_ptr<const LoadedScenario> LoadEnvScenario(const EnvOptions& o) {
     SharedObjects objects;
     const std::unique_ptr<Agent> robot = s.agents[loaded->agent].make();
     robot->Join(objects);
-    const auto slot = objects.GetOrMake<InProcessSlot>(InProcessSlotKey(o.agent), [] { return std::make_shared<InProcessSlot>(); });
+    const auto slot =
+        objects.GetOrMake<InProcessSlot>(InProcessSlotKey(o.agent), [] { return std::make_shared<InProcessSlot>(); });
     if (!slot->controller) throw std::logic_error(fmt::format("agent '{}' did not join as in_process", o.agent));
     loaded->limits = slot->controller->trial().limits;
     loaded->map = slot->controller->trial().map;
@@ -116,7 +117,8 @@ void EnvCore::Reset(std::optional<uint64_t> seed, const ObservationView& out) {
   } else if (seed_base_) {
     seed_ = MixSeed(*seed_base_, static_cast<uint64_t>(episode_));
   } else {
-    seed_ = TrialSeed(c.scenario.seed, c.variant, c.point_text, static_cast<int>(episode_offset_ + episode_ * episode_stride_));
+    seed_ = TrialSeed(c.scenario.seed, c.variant, c.point_text,
+                      static_cast<int>(episode_offset_ + episode_ * episode_stride_));
   }
   ++episode_;
   objects_ = std::make_unique<SharedObjects>();
@@ -165,7 +167,8 @@ double EnvCore::GapToHumans() {
   double gap = kInf;
   for (std::size_t j = 0; j < p.agents.size(); ++j)
     if (j != loaded_->agent && p.agents[j].is_human)
-      gap = std::min(gap, (p.agents[j].pose.position() - me.pose.position()).norm() - me.radius_m - p.agents[j].radius_m);
+      gap =
+          std::min(gap, (p.agents[j].pose.position() - me.pose.position()).norm() - me.radius_m - p.agents[j].radius_m);
   return gap;
 }
 

@@ -24,19 +24,20 @@ struct EnvOptions {
   std::string scenario_file;
   std::string variant;  // "" = the file's first (its first sweep point)
   std::string agent = "robot";
-  bool path_actions = false;       // action "path": points followed by hanp's local planner
-  std::vector<std::string> sets;   // "path=value", as `hrisim run --set`
-  int max_others = -1;             // the others observed, padded or nearest first; -1: every other agent
+  bool path_actions = false;      // action "path": points followed by hanp's local planner
+  std::vector<std::string> sets;  // "path=value", as `hrisim run --set`
+  int max_others = -1;            // the others observed, padded or nearest first; -1: every other agent
 };
 
 // The terms a reward is made of (docs/python.md#reward), each over one step.
 struct RewardTerms {
-  double progress_m = 0.0;          // the distance to the decision's goal, before minus after
-  int collision_onsets = 0;         // new contacts or radius overlaps of the robot (trials.csv's collision)
-  double min_gap_to_humans_m = 0.0; // centre distance minus both radii to the closest person at the end; inf without one
-  bool reached_goal = false;        // reached its last goal in this step
-  bool timeout = false;             // the trial timed out in this step
-  double dt_s = 0.0;                // the simulated time of the step
+  double progress_m = 0.0;   // the distance to the decision's goal, before minus after
+  int collision_onsets = 0;  // new contacts or radius overlaps of the robot (trials.csv's collision)
+  double min_gap_to_humans_m =
+      0.0;                    // centre distance minus both radii to the closest person at the end; inf without one
+  bool reached_goal = false;  // reached its last goal in this step
+  bool timeout = false;       // the trial timed out in this step
+  double dt_s = 0.0;          // the simulated time of the step
 };
 
 // CrowdNav's reward (Chen et al. 2019, crowd_nav/configs/env.config) plus a progress term (0 by
@@ -54,17 +55,17 @@ double Reward(const RewardConfig& config, const RewardTerms& terms);
 
 // Where one observation is written (docs/python.md#observation); the sizes are EnvCore's.
 struct ObservationView {
-  double* t_s;                // [1]
-  double* pose;               // [3] x_m, y_m, yaw_rad
-  double* velocity_mps;       // [2]
-  double* speed_mps;          // [1] along the heading
-  double* goal;               // [3] the current goal's pose
-  int64_t* goal_index;        // [1]
-  double* others_pose;        // [max_others * 3]
+  double* t_s;                  // [1]
+  double* pose;                 // [3] x_m, y_m, yaw_rad
+  double* velocity_mps;         // [2]
+  double* speed_mps;            // [1] along the heading
+  double* goal;                 // [3] the current goal's pose
+  int64_t* goal_index;          // [1]
+  double* others_pose;          // [max_others * 3]
   double* others_velocity_mps;  // [max_others * 2]
-  double* others_radius_m;    // [max_others]
-  uint8_t* others_is_human;   // [max_others]
-  uint8_t* others_mask;       // [max_others]: 1 for an observed agent, 0 for padding
+  double* others_radius_m;      // [max_others]
+  uint8_t* others_is_human;     // [max_others]
+  uint8_t* others_mask;         // [max_others]: 1 for an observed agent, 0 for padding
 };
 
 struct StepReport {
@@ -135,8 +136,8 @@ class EnvCore {
   std::optional<uint64_t> seed_base_;  // reset(seed=s): the episodes after it are MixSeed(s, k)
   long episode_ = 0;                   // episodes since the last seeded reset (or the start)
   long episode_offset_ = 0, episode_stride_ = 1;
-  ForeignState end_state_;             // the observation after the end (ground truth)
-  std::vector<std::size_t> order_;     // the others written, nearest first when truncated
+  ForeignState end_state_;          // the observation after the end (ground truth)
+  std::vector<std::size_t> order_;  // the others written, nearest first when truncated
   TrialResult result_;
   std::vector<MetricValue> metrics_;
 };

@@ -5,7 +5,9 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
 #include <cstring>
+#include <iterator>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -147,34 +149,34 @@ void AddEnd(const EnvCore& env, py::dict& info) {
   info["metrics"] = MetricsDict(env.metrics());
 }
 
+// The reward's weights by name (docs/python.md#reward), for reading and listing them.
+constexpr std::pair<const char*, double RewardConfig::*> kRewardWeights[] = {
+    {"success_reward", &RewardConfig::success_reward},
+    {"collision_penalty", &RewardConfig::collision_penalty},
+    {"discomfort_dist_m", &RewardConfig::discomfort_dist_m},
+    {"discomfort_penalty_factor", &RewardConfig::discomfort_penalty_factor},
+    {"timeout_penalty", &RewardConfig::timeout_penalty},
+    {"progress_reward_per_m", &RewardConfig::progress_reward_per_m},
+};
+
+py::dict RewardDict(const RewardConfig& c) {
+  py::dict d;
+  for (const auto& [name, member] : kRewardWeights) d[name] = c.*member;
+  return d;
+}
+
 RewardConfig ParseReward(const py::dict& d) {
   RewardConfig c;
   for (auto kv : d) {
     const std::string key = py::str(kv.first);
-    const double v = kv.second.cast<double>();
-    if (key == "success_reward") c.success_reward = v;
-    else if (key == "collision_penalty") c.collision_penalty = v;
-    else if (key == "discomfort_dist_m") c.discomfort_dist_m = v;
-    else if (key == "discomfort_penalty_factor") c.discomfort_penalty_factor = v;
-    else if (key == "timeout_penalty") c.timeout_penalty = v;
-    else if (key == "progress_reward_per_m") c.progress_reward_per_m = v;
-    else
-      throw py::value_error(fmt::format("reward: unknown term '{}' (success_reward, collision_penalty, discomfort_dist_m, "
-                                        "discomfort_penalty_factor, timeout_penalty, progress_reward_per_m)",
-                                        key));
+    const auto* w = std::find_if(std::begin(kRewardWeights), std::end(kRewardWeights),
+                                 [&](const auto& e) { return key == e.first; });
+    if (w == std::end(kRewardWeights))
+      throw py::value_error(fmt::format("reward: unknown weight '{}' (known: {})", key,
+                                        py::str(", ").attr("join")(RewardDict(c)).cast<std::string>()));
+    c.*(w->second) = kv.second.cast<double>();
   }
   return c;
-}
-
-py::dict RewardDict(const RewardConfig& c) {
-  py::dict d;
-  d["success_reward"] = c.success_reward;
-  d["collision_penalty"] = c.collision_penalty;
-  d["discomfort_dist_m"] = c.discomfort_dist_m;
-  d["discomfort_penalty_factor"] = c.discomfort_penalty_factor;
-  d["timeout_penalty"] = c.timeout_penalty;
-  d["progress_reward_per_m"] = c.progress_reward_per_m;
-  return d;
 }
 
 // An action: (v_mps, omega_radps), or with path actions points (n, 2) or one point (2,).
@@ -188,7 +190,8 @@ Action ParseAction(const py::handle& a, bool path_actions) {
   if (!arr) throw py::value_error("action: expected numbers");
   Action out;
   if (!path_actions) {
-    if (arr.size() != 2) throw py::value_error(fmt::format("action: expected [v_mps, omega_radps], got {} numbers", arr.size()));
+    if (arr.size() != 2)
+      throw py::value_error(fmt::format("action: expected [v_mps, omega_radps], got {} numbers", arr.size()));
     out.v_mps = arr.data()[0];
     out.omega_radps = arr.data()[1];
     return out;
@@ -284,7 +287,8 @@ class PyEnv {
   py::array_t<uint8_t> Render(int width_px, int height_px, const std::string& camera) {
     if (!core_.started()) throw std::logic_error("call reset() before render()");
     CameraView view;
-    if (!ParseCameraView(camera, &view)) throw py::value_error(fmt::format("camera: 'top' or 'perspective', got '{}'", camera));
+    if (!ParseCameraView(camera, &view))
+      throw py::value_error(fmt::format("camera: 'top' or 'perspective', got '{}'", camera));
     if (!renderer_ || renderer_->width_px() != width_px || renderer_->height_px() != height_px) {
       renderer_.reset();
       renderer_ = std::make_unique<Renderer>(core_.scenario().world->model(), width_px, height_px);
@@ -408,7 +412,8 @@ class PyVectorEnv {
       py::dict one;
       for (auto kv : fo) {
         py::array arr = py::reinterpret_borrow<py::array>(kv.second);
-        one[kv.first] = kv.first.cast<std::string>().rfind("map_", 0) == 0 ? arr : py::array(arr[py::int_(k)]).attr("copy")();
+        one[kv.first] =
+            kv.first.cast<std::string>().rfind("map_", 0) == 0 ? arr : py::array(arr[py::int_(k)]).attr("copy")();
       }
       final_observation.append(one);
     }
@@ -421,7 +426,7 @@ class PyVectorEnv {
     for (const char* key : {"progress_m", "min_gap_to_humans_m", "dt_s"}) {
       py::array_t<double> col(static_cast<py::ssize_t>(n));
       for (std::size_t k = 0; k < n; ++k)
-        col.mutable_data()[k] = std::string(key) == "progress_m"          ? terms[k].progress_m
+        col.mutable_data()[k] = std::string(key) == "progress_m"            ? terms[k].progress_m
                                 : std::string(key) == "min_gap_to_humans_m" ? terms[k].min_gap_to_humans_m
                                                                             : terms[k].dt_s;
       terms_out[key] = col;

@@ -142,22 +142,42 @@ def test_errors_carry_hrisim_messages(scenario, tmp_path):
 def test_path_actions_follow_hanps_local_planner(scenario):
     env = hrisim.Env(scenario("go-to-goal/crossing.yaml"), action="path")
     obs, _ = env.reset(seed=2)
-    info, steps = run_episode(env, lambda o: [o["goal"][:2]], seed=2)
+    # The same path at every step keeps the progress along it: one path change.
+    info, steps = run_episode(env, lambda o: [[0.0, 2.4], o["goal"][:2]], seed=2)
     assert info["outcome"] == "success"
     assert info["metrics"]["robot.path_changes"] == 1
+    # One point means "go there from here": a new path every step.
+    info, steps = run_episode(env, lambda o: o["goal"][:2], seed=2)
+    assert info["outcome"] == "success"
+    assert info["metrics"]["robot.path_changes"] == steps
 
 
 def test_reward_terms_and_callable(scenario):
-    env = hrisim.Env(scenario("go-to-goal/crossing.yaml"), reward={"progress_reward_per_m": 1.0, "success_reward": 0.0})
+    weights = dict(hrisim.DEFAULT_REWARD, progress_reward_per_m=1.0)
+    env = hrisim.Env(scenario("go-to-goal/crossing.yaml"), reward=weights)
     obs, _ = env.reset(seed=4)
-    total = 0.0
+    progress = 0.0
     while True:
         obs, r, term, trunc, info = env.step(go_to_goal(obs))
-        total += r
+        t = info["reward_terms"]
+        progress += t["progress_m"]
+        # CrowdNav's chain (docs/python.md#reward): timeout, else collision, else success, else discomfort.
+        expected = t["progress_m"]
+        if t["timeout"]:
+            expected += weights["timeout_penalty"]
+        elif t["collision_onsets"] > 0:
+            expected += weights["collision_penalty"]
+        elif t["reached_goal"]:
+            expected += weights["success_reward"]
+        elif t["min_gap_to_humans_m"] < 0.2:
+            expected += (t["min_gap_to_humans_m"] - 0.2) * 0.5 * t["dt_s"]
+        assert r == pytest.approx(expected, abs=1e-12)
         if term or trunc:
             break
-    # Progress alone sums to the start's distance to the goal minus the tolerance left.
-    assert total == pytest.approx(3.5, abs=0.06)
+    assert t["reached_goal"] and r > 0.9
+    # Progress sums to the start's distance to the goal minus what the goal tolerance leaves.
+    final = math.dist(obs["pose"][:2], obs["goal"][:2])
+    assert progress == pytest.approx(3.5 - final, abs=1e-9) and final < 0.06
     calls = []
     env = hrisim.Env(scenario("go-to-goal/crossing.yaml"), reward=lambda o, i: calls.append(1) or 2.0)
     env.reset(seed=1)

@@ -1,8 +1,16 @@
 """hrisim.VectorEnv (docs/python.md#vectorenv): stacked steps in C++ threads, auto-reset."""
+import math
+
 import numpy as np
 
 import hrisim
 from test_env import go_to_goal
+
+
+def same_metrics(a, b):
+    return a.keys() == b.keys() and all(
+        x == y or (isinstance(x, float) and isinstance(y, float) and math.isnan(x) and math.isnan(y))
+        for x, y in ((a[k], b[k]) for k in a))
 
 
 def test_vector_env_matches_single_envs_and_resets(scenario):
@@ -26,7 +34,7 @@ def test_vector_env_matches_single_envs_and_resets(scenario):
                 assert info["_final_observation"][k]
                 final = info["final_observation"][k]
                 np.testing.assert_array_equal(final["pose"], o["pose"])
-                assert info["final_info"][k]["metrics"] == i["metrics"]
+                assert same_metrics(info["final_info"][k]["metrics"], i["metrics"])
                 finished[k] = obs["t_s"][k][0]
             else:
                 np.testing.assert_array_equal(obs["pose"][k], o["pose"])

@@ -18,10 +18,10 @@ class SlotPlanner : public ForeignPlanner {
   void End(std::string_view /*outcome*/) override {}
   ForeignReply Step(const ForeignTrial& /*trial*/, const ForeignState& state) override {
     if (!slot_ || !slot_->answered)
-      throw std::runtime_error(fmt::format(
-          "controller in_process of '{}' got no answer to control step {}: it is driven from Python "
-          "(hrisim.Env, docs/python.md), not by the hrisim command",
-          robot_, state.step));
+      throw std::runtime_error(
+          fmt::format("controller in_process of '{}' got no answer to control step {}: it is driven from Python "
+                      "(hrisim.Env, docs/python.md), not by the hrisim command",
+                      robot_, state.step));
     slot_->answered = false;
     return std::move(slot_->reply);
   }
@@ -37,8 +37,8 @@ class InProcessController : public ForeignController {
                       SlotPlanner* slot_planner)
       : ForeignController(shared, std::move(planner)), robot_(shared->trial.robot), planner_(slot_planner) {}
   void Join(SharedObjects& trial) override {
-    planner_->slot_ = trial.GetOrMake<InProcessSlot>(InProcessSlotKey(robot_),
-                                                     [] { return std::make_shared<InProcessSlot>(); });
+    planner_->slot_ =
+        trial.GetOrMake<InProcessSlot>(InProcessSlotKey(robot_), [] { return std::make_shared<InProcessSlot>(); });
     planner_->slot_->controller = this;
   }
 

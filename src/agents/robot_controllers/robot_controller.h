@@ -21,7 +21,7 @@ class RobotController {
  public:
   virtual ~RobotController() = default;
   virtual void Reset(Rng& /*rng*/) {}
-  virtual void Join(SharedObjects& /*trial*/) {}  // Agent::Join (an in-process driver's slot, in_process.h)
+  virtual void Join(SharedObjects& /*trial*/) {}     // Agent::Join (an in-process driver's slot, in_process.h)
   virtual void Begin(const TrialInfo& /*trial*/) {}  // Agent::Begin
   virtual void End(std::string_view /*outcome*/) {}  // Agent::End
   virtual BaseCommand Compute(const Perception& perception) = 0;

@@ -246,15 +246,17 @@ def run(scenario, trials=None, jobs=1, sets=None, out=None, overwrite=False, rep
         if report is not None:
             report.update(r)
         with open(os.path.join(target, "trials.csv"), newline="") as f:
-            return [{k: _number(v) for k, v in row.items()} for row in csv.DictReader(f)]
+            return [{k: _number(v, k) for k, v in row.items()} for row in csv.DictReader(f)]
     finally:
         if out is None:
             shutil.rmtree(target, ignore_errors=True)
 
 
-def _number(text):
+def _number(text, column=None):
     if text == "":
         return math.nan
+    if column == "seed":  # 64 bits: beyond a double's 53
+        return int(text)
     try:
         return float(text)
     except ValueError:
@@ -263,7 +265,7 @@ def _number(text):
 
 def load_results(directory):
     """trials.csv of a run directory as numpy columns: floats (NaN for an empty cell) where every
-    value is a number, strings otherwise."""
+    value is a number, strings otherwise; `seed` as uint64."""
     path = os.path.join(os.fspath(directory), "trials.csv")
     if os.path.isdir(os.fspath(directory)) is False and os.path.isfile(os.fspath(directory)):
         path = os.fspath(directory)
@@ -274,6 +276,9 @@ def load_results(directory):
     columns = {}
     for i, name in enumerate(header):
         values = [r[i] if i < len(r) else "" for r in rows]
+        if name == "seed":  # 64 bits: beyond a double's 53
+            columns[name] = np.array([int(v) for v in values], dtype=np.uint64)
+            continue
         try:
             columns[name] = np.array([math.nan if v == "" else float(v) for v in values], dtype=np.float64)
         except ValueError:
