@@ -79,6 +79,7 @@ def vector_steps(path, sets, n, steps, threads):
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--trials", type=int, default=3)
+    ap.add_argument("--rounds", type=int, default=2)
     ap.add_argument("--vector-steps", type=int, default=1500)
     args = ap.parse_args()
     tmp = tempfile.mkdtemp(prefix="hrisim-bench-python-")
@@ -88,22 +89,27 @@ def main():
         ("E1, planar B21", crossing, {"agents.robot.model": "b21_planar"}),
         ("crowd, 50 people", crowd_corridor(50, os.path.join(tmp, "crowd50.yaml")), {}),
     ]
-    print("| case | env steps/s (wall) | env steps/s (CPU) | C++ trial wall / CPU | Env trial wall / CPU | overhead wall / CPU | of which the Python policy | VectorEnv(2) steps/s, speed-up |")
-    print("|---|---|---|---|---|---|---|---|")
+    print("| case | Env steps/s (wall) | Env steps/s (CPU) | C++ trial wall / CPU | Env trial wall / CPU | Env overhead wall / CPU "
+          "| of it the Python policy (CPU) | VectorEnv(1) steps/s | VectorEnv(2) steps/s | speed-up |")
+    print("|---|---|---|---|---|---|---|---|---|---|")
     for name, path, sets in cases:
-        report = {}
-        c0 = time.thread_time()
-        hrisim.run(path, trials=args.trials, jobs=1, sets=sets, report=report)
-        cpp_wall = report["trial_wall_s"] / args.trials
-        e = env_trials(path, sets, args.trials)
-        env_wall, env_cpu = e["wall_s"] / args.trials, e["cpu_s"] / args.trials
-        # The runner's trials ran on its worker thread: its CPU time is the run's process time
-        # minus this thread's, approximated by the trial wall time on an idle core.
+        # Interleaved, so the machine's load falls on both alike.
+        cpp = {"wall_s": 0.0, "cpu_s": 0.0}
+        e = {"steps": 0, "wall_s": 0.0, "cpu_s": 0.0, "policy_cpu_s": 0.0, "sim_s": 0.0}
+        for _ in range(args.rounds):
+            for k, v in hrisim._core.time_trials(path, "", hrisim._sets(sets), args.trials).items():
+                cpp[k] = cpp.get(k, 0.0) + v
+            for k, v in env_trials(path, sets, args.trials).items():
+                e[k] += v
+        n = args.trials * args.rounds
+        cpp_wall, cpp_cpu = cpp["wall_s"] / n, cpp["cpu_s"] / n
+        env_wall, env_cpu = e["wall_s"] / n, e["cpu_s"] / n
         one = vector_steps(path, sets, 1, args.vector_steps, 1)
         two = vector_steps(path, sets, 2, args.vector_steps, 2)
-        print("| %s | %.0f | %.0f | %.3f s | %.3f / %.3f s | %+.1f %% | %.1f %% | %.0f, %.2f× |" % (
-            name, e["steps"] / e["wall_s"], e["steps"] / e["cpu_s"], cpp_wall, env_wall, env_cpu,
-            100 * (env_wall / cpp_wall - 1), 100 * e["policy_cpu_s"] / e["cpu_s"], two, two / one), flush=True)
+        print("| %s | %.0f | %.0f | %.3f / %.3f s | %.3f / %.3f s | %+.1f / %+.1f %% | %.1f %% | %.0f | %.0f | %.2f× |" % (
+            name, e["steps"] / e["wall_s"], e["steps"] / e["cpu_s"], cpp_wall, cpp_cpu, env_wall, env_cpu,
+            100 * (env_wall / cpp_wall - 1), 100 * (env_cpu / cpp_cpu - 1), 100 * e["policy_cpu_s"] / (n * cpp_cpu),
+            one, two, two / one), flush=True)
 
 
 if __name__ == "__main__":

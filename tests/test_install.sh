@@ -31,6 +31,21 @@ cd "$work"
 "$stage/bin/hrisim" run "$stage/share/hrisim/scenarios/go-to-goal/crossing.yaml" --trials 1 --out "$work/run" -q
 grep -q "success" "$work/run/trials.csv"
 
+# The Python module (docs/python.md), when built: importable from the staged prefix, it finds
+# the data beside it and runs an episode.
+if [ -e "$build/python/hrisim/__init__.py" ]; then
+  PYTHONPATH="$stage/lib/python3/dist-packages" /usr/bin/python3 -c "
+import hrisim
+env = hrisim.Env('$stage/share/hrisim/scenarios/go-to-goal/crossing.yaml', sets={'timing.timeout_s': 1})
+obs, info = env.reset()
+while True:
+    obs, r, terminated, truncated, info = env.step([0.2, 0.0])
+    if terminated or truncated:
+        break
+assert info['outcome'] == 'timeout', info
+assert hrisim.__file__.startswith('$stage'), hrisim.__file__"
+fi
+
 # The extension: a separate CMake project against the staged install only.
 cmake -S "$src/examples/extension" -B "$work/ext-build" -DCMAKE_PREFIX_PATH="$stage" -DHRISIM_WERROR="$werror" >/dev/null
 cmake --build "$work/ext-build" -j2 >"$work/ext-build.log" 2>&1 || { cat "$work/ext-build.log" >&2; exit 1; }

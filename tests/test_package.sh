@@ -27,4 +27,14 @@ grep -q success "$work/run/trials.csv"
 # The recorded scenes ship with the package (docs/recordings.md) and import from there.
 "$work/root/usr/bin/hrisim" import-recording "$work/root/usr/share/hrisim/models/recordings/zara01" --out "$work/zara01" \
   --window 0 20 | grep -q "scenario.yaml: ok"
+# The Python module ships with it (docs/python.md) and runs a trial from the unpacked tree.
+if [ -e "$build/python/hrisim/__init__.py" ]; then
+  PYTHONPATH="$work/root/usr/lib/python3/dist-packages" /usr/bin/python3 -c "
+import hrisim
+env = hrisim.Env('$work/root/usr/share/hrisim/scenarios/go-to-goal/crossing.yaml')
+obs, info = env.reset(seed=1)
+assert obs['pose'].shape == (3,), obs
+print('test_package: python module', hrisim.__file__)"
+  grep -q "python3-numpy" <<<"$depends" || { echo "test_package: Depends lacks python3-numpy: $depends" >&2; exit 1; }
+fi
 echo "test_package: $(basename "$deb") ($(du -k "$deb" | cut -f1) kB) ok; Depends: $depends"

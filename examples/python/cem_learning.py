@@ -9,7 +9,7 @@ on the same `episodes` seeds (the return: progress towards the goal, CrowdNav's 
 collision and discomfort terms, and a cost of 0.01 per second), and refits the mean and spread to
 the best `elite`. It prints one line per generation; the mean return rises within minutes.
 
-    PYTHONPATH=build/python python3 examples/python/cem_learning.py [--generations 8] [--jobs 2]
+    PYTHONPATH=build/python python3 examples/python/cem_learning.py [--generations 6] [--population 12]
 """
 import argparse
 import math
@@ -61,13 +61,15 @@ def score(env, w, seeds):
 
 def main():
     ap = argparse.ArgumentParser()
-    ap.add_argument("--generations", type=int, default=8)
-    ap.add_argument("--population", type=int, default=16)
+    ap.add_argument("--generations", type=int, default=6)
+    ap.add_argument("--population", type=int, default=12)
     ap.add_argument("--elite", type=int, default=4)
     ap.add_argument("--episodes", type=int, default=2)
     ap.add_argument("--seed", type=int, default=0)
     args = ap.parse_args()
-    env = hrisim.Env(SCENARIO, reward=REWARD, sets={"timing.timeout_s": 40})
+    # The planar B21 (docs/models.md#b21: 2.8x cheaper to step than the wheeled one) and 30 s
+    # per episode keep a generation within a minute on one core.
+    env = hrisim.Env(SCENARIO, reward=REWARD, sets={"timing.timeout_s": 30, "agents.robot.model": "b21_planar"})
     rng = np.random.default_rng(args.seed)
     mean, std = np.zeros(2 * FEATURES), np.ones(2 * FEATURES)
     seeds = [1000 + k for k in range(args.episodes)]

@@ -6,6 +6,8 @@
 #include <pybind11/stl.h>
 
 #include <algorithm>
+#include <chrono>
+#include <ctime>
 #include <cstring>
 #include <iterator>
 #include <filesystem>
@@ -486,6 +488,40 @@ py::dict Run(const std::string& scenario, std::optional<int> trials, int jobs, c
   return d;
 }
 
+double ThreadCpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+// For scripts/bench-python.py: the first `trials` repetitions of a configuration as RunTrial
+// runs them (the runner's trial), on this thread; their summed wall and CPU seconds.
+py::dict TimeTrials(const std::string& scenario, const std::string& variant, const std::vector<std::string>& sets,
+                    int trials) {
+  py::gil_scoped_release release;
+  const Sweep sweep = LoadSweep(scenario, {sets, std::nullopt, std::nullopt, false});
+  const SweepConfiguration& c = FindConfiguration(sweep, variant);
+  double wall_s = 0.0, cpu_s = 0.0, sim_s = 0.0;
+  long steps = 0;
+  for (int k = 0; k < trials; ++k) {
+    const uint64_t seed = TrialSeed(c.scenario.seed, c.variant, c.point_text, k);
+    const auto w0 = std::chrono::steady_clock::now();
+    const double c0 = ThreadCpuSeconds();
+    const TrialResult r = RunTrial(c.scenario, seed);
+    cpu_s += ThreadCpuSeconds() - c0;
+    wall_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
+    sim_s += r.sim_time_s;
+    steps += r.steps;
+  }
+  py::gil_scoped_acquire acquire;
+  py::dict d;
+  d["wall_s"] = wall_s;
+  d["cpu_s"] = cpu_s;
+  d["sim_s"] = sim_s;
+  d["physics_steps"] = steps;
+  return d;
+}
+
 }  // namespace
 }  // namespace hrisim
 
@@ -519,5 +555,6 @@ PYBIND11_MODULE(_core, m) {
       .def("__len__", &PyVectorEnv::size);
 
   m.def("run", &Run, "scenario"_a, "trials"_a, "jobs"_a, "sets"_a, "out"_a, "overwrite"_a);
+  m.def("time_trials", &TimeTrials, "scenario"_a, "variant"_a, "sets"_a, "trials"_a);
   m.def("default_reward", [] { return RewardDict(RewardConfig{}); });
 }
