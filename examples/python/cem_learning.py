@@ -9,7 +9,7 @@ on the same `episodes` seeds (the return: progress towards the goal, CrowdNav's 
 collision and discomfort terms, and a cost of 0.01 per second), and refits the mean and spread to
 the best `elite`. It prints one line per generation; the mean return rises within minutes.
 
-    PYTHONPATH=build/python python3 examples/python/cem_learning.py [--generations 6] [--population 12]
+    PYTHONPATH=build/python python3 examples/python/cem_learning.py [--generations 12] [--population 12]
 """
 import argparse
 import math
@@ -61,7 +61,7 @@ def score(env, w, seeds):
 
 def main():
     ap = argparse.ArgumentParser()
-    ap.add_argument("--generations", type=int, default=6)
+    ap.add_argument("--generations", type=int, default=12)
     ap.add_argument("--population", type=int, default=12)
     ap.add_argument("--elite", type=int, default=4)
     ap.add_argument("--episodes", type=int, default=2)
