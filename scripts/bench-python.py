@@ -6,9 +6,10 @@ trials run by the C++ runner, and VectorEnv(2) against one environment.
     PYTHONPATH=build/python python3 scripts/bench-python.py [--trials 3]
 
 The Env is driven by go_to_goal's law in Python (tests/python/test_env.py), so its episodes are
-the very trials `hrisim run` makes (the parity test); the overhead is the Env's wall time per
-trial over the runner's, on one thread. Times are CPU seconds of this thread (time.thread_time)
-and wall seconds: the CPU time does not count waiting for a core on a loaded machine.
+the very trials `hrisim run` makes (the parity test); the overhead is the Env's time per trial
+over RunTrial's (the runner's trial, `_core.time_trials`), both on this thread, in interleaved
+rounds, each side's fastest round. Times are CPU seconds of this thread (time.thread_time) and
+wall seconds: the CPU time does not count waiting for a core on a loaded machine.
 """
 import argparse
 import math
@@ -79,7 +80,7 @@ def vector_steps(path, sets, n, steps, threads):
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--trials", type=int, default=3)
-    ap.add_argument("--rounds", type=int, default=2)
+    ap.add_argument("--rounds", type=int, default=3)
     ap.add_argument("--vector-steps", type=int, default=1500)
     args = ap.parse_args()
     tmp = tempfile.mkdtemp(prefix="hrisim-bench-python-")
@@ -93,17 +94,16 @@ def main():
           "| of it the Python policy (CPU) | VectorEnv(1) steps/s | VectorEnv(2) steps/s | speed-up |")
     print("|---|---|---|---|---|---|---|---|---|---|")
     for name, path, sets in cases:
-        # Interleaved, so the machine's load falls on both alike.
-        cpp = {"wall_s": 0.0, "cpu_s": 0.0}
-        e = {"steps": 0, "wall_s": 0.0, "cpu_s": 0.0, "policy_cpu_s": 0.0, "sim_s": 0.0}
+        # Interleaved rounds, each side's fastest round: the least disturbed by the machine's load.
+        cpp_rounds, env_rounds = [], []
         for _ in range(args.rounds):
-            for k, v in hrisim._core.time_trials(path, "", hrisim._sets(sets), args.trials).items():
-                cpp[k] = cpp.get(k, 0.0) + v
-            for k, v in env_trials(path, sets, args.trials).items():
-                e[k] += v
-        n = args.trials * args.rounds
-        cpp_wall, cpp_cpu = cpp["wall_s"] / n, cpp["cpu_s"] / n
-        env_wall, env_cpu = e["wall_s"] / n, e["cpu_s"] / n
+            cpp_rounds.append(hrisim._core.time_trials(path, "", hrisim._sets(sets), args.trials))
+            env_rounds.append(env_trials(path, sets, args.trials))
+        cpp = min(cpp_rounds, key=lambda r: r["cpu_s"])
+        e = min(env_rounds, key=lambda r: r["cpu_s"])
+        n = args.trials
+        cpp_wall, cpp_cpu = min(r["wall_s"] for r in cpp_rounds) / n, cpp["cpu_s"] / n
+        env_wall, env_cpu = min(r["wall_s"] for r in env_rounds) / n, e["cpu_s"] / n
         one = vector_steps(path, sets, 1, args.vector_steps, 1)
         two = vector_steps(path, sets, 2, args.vector_steps, 2)
         print("| %s | %.0f | %.0f | %.3f / %.3f s | %.3f / %.3f s | %+.1f / %+.1f %% | %.1f %% | %.0f | %.0f | %.2f× |" % (
