@@ -7,7 +7,8 @@
 // with a slot under InProcessSlotKey(robot), the controller fills in itself when it joins. The
 // driver pauses the trial at the robot's control tick (Trial::ControlDue), observes
 // (ForeignController::Observe), writes its reply into the slot and steps. Registered by the
-// Python module only: run by the `hrisim` command, nobody answers and the trial ends as error.
+// Python module only (the `hrisim` command does not know it); a trial whose slot nobody answers
+// ends as error, saying so.
 #pragma once
 
 #include <string>
