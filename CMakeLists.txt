@@ -47,7 +47,16 @@ find_library(LODEPNG_LIBRARY lodepng REQUIRED)
 # belong to its library. The check_layers target fails the build when a file includes a header
 # of a layer it may not use (scripts/check-layers.sh), so the order cannot erode.
 set(HRISIM_LAYERS common world render recordings planning execution crowd tasks agents sim results batch analysis)
-set(HRISIM_DEPS_common yaml-cpp fmt::fmt Eigen3::Eigen)
+# Debian's libfmt is built by GCC, which mangles the instantiation fmt::detail::vformat_to<char>
+# the headers declare extern by the declared (dependent) type of its buffer_context argument;
+# clang mangles it by the resolved type, so a clang build (scripts/fuzz.sh) does not link
+# against libfmt.so. Clang builds compile fmt from its headers instead.
+if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  set(HRISIM_FMT fmt::fmt-header-only)
+else()
+  set(HRISIM_FMT fmt::fmt)
+endif()
+set(HRISIM_DEPS_common yaml-cpp ${HRISIM_FMT} Eigen3::Eigen)
 set(HRISIM_DEPS_world hrisim_common mujoco::mujoco)
 set(HRISIM_DEPS_render hrisim_world PkgConfig::OSMESA ${LODEPNG_LIBRARY})
 set(HRISIM_DEPS_recordings hrisim_common)
@@ -109,6 +118,12 @@ string(APPEND view_assets_text "}  // namespace hrisim\n")
 file(CONFIGURE OUTPUT ${HRISIM_VIEW_ASSETS_CPP} CONTENT "${view_assets_text}" @ONLY)
 target_sources(hrisim_analysis PRIVATE ${HRISIM_VIEW_ASSETS_CPP})
 
+# A sanitized build's static libraries need the sanitizer runtimes: the installed package says
+# so (INTERFACE_LINK_OPTIONS), so a project linking it (examples/extension/) links them too.
+if(HRISIM_SANITIZE)
+  target_link_options(hrisim_common INTERFACE -fsanitize=address,undefined)
+endif()
+
 # Planners from outside (docs/external-planners.md): the external controller's JSON, and the
 # plugin controller's dlopen of libraries built against include/hrisim_planner.h.
 target_include_directories(hrisim_agents PRIVATE ${CMAKE_SOURCE_DIR}/include)
@@ -160,6 +175,12 @@ target_compile_options(straight_to_goal_planner PRIVATE ${HRISIM_WARNINGS} -std=
 set_target_properties(straight_to_goal_planner PROPERTIES OUTPUT_NAME straight_to_goal PREFIX lib
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/examples/planners)
 
+# A plugin that misbehaves on purpose (exit(), _exit(), absurd paths) for tests/test_hostile.cpp.
+add_library(hostile_plugin MODULE ${CMAKE_SOURCE_DIR}/tests/planners/hostile_plugin.c)
+target_include_directories(hostile_plugin PRIVATE ${CMAKE_SOURCE_DIR}/include)
+target_compile_options(hostile_plugin PRIVATE ${HRISIM_WARNINGS} -std=gnu99 -fvisibility=hidden)
+set_target_properties(hostile_plugin PROPERTIES PREFIX lib LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/planners)
+
 enable_testing()
 find_package(GTest REQUIRED)
 file(GLOB TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/*.cpp ${CMAKE_SOURCE_DIR}/tests/plugins/*.cpp)
@@ -171,7 +192,9 @@ target_compile_definitions(hrisim_tests PRIVATE HRISIM_BINARY="$<TARGET_FILE:hri
 set_source_files_properties(${CMAKE_SOURCE_DIR}/tests/test_external_planner.cpp ${CMAKE_SOURCE_DIR}/tests/test_conformance_components.cpp
   ${CMAKE_SOURCE_DIR}/tests/bench/bench_external_planner.cpp
   PROPERTIES COMPILE_DEFINITIONS HRISIM_EXAMPLE_PLUGIN="$<TARGET_FILE:straight_to_goal_planner>")
-add_dependencies(hrisim_tests hrisim straight_to_goal_planner)
+set_source_files_properties(${CMAKE_SOURCE_DIR}/tests/test_hostile.cpp
+  PROPERTIES COMPILE_DEFINITIONS HRISIM_HOSTILE_PLUGIN="$<TARGET_FILE:hostile_plugin>")
+add_dependencies(hrisim_tests hrisim straight_to_goal_planner hostile_plugin)
 include(GoogleTest)
 gtest_discover_tests(hrisim_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
@@ -189,6 +212,12 @@ set_tests_properties(slurm_job_array PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180 
 add_test(NAME results_browser COMMAND bash ${CMAKE_SOURCE_DIR}/tests/browser/test_results_browser.sh
   $<TARGET_FILE:hrisim> ${CMAKE_BINARY_DIR})
 set_tests_properties(results_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+
+# The libFuzzer target built with clang in its own build folder and run for a few seconds, so
+# scripts/fuzz.sh cannot break unnoticed (skipped, exit 77, without clang++).
+add_test(NAME fuzz_parsers_smoke COMMAND bash ${CMAKE_SOURCE_DIR}/tests/test_fuzz_smoke.sh ${CMAKE_SOURCE_DIR}
+  ${CMAKE_BINARY_DIR})
+set_tests_properties(fuzz_parsers_smoke PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 1200)
 
 if(HRISIM_FUZZ)
   add_executable(fuzz_parsers ${CMAKE_SOURCE_DIR}/tests/fuzz/fuzz_parsers.cpp)

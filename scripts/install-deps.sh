@@ -6,6 +6,7 @@ set -euo pipefail
 packages=(
   g++ cmake make pkg-config git
   clang-format                        # scripts/check-format.sh (.clang-format)
+  clang libclang-rt-14-dev            # the fuzz target (ctest fuzz_parsers_smoke, scripts/fuzz.sh): libFuzzer, ASan
   dpkg-dev file                       # the .deb: CPack's DEB generator runs dpkg-shlibdeps and file
   libmujoco-dev libqhull-dev          # MuJoCo 2.2.2; its CMake config needs qhull
   libeigen3-dev libyaml-cpp-dev libfmt-dev libosmesa6-dev libcli11-dev liblodepng-dev

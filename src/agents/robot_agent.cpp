@@ -1,6 +1,10 @@
 #include "agents/robot_agent.h"
 
 #include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include <fmt/core.h>
 
 namespace hrisim {
 namespace {
@@ -35,6 +39,12 @@ void RobotAgent::Reset(Rng& rng) {
 
 void RobotAgent::Control(const Perception& perception) {
   const BaseCommand c = controller_->Compute(perception);
+  // A NaN would pass the clamps below and reach MuJoCo, which resets it with a "bad ctrl"
+  // warning every step until the timeout: the trial ends as `error` with the cause instead
+  // (docs/architecture.md#trial-outcomes).
+  if (!std::isfinite(c.v_mps) || !std::isfinite(c.omega_radps))
+    throw std::runtime_error(
+        fmt::format("its controller's command is not finite (v {} m/s, omega {} rad/s)", c.v_mps, c.omega_radps));
   target_.v_mps =
       std::clamp(c.v_mps, 0.0, limits_.max_speed_mps);  // no backward motion (§3.3.1: the B21 has no sideways or
                                                         // backward motion; docs/models.md#path-follower)

@@ -19,7 +19,7 @@ int FindAgent(const Scenario& s, const std::string& name, const std::string& whe
     if (s.agents[i].name == name) return static_cast<int>(i);
     names += (names.empty() ? "" : ", ") + s.agents[i].name;
   }
-  throw ConfigError(fmt::format("--agent: no agent '{}' in {}; agents: {}", name, where, names));
+  throw ConfigError(fmt::format("--agent: no agent '{}' in {}; agents: {}", Printable(name), where, names));
 }
 
 PlannerViewer::PlannerViewer(const Scenario& s, int agent, const PlannerViewConfig& config) : self_(agent) {

@@ -97,7 +97,7 @@ ReproductionReport RunReproduction(const ReproduceOptions& o) {
     if (!known) {
       std::string ids;
       for (const ExperimentPlan& p : plans) ids += (ids.empty() ? "" : ", ") + p.id;
-      throw ConfigError(fmt::format("--only: unknown experiment '{}'; known: {}", id, ids));
+      throw ConfigError(fmt::format("--only: unknown experiment '{}'; known: {}", Printable(id), ids));
     }
   }
   if (o.trials && *o.trials < 1) throw ConfigError(fmt::format("--trials: must be >= 1, got {}", *o.trials));

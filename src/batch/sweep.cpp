@@ -489,6 +489,7 @@ Sweep LoadSweep(const std::string& path, const SweepOverrides& overrides, WorldC
       c.resolved_yaml = YAML::Dump(root.node);
       c.scenario = ParseConfiguration(root, base_dir, &worlds, plan, c, sets);
       sweep.configurations.push_back(std::move(c));
+      if (overrides.progress) overrides.progress(sweep.configurations.size(), plan.variant_names.size() * plan.points);
     }
   }
 
@@ -532,7 +533,8 @@ const SweepConfiguration& FindConfiguration(const Sweep& sweep, const std::strin
     if (c.variant == variant) return c;
     if (known.find(c.variant) == std::string::npos) known += (known.empty() ? "" : ", ") + c.variant;
   }
-  throw ConfigError(fmt::format("--variant: no variant '{}' in {}; variants: {}", variant, sweep.file, known));
+  throw ConfigError(
+      fmt::format("--variant: no variant '{}' in {}; variants: {}", Printable(variant), sweep.file, known));
 }
 
 }  // namespace hrisim

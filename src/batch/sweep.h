@@ -12,6 +12,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <functional>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -56,6 +57,9 @@ struct SweepOverrides {
   // --counterfactual: the counterfactual on in every configuration (`counterfactual: true`, or
   // `enabled: true` in a scenario's own `counterfactual: {remove: [...]}`; docs/metrics.md#counterfactual).
   bool counterfactual = false;
+  // Called after each configuration is parsed (a sweep of 100000 configurations takes minutes
+  // to check: `validate` and `run` say how far they are).
+  std::function<void(std::size_t parsed, std::size_t total)> progress = {};
 };
 
 // Parses the file, expands and parses every configuration. Throws ConfigError naming

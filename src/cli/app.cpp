@@ -1,6 +1,11 @@
 // The command line as a library function (cli/app.h); main.cpp is the stock program.
 #include "cli/app.h"
 
+#include <stdlib.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
 #include <cstdio>
 #include <string>
 #include <utility>
@@ -12,8 +17,51 @@
 #include "world/mujoco_errors.h"
 
 namespace hrisim {
+namespace {
+
+// In-process code — a controller plugin (docs/external-planners.md), a linked component — can
+// end the process with exit() while a command runs. Without this guard that looks like a
+// finished command: exit(0) gave status 0 with no message and a partial run. glibc's on_exit
+// handlers get the status; the guard is armed while RunCli runs, and an exit() it did not
+// choose is reported and turned into status 1 (README "Exit status"). `_exit`, `abort` and
+// crashes run no handler: their status or signal is the process's, as the README says.
+struct ExitGuard {
+  std::atomic<bool> armed{true};
+};
+
+void OnExitDuringCommand(int status, void* arg) {
+  if (!static_cast<ExitGuard*>(arg)->armed.load()) return;
+  char message[400];
+  const int n = std::snprintf(message, sizeof message,
+                              "error: something inside hrisim (a controller plugin?) called exit(%d) before the "
+                              "command finished; the run is incomplete (manifest.yaml: complete: false; trials.csv "
+                              "holds the trials saved before, each complete); exit status 1\n",
+                              status);
+  std::fflush(stdout);
+  if (n > 0) {
+    const ssize_t ignored = ::write(2, message, static_cast<std::size_t>(std::min(n, 399)));
+    (void)ignored;
+  }
+  ::_exit(1);  // now: the other threads still run, and static destructors must not race them
+}
+
+// Arms a guard for the lifetime of this object. The guard itself is never freed: the handler
+// may run after RunCli has returned (disarmed, then it only returns).
+class ArmedExitGuard {
+ public:
+  ArmedExitGuard() : guard_(new ExitGuard) { ::on_exit(OnExitDuringCommand, guard_); }
+  ~ArmedExitGuard() { guard_->armed.store(false); }
+  ArmedExitGuard(const ArmedExitGuard&) = delete;
+  ArmedExitGuard& operator=(const ArmedExitGuard&) = delete;
+
+ private:
+  ExitGuard* guard_;
+};
+
+}  // namespace
 
 int RunCli(int argc, char** argv) {
+  const ArmedExitGuard exit_guard;
   InstallMujocoHandlers();
   CLI::App app{"hrisim: batch experiments for human-aware robot planning on MuJoCo"};
   app.require_subcommand(1);

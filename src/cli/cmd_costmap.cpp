@@ -3,6 +3,7 @@
 // looks at first when a planner misbehaves.
 #include <memory>
 #include <optional>
+#include <filesystem>
 #include <string>
 
 #include <fmt/core.h>
@@ -31,6 +32,9 @@ struct CostmapOptions {
 int Costmap(const CostmapOptions& o) {
   if (o.at_s < 0) throw ConfigError("--at: time must be >= 0");
   if (o.pixels_per_cell < 1 || o.pixels_per_cell > 32) throw ConfigError("--pixels-per-cell: expected 1..32");
+  std::error_code ec;
+  if (std::filesystem::is_directory(o.out, ec))
+    throw ConfigError(fmt::format("--out: '{}' is a directory; it names the PNG to write", o.out));
   const Sweep sweep = LoadSweep(o.file);
   const SweepConfiguration& config = FindConfiguration(sweep, o.variant);
   const Scenario& s = config.scenario;
@@ -59,7 +63,7 @@ CommandAction AddCostmapCommand(CLI::App& app) {
   c->add_option("--out", o->out, "PNG file to write")->required();
   c->add_option("--at", o->at_s, "simulated time [s]")->check(FiniteIn(0, 1e6));
   c->add_option("--variant", o->variant, "variant of the scenario (default: the first)");
-  c->add_option("--seed", o->seed, "trial seed (default: the variant's first trial)");
+  c->add_option("--seed", o->seed, "trial seed (default: the variant's first trial)")->check(SeedText());
   c->add_option("--cost-model", o->cost_model, "none | static | optimistic | optimistic_predictive | context");
   // The planner's own bounds (cell_size_m of hanp): a tiny cell would allocate a huge grid.
   c->add_option("--cell-size", o->cell_size_m, "grid cell size [m] (default: the agent's)")->check(FiniteIn(0.01, 1.0));

@@ -37,9 +37,6 @@ struct RenderCommandOptions {
 // on their own thread; then DIR/video.mp4 if ffmpeg is installed (README "Commands": frame sequences for
 // videos).
 int RenderFrames(const RenderCommandOptions& o, const Scenario& s, Trial& trial, CameraView camera) {
-  std::error_code ec;
-  if (!std::filesystem::is_directory(o.out, ec))
-    throw ConfigError(fmt::format("--out: with --frames-fps, '{}' must be an existing directory", o.out));
   const double until_s = o.at_s > 0 ? o.at_s : s.timing.timeout_s;
   Renderer renderer(s.world->model(), o.width_px, o.height_px);
   int frame = 0;
@@ -79,6 +76,11 @@ int Render(const RenderCommandOptions& o) {
   std::error_code ec;
   if (o.frames_fps == 0 && !dir.empty() && !std::filesystem::is_directory(dir, ec))
     throw ConfigError(fmt::format("--out: directory '{}' does not exist", dir));
+  // Before any work: the PNG would be rendered, then fail to replace the directory.
+  if (o.frames_fps == 0 && std::filesystem::is_directory(o.out, ec))
+    throw ConfigError(fmt::format("--out: '{}' is a directory; without --frames-fps it names the PNG to write", o.out));
+  if (o.frames_fps > 0 && !std::filesystem::is_directory(o.out, ec))
+    throw ConfigError(fmt::format("--out: with --frames-fps, '{}' must be an existing directory", o.out));
   const Sweep sweep = LoadSweep(o.file);
   const SweepConfiguration& config = FindConfiguration(sweep, o.variant);
   const Scenario& s = config.scenario;
@@ -104,7 +106,7 @@ CommandAction AddRenderCommand(CLI::App& app) {
   render->add_option("--camera", o->camera, "top | perspective");
   render->add_option("--width", o->width_px, "image width [px]");
   render->add_option("--height", o->height_px, "image height [px]");
-  render->add_option("--seed", o->seed, "trial seed (default: the variant's first trial)");
+  render->add_option("--seed", o->seed, "trial seed (default: the variant's first trial)")->check(SeedText());
   render->add_option("--variant", o->variant, "variant of the scenario (default: the first)");
   render
       ->add_option("--frames-fps", o->frames_fps,

@@ -92,7 +92,8 @@ int Run(const RunCommandOptions& o) {
   // Every check before anything is written.
   const ShardSpec shard = ParseShard(o.shard);
   if (o.jobs && *o.jobs < 1) throw ConfigError(fmt::format("--jobs: must be >= 1, got {}", *o.jobs));
-  const Sweep sweep = LoadSweep(o.file, {o.sets, o.trials, o.seed, o.counterfactual});
+  const Sweep sweep =
+      LoadSweep(o.file, {o.sets, o.trials, o.seed, o.counterfactual, o.quiet ? nullptr : ConfigurationProgress()});
 
   RunnerOptions ro;
   ro.out_dir = o.out_dir.empty() ? "results/" + sweep.configurations.front().scenario.name : o.out_dir;
@@ -157,7 +158,7 @@ CommandAction AddRunCommand(CLI::App& app) {
   run->add_option("--set", o->sets, "override PATH=VALUE (dotted path, YAML value); repeatable")
       ->allow_extra_args(false);
   run->add_option("--trials", o->trials, "repetitions per configuration (default: the file's `trials`, else 1)");
-  run->add_option("--seed", o->seed, "the scenario's seed (same as --set seed=N)");
+  run->add_option("--seed", o->seed, "the scenario's seed (same as --set seed=N)")->check(SeedText());
   run->add_flag(
       "--counterfactual", o->counterfactual,
       "pair every trial with the same seed's run without the robots (or the scenario's counterfactual.remove)");

@@ -24,9 +24,9 @@ CommandAction AddValidateCommand(CLI::App& app) {
   validate->add_option("scenario", o->file, "scenario or sweep YAML file")->required();
   validate->add_option("--set", o->sets, "override PATH=VALUE, as for run; repeatable")->allow_extra_args(false);
   validate->add_option("--trials", o->trials, "repetitions per configuration, as for run");
-  validate->add_option("--seed", o->seed, "the scenario's seed, as for run");
+  validate->add_option("--seed", o->seed, "the scenario's seed, as for run")->check(SeedText());
   return [o] {
-    const Sweep sweep = LoadSweep(o->file, {o->sets, o->trials, o->seed});
+    const Sweep sweep = LoadSweep(o->file, {o->sets, o->trials, o->seed, false, ConfigurationProgress()});
     const Scenario& s = sweep.configurations.front().scenario;
     fmt::print("{}: ok ({} agents, {} items, world {}; {} configurations × {} trials = {} trials, hash {})\n", o->file,
                s.agents.size(), s.world->items().size(), s.world->config().world_file, sweep.configurations.size(),

@@ -21,7 +21,7 @@ namespace {
 
 std::string Describe(const YAML::Node& n) {
   if (!n.IsDefined() || n.IsNull()) return "nothing";
-  if (n.IsScalar()) return fmt::format("'{}'", n.Scalar());
+  if (n.IsScalar()) return fmt::format("'{}'", Printable(n.Scalar()));
   if (n.IsSequence()) return "a list";
   return "a map";
 }
@@ -195,8 +195,16 @@ int ConfigNode::AsInt() const {
   return static_cast<int>(v);
 }
 
-uint64_t ConfigNode::AsUint64() const {
-  const std::string text = node.IsScalar() ? node.Scalar() : "";
+std::string Printable(const std::string& text, std::size_t max_chars) {
+  std::string shown;
+  for (char c : text.substr(0, max_chars))
+    shown += (static_cast<unsigned char>(c) < 0x20 || c == 0x7f)
+                 ? fmt::format("\\x{:02x}", static_cast<unsigned>(static_cast<unsigned char>(c)))
+                 : std::string(1, c);
+  return shown;
+}
+
+bool ParseUint64Text(const std::string& text, uint64_t* value) {
   uint64_t v = 0;
   bool ok = !text.empty() && text.size() <= 20;
   for (std::size_t i = 0; ok && i < text.size(); ++i) {
@@ -205,7 +213,13 @@ uint64_t ConfigNode::AsUint64() const {
     ok = c >= '0' && c <= '9' && v <= (std::numeric_limits<uint64_t>::max() - d) / 10;
     v = v * 10 + d;
   }
-  if (!ok)
+  if (ok) *value = v;
+  return ok;
+}
+
+uint64_t ConfigNode::AsUint64() const {
+  uint64_t v = 0;
+  if (!ParseUint64Text(node.IsScalar() ? node.Scalar() : "", &v))
     Fail(fmt::format("expected an integer from 0 to {}, found {}", std::numeric_limits<uint64_t>::max(),
                      Describe(node)));
   return v;
@@ -223,19 +237,16 @@ std::string ConfigNode::AsString() const {
   return node.Scalar();
 }
 
+std::string NameRuleMessage(const std::string& what, const std::string& name) {
+  return fmt::format(
+      "{} '{}' must be 1 to {} characters from A-Z, a-z, 0-9, '_' and '-' (it names columns, files and model bodies; "
+      "docs/scenario-format.md#names)",
+      what, Printable(name), kMaxNameLength);
+}
+
 std::string ConfigNode::AsName(const std::string& what) const {
   const std::string name = AsString();
-  if (!IsValidName(name)) {
-    std::string shown;  // the name as written, control characters escaped, so the message stays one line
-    for (char c : name.substr(0, 80))
-      shown += (static_cast<unsigned char>(c) < 0x20 || c == 0x7f)
-                   ? fmt::format("\\x{:02x}", static_cast<unsigned>(static_cast<unsigned char>(c)))
-                   : std::string(1, c);
-    Fail(
-        fmt::format("{} '{}' must be 1 to {} characters from A-Z, a-z, 0-9, '_' and '-' (it names columns, "
-                    "files and model bodies; docs/scenario-format.md#names)",
-                    what, shown, kMaxNameLength));
-  }
+  if (!IsValidName(name)) Fail(NameRuleMessage(what, name));
   return name;
 }
 

@@ -17,6 +17,16 @@ namespace hrisim {
 inline constexpr std::size_t kMaxNameLength = 64;
 // True when `name` is a valid name (see ConfigNode::AsName).
 bool IsValidName(const std::string& name);
+// "WHAT 'NAME' must be 1 to 64 characters from ...": the message of a name that breaks the rule.
+std::string NameRuleMessage(const std::string& what, const std::string& name);
+
+// `text` for a one-line message: control characters (an ANSI escape, a newline) as \xNN, so a
+// name from a file or the command line cannot reach the terminal raw; at most `max_chars`.
+std::string Printable(const std::string& text, std::size_t max_chars = 80);
+
+// Decimal digits only, 0 to 2^64 − 1 (seeds, in files and on the command line alike); false
+// for anything else, a sign included.
+bool ParseUint64Text(const std::string& text, uint64_t* value);
 
 // A YAML node and the file it came from.
 struct ConfigNode {

@@ -41,7 +41,20 @@ class Fd {
   int fd_;
 };
 
+std::string ModeProblem(mode_t mode, PathKind want) {
+  if (want == PathKind::kDirectory) return S_ISDIR(mode) ? "" : "it is not a directory";
+  if (S_ISDIR(mode)) return "it is a directory";
+  if (!S_ISREG(mode)) return "not a regular file (a device, FIFO or socket)";
+  return "";
+}
+
 }  // namespace
+
+std::string PathKindProblem(const std::string& path, PathKind want) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0) return Reason(errno);
+  return ModeProblem(st.st_mode, want);
+}
 
 std::string ReadFile(const std::string& path, const std::string& what) {
   auto fail = [&](const std::string& why) -> std::string {
@@ -52,8 +65,7 @@ std::string ReadFile(const std::string& path, const std::string& what) {
   if (fd.get() < 0) return fail(Reason(errno));
   struct stat st {};
   if (::fstat(fd.get(), &st) != 0) return fail(Reason(errno));
-  if (S_ISDIR(st.st_mode)) return fail("it is a directory");
-  if (!S_ISREG(st.st_mode)) return fail("not a regular file (a device, FIFO or socket)");
+  if (const std::string why = ModeProblem(st.st_mode, PathKind::kRegularFile); !why.empty()) return fail(why);
   if (static_cast<unsigned long long>(st.st_size) > kMaxInputFileBytes)
     return fail(fmt::format("{} bytes is more than the limit of {} bytes", st.st_size, kMaxInputFileBytes));
   std::string text;

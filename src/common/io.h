@@ -18,6 +18,11 @@ inline constexpr std::size_t kMaxInputFileBytes = 64u << 20;
 // regular file (a directory, a FIFO, a device), larger than kMaxInputFileBytes or unreadable:
 // the one reader of input files.
 std::string ReadFile(const std::string& path, const std::string& what = "file");
+enum class PathKind { kRegularFile, kDirectory };
+// "" when `path` is a `want`; else why not, in ReadFile's words: the system's reason ("No such
+// file or directory"), "it is a directory", "it is not a directory", "not a regular file (a
+// device, FIFO or socket)". For paths handed on rather than read (a plugin, a working directory).
+std::string PathKindProblem(const std::string& path, PathKind want);
 // Throws std::runtime_error naming the path and the system's reason (e.g. "No space left on
 // device") when the file cannot be written completely; the final name is then untouched.
 void WriteFileAtomic(const std::string& path, const std::string& content);

@@ -6,7 +6,12 @@
 
 namespace hrisim {
 
-// "s" with " \ and control characters escaped. `<` becomes \u003c, so the literal can sit in
+// `s` with every byte that is not part of a well-formed UTF-8 sequence (RFC 3629: no overlong
+// forms, surrogates or code points above U+10FFFF) replaced by U+FFFD, so a planner's raw
+// bytes cannot make trials.csv or a JSON file unreadable to a UTF-8 reader.
+std::string ValidUtf8(const std::string& s);
+
+// "s" (as ValidUtf8) with " \ and control characters escaped. `<` becomes \u003c, so the literal can sit in
 // an HTML <script> element without closing it.
 std::string JsonString(const std::string& s);
 

@@ -4,10 +4,13 @@
 #include <poll.h>
 #include <signal.h>
 #include <spawn.h>
+#include <sched.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdint>
 #include <cstring>
 #include <thread>
 
@@ -48,57 +51,128 @@ class BlockSigpipe {
   sigset_t pipe_, old_;
 };
 
+// What the child does between clone and exec. It shares our memory (CLONE_VM, as posix_spawn
+// does) and this thread waits until it has exec'd (CLONE_VFORK), so it makes only
+// async-signal-safe calls and allocates nothing.
+struct SpawnArgs {
+  char* const* argv = nullptr;
+  const char* directory = nullptr;  // nullptr: ours
+  int stdin_fd = -1, stdout_fd = -1, stderr_fd = -1;
+  int report_fd = -1;  // close-on-exec: the errno of a failed chdir or exec, else closed by the exec
+  pid_t parent = -1;
+};
+
+int SpawnedChild(void* arg) {
+  const SpawnArgs& a = *static_cast<const SpawnArgs*>(arg);
+  const auto fail = [&a](int e) {
+    const ssize_t ignored = ::write(a.report_fd, &e, sizeof e);
+    (void)ignored;
+    ::_exit(127);
+  };
+  // Default handling for every signal we handle or ignore (SIGPIPE), so none of our handlers
+  // runs in the child; the mask stays full (set by the parent) until just before exec.
+  for (int sig = 1; sig < NSIG; ++sig) {
+    struct sigaction sa {};
+    if (::sigaction(sig, nullptr, &sa) != 0) continue;
+    if (sa.sa_handler != SIG_DFL && (sa.sa_handler != SIG_IGN || sig == SIGPIPE)) {
+      sa.sa_handler = SIG_DFL;
+      sa.sa_flags = 0;
+      ::sigaction(sig, &sa, nullptr);
+    }
+  }
+  // Its own process group, ended as a whole when the planner ends (a child it forked too), and
+  // SIGKILL when the thread that started it dies, a SIGKILLed hrisim included
+  // (docs/external-planners.md "Failures").
+  if (::setpgid(0, 0) != 0) fail(errno);
+  if (::prctl(PR_SET_PDEATHSIG, SIGKILL) != 0) fail(errno);
+  if (::getppid() != a.parent) ::_exit(127);  // hrisim died before the prctl took effect
+  // dup2 clears close-on-exec on 0, 1, 2, except when the pipe end already is that number.
+  const int ends[3] = {a.stdin_fd, a.stdout_fd, a.stderr_fd};
+  for (int fd = 0; fd < 3; ++fd)
+    if ((ends[fd] == fd ? ::fcntl(fd, F_SETFD, 0) : ::dup2(ends[fd], fd)) < 0) fail(errno);
+  // Nothing else of ours leaks into it: the report pipe moves to 3 (still close-on-exec), the
+  // rest is closed.
+  if (a.report_fd != 3 && (::dup3(a.report_fd, 3, O_CLOEXEC) < 0)) fail(errno);
+  const SpawnArgs moved{a.argv, a.directory, 0, 1, 2, 3, a.parent};
+  ::closefrom(4);
+  if (moved.directory && ::chdir(moved.directory) != 0) {
+    const int e = errno;
+    const ssize_t ignored = ::write(3, &e, sizeof e);
+    (void)ignored;
+    ::_exit(127);
+  }
+  sigset_t none;
+  sigemptyset(&none);
+  ::sigprocmask(SIG_SETMASK, &none, nullptr);
+  ::execvp(moved.argv[0], moved.argv);
+  const int e = errno;
+  const ssize_t ignored = ::write(3, &e, sizeof e);
+  (void)ignored;
+  ::_exit(127);
+}
+
 }  // namespace
 
 ChildProcess::ChildProcess(const std::vector<std::string>& argv, const std::string& working_directory) {
   if (argv.empty()) throw ProcessError("empty command");
-  int in[2] = {-1, -1}, out[2] = {-1, -1}, err[2] = {-1, -1};
-  if (pipe2(in, O_CLOEXEC) != 0 || pipe2(out, O_CLOEXEC) != 0 || pipe2(err, O_CLOEXEC) != 0) {
-    const int e = errno;
-    for (int* p : {in, out, err}) {
+  int in[2] = {-1, -1}, out[2] = {-1, -1}, err[2] = {-1, -1}, report[2] = {-1, -1};
+  const auto close_all = [&] {
+    for (int* p : {in, out, err, report}) {
       CloseFd(&p[0]);
       CloseFd(&p[1]);
     }
+  };
+  if (pipe2(in, O_CLOEXEC) != 0 || pipe2(out, O_CLOEXEC) != 0 || pipe2(err, O_CLOEXEC) != 0 ||
+      pipe2(report, O_CLOEXEC) != 0) {
+    const int e = errno;
+    close_all();
     throw ProcessError(fmt::format("cannot create pipes: {}", std::strerror(e)));
   }
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_adddup2(&actions, in[0], 0);  // dup2 clears close-on-exec on 0, 1, 2
-  posix_spawn_file_actions_adddup2(&actions, out[1], 1);
-  posix_spawn_file_actions_adddup2(&actions, err[1], 2);
-  posix_spawn_file_actions_addclosefrom_np(&actions, 3);  // nothing else of ours leaks into it
-  if (!working_directory.empty()) posix_spawn_file_actions_addchdir_np(&actions, working_directory.c_str());
-  posix_spawnattr_t attr;
-  posix_spawnattr_init(&attr);
-  // Its own process group (killed as a whole on a timeout), default signal handling and an
-  // empty mask whatever this thread has blocked.
-  sigset_t none, defaults;
-  sigemptyset(&none);
-  sigemptyset(&defaults);
-  sigaddset(&defaults, SIGPIPE);
-  posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETPGROUP | POSIX_SPAWN_SETSIGMASK | POSIX_SPAWN_SETSIGDEF);
-  posix_spawnattr_setpgroup(&attr, 0);
-  posix_spawnattr_setsigmask(&attr, &none);
-  posix_spawnattr_setsigdefault(&attr, &defaults);
   std::vector<char*> args;
   for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
   args.push_back(nullptr);
-  const int rc = posix_spawnp(&pid_, argv[0].c_str(), &actions, &attr, args.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  posix_spawnattr_destroy(&attr);
+  SpawnArgs spawn;
+  spawn.argv = args.data();
+  spawn.directory = working_directory.empty() ? nullptr : working_directory.c_str();
+  spawn.stdin_fd = in[0];
+  spawn.stdout_fd = out[1];
+  spawn.stderr_fd = err[1];
+  spawn.report_fd = report[1];
+  spawn.parent = ::getpid();
+  // The child's stack until it execs (execvp's PATH search uses it); glibc's posix_spawn
+  // starts its child the same way. posix_spawn itself cannot set PR_SET_PDEATHSIG.
+  std::vector<char> stack(256 * 1024);
+  const auto top = reinterpret_cast<uintptr_t>(stack.data() + stack.size()) & ~uintptr_t{15};
+  sigset_t all, old;
+  sigfillset(&all);
+  pthread_sigmask(SIG_SETMASK, &all, &old);  // no signal handler of ours runs in the child
+  pid_ = ::clone(SpawnedChild, reinterpret_cast<void*>(top), CLONE_VM | CLONE_VFORK | SIGCHLD, &spawn);
+  const int clone_errno = errno;
+  pthread_sigmask(SIG_SETMASK, &old, nullptr);
   CloseFd(&in[0]);
   CloseFd(&out[1]);
   CloseFd(&err[1]);
+  CloseFd(&report[1]);
+  int exec_errno = 0;
+  if (pid_ > 0) {
+    ssize_t n;
+    do n = ::read(report[0], &exec_errno, sizeof exec_errno);
+    while (n < 0 && errno == EINTR);
+    if (n != static_cast<ssize_t>(sizeof exec_errno)) exec_errno = 0;  // closed by the exec: it runs
+  }
+  CloseFd(&report[0]);
   in_ = in[1];
   out_ = out[0];
   err_ = err[0];
-  if (rc != 0) {
+  if (pid_ <= 0 || exec_errno != 0) {
+    if (pid_ > 0) Reap(true);
     pid_ = -1;
     CloseFd(&in_);
     CloseFd(&out_);
     CloseFd(&err_);
     throw ProcessError(fmt::format("cannot start '{}'{}: {}", argv[0],
-                                   working_directory.empty() ? "" : " in " + working_directory, std::strerror(rc)));
+                                   working_directory.empty() ? "" : " in " + working_directory,
+                                   std::strerror(pid_ <= 0 && exec_errno == 0 ? clone_errno : exec_errno)));
   }
   for (int fd : {in_, out_, err_}) fcntl(fd, F_SETFL, fcntl(fd, F_GETFL) | O_NONBLOCK);
 }
@@ -128,15 +202,25 @@ std::string ChildProcess::StderrTail() {
 
 bool ChildProcess::Reap(bool block) {
   if (pid_ <= 0 || reaped_) return true;
-  int status = 0;
-  pid_t r;
-  do r = ::waitpid(pid_, &status, block ? 0 : WNOHANG);
+  siginfo_t info{};
+  int r;
+  do r = ::waitid(P_PID, static_cast<id_t>(pid_), &info, WEXITED | WNOWAIT | (block ? 0 : WNOHANG));
   while (r < 0 && errno == EINTR);
-  if (r == pid_ || (r < 0 && errno == ECHILD)) {
-    reaped_ = true;
-    status_ = r == pid_ ? status : 0;
+  if (r < 0) {
+    if (errno == ECHILD) reaped_ = true, status_ = 0;
+    return reaped_;
   }
-  return reaped_;
+  if (info.si_pid != pid_) return false;  // still running
+  // It has ended and is not reaped yet, so its process group id is still its own: whatever it
+  // started and left running (a forked child, a wrapper's program) ends with it.
+  ::kill(-pid_, SIGKILL);
+  int status = 0;
+  pid_t w;
+  do w = ::waitpid(pid_, &status, 0);
+  while (w < 0 && errno == EINTR);
+  reaped_ = true;
+  status_ = w == pid_ ? status : 0;
+  return true;
 }
 
 std::string ChildProcess::ExitDescription(std::chrono::milliseconds wait) {

@@ -1,10 +1,14 @@
 // A child process spoken to over pipes, one line at a time, with deadlines (the external planner
-// protocol, docs/external-planners.md). Started with posix_spawn (no fork of a threaded process),
-// its stdin, stdout and stderr are pipes opened close-on-exec, so a child started by one worker
-// thread never inherits another child's pipe ends; stderr is drained while we wait, into a tail
-// kept for error messages. Writes to a child that died raise no SIGPIPE (the signal is blocked
-// on the writing thread and consumed). The destructor closes stdin, gives the child a moment to
-// exit, kills its process group otherwise and always reaps it: no zombies.
+// protocol, docs/external-planners.md). Started the way posix_spawn starts one (clone with a
+// shared address space, the caller waiting until the exec; no fork of a threaded process), in
+// its own process group and with PR_SET_PDEATHSIG, so it is killed when the thread that started
+// it dies (hrisim SIGKILLed included). Its stdin, stdout and stderr are pipes opened
+// close-on-exec, so a child started by one worker thread never inherits another child's pipe
+// ends; stderr is drained while we wait, into a tail kept for error messages. Writes to a child
+// that died raise no SIGPIPE (the signal is blocked on the writing thread and consumed). The
+// destructor closes stdin, gives the child a moment to exit, kills it otherwise; whenever it is
+// reaped, what is left of its process group (children it forked) is killed first: no zombies,
+// no strays.
 #pragma once
 
 #include <sys/types.h>
@@ -47,8 +51,8 @@ class ChildProcess {
   // "exited with status 3" / "killed by signal 11 (Segmentation fault)" once the child has
   // ended (waits up to `wait` for it), "" while it runs.
   std::string ExitDescription(std::chrono::milliseconds wait = std::chrono::milliseconds(200));
-  // Closes stdin, waits up to `grace` for the child to exit, then kills its process group;
-  // always reaps it. Idempotent.
+  // Closes stdin, waits up to `grace` for the child to exit, then kills it; always kills what
+  // is left of its process group and reaps it. Idempotent.
   void Stop(std::chrono::milliseconds grace);
   bool running() const { return pid_ > 0 && !reaped_; }
 

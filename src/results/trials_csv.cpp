@@ -10,6 +10,7 @@
 #include <fmt/core.h>
 
 #include "common/config_error.h"
+#include "common/json.h"
 #include "results/crowd_columns.h"
 
 // GCC 12 warns -Wrestrict inside std::string's operator+ (the inlined char_traits::copy of
@@ -147,7 +148,8 @@ std::vector<MetricValue> FlattenMetrics(const Scenario& s, const TrialResult& r)
   return out;
 }
 
-std::string FormatCsvField(const std::string& s) {
+std::string FormatCsvField(const std::string& text) {
+  const std::string s = ValidUtf8(text);  // a planner's message may hold any bytes
   if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
   std::string out = "\"";
   for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);

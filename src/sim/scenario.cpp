@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <deque>
+#include <functional>
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -168,9 +169,17 @@ OccupancyGrid ReachabilityGrid(const World& world, double radius_m) {
   return RasterizeStatic(world.model(), cfg);
 }
 
+// The reference paths' grid is bounded: 4,000,000 cells of 10 cm (200 m × 200 m, 4 MB per
+// layer, a shortest path over it in about a second). A start or goal so far off the map that
+// the grid would be larger is refused at parse time (docs/scenario-format.md, `agents`: `start`) rather
+// than searched for a minute in gigabytes.
+constexpr double kMaxPathGridCells = 4e6;
+
 // The reference paths' grid: the reachability grid's cells and inflation, over the static
 // geometry and every point of the paths with 1 m around them (the floor beyond the walls).
-OccupancyGrid PathGrid(const World& world, double radius_m, const std::vector<Vec2>& points) {
+// `refuse` is called (and throws) with the reason when that grid would exceed kMaxPathGridCells.
+OccupancyGrid PathGrid(const World& world, double radius_m, const std::vector<Vec2>& points,
+                       const std::function<void(const std::string&)>& refuse) {
   GridConfig cfg;
   cfg.cell_size_m = kReachCell_m;
   cfg.inflation_m = std::max(0.0, radius_m - 0.5 * std::sqrt(2.0) * kReachCell_m);
@@ -185,6 +194,13 @@ OccupancyGrid PathGrid(const World& world, double radius_m, const std::vector<Ve
   for (const Vec2& p : points) b.min_m = b.min_m.cwiseMin(p), b.max_m = b.max_m.cwiseMax(p);
   b.min_m -= Vec2(1.0, 1.0);
   b.max_m += Vec2(1.0, 1.0);
+  const Vec2 extent_m = b.max_m - b.min_m;
+  if (extent_m.x() / kReachCell_m * (extent_m.y() / kReachCell_m) > kMaxPathGridCells)
+    refuse(
+        fmt::format("its start and goals span {:.0f} m x {:.0f} m with the world's static geometry; they must fit "
+                    "in {:.0f} cells of {} m (e.g. {:.0f} m x {:.0f} m): a point that far off the map is refused",
+                    extent_m.x(), extent_m.y(), kMaxPathGridCells, kReachCell_m,
+                    std::sqrt(kMaxPathGridCells) * kReachCell_m, std::sqrt(kMaxPathGridCells) * kReachCell_m));
   cfg.bounds = b;
   try {
     return RasterizeStatic(world.model(), cfg);
@@ -248,7 +264,7 @@ void ParseCounterfactual(const ConfigNode& root, const std::string& base_dir, Wo
         known = known || a.name == name;
         all += (all.empty() ? "" : ", ") + a.name;
       }
-      if (!known) names.At(k).Fail(fmt::format("no agent '{}' to remove; agents: {}", name, all));
+      if (!known) names.At(k).Fail(fmt::format("no agent '{}' to remove; agents: {}", Printable(name), all));
       if (std::find(remove.begin(), remove.end(), name) != remove.end())
         names.At(k).Fail(fmt::format("agent '{}' is named twice", name));
       remove.push_back(name);
@@ -483,7 +499,13 @@ void ComputeReferencePaths(const WorldConfig& wc, Scenario* s) {
     const Pose2 start = wc.agents[i].start;
     std::vector<Vec2> points = goals;
     points.push_back(start.position());
-    auto grid = std::make_shared<const OccupancyGrid>(PathGrid(*s->world, s->world->agents()[i].radius_m, points));
+    const auto refuse = [&](const std::string& why) {
+      (ac.node.Has("start") ? ac.node["start"] : ac.node)
+          .Fail(fmt::format("{} '{}' starts at ({:.2f}, {:.2f}): {}", ac.kind == AgentKind::kRobot ? "robot" : "person",
+                            ac.name, start.x_m, start.y_m, why));
+    };
+    auto grid =
+        std::make_shared<const OccupancyGrid>(PathGrid(*s->world, s->world->agents()[i].radius_m, points, refuse));
     ac.reference = ShortestPath(*grid, start, goals);
     if (ac.kind == AgentKind::kRobot && !ac.goals.empty()) ac.path_grid = std::move(grid);
   }
@@ -499,7 +521,15 @@ Scenario ParseScenario(const ConfigNode& root, const std::string& base_dir, Worl
   root.CheckKeys({"name", "world", "models_dir", "seed", "timing", "agents", "items", "counterfactual"});
   Scenario s;
   s.file = *root.file;
-  s.name = root.GetString("name", fs::path(s.file).stem().string());
+  // The name is the results directory's (results/<name>) and every trials.csv row's: held to
+  // the name rules, or `name: ../../x` writes outside results/ (docs/scenario-format.md#names).
+  if (root.Has("name")) {
+    s.name = root["name"].AsName("scenario name");
+  } else {
+    s.name = fs::path(s.file).stem().string();
+    if (!IsValidName(s.name))
+      root.Fail(NameRuleMessage("scenario name", s.name) + "; it is the file's stem: set `name:`");
+  }
   s.seed = root.Has("seed") ? root["seed"].AsUint64() : 1;
   if (root.Has("timing")) s.timing = ParseTiming(root["timing"]);
   WorldConfig wc = ParseWorldFiles(root, base_dir, s.timing);

@@ -303,14 +303,28 @@ function setupTabs() {
 }
 
 // ---------- REPORT.md, rendered minimally: headings, paragraphs, lists, tables, images, links ----------
+// A link or image target from REPORT.md, or null: only relative URLs and http(s) and file links
+// (the report's figures, the thesis, docs/), never javascript:, data: or any other scheme that
+// runs or smuggles content when clicked (issue 30). Browsers drop control characters, spaces
+// and tabs before they read a scheme ("java\tscript:"), so the check does too.
+function safeUrl(url) {
+  const bare = url.replace(/[\u0000-\u0020\u007f]/g, "");
+  const scheme = /^([a-zA-Z][a-zA-Z0-9+.-]*):/.exec(bare);
+  if (!scheme) return bare.startsWith("//") ? null : url;  // "//host/x" is another host's
+  return ["http", "https", "file"].includes(scheme[1].toLowerCase()) ? url : null;
+}
 function inline(text, parent) {
   const re = /!\[([^\]]*)\]\(([^)\s]+)\)|\[([^\]]+)\]\(([^)\s]+)\)|\*\*([^*]+)\*\*|`([^`]+)`|\*([^*\s][^*]*)\*/g;
   let last = 0, m;
   while ((m = re.exec(text))) {
     parent.append(text.slice(last, m.index));
     if (m[2] !== undefined) {
-      parent.append(el("a", { href: m[2] }, el("img", { src: m[2], alt: m[1], loading: "lazy" })));
-    } else if (m[3] !== undefined) parent.append(el("a", { href: m[4] }, m[3]));
+      const url = safeUrl(m[2]);
+      parent.append(url === null ? m[0] : el("a", { href: url }, el("img", { src: url, alt: m[1], loading: "lazy" })));
+    } else if (m[3] !== undefined) {
+      const url = safeUrl(m[4]);
+      parent.append(url === null ? m[0] : el("a", { href: url }, m[3]));  // refused: shown as text
+    }
     else if (m[5] !== undefined) parent.append(el("strong", {}, m[5]));
     else if (m[6] !== undefined) parent.append(el("code", {}, m[6]));
     else parent.append(el("em", {}, m[7]));

@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "agents/robot_controllers/foreign_controller.h"
+#include "common/io.h"
 #include "common/subprocess.h"
 
 namespace hrisim {
@@ -101,6 +102,66 @@ struct ExternalShared {
   double step_timeout_s = 0, start_timeout_s = 0;
 };
 
+[[noreturn]] void Malformed(const std::string& what) { throw std::runtime_error("malformed reply: " + what); }
+
+double Number(const json& reply, const char* key) {
+  const auto it = reply.find(key);
+  if (it == reply.end()) Malformed(fmt::format("missing '{}'", key));
+  if (!it->is_number()) Malformed(fmt::format("'{}' must be a number, got {}", key, it->dump()));
+  return it->get<double>();  // 1e999 arrives as inf: the controller refuses it
+}
+
+// A planner's line as a JSON object of type `want` ("" = any but error), or an error naming
+// `what` (the message it answers).
+json ParseReply(const std::string& line, const std::string& want, const std::string& what) {
+  json j;
+  try {
+    j = json::parse(line);
+  } catch (const json::parse_error& e) {
+    const bool nan = line.find("NaN") != std::string::npos || line.find("Infinity") != std::string::npos;
+    Malformed(fmt::format("the answer to {} is not JSON{}: {} (line: {})", what,
+                          nan ? " (NaN and Infinity are not JSON numbers; a planner must not send them)" : "", e.what(),
+                          line.substr(0, 200)));
+  } catch (const json::exception& e) {  // 1e999: out of a double's range
+    Malformed(fmt::format("the answer to {} holds a number that is not a finite double: {} (line: {})", what, e.what(),
+                          line.substr(0, 200)));
+  }
+  if (!j.is_object() || !j.contains("type") || !j["type"].is_string())
+    Malformed(
+        fmt::format("the answer to {} must be an object with a string 'type'; got {}", what, line.substr(0, 200)));
+  const std::string type = j["type"].get<std::string>();
+  if (type == "error")
+    throw std::runtime_error(fmt::format("the planner reported an error in answer to {}: {}", what,
+                                         !j.contains("message")     ? "(no message)"
+                                         : j["message"].is_string() ? j["message"].get<std::string>()
+                                                                    : j["message"].dump()));
+  if (!want.empty() && type != want)
+    Malformed(fmt::format("expected '{}' in answer to {}, got '{}'", want, what, type));
+  return j;
+}
+
+// A step's answer: a velocity command or a path (docs/external-planners.md).
+ForeignReply StepReply(const json& reply) {
+  ForeignReply r;
+  const std::string type = reply["type"].get<std::string>();
+  if (type == "command") {
+    r.v_mps = Number(reply, "v_mps");
+    r.omega_radps = Number(reply, "omega_radps");
+  } else if (type == "path") {
+    const auto it = reply.find("path");
+    if (it == reply.end() || !it->is_array()) Malformed("a path reply needs 'path', a list of [x, y]");
+    r.has_path = true;
+    for (const json& q : *it) {
+      if (!q.is_array() || q.size() != 2 || !q[0].is_number() || !q[1].is_number())
+        Malformed(fmt::format("a path point must be [x, y] (numbers), got {}", q.dump()));
+      r.path_m.emplace_back(q[0].get<double>(), q[1].get<double>());
+    }
+  } else {
+    Malformed(fmt::format("expected a reply of type 'command' or 'path', got '{}'", type));
+  }
+  return r;
+}
+
 class ExternalPlanner : public ForeignPlanner {
  public:
   explicit ExternalPlanner(std::shared_ptr<const ExternalShared> shared) : shared_(std::move(shared)) {}
@@ -151,23 +212,7 @@ class ExternalPlanner : public ForeignPlanner {
           const std::string step = StepLine(t, s);
           const auto deadline = Clock::now() + Seconds(shared_->step_timeout_s);
           session_->process->Write(step, deadline);
-          const json reply = Receive("", deadline, "step " + std::to_string(s.step));
-          const std::string type = reply["type"].get<std::string>();
-          if (type == "command") {
-            r.v_mps = Number(reply, "v_mps");
-            r.omega_radps = Number(reply, "omega_radps");
-          } else if (type == "path") {
-            const auto it = reply.find("path");
-            if (it == reply.end() || !it->is_array()) Malformed("a path reply needs 'path', a list of [x, y]");
-            r.has_path = true;
-            for (const json& q : *it) {
-              if (!q.is_array() || q.size() != 2 || !q[0].is_number() || !q[1].is_number())
-                Malformed(fmt::format("a path point must be [x, y] (numbers), got {}", q.dump()));
-              r.path_m.emplace_back(q[0].get<double>(), q[1].get<double>());
-            }
-          } else {
-            Malformed(fmt::format("expected a reply of type 'command' or 'path', got '{}'", type));
-          }
+          r = StepReply(Receive("", deadline, "step " + std::to_string(s.step)));
         },
         fmt::format("at control step {}", s.step));
     return r;
@@ -188,7 +233,6 @@ class ExternalPlanner : public ForeignPlanner {
   static Clock::duration Seconds(double s) {
     return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s));
   }
-  [[noreturn]] static void Malformed(const std::string& what) { throw std::runtime_error("malformed reply: " + what); }
 
   // The step message, written directly (it is the protocol's hot path: a json tree costs more
   // than the planner's own work); the same keys and values as the schema's `step`. Names are
@@ -221,13 +265,6 @@ class ExternalPlanner : public ForeignPlanner {
     return out;
   }
 
-  static double Number(const json& reply, const char* key) {
-    const auto it = reply.find(key);
-    if (it == reply.end()) Malformed(fmt::format("missing '{}'", key));
-    if (!it->is_number()) Malformed(fmt::format("'{}' must be a number, got {}", key, it->dump()));
-    return it->get<double>();  // 1e999 arrives as inf: the controller refuses it
-  }
-
   void CheckVersion(const json& hello) {
     const auto v = hello.find("version");
     if (hello.value("protocol", "") != kProtocolName || v == hello.end() || !v->is_number_integer())
@@ -252,28 +289,7 @@ class ExternalPlanner : public ForeignPlanner {
       }
       throw ProcessError(fmt::format("while waiting for the answer to {}: {}", what, text));
     }
-    json j;
-    try {
-      j = json::parse(line);
-    } catch (const json::parse_error& e) {
-      const bool nan = line.find("NaN") != std::string::npos || line.find("Infinity") != std::string::npos;
-      Malformed(fmt::format("the answer to {} is not JSON{}: {} (line: {})", what,
-                            nan ? " (NaN and Infinity are not JSON numbers; a planner must not send them)" : "",
-                            e.what(), line.substr(0, 200)));
-    } catch (const json::exception& e) {  // 1e999: out of a double's range
-      Malformed(fmt::format("the answer to {} holds a number that is not a finite double: {} (line: {})", what,
-                            e.what(), line.substr(0, 200)));
-    }
-    if (!j.is_object() || !j.contains("type") || !j["type"].is_string())
-      Malformed(
-          fmt::format("the answer to {} must be an object with a string 'type'; got {}", what, line.substr(0, 200)));
-    const std::string type = j["type"].get<std::string>();
-    if (type == "error")
-      throw std::runtime_error(fmt::format("the planner reported an error in answer to {}: {}", what,
-                                           j.value("message", std::string("(no message)"))));
-    if (!want.empty() && type != want)
-      Malformed(fmt::format("expected '{}' in answer to {}, got '{}'", want, what, type));
-    return j;
+    return ParseReply(line, want, what);
   }
 
   // Runs `f`; any failure kills the process (the next trial starts a fresh one) and is rethrown
@@ -317,8 +333,9 @@ RobotControllerMaker PrepareExternal(const ConfigNode& params, const AgentContex
   if (params.file && fs::is_regular_file(*params.file, ec))
     dir = fs::absolute(fs::path(*params.file), ec).parent_path();
   if (!c.working_directory.empty()) dir = dir / c.working_directory;
-  if (!dir.empty() && !fs::is_directory(dir, ec))
-    params.Fail(fmt::format("working directory {} does not exist", dir.string()));
+  if (const std::string why = dir.empty() ? "" : PathKindProblem(dir.string(), PathKind::kDirectory); !why.empty())
+    params.Fail(fs::exists(dir, ec) ? fmt::format("working directory {}: {}", dir.string(), why)
+                                    : fmt::format("working directory {} does not exist", dir.string()));
   ext->working_directory = dir.string();
   for (const std::string& a : ext->command) ext->display += (ext->display.empty() ? "[" : ", ") + a;
   ext->display += "]";
@@ -335,6 +352,8 @@ RobotControllerMaker PrepareExternal(const ConfigNode& params, const AgentContex
 }
 
 }  // namespace
+
+ForeignReply ParseStepReplyLine(const std::string& line) { return StepReply(ParseReply(line, "", "a step")); }
 
 Registry<RobotControllerFactory>::Entry ExternalControllerEntry() {
   return {"external", "a planner in another process, in JSON lines over stdin/stdout (docs/external-planners.md)",

@@ -9,6 +9,10 @@
 namespace hrisim {
 namespace {
 
+// Path replies: a point farther from the robot than this is refused (no world of hrisim's is a
+// tenth of it across; docs/external-planners.md).
+constexpr double kMaxPathPointDistance_m = 10000.0;
+
 void CheckFinite(double v, const char* what) {
   if (!std::isfinite(v)) throw std::runtime_error(fmt::format("{} is not a finite number ({})", what, v));
 }
@@ -43,6 +47,25 @@ nlohmann::json YamlToJson(const YAML::Node& n) {
 }
 
 }  // namespace
+
+void CheckForeignReply(const ForeignReply& r, Vec2 robot_m) {
+  if (!r.has_path) {
+    CheckFinite(r.v_mps, "v_mps");
+    CheckFinite(r.omega_radps, "omega_radps");
+    return;
+  }
+  if (r.path_m.empty()) throw std::runtime_error("path has no points");
+  for (const Vec2& q : r.path_m) {
+    CheckFinite(q.x(), "a path point's x");
+    CheckFinite(q.y(), "a path point's y");
+    // Finite but absurd ([1e300, -1e300]) overflows the follower's geometry into NaN commands.
+    if ((q - robot_m).norm() > kMaxPathPointDistance_m)
+      throw std::runtime_error(
+          fmt::format("a path point ({:g}, {:g}) is more than {:g} m from the robot at ({:.2f}, {:.2f}) "
+                      "(docs/external-planners.md)",
+                      q.x(), q.y(), kMaxPathPointDistance_m, robot_m.x(), robot_m.y()));
+  }
+}
 
 std::string ConfigJson(const ConfigNode& params) {
   if (!params.Has("config")) return "{}";
@@ -172,18 +195,12 @@ BaseCommand ForeignController::Compute(const Perception& p) {
         {shared_->names[j], e.position_m, e.velocity_mps, e.yaw_rad, p.agents[j].radius_m, p.agents[j].is_human});
   }
   ForeignReply r = planner_->Step(trial_, s);
+  CheckForeignReply(r, me.pose.position());
   if (!r.has_path) {
-    CheckFinite(r.v_mps, "v_mps");
-    CheckFinite(r.omega_radps, "omega_radps");
     follower_.Clear();
     ++velocity_replies_;
     state_ = "velocity";
     return {r.v_mps, r.omega_radps};  // RobotAgent enforces the limits
-  }
-  if (r.path_m.empty()) throw std::runtime_error("path has no points");
-  for (const Vec2& q : r.path_m) {
-    CheckFinite(q.x(), "a path point's x");
-    CheckFinite(q.y(), "a path point's y");
   }
   if (r.path_m.size() == 1) r.path_m.insert(r.path_m.begin(), me.pose.position());  // "go to this point"
   if (r.path_m != follower_.path()) {  // the same path again keeps the progress along it

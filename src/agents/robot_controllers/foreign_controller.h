@@ -92,6 +92,15 @@ struct ForeignReply {
   std::vector<Vec2> path_m;
 };
 
+// The checks every reply of either kind passes before it drives the robot at `robot_m`
+// (docs/external-planners.md "Failures"): finite numbers, a path with points, none of them
+// farther than 10 km from the robot. Throws std::runtime_error saying what is wrong.
+void CheckForeignReply(const ForeignReply& r, Vec2 robot_m);
+// An `external` planner's answer to a step (one line of protocol v1) as a reply, unchecked;
+// throws std::runtime_error ("malformed reply: ...", the planner's own error) as a trial would
+// end on it. The parser the fuzz target runs (tests/fuzz/parse_one.h).
+ForeignReply ParseStepReplyLine(const std::string& line);
+
 // The outside planner, one per trial's controller. Each throws on failure (its text names what
 // was wrong; the trial adds where).
 class ForeignPlanner {

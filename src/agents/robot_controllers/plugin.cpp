@@ -10,6 +10,7 @@
 #include <fmt/core.h>
 
 #include "agents/robot_controllers/foreign_controller.h"
+#include "common/io.h"
 #include "hrisim_planner.h"
 
 namespace hrisim {
@@ -149,7 +150,9 @@ RobotControllerMaker PreparePlugin(const ConfigNode& params, const AgentContext&
   auto lib = std::make_shared<PluginLibrary>();
   lib->path = path.lexically_normal().string();
   const ConfigNode where = params["library"];
-  if (!fs::is_regular_file(path, ec)) where.Fail(fmt::format("plugin library {} not found", lib->path));
+  if (const std::string why = PathKindProblem(lib->path, PathKind::kRegularFile); !why.empty())
+    where.Fail(!fs::exists(path, ec) ? fmt::format("plugin library {} not found", lib->path)
+                                     : fmt::format("plugin library {}: {}", lib->path, why));
   lib->handle = dlopen(lib->path.c_str(), RTLD_NOW | RTLD_LOCAL);
   if (!lib->handle) where.Fail(fmt::format("cannot load plugin {}: {}", lib->path, dlerror()));
   auto get = reinterpret_cast<hrisim_planner_get_api_fn>(dlsym(lib->handle, HRISIM_PLANNER_ENTRY));
