@@ -60,6 +60,12 @@ std::vector<Seed> Seeds() {
     out.push_back({Target::kOverride, set});
   for (const auto& e : fs::directory_iterator(test::SourceDir() + "/baselines"))
     if (e.path().extension() == ".yaml") out.push_back({Target::kBaseline, Slurp(e.path())});
+  for (const char* reply :
+       {R"({"type":"command","v_mps":0.2,"omega_radps":-0.1})",
+        R"({"type":"path","path":[[0,2.4],[1.0,2.0],[3.5,2.4]]})", R"({"type":"error","message":"why"})"})
+    out.push_back({Target::kPlannerReply, reply});
+  out.push_back({Target::kPluginReply, std::string("\x01\0\0\0\0\0\0\0", 8) + std::string(32, '\x3f')});
+  out.push_back({Target::kRecording, Slurp(test::SourceDir() + "/models/recordings/eth/obsmat.txt").substr(0, 4000)});
   out.push_back({Target::kTrialsCsv,
                  "trial_id,scenario,variant,seed,outcome,sim_time_s,robot.outcome,message\n"
                  "default/0/0,t,default,1,success,3.5,reached,\n"

@@ -3,10 +3,12 @@
 // message (file:line:col where it applies) and what is on disk afterwards: for exit 2 nothing
 // in the case's folder changed; for faults the finished trials are intact and readable by
 // Python's csv module.
+#include <signal.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -183,6 +185,85 @@ void ExpectRows(const std::string& path, int rows) { EXPECT_EQ(PythonCsvRows(pat
 
 const std::string kRun = "run s.yaml -q -j1 --out $D/out";
 const std::string kReproduce = "reproduce --ci --no-plots -q -j2 --only e5-lab-crossing --out $D/r --trials ";
+
+// The one-second scenario with the robot driven by `controller` (a flow map).
+std::string WithController(const std::string& controller, const std::string& extra = "") {
+  std::string s = Scenario("robot", extra);
+  Replace(&s, "controller: {type: go_to_goal}", "controller: " + controller);
+  return s;
+}
+// The test plugin that misbehaves on purpose (tests/planners/hostile_plugin.c): at its
+// `at_step`-th step in the process, mode 1 exit(0), 2 _exit(5), 3 the path [[1e300, -1e300]].
+std::string HostilePlugin(int mode, int at_step) {
+  return "{type: plugin, library: " + std::string(HRISIM_HOSTILE_PLUGIN) + ", config: {mode: " + std::to_string(mode) +
+         ", at_step: " + std::to_string(at_step) + "}}";
+}
+// A planner over the process protocol (docs/external-planners.md) that does what `before` says
+// first (Python, with `sys.argv[1]` the case's folder), then answers every step with `answer`.
+std::string PythonPlanner(const std::string& before,
+                          const std::string& answer = R"(b'{"type":"command","v_mps":0.1,"omega_radps":0}')") {
+  return "import json, os, sys, time, signal\n" + before +
+         "\nfor line in sys.stdin:\n"
+         "    t = json.loads(line)['type']\n"
+         "    if t == 'hello': print(json.dumps({'type': 'hello', 'protocol': 'hrisim-planner', 'version': 1}), "
+         "flush=True)\n"
+         "    elif t == 'reset': print('{\"type\":\"ready\"}', flush=True)\n"
+         "    elif t == 'step': sys.stdout.buffer.write(" +
+         answer + " + b'\\n'); sys.stdout.buffer.flush()\n";
+}
+const std::string kExternal = "{type: external, command: [python3, p.py, $D], step_timeout_s: 20}";
+// Forks a child that writes its pid to pids and sleeps for five minutes.
+const std::string kForkSleeper =
+    "if os.fork() == 0:\n"
+    "    open(os.path.join(sys.argv[1], 'pids'), 'a').write('%d\\n' % os.getpid())\n"
+    "    os.close(0); os.close(1); os.close(2)\n"
+    "    time.sleep(300); os._exit(0)\n";
+
+// Alive: the process exists and is not a zombie (an orphan's zombie waits for its reaper).
+bool Alive(int pid) {
+  std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
+  std::string text((std::istreambuf_iterator<char>(stat)), std::istreambuf_iterator<char>());
+  const std::size_t paren = text.rfind(')');
+  return paren != std::string::npos && paren + 2 < text.size() && text[paren + 2] != 'Z';
+}
+// Every pid written to DIR/pids has ended (within 3 s: the kernel delivers SIGKILL at once, the
+// reaper may take a moment).
+void ExpectNoLeftovers(const std::string& dir, std::size_t expected_pids) {
+  std::vector<int> pids;
+  std::ifstream in(dir + "/pids");
+  for (int pid; in >> pid;) pids.push_back(pid);
+  EXPECT_EQ(pids.size(), expected_pids) << "the planner's children did not start";
+  for (int pid : pids) {
+    for (int k = 0; k < 300 && Alive(pid); ++k) usleep(10000);
+    EXPECT_FALSE(Alive(pid)) << "process " << pid << " outlived hrisim";
+    if (Alive(pid)) kill(pid, SIGKILL);
+  }
+}
+// The elapsed time since setup wrote DIR/.t0 is below `limit_s`.
+void StampTime(const std::string& dir) {
+  std::ofstream(dir + "/.t0") << std::chrono::steady_clock::now().time_since_epoch().count();
+}
+void ExpectQuick(const std::string& dir, double limit_s) {
+  long long t0 = 0;
+  std::ifstream(dir + "/.t0") >> t0;
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch() -
+                                                 std::chrono::steady_clock::duration(t0))
+                       .count();
+  EXPECT_LT(s, limit_s) << "took " << s << " s";
+}
+// trials.csv is strict UTF-8 and Python's csv reads every row to the same width.
+std::string StrictUtf8Message(const std::string& csv) {
+  const std::string cmd =
+      "python3 -c \"import csv,sys; rows=list(csv.DictReader(open(sys.argv[1], encoding='utf-8', errors='strict', "
+      "newline=''))); print(ascii(rows[0]['message']))\" " +
+      csv;
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string out;
+  char buf[4096];
+  while (p && fgets(buf, sizeof(buf), p)) out += buf;
+  if (p) pclose(p);
+  return out;
+}
 
 std::vector<Case> Cases() {
   const std::string ok = Scenario();
@@ -747,6 +828,278 @@ std::vector<Case> Cases() {
        2,
        "a column name is made of"});
 
+  // --- issue 30, security: the scenario name is a name; links in the results page ---
+  add({"scenario_name_escapes_results",
+       {{"s.yaml", "name: ../../x\n" + ok.substr(ok.find('\n') + 1)}},
+       "run s.yaml -q -j1",
+       2,
+       "s.yaml:1:7: scenario name '../../x' must be 1 to 64 characters",
+       nullptr,
+       [](const std::string& d) {
+         EXPECT_FALSE(fs::exists(fs::path(d).parent_path() / "x")) << "written outside results/";
+         EXPECT_FALSE(fs::exists(d + "/results"));
+       }});
+  add({"scenario_name_escapes_with_overwrite",
+       {{"s.yaml", "name: ../../x\n" + ok.substr(ok.find('\n') + 1)}},
+       "run s.yaml -q -j1 --overwrite --timeseries",
+       2,
+       "scenario name '../../x' must be"});
+  add({"scenario_name_million_characters",
+       {{"s.yaml", "name: " + std::string(1000000, 'n') + "\n" + ok.substr(ok.find('\n') + 1)}},
+       kRun,
+       2,
+       "s.yaml:1:7: scenario name 'n{80}' must be 1 to 64"});
+  add({"scenario_name_ansi_escape",
+       {{"s.yaml", "name: \"\\e[31mred\"\n" + ok.substr(ok.find('\n') + 1)}},
+       kRun,
+       2,
+       "scenario name '\\\\x1b\\[31mred' must be"});
+  add({"scenario_name_from_stem",
+       {{"a b.yaml", ok.substr(ok.find('\n') + 1)}},
+       "run 'a b.yaml' -q -j1",
+       2,
+       "a b.yaml:.*scenario name 'a b' must be .*it is the file's stem: set `name:`"});
+  add({"scenario_name_dotdot_stem",
+       {{"...yaml", ok.substr(ok.find('\n') + 1)}},
+       "run ...yaml -q -j1",
+       2,
+       "scenario name '..' must be"});
+  add({"scenario_name_set", {{"s.yaml", ok}}, kRun + " --set name=../x", 2, "scenario name '../x' must be"});
+  add({"report_javascript_link",
+       {{"r/REPORT.md",
+         "# R\n\n[run me](javascript:alert(1)) [tab](JaVa\tScRiPt:alert(2)) ![i](data:text/html,x) "
+         "[up](//evil.example/x) [ok](e1/trials.csv) [web](https://example.org/a)\n"}},
+       "view $D/r",
+       0,
+       "index.html",
+       nullptr,
+       [](const std::string& d) {
+         ASSERT_TRUE(fs::exists(d + "/r/index.html"));
+         if (std::system("command -v node >/dev/null 2>&1") != 0) return;  // the page's check, run by node
+         std::ofstream(d + "/check.js")
+             << "const html = require('fs').readFileSync(process.argv[2], 'utf8');\n"
+                "const src = html.slice(html.indexOf('function safeUrl'), html.indexOf('function inline('));\n"
+                "const safeUrl = eval('(' + src + ')');\n"
+                "const bad = ['javascript:alert(1)', 'JaVa\\tScRiPt:alert(2)', ' javascript:x', 'data:text/html,x', "
+                "'vbscript:x', '//evil.example/x'];\n"
+                "const good = ['e1/trials.csv', 'plots/a.png', '#top', 'https://example.org/a', 'http://x', "
+                "'file:///tmp/x'];\n"
+                "for (const u of bad) if (safeUrl(u) !== null) { console.log('allowed ' + u); process.exit(1); }\n"
+                "for (const u of good) if (safeUrl(u) !== u) { console.log('refused ' + u); process.exit(1); }\n";
+         EXPECT_EQ(std::system(("node " + d + "/check.js " + d + "/r/index.html").c_str()), 0);
+       }});
+
+  // --- issue 30, processes: nothing a planner starts outlives its trial or hrisim ---
+  add({"planner_forks_a_child",
+       {{"s.yaml", WithController(kExternal, "trials: 2\n")}, {"p.py", PythonPlanner(kForkSleeper)}},
+       kRun,
+       0,
+       "2 timeout",
+       nullptr,
+       [](const std::string& d) { ExpectNoLeftovers(d, 1); }});
+  add({"planner_forks_a_child_and_exits",
+       {{"s.yaml", WithController(kExternal, "trials: 2\n")},
+        {"p.py", "import os, sys, time\n" + kForkSleeper + "sys.exit(3)\n"}},
+       kRun,
+       1,
+       "2 error",
+       nullptr,
+       [](const std::string& d) {
+         ExpectNoLeftovers(d, 2);  // a fresh process per failed trial, each child ended with it
+         EXPECT_NE(Column(d + "/out/trials.csv", "message").find("exited with status 3"), std::string::npos);
+       }});
+  add({"plugin_calls_exit",
+       {{"s.yaml", WithController(HostilePlugin(1, 30), "trials: 3\n")}},
+       kRun,
+       1,
+       "called exit\\(0\\) before the command finished; the run is incomplete",
+       nullptr,
+       [](const std::string& d) {
+         ExpectRows(d + "/out/trials.csv", 1);  // the first trial, finished and saved
+         EXPECT_NE(Slurp(d + "/out/manifest.yaml").find("complete: false"), std::string::npos);
+       }});
+  add({"plugin_calls__exit",
+       {{"s.yaml", WithController(HostilePlugin(2, 30), "trials: 3\n")}},
+       kRun,
+       5,  // README "Exit status": _exit ends hrisim with the plugin's status, no handler runs
+       "",
+       nullptr,
+       [](const std::string& d) {
+         ExpectRows(d + "/out/trials.csv", 1);
+         EXPECT_NE(Slurp(d + "/out/manifest.yaml").find("complete: false"), std::string::npos);
+       }});
+
+  // --- issue 30, bad input: far off the map, seeds, outputs, bytes, commands, files ---
+  add({"start_far_off_the_map",
+       {{"s.yaml", Scenario("robot", "", "$W/crossing_room.xml", "[1000, -1000]")}},
+       "validate s.yaml",
+       2,
+       "s.yaml:7:12: robot 'robot' starts at \\(1000.00, -1000.00\\): its start and goals span 100[0-9] m x 100[0-9] m "
+       "with the world's static geometry; they must fit in 4000000 cells of 0.1 m",
+       StampTime,
+       [](const std::string& d) { ExpectQuick(d, 20); }});
+  add({"goal_far_off_the_map",
+       {{"s.yaml", Scenario("robot", "", "$W/crossing_room.xml", "robot_start", "[-5000, 3]")}},
+       kRun,
+       2,
+       "robot 'robot' starts at \\(0.00, 2.40\\): its start and goals span 500[0-9] m",
+       StampTime,
+       [](const std::string& d) { ExpectQuick(d, 20); }});
+  add({"start_off_the_map_but_near",
+       {{"s.yaml", Scenario("robot", "", "$W/crossing_room.xml", "[30, 2.4]", "[32, 2.4]")}},
+       kRun,
+       0,
+       "",
+       nullptr,
+       [](const std::string& d) { ExpectRows(d + "/out/trials.csv", 1); }});
+  add({"seed_option_negative",
+       {{"s.yaml", ok}},
+       kRun + " --seed -1",
+       2,
+       "--seed: expected an integer from 0 to 18446744073709551615, got '-1'"});
+  add({"seed_option_negative_equals", {{"s.yaml", ok}}, kRun + " --seed=-3", 2, "--seed: expected an integer from 0"});
+  add({"seed_option_past_uint64",
+       {{"s.yaml", ok}},
+       kRun + " --seed 18446744073709551616",
+       2,
+       "--seed: expected an integer from 0"});
+  add({"seed_option_float", {{"s.yaml", ok}}, kRun + " --seed 1e3", 2, "--seed: expected an integer from 0"});
+  add({"seed_option_plus", {{"s.yaml", ok}}, kRun + " --seed +5", 2, "--seed: expected an integer from 0"});
+  add({"validate_seed_negative", {{"s.yaml", ok}}, "validate s.yaml --seed -1", 2, "--seed: expected an integer"});
+  add({"render_seed_negative",
+       {{"s.yaml", ok}},
+       "render s.yaml --out $D/x.png --seed -1",
+       2,
+       "--seed: expected an integer"});
+  add({"costmap_seed_negative",
+       {{"s.yaml", ok}},
+       "costmap s.yaml --agent robot --out $D/c.png --seed -1",
+       2,
+       "--seed: expected an integer"});
+  add({"seed_option_max",
+       {{"s.yaml", ok}},
+       kRun + " --seed 18446744073709551615",
+       0,
+       "",
+       nullptr,
+       [](const std::string& d) { EXPECT_EQ(Column(d + "/out/trials.csv", "seed"), "18446744073709551615"); }});
+  add({"render_out_existing_directory",
+       {{"s.yaml", ok}},
+       "render s.yaml --out $D/d",
+       2,
+       "--out: '.*d' is a directory; without --frames-fps it names the PNG",
+       [](const std::string& d) { fs::create_directories(d + "/d"); }});
+  add({"costmap_out_existing_directory",
+       {{"s.yaml", ok}},
+       "costmap s.yaml --agent robot --at 0 --out $D/d",
+       2,
+       "--out: '.*d' is a directory",
+       [](const std::string& d) { fs::create_directories(d + "/d"); }});
+  add({"render_frames_out_missing",
+       {{"s.yaml", ok}},
+       "render s.yaml --out $D/nope --frames-fps 5",
+       2,
+       "--out: with --frames-fps, '.*nope' must be an existing directory"});
+  add({"planner_invalid_utf8",
+       {{"s.yaml", WithController(kExternal)},
+        {"p.py", "import sys, os\nos.write(2, b'bad bytes \\xff\\xfe\\xc3( end\\n')\nsys.exit(3)\n"}},
+       kRun,
+       1,
+       "1 error",
+       nullptr,
+       [](const std::string& d) {
+         const std::string m = StrictUtf8Message(d + "/out/trials.csv");
+         EXPECT_NE(m.find("bad bytes \\ufffd\\ufffd\\ufffd( end"), std::string::npos) << m;
+       }});
+  add({"planner_error_reply_invalid_utf8",
+       {{"s.yaml", WithController(kExternal)},
+        {"p.py", PythonPlanner("", "b'{\"type\":\"error\",\"message\":\"\\xe9t\\xe9\"}'")}},
+       kRun,
+       1,
+       "1 error",
+       nullptr,
+       [](const std::string& d) { EXPECT_NE(StrictUtf8Message(d + "/out/trials.csv"), ""); }});
+  add({"variant_option_ansi_escape",
+       {{"s.yaml", ok}},
+       "render s.yaml --out $D/x.png --variant \"$(printf '\\033[31mred')\"",
+       2,
+       "--variant: no variant '\\\\x1b\\[31mred'"});
+  add({"agent_option_ansi_escape",
+       {{"s.yaml", ok}},
+       "costmap s.yaml --at 0 --out $D/c.png --agent \"$(printf '\\033[2J')\"",
+       2,
+       "--agent: no agent '\\\\x1b\\[2J'"});
+  add({"only_option_ansi_escape",
+       {},
+       "reproduce --ci --no-plots -q --out $D/r --only \"$(printf '\\033[2J')\"",
+       2,
+       "--only: unknown experiment '\\\\x1b\\[2J'"});
+  add({"number_value_ansi_escape",
+       {{"s.yaml", "name: t\ntiming: {timeout_s: \"\\e[2J\"}\n"}},
+       kRun,
+       2,
+       "s.yaml:2:21: expected a number, found '\\\\x1b\\[2J'"});
+  add({"plugin_absurd_path",
+       {{"s.yaml", WithController(HostilePlugin(3, 1))}},
+       kRun,
+       1,
+       "1 error",
+       nullptr,
+       [](const std::string& d) {
+         const std::string m = Column(d + "/out/trials.csv", "message");
+         EXPECT_NE(m.find("a path point (1e+300, -1e+300) is more than 10000 m from the robot"), std::string::npos)
+             << m;
+         EXPECT_EQ(m.find("bad ctrl"), std::string::npos) << m;
+       }});
+  add({"external_absurd_path",
+       {{"s.yaml", WithController(kExternal)},
+        {"p.py", PythonPlanner("", "b'{\"type\":\"path\",\"path\":[[1e300,-1e300]]}'")}},
+       kRun,
+       1,
+       "1 error",
+       nullptr,
+       [](const std::string& d) {
+         const std::string m = Column(d + "/out/trials.csv", "message");
+         EXPECT_NE(m.find("is more than 10000 m from the robot"), std::string::npos) << m;
+         EXPECT_EQ(m.find("bad ctrl"), std::string::npos) << m;
+       }});
+  add({"person_start_in_wall",
+       {{"s.yaml",
+         [ok] {
+           std::string s = ok;
+           Replace(&s, "start: human_start", "start: [-1.05, 2.25]");
+           return s;
+         }()}},
+       kRun,
+       2,
+       "s.yaml:12:12: the start \\(-1.05, 2.25\\) of person 'human' is [0-9.]+ m from static geometry"});
+  add({"plugin_library_dev_zero",
+       {{"s.yaml", WithController("{type: plugin, library: /dev/zero}")}},
+       kRun,
+       2,
+       "s.yaml:9:[0-9]+: plugin library /dev/zero: not a regular file \\(a device, FIFO or socket\\)"});
+  add({"plugin_library_directory",
+       {{"s.yaml", WithController("{type: plugin, library: lib}")}},
+       kRun,
+       2,
+       "plugin library .*lib: it is a directory",
+       [](const std::string& d) { fs::create_directories(d + "/lib"); }});
+  add({"plugin_library_missing",
+       {{"s.yaml", WithController("{type: plugin, library: nope.so}")}},
+       kRun,
+       2,
+       "plugin library .*nope.so not found"});
+  add({"external_working_directory_is_a_file",
+       {{"s.yaml", WithController("{type: external, command: [python3, p.py], working_directory: s.yaml}")}},
+       kRun,
+       2,
+       "working directory .*s.yaml: it is not a directory"});
+  add({"external_working_directory_missing",
+       {{"s.yaml", WithController("{type: external, command: [python3, p.py], working_directory: nope}")}},
+       kRun,
+       2,
+       "working directory .*nope does not exist"});
+
   // --- faults: a failed write ends the run with exit 1, finished trials kept ---
   add({"timeseries_write_fails",
        {{"s.yaml", ok + "trials: 3\n"}},
@@ -812,6 +1165,7 @@ TEST_P(Hostile, ExitStatusMessageAndDisk) {
                                                                     << r.output;
   }
   EXPECT_EQ(r.output.find("terminate called"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find('\x1b'), std::string::npos) << "a raw escape reached the terminal:\n" << r.output;
   if (k.status == 2) {
     EXPECT_EQ(Snapshot(dir), before) << "bad input must write nothing";
   }
@@ -823,6 +1177,26 @@ INSTANTIATE_TEST_SUITE_P(Cases, Hostile, ::testing::ValuesIn(Cases()),
                          [](const ::testing::TestParamInfo<Case>& info) { return info.param.name; });
 
 TEST(Hostile, HasAtLeastEightyCases) { EXPECT_GE(Cases().size(), 80u); }
+
+// A planner that ignores end of input and SIGTERM outlived a SIGKILLed hrisim (issue 30): it is
+// started with PR_SET_PDEATHSIG, so the kernel ends it with hrisim. Exit status: the signal's.
+TEST(PlannerProcess, DiesWithSigkilledHrisim) {
+  const std::string dir = test::TempDir();
+  std::ofstream(dir + "/s.yaml") << Expand(WithController(kExternal, "timing: {timeout_s: 600}\n"), dir);
+  std::string s = Slurp(dir + "/s.yaml");
+  Replace(&s, "timing: {timeout_s: 1}\n", "");
+  std::ofstream(dir + "/s.yaml") << s;
+  std::ofstream(dir + "/p.py") << PythonPlanner(
+      "signal.signal(signal.SIGTERM, signal.SIG_IGN)\n"
+      "open(os.path.join(sys.argv[1], 'pids'), 'a').write('%d\\n' % os.getpid())\n",
+      R"(b'{"type":"command","v_mps":0.0,"omega_radps":0}')");
+  const std::string cmd = "cd " + dir + " && timeout -s KILL 4 " + std::string(HRISIM_BINARY) +
+                          " run s.yaml -q -j1 --out " + dir + "/out >" + dir + "/log 2>&1";
+  const int st = std::system(cmd.c_str());
+  EXPECT_TRUE(WIFEXITED(st) && WEXITSTATUS(st) == 137) << "timeout -s KILL: " << st << "\n" << Slurp(dir + "/log");
+  ExpectNoLeftovers(dir, 1);
+  fs::remove_all(dir);
+}
 
 // The disk filling up while workers run (the crash of issue #11: std::terminate from the
 // periodic trials.csv save): exit 1 with the system's reason, no terminate, and the last

@@ -1,0 +1,39 @@
+#!/usr/bin/env bash
+# CI's check that the libFuzzer target still builds and runs (issue 30: an opt-in script that
+# nothing runs broke unnoticed): fuzz_parsers built with Debian's clang into BUILD_DIR/fuzz-smoke
+# (ASan, UBSan, as scripts/fuzz.sh builds it, through ccache when there is one), then
+# FUZZ_SMOKE_SECONDS (5) of fuzzing from the project's own inputs (scripts/fuzz.sh is the long run). A finding fails the test and is kept in BUILD_DIR/fuzz-smoke/findings/.
+# Skipped (exit 77) when clang++ is not installed (scripts/install-deps.sh installs it).
+# Usage: test_fuzz_smoke.sh SOURCE_DIR BUILD_DIR
+set -euo pipefail
+src=$1
+out=$2/fuzz-smoke
+command -v clang++ >/dev/null || { echo "test_fuzz_smoke: no clang++; skipped" >&2; exit 77; }
+launcher=()
+command -v ccache >/dev/null && launcher=(-DCMAKE_C_COMPILER_LAUNCHER=ccache -DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+# scripts/fuzz.sh's configuration, so one ccache serves both.
+cmake -S "$src" -B "$out" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
+  -DHRISIM_FUZZ=ON -DHRISIM_SANITIZE=ON "${launcher[@]}" >"$out.log" 2>&1 ||
+  { cat "$out.log" >&2; exit 1; }
+cmake --build "$out" -j"$(nproc)" --target fuzz_parsers >>"$out.log" 2>&1 || { tail -50 "$out.log" >&2; exit 1; }
+corpus=$out/corpus
+mkdir -p "$corpus" "$out/findings"
+# Seeds as scripts/fuzz.sh makes them: the first byte picks the parser (tests/fuzz/parse_one.h).
+for f in "$src"/scenarios/*.yaml; do
+  { printf '\000'; sed "s|world: .*/\([a-z_]*\.xml\)|world: \$W/\1|" "$f"; } >"$corpus/scenario-$(basename "$f")"
+done
+printf '\001timing={timeout_s: 2}' >"$corpus/set-1"
+for f in "$src"/baselines/*.yaml; do { printf '\002'; cat "$f"; } >"$corpus/baseline-$(basename "$f")"; done
+printf '\003trial_id,outcome,message\nd/0/0,success,"a ""b"", c"\n' >"$corpus/trials-1"
+printf '\004{"type":"command","v_mps":0.2,"omega_radps":-0.1}' > "$corpus/reply-1"
+printf '\004{"type":"path","path":[[0,2.4],[1.0,2.0],[3.5,2.4]]}' > "$corpus/reply-2"
+printf '\005\001\000\000\000\000\000\000\000\000\000\000\000\000\000\360\077' > "$corpus/plugin-1"
+{ printf '\006'; head -c 4000 "$src"/models/recordings/eth/obsmat.txt; } > "$corpus/recording-eth"
+export ASAN_OPTIONS="detect_leaks=1:allocator_may_return_null=1"
+export LSAN_OPTIONS="suppressions=$src/tests/sanitizer-suppressions.txt"
+export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+"$out/fuzz_parsers" "$corpus" -max_total_time="${FUZZ_SMOKE_SECONDS:-5}" -rss_limit_mb=2048 -timeout=30 \
+  -max_len=65536 -artifact_prefix="$out/findings/" -print_final_stats=1 2>"$out/run.log" ||
+  { tail -40 "$out/run.log" >&2; exit 1; }
+grep -E "stat::number_of_executed_units|stat::peak_rss_mb" "$out/run.log" >&2
+echo "test_fuzz_smoke: fuzz_parsers built and ran $(grep -oE 'stat::number_of_executed_units: *[0-9]+' "$out/run.log" | grep -oE '[0-9]+$') inputs without a finding"
