@@ -872,7 +872,10 @@ std::vector<Case> Cases() {
        "view $D/r",
        0,
        "index.html",
-       nullptr,
+       [](const std::string& d) {
+         std::ofstream(d + "/s.yaml") << Expand(Scenario(), d);
+         RunFirst(d, "run s.yaml -q -j1 --out $D/r/e1");
+       },
        [](const std::string& d) {
          ASSERT_TRUE(fs::exists(d + "/r/index.html"));
          if (std::system("command -v node >/dev/null 2>&1") != 0) return;  // the page's check, run by node
@@ -939,12 +942,19 @@ std::vector<Case> Cases() {
        StampTime,
        [](const std::string& d) { ExpectQuick(d, 20); }});
   add({"goal_far_off_the_map",
-       {{"s.yaml", Scenario("robot", "", "$W/crossing_room.xml", "robot_start", "[-5000, 3]")}},
+       {{"s.yaml", Scenario("robot", "", "$W/crossing_room.xml", "robot_start", "[-5000, 3000]")}},
        kRun,
        2,
-       "robot 'robot' starts at \\(0.00, 2.40\\): its start and goals span 500[0-9] m",
+       "robot 'robot' starts at \\(0.00, 2.40\\): its start and goals span 500[0-9] m x 300[0-9] m",
        StampTime,
        [](const std::string& d) { ExpectQuick(d, 20); }});
+  add({"goal_far_along_one_axis",  // 5 km x 8 m: 4,000,000 cells at most, searched in well under a second
+       {{"s.yaml", Scenario("robot", "", "$W/crossing_room.xml", "robot_start", "[-4900, 3]")}},
+       kRun,
+       0,
+       "",
+       StampTime,
+       [](const std::string& d) { ExpectQuick(d, 30), ExpectRows(d + "/out/trials.csv", 1); }});
   add({"start_off_the_map_but_near",
        {{"s.yaml", Scenario("robot", "", "$W/crossing_room.xml", "[30, 2.4]", "[32, 2.4]")}},
        kRun,
@@ -1068,11 +1078,25 @@ std::vector<Case> Cases() {
          [ok] {
            std::string s = ok;
            Replace(&s, "start: human_start", "start: [-1.05, 2.25]");
+           // A scripted person's positions are prescribed (not checked); a walking model's are.
+           Replace(&s, "behaviour: {type: script, steps: [{move_to: human_goal, speed_mps: 0.2}]}",
+                   "behaviour: {type: social_force, goal: human_goal}");
            return s;
          }()}},
        kRun,
        2,
        "s.yaml:12:12: the start \\(-1.05, 2.25\\) of person 'human' is [0-9.]+ m from static geometry"});
+  add({"person_goal_in_wall",
+       {{"s.yaml",
+         [ok] {
+           std::string s = ok;
+           Replace(&s, "behaviour: {type: script, steps: [{move_to: human_goal, speed_mps: 0.2}]}",
+                   "behaviour: {type: orca, goal: [-1.05, 2.25]}");
+           return s;
+         }()}},
+       kRun,
+       2,
+       "the point \\(-1.05, 2.25\\) of person 'human' is [0-9.]+ m from static geometry"});
   add({"plugin_library_dev_zero",
        {{"s.yaml", WithController("{type: plugin, library: /dev/zero}")}},
        kRun,
@@ -1182,7 +1206,8 @@ TEST(Hostile, HasAtLeastEightyCases) { EXPECT_GE(Cases().size(), 80u); }
 // started with PR_SET_PDEATHSIG, so the kernel ends it with hrisim. Exit status: the signal's.
 TEST(PlannerProcess, DiesWithSigkilledHrisim) {
   const std::string dir = test::TempDir();
-  std::ofstream(dir + "/s.yaml") << Expand(WithController(kExternal, "timing: {timeout_s: 600}\n"), dir);
+  std::ofstream(dir + "/s.yaml") << Expand(
+      WithController(kExternal, "timing: {timeout_s: 600, deadlock_window_s: 500}\n"), dir);
   std::string s = Slurp(dir + "/s.yaml");
   Replace(&s, "timing: {timeout_s: 1}\n", "");
   std::ofstream(dir + "/s.yaml") << s;

@@ -46,6 +46,8 @@ static int step(hrisim_planner* p, const hrisim_state* s, hrisim_command* c, cha
   (void)s, (void)error, (void)error_size;
   c->kind = HRISIM_COMMAND_VELOCITY;
   if (++steps_in_process < p->at_step) return 0;
+  /* A moment first, so hrisim saves the trials finished so far (every 0.1 s to 1 s). */
+  if (p->mode == 1 || p->mode == 2) usleep(1500000);
   if (p->mode == 1) exit(0);
   if (p->mode == 2) _exit(5);
   if (p->mode == 3) {
