@@ -1044,6 +1044,17 @@ std::vector<Case> Cases() {
        "reproduce --ci --no-plots -q --out $D/r --only \"$(printf '\\033[2J')\"",
        2,
        "--only: unknown experiment '\\\\x1b\\[2J'"});
+  add({"unknown_kind_ansi_escape",
+       {{"s.yaml",
+         [ok] {
+           std::string s = ok;
+           Replace(&s, "kind: robot", "kind: \"\\e[2Jx\"");
+           return s;
+         }()}},
+       kRun,
+       2,
+       "s.yaml:6:11: unknown kind '\\\\x1b\\[2Jx'; expected robot or human"});
+  add({"option_ansi_escape", {{"s.yaml", ok}}, kRun + " \"--bogus$(printf '\\033')[2J\"", 2, "--bogus\\\\x1b\\[2J"});
   add({"number_value_ansi_escape",
        {{"s.yaml", "name: t\ntiming: {timeout_s: \"\\e[2J\"}\n"}},
        kRun,

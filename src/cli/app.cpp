@@ -13,6 +13,7 @@
 
 #include "cli/commands.h"
 #include "common/build_info.h"
+#include "common/config.h"
 #include "common/config_error.h"
 #include "world/mujoco_errors.h"
 
@@ -58,6 +59,20 @@ class ArmedExitGuard {
   ExitGuard* guard_;
 };
 
+// A message for the terminal, whole: its lines as Printable shows them (an ANSI escape or a
+// carriage return as \xNN), so no name or value it quotes reaches the terminal raw.
+std::string TerminalSafe(const std::string& text) {
+  std::string out;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t nl = text.find('\n', start);
+    out += Printable(text.substr(start, nl == std::string::npos ? std::string::npos : nl - start), std::string::npos);
+    if (nl == std::string::npos) return out;
+    out += '\n';
+    start = nl + 1;
+  }
+}
+
 }  // namespace
 
 int RunCli(int argc, char** argv) {
@@ -79,17 +94,21 @@ int RunCli(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
-    return code == 0 ? 0 : kExitBadInput;
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
+    // CLI11's own message, but with what the user typed escaped (an ANSI escape in an option).
+    std::fprintf(stderr, "%s\nRun with --help for more information.\n", TerminalSafe(e.what()).c_str());
+    return kExitBadInput;
   }
+  // Every error message goes to the terminal through TerminalSafe: the names and values it
+  // quotes come from files, options and planners.
   try {
     for (auto& [sub, action] : commands)
       if (sub->parsed()) return action();
   } catch (const ConfigError& e) {
-    std::fprintf(stderr, "error: %s\n", e.what());
+    std::fprintf(stderr, "error: %s\n", TerminalSafe(e.what()).c_str());
     return kExitBadInput;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "error: %s\n", e.what());
+    std::fprintf(stderr, "error: %s\n", TerminalSafe(e.what()).c_str());
     return 1;
   }
   return 0;
