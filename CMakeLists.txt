@@ -213,11 +213,11 @@ add_test(NAME results_browser COMMAND bash ${CMAKE_SOURCE_DIR}/tests/browser/tes
   $<TARGET_FILE:hrisim> ${CMAKE_BINARY_DIR})
 set_tests_properties(results_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 
-# The libFuzzer target built with clang in its own build folder and run for a few seconds, so
-# scripts/fuzz.sh cannot break unnoticed (skipped, exit 77, without clang++).
+# The libFuzzer target compiled with clang against this build's libraries and run for a few
+# seconds, so scripts/fuzz.sh cannot break unnoticed (skipped, exit 77, without clang++).
 add_test(NAME fuzz_parsers_smoke COMMAND bash ${CMAKE_SOURCE_DIR}/tests/test_fuzz_smoke.sh ${CMAKE_SOURCE_DIR}
   ${CMAKE_BINARY_DIR})
-set_tests_properties(fuzz_parsers_smoke PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 1200)
+set_tests_properties(fuzz_parsers_smoke PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 
 if(HRISIM_FUZZ)
   add_executable(fuzz_parsers ${CMAKE_SOURCE_DIR}/tests/fuzz/fuzz_parsers.cpp)
