@@ -62,13 +62,19 @@ struct SpawnArgs {
   pid_t parent = -1;
 };
 
-int SpawnedChild(void* arg) {
+// The child's code is not instrumented: the sanitizers' stack and shadow bookkeeping belongs
+// to the waiting thread.
+#define HRISIM_CHILD_CODE __attribute__((no_sanitize("address", "undefined")))
+
+// The errno of a failed step to the parent, then the end.
+[[noreturn]] HRISIM_CHILD_CODE void ReportAndExit(int fd, int e) {
+  const ssize_t ignored = ::write(fd, &e, sizeof e);
+  (void)ignored;
+  ::_exit(127);
+}
+
+HRISIM_CHILD_CODE int SpawnedChild(void* arg) {
   const SpawnArgs& a = *static_cast<const SpawnArgs*>(arg);
-  const auto fail = [&a](int e) {
-    const ssize_t ignored = ::write(a.report_fd, &e, sizeof e);
-    (void)ignored;
-    ::_exit(127);
-  };
   // Default handling for every signal we handle or ignore (SIGPIPE), so none of our handlers
   // runs in the child; the mask stays full (set by the parent) until just before exec.
   for (int sig = 1; sig < NSIG; ++sig) {
@@ -83,32 +89,24 @@ int SpawnedChild(void* arg) {
   // Its own process group, ended as a whole when the planner ends (a child it forked too), and
   // SIGKILL when the thread that started it dies, a SIGKILLed hrisim included
   // (docs/external-planners.md "Failures").
-  if (::setpgid(0, 0) != 0) fail(errno);
-  if (::prctl(PR_SET_PDEATHSIG, SIGKILL) != 0) fail(errno);
+  if (::setpgid(0, 0) != 0) ReportAndExit(a.report_fd, errno);
+  if (::prctl(PR_SET_PDEATHSIG, SIGKILL) != 0) ReportAndExit(a.report_fd, errno);
   if (::getppid() != a.parent) ::_exit(127);  // hrisim died before the prctl took effect
   // dup2 clears close-on-exec on 0, 1, 2, except when the pipe end already is that number.
   const int ends[3] = {a.stdin_fd, a.stdout_fd, a.stderr_fd};
   for (int fd = 0; fd < 3; ++fd)
-    if ((ends[fd] == fd ? ::fcntl(fd, F_SETFD, 0) : ::dup2(ends[fd], fd)) < 0) fail(errno);
+    if ((ends[fd] == fd ? ::fcntl(fd, F_SETFD, 0) : ::dup2(ends[fd], fd)) < 0) ReportAndExit(a.report_fd, errno);
   // Nothing else of ours leaks into it: the report pipe moves to 3 (still close-on-exec), the
   // rest is closed.
-  if (a.report_fd != 3 && (::dup3(a.report_fd, 3, O_CLOEXEC) < 0)) fail(errno);
+  if (a.report_fd != 3 && (::dup3(a.report_fd, 3, O_CLOEXEC) < 0)) ReportAndExit(a.report_fd, errno);
   const SpawnArgs moved{a.argv, a.directory, 0, 1, 2, 3, a.parent};
   ::closefrom(4);
-  if (moved.directory && ::chdir(moved.directory) != 0) {
-    const int e = errno;
-    const ssize_t ignored = ::write(3, &e, sizeof e);
-    (void)ignored;
-    ::_exit(127);
-  }
+  if (moved.directory && ::chdir(moved.directory) != 0) ReportAndExit(3, errno);
   sigset_t none;
   sigemptyset(&none);
   ::sigprocmask(SIG_SETMASK, &none, nullptr);
   ::execvp(moved.argv[0], moved.argv);
-  const int e = errno;
-  const ssize_t ignored = ::write(3, &e, sizeof e);
-  (void)ignored;
-  ::_exit(127);
+  ReportAndExit(3, errno);
 }
 
 }  // namespace
