@@ -962,6 +962,17 @@ std::vector<Case> Cases() {
        "",
        nullptr,
        [](const std::string& d) { ExpectRows(d + "/out/trials.csv", 1); }});
+  add({"validate_many_configurations_progress",  // ≈ 2 ms a configuration: seconds
+       {{"s.yaml", ok + "sweep:\n  timing.timeout_s: [" +
+                       [] {
+                         std::string s;
+                         for (int i = 0; i < 3000; ++i) s.append(i ? "," : "").append(std::to_string(1 + i));
+                         return s;
+                       }() +
+                       "]\n"}},
+       "validate s.yaml",
+       0,
+       "parsed 3000 of 3000 configurations \\([0-9]+ s\\)"});
   add({"seed_option_negative",
        {{"s.yaml", ok}},
        kRun + " --seed -1",
