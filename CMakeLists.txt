@@ -184,8 +184,12 @@ add_test(NAME slurm_job_array COMMAND bash ${CMAKE_SOURCE_DIR}/tests/test_slurm.
 set_tests_properties(slurm_job_array PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180 RUN_SERIAL TRUE)
 
 # The results browser in a real browser: Debian's chromium, headless, driven by puppeteer-core
-# (npm, pinned in tests/browser/package-lock.json; the test runs `npm ci` into
-# build/browser-test/ once). Skipped (exit 77) without chromium or node unless CI is set.
+# (npm, pinned in tests/browser/package-lock.json), which the set-up fetches into
+# build/browser-test/ (scripts/fetch-browser-deps.sh: scripts/build.sh runs it, and the target
+# browser_test_deps); the test never goes to the network. Skipped (exit 77) without chromium,
+# node or the fetched packages unless CI is set.
+add_custom_target(browser_test_deps COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/fetch-browser-deps.sh ${CMAKE_BINARY_DIR}
+  COMMENT "npm ci: the results browser test's puppeteer-core into ${CMAKE_BINARY_DIR}/browser-test" VERBATIM)
 add_test(NAME results_browser COMMAND bash ${CMAKE_SOURCE_DIR}/tests/browser/test_results_browser.sh
   $<TARGET_FILE:hrisim> ${CMAKE_BINARY_DIR})
 set_tests_properties(results_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)

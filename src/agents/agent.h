@@ -67,6 +67,9 @@ struct AgentStatus {
   int plan_id = -1;
   const char* state = "";           // a state name (a static string); "" without one
   const char* velocity_phase = "";  // the velocity mode's phase (cruise / brake / wait / restart, Fig 3.26)
+  // The agent (index in the world) whose conflict this one waits for; −1 when it waits for none
+  // (a trial's outcome message names it, docs/metrics.md#outcome-messages).
+  int waiting_for = -1;
   // Where a human ends up, when known (crossing metrics, docs/metrics.md).
   std::optional<Vec2> destination = std::nullopt;
 };

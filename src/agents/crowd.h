@@ -8,6 +8,7 @@
 // velocities, the trial places their mocap bodies at p_k + v_k (t − t_k), continuous in time.
 #pragma once
 
+#include <array>
 #include <limits>
 #include <memory>
 #include <string>
@@ -23,6 +24,9 @@
 namespace hrisim {
 
 enum class CrowdModel { kSocialForce, kOrca, kPowerLaw };
+// The human behaviours of the crowd models, in CrowdModel's order: the values of a scenario's
+// `crowd_model:` (docs/scenario-format.md#top-level), which switches every member to one of them.
+inline constexpr std::array<const char*, 3> kCrowdModelBehaviours = {"social_force", "orca", "power_law"};
 
 // HuNavSim's reactions to a robot (Pérez-Higueras et al. 2023, §III-B).
 enum class Reaction { kRegular, kImpassive, kSurprised, kCurious, kScared, kThreatening };

@@ -11,6 +11,9 @@
 
 namespace hrisim {
 
+// The world index of `others`' element `k` (every agent but `self`, in the world's order); −1 for −1.
+inline int OtherAgentIndex(int k, int self) { return k < 0 ? -1 : (k < self ? k : k + 1); }
+
 class OthersTracker {
  public:
   OthersTracker(HumanTrackerConfig config, double perception_noise_m) : config_(config), noise_m_(perception_noise_m) {}

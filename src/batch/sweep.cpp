@@ -13,6 +13,7 @@
 
 #include "common/rng.h"
 #include "results/trials_csv.h"
+#include "sim/scenario_tree.h"
 
 namespace hrisim {
 namespace {
@@ -245,18 +246,21 @@ CommandLineSets SplitCommandLineSets(const std::string& path, const SweepOverrid
   return sets;
 }
 
-// Every configuration is a fresh parse of the file, so each has its own tree and every node
-// keeps its file:line:col (YAML::Clone would drop the marks).
+// Every configuration is a fresh parse of the file (and of the files it extends), so each has
+// its own tree and every node keeps its file:line:col (YAML::Clone would drop the marks).
 ConfigNode ParseSweepFile(const std::string& text, const std::string& path, const std::vector<CommandLineSet>& meta) {
-  ConfigNode doc = ParseYamlString(text, path);
+  ConfigNode doc = ParseScenarioTree(text, path);
   if (!doc.IsMap()) doc.Fail("expected a scenario map (world, agents, ...)");
   for (const CommandLineSet& s : meta) ApplyOverride(doc.node, s.path, ParseSetValue(s.path.path, s.value_text));
   return doc;
 }
 
-// WithoutSweepKeys, or "" when that text does not parse on its own.
+// WithoutSweepKeys, or "" when that text does not parse on its own or extends another file
+// (the merged tree is not one text).
 std::string ConfigurationText(const std::string& text, const std::string& path) {
-  std::string out = WithoutSweepKeys(text, ParseYamlString(text, path).node);
+  const ConfigNode doc = ParseYamlString(text, path);
+  if (HasExtends(doc)) return "";
+  std::string out = WithoutSweepKeys(text, doc.node);
   try {
     ParseYamlString(out, path);  // e.g. an alias in the scenario to an anchor in `variants`
   } catch (const ConfigError&) {
@@ -287,15 +291,15 @@ std::vector<std::string> ParseVariantNames(const ConfigNode& doc) {
   const ConfigNode vs = doc["variants"];
   if (!vs.IsMap() || vs.size() == 0) vs.Fail("expected a map of variant name → {dotted.path: value}");
   for (const auto& kv : vs.node) {
-    const ConfigNode key{kv.first, doc.file, "variants"};
+    const ConfigNode key = vs.Child(kv.first, "variants");
     const std::string name = key.AsName("variant name");
     if (std::find(names.begin(), names.end(), name) != names.end())
       key.Fail(fmt::format("duplicate variant '{}'", name));
-    const ConfigNode body{kv.second, doc.file, "variants." + name};
+    const ConfigNode body = vs.Child(kv.second, "variants." + name);
     if (!body.node.IsNull() && !body.IsMap()) body.Fail("expected a map of {dotted.path: value} overrides");
     if (body.IsMap())
       for (const auto& o : body.node) {
-        const ConfigNode okey{o.first, doc.file, body.path};
+        const ConfigNode okey = body.Child(o.first, body.path);
         CheckOverrideTarget(okey, MakePath(okey.Where(), okey.AsString()));
       }
     names.push_back(name);
@@ -311,8 +315,8 @@ std::vector<SweepParameter> ParseSweepParameters(const ConfigNode& doc, std::siz
   const ConfigNode sw = doc["sweep"];
   if (!sw.IsMap() || sw.size() == 0) sw.Fail("expected a map of dotted.path → [values]");
   for (const auto& kv : sw.node) {
-    const ConfigNode key{kv.first, doc.file, "sweep"};
-    const ConfigNode values{kv.second, doc.file, "sweep." + key.AsString()};
+    const ConfigNode key = sw.Child(kv.first, "sweep");
+    const ConfigNode values = sw.Child(kv.second, "sweep." + key.AsString());
     if (!values.IsSequence() || values.size() == 0) values.Fail("expected a non-empty list of values");
     SweepParameter p{MakePath(key.Where() + ": sweep '" + key.AsString() + "'", key.AsString()), values.size()};
     CheckOverrideTarget(key, p.path);
@@ -345,11 +349,69 @@ void CheckSetsMissSweep(const std::vector<CommandLineSet>& sets, const std::vect
                                       q.path.path, q.path.label.substr(0, q.path.label.find(": sweep"))));
 }
 
+// "a=1,b=[2, 3],c={d: 4}" → "a=1", "b=[2, 3]", "c={d: 4}": commas inside brackets, braces or
+// quotes belong to the value.
+std::vector<std::string> SplitTopLevelCommas(const std::string& text) {
+  std::vector<std::string> out(1);
+  int depth = 0;
+  char quote = 0;
+  for (char c : text) {
+    if (quote) {
+      quote = c == quote ? 0 : quote;
+    } else if (c == '\'' || c == '"') {
+      quote = c;
+    } else if (c == '[' || c == '{') {
+      ++depth;
+    } else if ((c == ']' || c == '}') && depth > 0) {
+      --depth;
+    } else if (c == ',' && depth == 0) {
+      out.emplace_back();
+      continue;
+    }
+    out.back() += c;
+  }
+  return out;
+}
+
+// --add-variant NAME=PATH=VALUE,PATH=VALUE...: one more variant, as if written under the file's
+// `variants:` (one of the same name is replaced). A file without variants keeps its own
+// configuration as the variant `default`, so the new one runs beside it.
+void AddCommandLineVariants(const std::vector<std::string>& specs, ConfigNode* doc) {
+  for (const std::string& spec : specs) {
+    const std::size_t eq = spec.find('=');
+    const std::string name = spec.substr(0, eq);
+    const auto fail = [&](const std::string& what) {
+      throw ConfigError(fmt::format(
+          "--add-variant '{}': {}; expected NAME=PATH=VALUE[,PATH=VALUE...], e.g. "
+          "fast=agents.robot.limits.max_speed_mps=0.4 (docs/scenario-format.md#batch-keys)",
+          spec, what));
+    };
+    if (!IsValidName(name))
+      fail(fmt::format("the variant name '{}' must be 1 to {} characters from A-Z, a-z, 0-9, '_' and '-'", name,
+                       kMaxNameLength));
+    YAML::Node body(YAML::NodeType::Map);
+    if (eq != std::string::npos && eq + 1 < spec.size())
+      for (const std::string& o : SplitTopLevelCommas(spec.substr(eq + 1))) {
+        const std::size_t oeq = o.find('=');
+        if (oeq == std::string::npos || oeq == 0) fail(fmt::format("'{}' is not PATH=VALUE", o));
+        const std::string opath = o.substr(0, oeq);
+        if (static_cast<const YAML::Node&>(body)[opath].IsDefined()) fail(fmt::format("'{}' is given twice", opath));
+        body[opath] = ParseSetValue(opath, o.substr(oeq + 1));
+      }
+    if (!doc->Has("variants")) {
+      doc->node["variants"] = YAML::Node(YAML::NodeType::Map);
+      doc->node["variants"]["default"] = YAML::Node(YAML::NodeType::Map);
+    }
+    doc->node["variants"][name] = body;
+  }
+}
+
 // The document, the variants and the sweep's parameters, checked; sets sweep->trials and
 // sweep->parameter_names.
 SweepPlan PlanSweep(const std::string& text, const std::string& path, const CommandLineSets& sets,
                     const SweepOverrides& overrides, Sweep* sweep) {
-  const ConfigNode doc = ParseSweepFile(text, path, sets.meta);
+  ConfigNode doc = ParseSweepFile(text, path, sets.meta);
+  AddCommandLineVariants(overrides.variants, &doc);
   const std::string configuration_text = ConfigurationText(text, path);
   sweep->trials = ParseTrials(doc, overrides);
   const std::vector<std::string> variant_names = ParseVariantNames(doc);
@@ -362,21 +424,30 @@ SweepPlan PlanSweep(const std::string& text, const std::string& path, const Comm
   return plan;
 }
 
-void ApplyVariant(const SweepPlan& plan, const std::string& variant, const std::string& path, ConfigNode* root) {
+// `value` (written in `from`) at `p` in `root`, its origin noted when another file wrote it (a
+// variant or sweep inherited through `extends:`).
+void ApplyOverrideFrom(ConfigNode* root, const OverridePath& p, const YAML::Node& value, const ConfigNode& from) {
+  const YAML::Node detached = Detached(value, *from.file);
+  ApplyOverride(root->node, p, detached);
+  if (*from.file != *root->file) root->NoteOrigin(detached, from.file);
+}
+
+void ApplyVariant(const SweepPlan& plan, const std::string& variant, ConfigNode* root) {
   if (!plan.has_variants) return;
-  const YAML::Node& body = static_cast<const YAML::Node&>(plan.doc.node)["variants"][variant];
+  const ConfigNode variants = plan.doc["variants"];
+  const ConfigNode body = variants.Child(static_cast<const YAML::Node&>(variants.node)[variant], "variants." + variant);
   if (!body.IsMap()) return;
-  for (const auto& o : body) {
-    const ConfigNode okey{o.first, root->file, ""};
-    ApplyOverride(root->node,
-                  MakePath(fmt::format("{}: override '{}'", okey.Where(), okey.AsString()), okey.AsString()),
-                  Detached(o.second, path));
+  for (const auto& o : body.node) {
+    const ConfigNode okey = body.Child(o.first, body.path);
+    // A variant from --add-variant has no place in a file.
+    const std::string where = okey.node.Mark().line >= 0 ? okey.Where() : "--add-variant " + variant;
+    ApplyOverrideFrom(root, MakePath(fmt::format("{}: override '{}'", where, okey.AsString()), okey.AsString()),
+                      o.second, okey);
   }
 }
 
 // The values of sweep point `point` (the first parameter varies slowest), into `root` and `c`.
-void ApplySweepPoint(const SweepPlan& plan, std::size_t point, const std::string& path, ConfigNode* root,
-                     SweepConfiguration* c) {
+void ApplySweepPoint(const SweepPlan& plan, std::size_t point, ConfigNode* root, SweepConfiguration* c) {
   const std::vector<SweepParameter>& parameters = plan.parameters;
   std::size_t rest = point;
   std::vector<std::size_t> index(parameters.size());
@@ -385,9 +456,9 @@ void ApplySweepPoint(const SweepPlan& plan, std::size_t point, const std::string
     rest /= parameters[k].size;
   }
   for (std::size_t k = 0; k < parameters.size(); ++k) {
-    const YAML::Node& values = static_cast<const YAML::Node&>(plan.doc.node)["sweep"][parameters[k].path.path];
-    const YAML::Node value = values[index[k]];
-    ApplyOverride(root->node, parameters[k].path, Detached(value, path));
+    const ConfigNode values = plan.doc["sweep"][parameters[k].path.path];
+    const YAML::Node value = static_cast<const YAML::Node&>(values.node)[index[k]];
+    ApplyOverrideFrom(root, parameters[k].path, value, values);
     c->parameters.emplace_back(parameters[k].path.path, CanonicalText(value));
     c->point_text += fmt::format("{}{}={}", k ? ";" : "", parameters[k].path.path, CanonicalText(value));
   }
@@ -480,8 +551,8 @@ Sweep LoadSweep(const std::string& path, const SweepOverrides& overrides, WorldC
       SweepConfiguration c;
       c.variant = variant;
       c.point = static_cast<int>(point);
-      ApplyVariant(plan, variant, path, &root);
-      ApplySweepPoint(plan, point, path, &root, &c);
+      ApplyVariant(plan, variant, &root);
+      ApplySweepPoint(plan, point, &root, &c);
       for (const std::string& key : kSweepKeys) root.node.remove(key);
       for (const CommandLineSet& s : sets.scenario)
         ApplyOverride(root.node, s.path, ParseSetValue(s.path.path, s.value_text));

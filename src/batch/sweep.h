@@ -56,6 +56,9 @@ struct SweepOverrides {
   // --counterfactual: the counterfactual on in every configuration (`counterfactual: true`, or
   // `enabled: true` in a scenario's own `counterfactual: {remove: [...]}`; docs/metrics.md#counterfactual).
   bool counterfactual = false;
+  // --add-variant NAME=PATH=VALUE,PATH=VALUE...: variants added to (or replacing those of) the
+  // file's `variants:`; a file without variants keeps its own configuration as `default`.
+  std::vector<std::string> variants;
 };
 
 // Parses the file, expands and parses every configuration. Throws ConfigError naming

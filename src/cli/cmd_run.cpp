@@ -32,6 +32,7 @@ constexpr int kExitInterrupted = 130;  // the shell's convention for SIGINT
 struct RunCommandOptions {
   std::string file;
   std::vector<std::string> sets;
+  std::vector<std::string> variants;
   std::optional<int> trials;
   std::optional<uint64_t> seed;
   std::optional<int> jobs;
@@ -92,7 +93,7 @@ int Run(const RunCommandOptions& o) {
   // Every check before anything is written.
   const ShardSpec shard = ParseShard(o.shard);
   if (o.jobs && *o.jobs < 1) throw ConfigError(fmt::format("--jobs: must be >= 1, got {}", *o.jobs));
-  const Sweep sweep = LoadSweep(o.file, {o.sets, o.trials, o.seed, o.counterfactual});
+  const Sweep sweep = LoadSweep(o.file, {o.sets, o.trials, o.seed, o.counterfactual, o.variants});
 
   RunnerOptions ro;
   ro.out_dir = o.out_dir.empty() ? "results/" + sweep.configurations.front().scenario.name : o.out_dir;
@@ -155,6 +156,10 @@ CommandAction AddRunCommand(CLI::App& app) {
       app.add_subcommand("run", "run the trials of a scenario or sweep; write trials.csv, summary.csv, manifest.yaml");
   run->add_option("scenario", o->file, "scenario or sweep YAML file")->required();
   run->add_option("--set", o->sets, "override PATH=VALUE (dotted path, YAML value); repeatable")
+      ->allow_extra_args(false);
+  run->add_option("--add-variant", o->variants,
+                  "add a variant NAME=PATH=VALUE[,PATH=VALUE...] beside the file's (the file as is stays as "
+                  "`default` when it has none); repeatable")
       ->allow_extra_args(false);
   run->add_option("--trials", o->trials, "repetitions per configuration (default: the file's `trials`, else 1)");
   run->add_option("--seed", o->seed, "the scenario's seed (same as --set seed=N)");

@@ -16,6 +16,7 @@ CommandAction AddValidateCommand(CLI::App& app) {
   struct Options {
     std::string file;
     std::vector<std::string> sets;
+    std::vector<std::string> variants;
     std::optional<int> trials;
     std::optional<uint64_t> seed;
   };
@@ -23,10 +24,12 @@ CommandAction AddValidateCommand(CLI::App& app) {
   CLI::App* validate = app.add_subcommand("validate", "check a scenario or sweep file without running it");
   validate->add_option("scenario", o->file, "scenario or sweep YAML file")->required();
   validate->add_option("--set", o->sets, "override PATH=VALUE, as for run; repeatable")->allow_extra_args(false);
+  validate->add_option("--add-variant", o->variants, "add a variant NAME=PATH=VALUE[,...], as for run; repeatable")
+      ->allow_extra_args(false);
   validate->add_option("--trials", o->trials, "repetitions per configuration, as for run");
   validate->add_option("--seed", o->seed, "the scenario's seed, as for run");
   return [o] {
-    const Sweep sweep = LoadSweep(o->file, {o->sets, o->trials, o->seed});
+    const Sweep sweep = LoadSweep(o->file, {o->sets, o->trials, o->seed, false, o->variants});
     const Scenario& s = sweep.configurations.front().scenario;
     fmt::print("{}: ok ({} agents, {} items, world {}; {} configurations × {} trials = {} trials, hash {})\n", o->file,
                s.agents.size(), s.world->items().size(), s.world->config().world_file, sweep.configurations.size(),

@@ -140,6 +140,24 @@ bool IsValidName(const std::string& name) {
   });
 }
 
+std::shared_ptr<const std::string> YamlOrigins::Find(const YAML::Node& n) const {
+  if (!n.IsDefined()) return nullptr;
+  // The latest note wins: a subtree noted again (an override) has the overriding file.
+  for (auto it = subtrees.rbegin(); it != subtrees.rend(); ++it)
+    if (n.is(it->first)) return it->second;
+  return nullptr;
+}
+
+ConfigNode ConfigNode::Child(const YAML::Node& n, std::string child_path) const {
+  std::shared_ptr<const std::string> from = origins ? origins->Find(n) : nullptr;
+  return {n, from ? from : file, std::move(child_path), origins};
+}
+
+void ConfigNode::NoteOrigin(const YAML::Node& n, std::shared_ptr<const std::string> from) {
+  if (!origins) origins = std::make_shared<YamlOrigins>();
+  origins->subtrees.emplace_back(n, std::move(from));
+}
+
 std::string ConfigNode::Where() const {
   const YAML::Mark mark = node.Mark();
   if (mark.line < 0) return *file;
@@ -158,12 +176,12 @@ bool ConfigNode::Has(const std::string& key) const {
 ConfigNode ConfigNode::operator[](const std::string& key) const {
   if (!node.IsMap()) Fail(fmt::format("expected a map with key '{}', found {}", key, Describe(node)));
   if (!Has(key)) Fail(fmt::format("missing required key '{}'", key));
-  return {node[key], file, path.empty() ? key : path + "." + key};
+  return Child(node[key], path.empty() ? key : path + "." + key);
 }
 
 ConfigNode ConfigNode::At(std::size_t index) const {
   if (!node.IsSequence() || index >= node.size()) Fail(fmt::format("expected a list with an element {}", index));
-  return {node[index], file, fmt::format("{}[{}]", path, index)};
+  return Child(node[index], fmt::format("{}[{}]", path, index));
 }
 
 void ConfigNode::CheckKeys(const std::vector<std::string>& allowed) const {
@@ -177,7 +195,7 @@ void ConfigNode::CheckKeys(const std::vector<std::string>& allowed) const {
     for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
     // A key added by an override has no place of its own; its value has the override's.
     const YAML::Node& at = kv.first.Mark().line >= 0 ? kv.first : kv.second;
-    ConfigNode{at, file, path}.Fail(fmt::format("unknown key '{}'; expected one of: {}", key, list));
+    Child(at, path).Fail(fmt::format("unknown key '{}'; expected one of: {}", key, list));
   }
 }
 

@@ -18,11 +18,27 @@ inline constexpr std::size_t kMaxNameLength = 64;
 // True when `name` is a valid name (see ConfigNode::AsName).
 bool IsValidName(const std::string& name);
 
+// Where the parts of a tree built from several files came from (a scenario that `extends:`
+// another, docs/scenario-format.md#extends): subtrees, by node identity (YAML::Node::is), each
+// with the file that wrote it. A node not listed has its parent's file.
+struct YamlOrigins {
+  std::vector<std::pair<YAML::Node, std::shared_ptr<const std::string>>> subtrees;
+  // The file of `n`, or null when it is not the root of a listed subtree.
+  std::shared_ptr<const std::string> Find(const YAML::Node& n) const;
+};
+
 // A YAML node and the file it came from.
 struct ConfigNode {
   YAML::Node node;
   std::shared_ptr<const std::string> file;
   std::string path;  // dotted key path from the root, e.g. "agents[1].script[0]"
+  // Null for a tree from one file; shared by every node of a tree built from several.
+  std::shared_ptr<YamlOrigins> origins = nullptr;
+
+  // `n`, a node inside this one, with the file that wrote it and `child_path`.
+  ConfigNode Child(const YAML::Node& n, std::string child_path) const;
+  // Notes that `n` (now in this tree) came from `from`; makes the table when there is none.
+  void NoteOrigin(const YAML::Node& n, std::shared_ptr<const std::string> from);
 
   // "file:line:col" of this node (yaml-cpp marks are 0-based; we print 1-based).
   std::string Where() const;

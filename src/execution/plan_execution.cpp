@@ -108,6 +108,7 @@ void PlanExecutor::Adopt(const ExecutionInput& in) {
 
 FollowCommand PlanExecutor::Step(const ExecutionInput& in) {
   FollowCommand stop;
+  blocker_ = -1;
   if (state_ == ExecutionState::kDone || state_ == ExecutionState::kFailed) return stop;
   if ((in.pose.position() - goal_m_).norm() < config_.follower.waypoint_tolerance_m) {
     state_ = ExecutionState::kDone;
@@ -132,6 +133,7 @@ FollowCommand PlanExecutor::Step(const ExecutionInput& in) {
     const Conflict c = ClassifyConflict(remaining, goal_m_, in.robot_radius_m, in.others, config_.conflict);
     blocked = c.kind == ConflictKind::kGoal || c.kind == ConflictKind::kPath ||
               (config_.wait_on_potential_conflict && c.kind == ConflictKind::kPotentialFuture);
+    if (blocked) blocker_ = c.agent;
   }
   // While a safe plan is being computed the robot keeps waiting where it is.
   if (blocked || (pending_ && pending_safe_ && !safe_mode_)) {

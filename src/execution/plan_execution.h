@@ -87,6 +87,9 @@ class PlanExecutor {
   const ExecutionStats& stats() const { return stats_; }
   const std::vector<Vec2>& path() const { return follower_.path(); }
   int plan_id() const { return plan_id_; }  // increments with every adopted plan
+  // The other (index into the last Step's `others`) whose conflict the robot waits for; −1 when
+  // it does not wait for a conflict (a trial's outcome message names it, docs/metrics.md#outcome-messages).
+  int blocker() const { return blocker_; }
   VelocityPhase velocity_phase() const { return velocity_->phase(); }
   const OccupancyGrid& grid() const { return *grid_; }
   // The planner that produced the current plan (for the cost-map picture).
@@ -118,6 +121,7 @@ class PlanExecutor {
   double no_plan_since_s_ = -1.0;
   double safe_until_s_ = 0.0;
   int plan_id_ = 0;
+  int blocker_ = -1;
   double command_mps_ = 0.0;
 };
 

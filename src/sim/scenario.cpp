@@ -9,6 +9,7 @@
 
 #include <fmt/core.h>
 
+#include "agents/crowd.h"
 #include "agents/human_agent.h"
 #include "agents/human_behaviours/registry.h"
 #include "agents/robot_agent.h"
@@ -16,6 +17,7 @@
 #include "common/config_error.h"
 #include "common/data_dir.h"
 #include "planning/grid.h"
+#include "sim/scenario_tree.h"
 
 namespace hrisim {
 namespace {
@@ -104,6 +106,25 @@ AgentContext MakeContext(const Scenario& s, std::size_t i, SharedObjects* prepar
   return c;
 }
 
+// The person's behaviour, with `crowd_model:` applied: a crowd model's `type` replaced by the
+// scenario's (the other keys, and their places, as written).
+ConfigNode CrowdBehaviour(const ConfigNode& behaviour, const std::string& model) {
+  if (model.empty()) return behaviour;
+  const bool is_map = behaviour.IsMap();
+  if (!is_map && !behaviour.IsScalar()) return behaviour;  // the factory says what it expected
+  const std::string type = is_map ? behaviour.GetString("type", "") : behaviour.AsString();
+  if (type == model || std::find(kCrowdModelBehaviours.begin(), kCrowdModelBehaviours.end(), type) ==
+                           kCrowdModelBehaviours.end())
+    return behaviour;
+  YAML::Node switched(model);
+  if (is_map) {
+    switched = YAML::Node(YAML::NodeType::Map);
+    for (const auto& kv : behaviour.node)
+      switched.force_insert(kv.first, kv.first.Scalar() == "type" ? YAML::Node(model) : kv.second);
+  }
+  return {switched, behaviour.file, behaviour.path, behaviour.origins};
+}
+
 // Sets s->agents[i].make (and .prescribed for a person).
 void PrepareAgent(std::size_t i, SharedObjects* prepared, Scenario* scenario) {
   const Scenario& s = *scenario;
@@ -135,7 +156,13 @@ void PrepareAgent(std::size_t i, SharedObjects* prepared, Scenario* scenario) {
     points->emplace_back(n, p);
     return p;
   };
-  HumanBehaviourMaker behaviour = PrepareHumanBehaviour(ac.node["behaviour"], context);
+  HumanBehaviourMaker behaviour;
+  try {
+    behaviour = PrepareHumanBehaviour(CrowdBehaviour(ac.node["behaviour"], s.crowd_model), context);
+  } catch (const ConfigError& e) {
+    if (s.crowd_model.empty()) throw;
+    throw ConfigError(fmt::format("{} (crowd_model: {} switched person '{}' to it)", e.what(), s.crowd_model, ac.name));
+  }
   ac.prescribed = behaviour()->prescribed();
   if (!ac.prescribed) {
     const std::vector<StaticGeomFootprint> footprints = StaticFootprints(s.world->model());
@@ -273,7 +300,7 @@ void ParseCounterfactual(const ConfigNode& root, const std::string& base_dir, Wo
   }
   s->counterfactual_removed = remove;
   s->counterfactual =
-      std::make_shared<const Scenario>(ParseScenario(ConfigNode{without, root.file, root.path}, base_dir, cache));
+      std::make_shared<const Scenario>(ParseScenario(ConfigNode{without, root.file, root.path, root.origins}, base_dir, cache));
 }
 
 // `world:` beside the scenario (or in hrisim's data), `models_dir:`, and the timing the world
@@ -496,12 +523,19 @@ bool Scenario::Removed(const std::string& agent) const {
 }
 
 Scenario ParseScenario(const ConfigNode& root, const std::string& base_dir, WorldCache* cache) {
-  root.CheckKeys({"name", "world", "models_dir", "seed", "timing", "agents", "items", "counterfactual"});
+  root.CheckKeys({"name", "world", "models_dir", "seed", "timing", "agents", "items", "counterfactual", "crowd_model"});
   Scenario s;
   s.file = *root.file;
   s.name = root.GetString("name", fs::path(s.file).stem().string());
   s.seed = root.Has("seed") ? root["seed"].AsUint64() : 1;
   if (root.Has("timing")) s.timing = ParseTiming(root["timing"]);
+  if (root.Has("crowd_model")) {
+    s.crowd_model = root["crowd_model"].AsString();
+    if (std::find(kCrowdModelBehaviours.begin(), kCrowdModelBehaviours.end(), s.crowd_model) ==
+        kCrowdModelBehaviours.end())
+      root["crowd_model"].Fail(
+          fmt::format("unknown crowd model '{}'; expected social_force, orca or power_law", s.crowd_model));
+  }
   WorldConfig wc = ParseWorldFiles(root, base_dir, s.timing);
 
   // First pass: placements (sites from the bare world), then the full compile.
@@ -531,7 +565,7 @@ Scenario ParseScenario(const ConfigNode& root, const std::string& base_dir, Worl
 }
 
 Scenario LoadScenario(const std::string& path) {
-  const ConfigNode root = LoadYamlFile(path);
+  const ConfigNode root = LoadScenarioTree(path);
   if (!root.IsMap()) root.Fail("expected a scenario map (world, agents, ...)");
   return ParseScenario(root, fs::path(path).parent_path().string());
 }

@@ -74,10 +74,15 @@ struct Scenario {
   // every robot); null when off.
   std::vector<std::string> counterfactual_removed;
   std::shared_ptr<const Scenario> counterfactual;
+  // `crowd_model:` (docs/scenario-format.md#top-level): every person whose behaviour is a crowd
+  // model (kCrowdModelBehaviours) walks by this one instead, with the keys as written; "" keeps each
+  // person's own.
+  std::string crowd_model;
   bool Removed(const std::string& agent) const;
 };
 
-// Parses and validates (builds the world and every agent once). Throws ConfigError.
+// Parses and validates (builds the world and every agent once), with the files it extends
+// (sim/scenario_tree.h). Throws ConfigError.
 Scenario LoadScenario(const std::string& path);
 // With a cache, configurations that compose the same model share one compiled World.
 Scenario ParseScenario(const ConfigNode& root, const std::string& base_dir, WorldCache* cache = nullptr);

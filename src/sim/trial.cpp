@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 #include <fmt/core.h>
 
@@ -169,7 +170,15 @@ void Trial::SampleMotion() {
 }
 
 void Trial::ReadStatus() {
-  for (std::size_t i = 0; i < agents_.size(); ++i) status_[i] = agents_[i]->Status();
+  state_since_s_.resize(agents_.size(), d_->time);
+  for (std::size_t i = 0; i < agents_.size(); ++i) {
+    const AgentStatus before = status_[i];
+    status_[i] = agents_[i]->Status();
+    const AgentStatus& now = status_[i];
+    if (std::strcmp(before.state, now.state) != 0 || std::strcmp(before.velocity_phase, now.velocity_phase) != 0 ||
+        before.waiting_for != now.waiting_for)
+      state_since_s_[i] = d_->time;
+  }
 }
 
 Trial::~Trial() {
@@ -280,6 +289,38 @@ void Trial::AttributeEnd() {
     if (stood) standing_at_end_.push_back(scenario_.agents[i].name);
     if (path_checks_[i]) results_[i].frozen_at_end = stood && PathExistsNow(i) ? 1.0 : 0.0;
   }
+  if (message_.empty()) {
+    message_ = UnfinishedAgents();
+    const std::string warnings = DescribeWarnings(d_);
+    if (!warnings.empty()) message_ += "; " + warnings;
+  }
+}
+
+std::string Trial::UnfinishedAgents() const {
+  std::string out = fmt::format("{} at t={:.1f} s:", TrialOutcomeName(*outcome_), d_->time);
+  bool any = false;
+  for (std::size_t i = 0; i < agents_.size(); ++i) {
+    const AgentStatus& s = status_[i];
+    if (!s.has_goal || s.done) continue;
+    const bool robot = scenario_.agents[i].kind == AgentKind::kRobot;
+    const Vec2 p = poses_[i].position();
+    // The plan executor's states in words (Fig 3.9, docs/metrics.md#outcome-messages); other
+    // agents' states as they name them, or their motion when they name none.
+    std::string state = s.state;
+    if (robot && state == "idle") state = "no plan";
+    if (robot && state == "safe") state = "safe hold";
+    if (state.empty()) state = velocities_[i].norm() < scenario_.timing.stop_speed_mps ? "standing" : "walking";
+    if (s.waiting_for >= 0 && s.waiting_for < static_cast<int>(agents_.size()))
+      state += " for " + scenario_.agents[s.waiting_for].name;
+    if (state == "moving" && *s.velocity_phase && std::strcmp(s.velocity_phase, "cruise") != 0)
+      state += fmt::format(" (velocity mode: {})", s.velocity_phase);
+    out += fmt::format("{} {} at ({:.2f}, {:.2f}) {} for {:.1f} s", any ? ";" : "", scenario_.agents[i].name, p.x(),
+                       p.y(), state, d_->time - state_since_s_[i]);
+    if (robot) out += fmt::format(", no progress for {:.1f} s", d_->time - progress_anchor_t_[i]);
+    any = true;
+  }
+  if (!any) out += " every agent with a goal reached it";
+  return out;
 }
 
 void Trial::CountContacts() {

@@ -108,7 +108,7 @@ class Trial {
 
  private:
   void Perceive();
-  void ReadStatus();  // status_ from every agent, after the agents have acted
+  void ReadStatus();  // status_ from every agent, after the agents have acted; state_since_s_
   void SampleMotion();
   void Record();
   void UpdateMetrics();
@@ -116,6 +116,9 @@ class Trial {
   void CheckEnd();
   // Who stood when a deadlock or a timeout ended the trial, and which robots were frozen then.
   void AttributeEnd();
+  // A deadlock's or timeout's message: every agent that did not finish, where it is, its state
+  // and for how long (docs/metrics.md#outcome-messages).
+  std::string UnfinishedAgents() const;
   bool PathExistsNow(std::size_t robot);  // the freezing check for agent `robot` (it has a PathCheck)
   // Ends the trial as `error`, the message naming the trial, the step and the agent.
   void Fail(std::size_t agent, const std::string& what);
@@ -130,6 +133,8 @@ class Trial {
   TrialOptions options_;
   std::vector<std::unique_ptr<Agent>> agents_;
   std::vector<AgentStatus> status_;  // per agent, since its last Actuate (metrics, end checks, records)
+  // Per agent, when its state (AgentStatus::state, velocity_phase, waiting_for) last changed.
+  std::vector<double> state_since_s_;
   std::vector<long> control_every_steps_;
   std::vector<long> control_phase_steps_;  // TimingConfig::control_phase_jitter
   Perception perception_;

@@ -138,6 +138,10 @@ function start() {
     const t = parseCsv(exp.trials_csv);
     exp.header = t.header;
     for (const h of t.header) if (!seen.has(h)) { seen.add(h); View.columns.push(h); }
+    // A deadlock's or timeout's message says who did not finish, where and in which state
+    // (docs/metrics.md#outcome-messages): beside the outcome, not after a hundred metric columns.
+    const m = View.columns.indexOf("message"), o = View.columns.indexOf("outcome");
+    if (m > o + 1 && o >= 0) View.columns.splice(o + 1, 0, ...View.columns.splice(m, 1));
     for (const r of t.rows) {
       const fields = { experiment: exp.key };
       t.header.forEach((h, i) => { fields[h] = r[i]; });
@@ -236,6 +240,7 @@ function renderTable() {
       const v = r.fields[c] === undefined ? "" : r.fields[c];
       const td = el("td", { class: View.numeric[c] ? "" : "text" }, View.numeric[c] && v !== "" ? fmtNum(Number(v), v) : v);
       if (c === "outcome") td.classList.add("outcome-" + v);
+      if (c === "message") td.classList.add("message");
       if (View.numeric[c]) td.title = v;
       tr.append(td);
     }
@@ -373,6 +378,8 @@ async function openReplay(row, slot) {
   Object.assign(pane, { row, series, config, world, frame: computeFrame(series, world, config) });
   pane.title.textContent = (slot ? "B: " : "A: ") + row.fields.experiment + " / " + row.fields.trial_id +
     " — " + (row.fields.outcome || "") + (row.fields.sim_time_s ? ", " + fmtNum(Number(row.fields.sim_time_s)) + " s" : "");
+  pane.message.textContent = row.fields.message || "";
+  pane.message.hidden = !row.fields.message;
   View.panes[slot] = pane;
   document.getElementById("replay").hidden = false;
   document.getElementById("close-b").hidden = !View.panes[1];
@@ -386,13 +393,14 @@ async function openReplay(row, slot) {
 function makePane(slot) {
   const root = el("div", { class: "pane", id: "pane-" + "ab"[slot] });
   const title = el("h3");
+  const message = el("p", { class: "message" });
   const map = el("canvas", { width: 640, height: 480, class: "map" });
   const states = el("div", { class: "states" });
   const plot = el("canvas", { width: 640, height: 220, class: "plot" });
-  root.append(title, map, states, plot);
+  root.append(title, message, map, states, plot);
   const panes = document.getElementById("panes");
   if (slot === 0) panes.prepend(root); else panes.append(root);
-  return { root, title, map, states, plot, slot };
+  return { root, title, message, map, states, plot, slot };
 }
 
 // World → canvas: the static geometry's bounds and everything the agents and plans reach.

@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # The results browser in a real browser (docs/results-browser.md): a small E1 sweep with
 # --timeseries writes index.html; Debian's chromium, driven headless by puppeteer-core (pinned
-# in tests/browser/package.json, installed by `npm ci` into BUILD/browser-test/), opens it from
+# in tests/browser/package.json, fetched into BUILD/browser-test/ by the set-up), opens it from
 # file:// without --allow-file-access-from-files and checks the trial list, the filters and a
-# replay (results_browser.test.js). Skipped (exit 77) when chromium or node is missing and CI is
-# not set; scripts/install-deps.sh installs both.
+# replay (results_browser.test.js). Skipped (exit 77) when chromium, node or the fetched
+# puppeteer-core is missing and CI is not set (with CI set, a failure); scripts/install-deps.sh
+# installs chromium and node, scripts/fetch-browser-deps.sh (run by scripts/build.sh) the npm packages.
 # Usage: test_results_browser.sh HRISIM BUILD_DIR [SCREENSHOT_DIR]
 set -euo pipefail
 hrisim="$1"
@@ -19,12 +20,15 @@ if [[ ! -x "$chromium" ]] || ! command -v node >/dev/null || ! command -v npm >/
   exit 77
 fi
 
-# puppeteer-core at the pinned version, once per build tree (npm ci: exactly package-lock.json).
+# puppeteer-core at the pinned version, fetched by the set-up (scripts/fetch-browser-deps.sh,
+# which scripts/build.sh runs), never by the test: a test run needs no network.
 deps="$build/browser-test"
-mkdir -p "$deps"
 if ! cmp -s "$here/package-lock.json" "$deps/package-lock.json" || [[ ! -d "$deps/node_modules/puppeteer-core" ]]; then
-  cp "$here/package.json" "$here/package-lock.json" "$deps/"
-  (cd "$deps" && npm ci --no-audit --no-fund --loglevel=error)
+  echo "puppeteer-core (pinned in tests/browser/package-lock.json) is not installed in $deps, or not at the" \
+    "pinned version: the set-up fetches it, run 'bash scripts/fetch-browser-deps.sh $build' (or" \
+    "'cmake --build $build --target browser_test_deps') where npm reaches its registry" >&2
+  [[ -n "${CI:-}" ]] && exit 1
+  exit 77
 fi
 
 work="$(mktemp -d)"

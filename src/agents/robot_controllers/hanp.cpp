@@ -68,7 +68,8 @@ AgentStatus HanpController::Status() const {
           .plan = &executor_.path(),
           .plan_id = plan_id_offset_ + executor_.plan_id(),
           .state = ExecutionStateName(executor_.state()),
-          .velocity_phase = VelocityPhaseName(executor_.velocity_phase())};
+          .velocity_phase = VelocityPhaseName(executor_.velocity_phase()),
+          .waiting_for = OtherAgentIndex(executor_.blocker(), self_)};
 }
 
 void HanpController::AppendMetrics(AgentMetrics* metrics) const {

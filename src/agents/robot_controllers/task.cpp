@@ -236,7 +236,8 @@ AgentStatus TaskRobotController::Status() const {
           .plan = &executor_.path(),
           .plan_id = plan_id_offset_ + executor_.plan_id(),
           .state = StateName(),
-          .velocity_phase = VelocityPhaseName(executor_.velocity_phase())};
+          .velocity_phase = VelocityPhaseName(executor_.velocity_phase()),
+          .waiting_for = phase_ == Phase::kDriving ? OtherAgentIndex(executor_.blocker(), self_) : -1};
 }
 
 const char* TaskRobotController::StateName() const {
