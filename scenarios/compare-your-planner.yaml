@@ -4,9 +4,12 @@
 # process protocol and by the C example plugin, in one sweep:
 #   hrisim run scenarios/compare-your-planner.yaml --out /tmp/compare --jobs 2
 # The plugin variant needs the example plugin built (it is part of hrisim's build:
-# build/examples/planners/libstraight_to_goal.so); run from the repository root or set
-# agents.robot.controller.library to its path. Replace a variant's command or library with your
-# own planner's.
+# build/examples/planners/libstraight_to_goal.so). Installed, this file is
+# share/hrisim/scenarios/compare-your-planner.yaml and names the installed plugin
+# (lib/hrisim/planners/libstraight_to_goal.so) and Python planner (share/hrisim/examples/planners/).
+# Both paths are relative to this file. Replace a variant's command or library with your own
+# planner's, or add your planner as a variant from a file of your own that extends this one
+# (docs/scenario-format.md#extends) or with --add-variant.
 name: compare-your-planner
 world: ../models/worlds/crossing_room.xml
 seed: 1

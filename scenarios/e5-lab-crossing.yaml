@@ -13,8 +13,8 @@ agents:
   - name: robot
     kind: robot
     model: b21
-    start: robot_north                    # (6, -0.5); the sweep also starts it at (6, -6.5)
-    goal: robot_south
+    start: robot_north                    # (6, -0.5): always from the north (this file has no
+    goal: robot_south                     # sweep); robot_south (6, -6.5) is the goal
     limits: {max_speed_mps: 0.5, max_accel_mps2: 0.5, max_turn_rate_radps: 1.0}
     controller:
       type: hanp

@@ -16,7 +16,8 @@ for f in bin/hrisim lib/cmake/hrisim/hrisimConfig.cmake lib/cmake/hrisim/hrisimT
          lib/libhrisim_common.a lib/libhrisim_cli.a include/hrisim/cli/app.h include/hrisim/planning/cost_models/cost_model.h include/hrisim/planning/global_planners/global_planner.h \
          share/hrisim/models/worlds/crossing_room.xml share/hrisim/scenarios/experiments.yaml \
          share/hrisim/models/recordings/eth/obsmat.txt share/hrisim/models/recordings/README.md \
-         share/hrisim/scripts/plots/report.py share/hrisim/baselines/ci.yaml; do
+         share/hrisim/scripts/plots/report.py share/hrisim/baselines/ci.yaml \
+         share/hrisim/examples/planners/straight_to_goal.py lib/hrisim/planners/libstraight_to_goal.so; do
   [ -e "$stage/$f" ] || { echo "test_install: $f missing from the install tree" >&2; exit 1; }
 done
 if grep -rq "$src" "$stage/lib/cmake/hrisim"; then
@@ -30,6 +31,20 @@ cd "$work"
 "$stage/bin/hrisim" --version | grep -Eq "^hrisim [0-9.]+ \(git ([0-9a-f]{40}(-dirty)?|unknown), MuJoCo"
 "$stage/bin/hrisim" run "$stage/share/hrisim/scenarios/go-to-goal/crossing.yaml" --trials 1 --out "$work/run" -q
 grep -q "success" "$work/run/trials.csv"
+
+# The installed package runs its own examples: compare-your-planner.yaml names the installed
+# Python planner and plugin (scripts/cmake/install.cmake), and a scenario that extends E1
+# resolves E1's world against E1's file (docs/scenario-format.md#extends).
+compare=$stage/share/hrisim/scenarios/compare-your-planner.yaml
+"$stage/bin/hrisim" validate "$compare" >"$work/validate.log" || { cat "$work/validate.log" >&2; exit 1; }
+"$stage/bin/hrisim" run "$compare" --trials 1 -j2 --out "$work/compare" -q
+rows=$(tail -n +2 "$work/compare/trials.csv" | wc -l)
+[ "$rows" -eq 4 ] || { echo "test_install: compare-your-planner: expected 4 trials (4 variants x 1), got $rows" >&2; exit 1; }
+for v in static context python c_plugin; do
+  grep -q ",$v,[0-9]*,success," "$work/compare/trials.csv" ||
+    { echo "test_install: compare-your-planner: variant $v did not succeed:" >&2; cat "$work/compare/trials.csv" >&2; exit 1; }
+done
+"$stage/bin/hrisim" validate "$stage/share/hrisim/scenarios/examples/e1-my-variant.yaml" >/dev/null
 
 # The extension: a separate CMake project against the staged install only.
 cmake -S "$src/examples/extension" -B "$work/ext-build" -DCMAKE_PREFIX_PATH="$stage" -DHRISIM_WERROR="$werror" >/dev/null

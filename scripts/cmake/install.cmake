@@ -6,6 +6,7 @@
 #   P/lib/libhrisim_<layer>.a, P/include/hrisim/<layer>/*.h
 #   P/lib/cmake/hrisim/hrisimConfig.cmake (+ ConfigVersion, Targets)
 #   P/share/hrisim/{models,scenarios,scripts/plots,baselines}   found by common/data_dir.h
+#   P/share/hrisim/examples/planners/, P/lib/hrisim/planners/libstraight_to_goal.so
 #   P/share/doc/hrisim/{README.md,CHANGELOG.md,docs/}
 include(CMakePackageConfigHelpers)
 
@@ -36,6 +37,27 @@ install(DIRECTORY ${CMAKE_SOURCE_DIR}/models ${CMAKE_SOURCE_DIR}/scenarios ${CMA
         DESTINATION ${HRISIM_DATA_DEST})
 install(DIRECTORY ${CMAKE_SOURCE_DIR}/scripts/plots DESTINATION ${HRISIM_DATA_DEST}/scripts
         PATTERN "__pycache__" EXCLUDE)
+# The example planners (docs/external-planners.md, README "Compare your planner"): the Python
+# one and the C plugin's source as data, the built plugin beside the libraries (it is
+# architecture-dependent). The installed compare-your-planner.yaml names the plugin's installed
+# place; the tree's names the build tree's (build/examples/planners/).
+install(FILES ${CMAKE_SOURCE_DIR}/examples/planners/straight_to_goal.py ${CMAKE_SOURCE_DIR}/examples/planners/straight_to_goal.c
+        DESTINATION ${HRISIM_DATA_DEST}/examples/planners)
+set(HRISIM_PLUGIN_DEST ${CMAKE_INSTALL_LIBDIR}/hrisim/planners)
+install(TARGETS straight_to_goal_planner LIBRARY DESTINATION ${HRISIM_PLUGIN_DEST})
+file(RELATIVE_PATH HRISIM_PLUGIN_FROM_SCENARIOS /prefix/${HRISIM_DATA_DEST}/scenarios /prefix/${HRISIM_PLUGIN_DEST})
+set(HRISIM_COMPARE_SCENARIO ${CMAKE_SOURCE_DIR}/scenarios/compare-your-planner.yaml)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${HRISIM_COMPARE_SCENARIO})
+file(READ ${HRISIM_COMPARE_SCENARIO} HRISIM_COMPARE_TEXT)
+set(HRISIM_TREE_PLUGIN "library: ../build/examples/planners/libstraight_to_goal.so")
+string(FIND "${HRISIM_COMPARE_TEXT}" "${HRISIM_TREE_PLUGIN}" HRISIM_AT)
+if(HRISIM_AT LESS 0)
+  message(FATAL_ERROR "${HRISIM_COMPARE_SCENARIO} no longer says '${HRISIM_TREE_PLUGIN}': update scripts/cmake/install.cmake")
+endif()
+string(REPLACE "${HRISIM_TREE_PLUGIN}" "library: ${HRISIM_PLUGIN_FROM_SCENARIOS}/libstraight_to_goal.so"
+       HRISIM_COMPARE_TEXT "${HRISIM_COMPARE_TEXT}")
+file(WRITE ${CMAKE_BINARY_DIR}/installed/compare-your-planner.yaml "${HRISIM_COMPARE_TEXT}")
+install(FILES ${CMAKE_BINARY_DIR}/installed/compare-your-planner.yaml DESTINATION ${HRISIM_DATA_DEST}/scenarios)
 install(FILES ${CMAKE_SOURCE_DIR}/README.md ${CMAKE_SOURCE_DIR}/CHANGELOG.md ${CMAKE_SOURCE_DIR}/CONTRIBUTING.md
         DESTINATION ${CMAKE_INSTALL_DOCDIR})
 install(DIRECTORY ${CMAKE_SOURCE_DIR}/docs DESTINATION ${CMAKE_INSTALL_DOCDIR})
