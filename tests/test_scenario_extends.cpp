@@ -92,7 +92,7 @@ TEST(ScenarioExtends, MergesByNameAndResolvesPathsAgainstTheFileThatWroteThem) {
   ASSERT_EQ(s.agents.size(), 3u);
   EXPECT_EQ(s.agents[0].name, "robot");
   ASSERT_EQ(s.agents[0].goals.size(), 1u);
-  EXPECT_DOUBLE_EQ(s.agents[0].goals[0].x(), 8.0);                       // this file's goal ...
+  EXPECT_DOUBLE_EQ(s.agents[0].goals[0].x(), 8.0);                             // this file's goal ...
   EXPECT_EQ(s.agents[0].node["controller"]["type"].AsString(), "go_to_goal");  // ... the base's controller
   EXPECT_DOUBLE_EQ(s.agents[0].node["limits"]["max_speed_mps"].AsDouble(), 0.45);
   EXPECT_EQ(s.agents[2].name, "second");
@@ -116,7 +116,7 @@ TEST(ScenarioExtends, AnErrorInTheExtendedFileNamesItsLine) {
                       "\nagents:\n  - name: robot\n    kind: robot\n    start: [2, -3]\n    controller: {type: "
                       "go_to_goal, speeed: 1}\n");
   const std::string msg2 = ConfigErrorOf([&] { LoadSweep(bad_base); });
-  EXPECT_TRUE(std::regex_search(msg2, std::regex("base/base\\.yaml:6:43: unknown key 'speeed'"))) << msg2;
+  EXPECT_TRUE(std::regex_search(msg2, std::regex("base/base\\.yaml:6:36: unknown key 'speeed'"))) << msg2;
 }
 
 TEST(ScenarioExtends, AnInheritedVariantsBadPathNamesTheExtendedFile) {
@@ -142,11 +142,12 @@ TEST(ScenarioExtends, MissingFilesAndCyclesAreErrorsAtTheExtendsLine) {
 
 TEST(ScenarioAddVariant, AddsAVariantBesideTheFilesOwnConfiguration) {
   const std::string dir = test::TempDir();
-  const std::string file = test::WriteFile(dir, "one.yaml", std::string("world: ") + test::WorldFile("lab") +
-                                                                "\nagents:\n  - name: robot\n    kind: robot\n    "
-                                                                "start: [2, -3]\n    goal: [9, -3]\n    limits: "
-                                                                "{max_speed_mps: 0.2}\n    controller: {type: "
-                                                                "go_to_goal}\n");
+  const std::string file = test::WriteFile(dir, "one.yaml",
+                                           std::string("world: ") + test::WorldFile("lab") +
+                                               "\nagents:\n  - name: robot\n    kind: robot\n    "
+                                               "start: [2, -3]\n    goal: [9, -3]\n    limits: "
+                                               "{max_speed_mps: 0.2}\n    controller: {type: "
+                                               "go_to_goal}\n");
   SweepOverrides o;
   o.variants = {"quick=agents.robot.limits={max_speed_mps: 0.4, max_accel_mps2: 0.6},timing.timeout_s=30"};
   const Sweep sweep = LoadSweep(file, o);

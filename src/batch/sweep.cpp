@@ -381,10 +381,10 @@ void AddCommandLineVariants(const std::vector<std::string>& specs, ConfigNode* d
     const std::size_t eq = spec.find('=');
     const std::string name = spec.substr(0, eq);
     const auto fail = [&](const std::string& what) {
-      throw ConfigError(fmt::format(
-          "--add-variant '{}': {}; expected NAME=PATH=VALUE[,PATH=VALUE...], e.g. "
-          "fast=agents.robot.limits.max_speed_mps=0.4 (docs/scenario-format.md#batch-keys)",
-          spec, what));
+      throw ConfigError(
+          fmt::format("--add-variant '{}': {}; expected NAME=PATH=VALUE[,PATH=VALUE...], e.g. "
+                      "fast=agents.robot.limits.max_speed_mps=0.4 (docs/scenario-format.md#batch-keys)",
+                      spec, what));
     };
     if (!IsValidName(name))
       fail(fmt::format("the variant name '{}' must be 1 to {} characters from A-Z, a-z, 0-9, '_' and '-'", name,

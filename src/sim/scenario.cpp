@@ -113,8 +113,8 @@ ConfigNode CrowdBehaviour(const ConfigNode& behaviour, const std::string& model)
   const bool is_map = behaviour.IsMap();
   if (!is_map && !behaviour.IsScalar()) return behaviour;  // the factory says what it expected
   const std::string type = is_map ? behaviour.GetString("type", "") : behaviour.AsString();
-  if (type == model || std::find(kCrowdModelBehaviours.begin(), kCrowdModelBehaviours.end(), type) ==
-                           kCrowdModelBehaviours.end())
+  if (type == model ||
+      std::find(kCrowdModelBehaviours.begin(), kCrowdModelBehaviours.end(), type) == kCrowdModelBehaviours.end())
     return behaviour;
   YAML::Node switched(model);
   if (is_map) {
@@ -299,8 +299,8 @@ void ParseCounterfactual(const ConfigNode& root, const std::string& base_dir, Wo
     without.force_insert(kv.first, agents);
   }
   s->counterfactual_removed = remove;
-  s->counterfactual =
-      std::make_shared<const Scenario>(ParseScenario(ConfigNode{without, root.file, root.path, root.origins}, base_dir, cache));
+  s->counterfactual = std::make_shared<const Scenario>(
+      ParseScenario(ConfigNode{without, root.file, root.path, root.origins}, base_dir, cache));
 }
 
 // `world:` beside the scenario (or in hrisim's data), `models_dir:`, and the timing the world

@@ -34,9 +34,13 @@ function check(ok, what) {
     // The list: every trial, and filtering reduces it.
     const rows = async () => page.$$eval("#trials tbody tr", (r) => r.length);
     const all = await rows();
-    check(all === 4, `the list shows the 4 trials of the sweep (got ${all})`);
+    check(all === 6, `the list shows the 6 trials of the sweep (got ${all})`);
     const columns = await page.$$eval("#trials thead th", (t) => t.map((x) => x.textContent));
     check(columns.includes("outcome") && columns.includes("robot.time_to_goal_s"), "the list has trials.csv's columns");
+    check(columns.indexOf("message") === columns.indexOf("outcome") + 1, "the message stands beside the outcome");
+    const stuck = await page.$eval('#trials tbody tr[data-trial="run/stuck/0/0"] td.message', (td) => td.textContent);
+    check(/^timeout at t=4\.0 s: robot at \(-?[0-9.]+, -?[0-9.]+\) [a-z]/.test(stuck),
+      `a timeout's message names who did not finish, where and in which state ("${stuck}")`);
     await page.select("#f-variant", "static");
     const filtered = await rows();
     check(filtered > 0 && filtered < all, `filtering by variant reduces the list (${all} -> ${filtered})`);
@@ -112,6 +116,10 @@ function check(ok, what) {
     check(Math.abs(sync[0] - sync[2]) <= 0.1 + 1e-9 && Math.abs(sync[1] - sync[2]) <= 0.1 + 1e-9,
       `A and B show the same moment (${sync.map((v) => v.toFixed(2)).join(", ")})`);
     if (shots) await page.screenshot({ path: path.join(shots, "results-browser-side-by-side.png") });
+    await page.click('#trials tbody tr[data-trial="run/stuck/0/0"] button.replay-a');
+    await page.waitForFunction(() => window.HRISIM_VIEW.panes[0].row.fields.variant === "stuck", { timeout: 20000 });
+    const shown = await page.$eval("#pane-a p.message", (p) => (p.hidden ? "" : p.textContent));
+    check(shown === stuck, `the replay of a timed-out trial shows its message ("${shown}")`);
 
     check(errors.length === 0, "no console errors" + (errors.length ? ": " + errors.join("; ") : ""));
   } finally {

@@ -33,13 +33,15 @@ fi
 
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
-# Two trials of each E1 variant (Static, ContextCost), every one with a time series.
-"$hrisim" run "$repo/scenarios/e1-crossing.yaml" --trials 2 -j2 -q --timeseries --out "$work/e1" >"$work/run.log"
+# Two trials of each E1 variant (Static, ContextCost) and of one that times out after 4 s (its
+# message names who did not finish), every one with a time series.
+"$hrisim" run "$repo/scenarios/e1-crossing.yaml" --trials 2 -j2 -q --timeseries --add-variant stuck=timing.timeout_s=4 \
+  --out "$work/e1" >"$work/run.log"
 grep -q "index.html" "$work/run.log" || { cat "$work/run.log" >&2; echo "run --timeseries did not write index.html" >&2; exit 1; }
 test -f "$work/e1/index.html" && test -f "$work/e1/view/index.js"
 # `hrisim view` rewrites the same page; a directory without results is bad input (exit 2).
 rm "$work/e1/index.html"
-"$hrisim" view "$work/e1" | grep -q "4 trial(s) in 1 results dir(s), 4 with a replay"
+"$hrisim" view "$work/e1" | grep -q "6 trial(s) in 1 results dir(s), 6 with a replay"
 test -f "$work/e1/index.html"
 status=0
 "$hrisim" view "$work/e1/timeseries" 2>"$work/err.txt" || status=$?
