@@ -174,6 +174,17 @@ TEST(ScenarioCrowdModel, OneKeySwitchesEveryCrowdMember) {
   o.sets = {"crowd_model=orca"};
   const Sweep orca = LoadSweep(crowd, o);
   EXPECT_EQ(orca.configurations[0].scenario.crowd_model, "orca");
+  o.sets.clear();
+  const Sweep social_force = LoadSweep(crowd, o);
+  // The same trial, the people walking by another model: after 20 s (the first departures are
+  // up to 12 s late) the pedestrians are elsewhere.
+  Trial a(social_force.configurations[0].scenario, 7), b(orca.configurations[0].scenario, 7);
+  a.RunUntil(20.0);
+  b.RunUntil(20.0);
+  double apart_m = 0.0;
+  for (std::size_t i = 1; i < a.perception().agents.size(); ++i)
+    apart_m += (a.perception().agents[i].pose.position() - b.perception().agents[i].pose.position()).norm();
+  EXPECT_GT(apart_m, 1.0);
   // A key only the social force model has is refused by ORCA, naming the switch.
   const std::string dir = test::TempDir();
   const std::string file =
