@@ -9,7 +9,8 @@ set -euo pipefail
 repo="$(cd "$(dirname "$0")/.." && pwd)"
 build="${1:-$repo/build}"
 here="$repo/tests/browser"
-deps="$build/browser-test"
+mkdir -p "$build/browser-test"
+deps="$(cd "$build/browser-test" && pwd)"
 if cmp -s "$here/package-lock.json" "$deps/package-lock.json" && [[ -d "$deps/node_modules/puppeteer-core" ]]; then
   exit 0
 fi
@@ -17,11 +18,11 @@ if ! command -v npm >/dev/null; then
   echo "fetch-browser-deps: npm is not installed (scripts/install-deps.sh installs it)" >&2
   exit 1
 fi
-mkdir -p "$deps"
 cp "$here/package.json" "$here/package-lock.json" "$deps/"
 if ! (cd "$deps" && npm ci --no-audit --no-fund --loglevel=error); then
   rm -f "$deps/package-lock.json"  # so the test sees a set-up that did not finish
   echo "fetch-browser-deps: npm ci in $deps failed (see above); the results_browser test needs puppeteer-core" >&2
   exit 1
 fi
-echo "fetch-browser-deps: puppeteer-core $(node -p 'require(process.argv[1]).version' "$deps/node_modules/puppeteer-core/package.json" 2>/dev/null || echo '?') in $deps" >&2
+version=$(node -p "require('$deps/node_modules/puppeteer-core/package.json').version" 2>/dev/null || echo "?")
+echo "fetch-browser-deps: puppeteer-core $version in $deps" >&2
