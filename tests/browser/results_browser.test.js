@@ -49,8 +49,11 @@ function check(ok, what) {
     await page.select("#f-variant", "");
     // Sorting by a metric column: the values come out ordered.
     await page.evaluate(() => document.querySelector('#trials th[data-column="robot.time_to_goal_s"]').click());
-    const sorted = await page.evaluate(() => window.HRISIM_VIEW.filtered.map((r) => Number(r.fields["robot.time_to_goal_s"])));
-    check(sorted.every((v, i) => i === 0 || sorted[i - 1] <= v), `sorting by a metric orders the rows (${sorted.join(", ")})`);
+    // (the timed-out trials have no time to goal: blanks come last)
+    const sorted = await page.evaluate(() => window.HRISIM_VIEW.filtered.map((r) => r.fields["robot.time_to_goal_s"]));
+    const numbers = sorted.filter((v) => v !== "").map(Number);
+    check(numbers.length === 4 && sorted.slice(4).every((v) => v === "") && numbers.every((v, i) => i === 0 || numbers[i - 1] <= v),
+      `sorting by a metric orders the rows, blanks last (${sorted.join(", ")})`);
 
     // Replay the first trial: start and end differ where the agents moved, the plan is drawn.
     // A: Static's first repetition; B (below): ContextCost's, the thesis' comparison.
