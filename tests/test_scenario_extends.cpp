@@ -92,7 +92,7 @@ TEST(ScenarioExtends, MergesByNameAndResolvesPathsAgainstTheFileThatWroteThem) {
   ASSERT_EQ(s.agents.size(), 3u);
   EXPECT_EQ(s.agents[0].name, "robot");
   ASSERT_EQ(s.agents[0].goals.size(), 1u);
-  EXPECT_DOUBLE_EQ(s.agents[0].goals[0].x(), 8.0);                             // this file's goal ...
+  EXPECT_DOUBLE_EQ(s.agents[0].goals[0].position().x(), 8.0);                  // this file's goal ...
   EXPECT_EQ(s.agents[0].node["controller"]["type"].AsString(), "go_to_goal");  // ... the base's controller
   EXPECT_DOUBLE_EQ(s.agents[0].node["limits"]["max_speed_mps"].AsDouble(), 0.45);
   EXPECT_EQ(s.agents[2].name, "second");
@@ -113,10 +113,10 @@ TEST(ScenarioExtends, AnErrorInTheExtendedFileNamesItsLine) {
   const std::string bad_base = test::WriteFile(dir, "mine2.yaml", "extends: base/base.yaml\nname: x\n");
   test::WriteFile(dir + "/base", "base.yaml",
                   std::string("world: ") + test::WorldFile("lab") +
-                      "\nagents:\n  - name: robot\n    kind: robot\n    start: [2, -3]\n    controller: {type: "
-                      "go_to_goal, speeed: 1}\n");
+                      "\nagents:\n  - name: robot\n    kind: robot\n    start: [2, -3]\n    goal: [9, -3]\n"
+                      "    controller: {type: go_to_goal, speeed: 1}\n");
   const std::string msg2 = ConfigErrorOf([&] { LoadSweep(bad_base); });
-  EXPECT_TRUE(std::regex_search(msg2, std::regex("base/base\\.yaml:6:36: unknown key 'speeed'"))) << msg2;
+  EXPECT_TRUE(std::regex_search(msg2, std::regex("base/base\\.yaml:7:36: unknown key 'speeed'"))) << msg2;
 }
 
 TEST(ScenarioExtends, AnInheritedVariantsBadPathNamesTheExtendedFile) {
@@ -142,12 +142,13 @@ TEST(ScenarioExtends, MissingFilesAndCyclesAreErrorsAtTheExtendsLine) {
 
 TEST(ScenarioAddVariant, AddsAVariantBesideTheFilesOwnConfiguration) {
   const std::string dir = test::TempDir();
-  const std::string file = test::WriteFile(dir, "one.yaml",
-                                           std::string("world: ") + test::WorldFile("lab") +
-                                               "\nagents:\n  - name: robot\n    kind: robot\n    "
-                                               "start: [2, -3]\n    goal: [9, -3]\n    limits: "
-                                               "{max_speed_mps: 0.2}\n    controller: {type: "
-                                               "go_to_goal}\n");
+  const std::string file =
+      test::WriteFile(dir, "one.yaml",
+                      std::string("world: ") + test::WorldFile("lab") +
+                          "\ntiming: {timeout_s: 60}\nagents:\n  - name: robot\n    kind: robot\n    "
+                          "start: [2, -3]\n    goal: [9, -3]\n    limits: "
+                          "{max_speed_mps: 0.2}\n    controller: {type: "
+                          "go_to_goal}\n");
   SweepOverrides o;
   o.variants = {"quick=agents.robot.limits={max_speed_mps: 0.4, max_accel_mps2: 0.6},timing.timeout_s=30"};
   const Sweep sweep = LoadSweep(file, o);
@@ -219,8 +220,9 @@ TEST(ScenarioOutcomeMessage, ADeadlockNamesWhoWaitsForWhom) {
   const TrialResult r = RunTrial(s, 1);
   ASSERT_EQ(r.outcome, TrialOutcome::kDeadlock) << r.message;
   EXPECT_TRUE(std::regex_search(
-      r.message, std::regex("^deadlock at t=[0-9.]+ s: robot at \\([0-9.]+, -3\\.[0-9]+\\) waiting for blocker for "
-                            "[0-9.]+ s, no progress for [0-9.]+ s")))
+      r.message,
+      std::regex("^deadlock at t=[0-9.]+ s: robot at \\([0-9.]+, -[23]\\.[0-9]+\\) waiting for blocker for "
+                 "[0-9.]+ s, no progress for [0-9.]+ s; blocker at \\(6\\.00, -3\\.00\\) standing for [0-9.]+ s$")))
       << r.message;
   EXPECT_EQ(r.message.find('\n'), std::string::npos);
   EXPECT_EQ(RunTrial(s, 1).message, r.message);  // deterministic

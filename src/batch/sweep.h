@@ -58,7 +58,7 @@ struct SweepOverrides {
   bool counterfactual = false;
   // --add-variant NAME=PATH=VALUE,PATH=VALUE...: variants added to (or replacing those of) the
   // file's `variants:`; a file without variants keeps its own configuration as `default`.
-  std::vector<std::string> variants;
+  std::vector<std::string> variants = {};
 };
 
 // Parses the file, expands and parses every configuration. Throws ConfigError naming
