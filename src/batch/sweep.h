@@ -57,6 +57,9 @@ struct SweepOverrides {
   // --counterfactual: the counterfactual on in every configuration (`counterfactual: true`, or
   // `enabled: true` in a scenario's own `counterfactual: {remove: [...]}`; docs/metrics.md#counterfactual).
   bool counterfactual = false;
+  // --add-variant NAME=PATH=VALUE,PATH=VALUE...: variants added to (or replacing those of) the
+  // file's `variants:`; a file without variants keeps its own configuration as `default`.
+  std::vector<std::string> variants = {};
   // Called after each configuration is parsed (a sweep of 100000 configurations takes minutes
   // to check: `validate` and `run` say how far they are).
   std::function<void(std::size_t parsed, std::size_t total)> progress = {};
