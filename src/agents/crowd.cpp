@@ -384,13 +384,8 @@ Vec2 Crowd::OrcaVelocity(int i, Vec2 desired, const std::vector<Other>& others) 
     hard = static_cast<int>(lines_.size());
   }
   // The max_neighbors nearest within neighbor_dist, nearest first.
-  grid_.Query(m.p, o.neighbor_dist_m, &near_);
-  std::vector<std::pair<double, int>> by_distance;
-  for (int j : near_)
-    if (j != i) by_distance.emplace_back((members_[j].p - m.p).squaredNorm(), j);
-  std::sort(by_distance.begin(), by_distance.end());
-  if (static_cast<int>(by_distance.size()) > o.max_neighbors) by_distance.resize(o.max_neighbors);
-  for (const auto& [d2, j] : by_distance) {
+  grid_.Nearest(m.p, o.neighbor_dist_m, o.max_neighbors, i, &nearest_);
+  for (const auto& [d2, j] : nearest_) {
     const Member& n = members_[j];
     const double share = n.c.model == CrowdModel::kOrca ? 0.5 : 1.0;  // only ORCA agents reciprocate
     lines_.push_back(OrcaAgentLine(m.v, n.p - m.p, m.v - n.v, m.c.radius_m + n.c.radius_m + o.safety_space_m,
@@ -503,11 +498,14 @@ void Crowd::Step() {
   grid_.Rebuild(positions_, range_m_);
   CountCollisions();
   // The others where they are now (constant velocity since they were seen).
-  std::vector<Other> others = seen_;
-  for (Other& o : others) o.p += o.v * std::max(0.0, t_k_ - seen_t_s_);
+  others_ = seen_;
+  for (Other& o : others_) o.p += o.v * std::max(0.0, t_k_ - seen_t_s_);
+  const std::vector<Other>& others = others_;
   const Other* robot = nullptr;  // the nearest robot, per member
-  std::vector<Vec2> next(members_.size());
-  std::vector<bool> face(members_.size(), false);
+  std::vector<Vec2>& next = next_v_;
+  std::vector<char>& face = face_;
+  next.resize(members_.size());
+  face.assign(members_.size(), 0);
   for (std::size_t i = 0; i < members_.size(); ++i) {
     const Member& m = members_[i];
     robot = nullptr;

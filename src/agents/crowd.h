@@ -187,8 +187,13 @@ class Crowd {
   double t_k_ = 0, h_ = 0.02, range_m_ = 3.0;
   bool computed_ = false;
   SpatialGrid grid_;
+  // Per-step buffers, kept across steps.
   std::vector<Vec2> positions_;
   std::vector<int> near_;
+  std::vector<std::pair<double, int>> nearest_;  // ORCA's neighbours: (d², member), nearest first
+  std::vector<Other> others_;                    // the non-members where they are at this step
+  std::vector<Vec2> next_v_;                     // the members' new velocities
+  std::vector<char> face_;                       // whether each member turns to face the robot
   std::vector<Vec2> wall_points_;
   std::vector<int> wall_segments_;
   std::vector<OrcaLine> lines_;

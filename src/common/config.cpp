@@ -42,7 +42,11 @@ class YamlGuard : public YAML::EventHandler {
   void OnNull(const YAML::Mark& mark, YAML::anchor_t anchor) override { Leaf(mark, anchor, nullptr); }
   void OnAlias(const YAML::Mark& mark, YAML::anchor_t anchor) override {
     auto it = sizes_.find(anchor);
-    Add(mark, it == sizes_.end() ? 1 : it->second, nullptr);
+    const std::size_t nodes = it == sizes_.end() ? 1 : it->second;
+    aliased_ = std::min(aliased_ + nodes, kMaxYamlAliasNodes + 1);
+    if (aliased_ > kMaxYamlAliasNodes)
+      Fail(mark, fmt::format("more than {} YAML nodes from aliases (an alias chain?)", kMaxYamlAliasNodes));
+    Add(mark, nodes, nullptr);
   }
   void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor, const std::string& value) override {
     Leaf(mark, anchor, &value);
@@ -98,8 +102,7 @@ class YamlGuard : public YAML::EventHandler {
 
   void Count(const YAML::Mark& mark, std::size_t nodes) {
     total_ = std::min(total_ + nodes, kMaxYamlNodes + 1);
-    if (total_ > kMaxYamlNodes)
-      Fail(mark, fmt::format("more than {} YAML nodes once aliases are expanded (an alias chain?)", kMaxYamlNodes));
+    if (total_ > kMaxYamlNodes) Fail(mark, fmt::format("more than {} YAML nodes in all", kMaxYamlNodes));
   }
 
   void Open(const YAML::Mark& mark, YAML::anchor_t anchor, bool is_map) {
@@ -110,6 +113,7 @@ class YamlGuard : public YAML::EventHandler {
       if (parent.is_map && parent.children % 2 == 0) Fail(mark, "a map key must be plain text, not a list or a map");
       ++parent.children;
     }
+    Count(mark, 1);  // the list or map itself
     Frame f;
     f.mark = mark;
     f.anchor = anchor;
@@ -122,14 +126,15 @@ class YamlGuard : public YAML::EventHandler {
     stack_.pop_back();
     if (f.anchor) sizes_[f.anchor] = f.nodes;
     if (stack_.empty()) return;
-    // The container's own node was counted when it opened (its children one by one).
+    // Counted already: the container's own node when it opened, its children one by one.
     stack_.back().nodes = std::min(stack_.back().nodes + f.nodes, kMaxYamlNodes + 1);
   }
 
   const std::string& name_;
   std::vector<Frame> stack_;
   std::map<YAML::anchor_t, std::size_t> sizes_;
-  std::size_t total_ = 0;
+  std::size_t total_ = 0;    // every node, aliases expanded
+  std::size_t aliased_ = 0;  // the nodes aliases stand for
 };
 
 }  // namespace

@@ -58,10 +58,13 @@ struct ConfigNode {
 };
 
 // Limits every YAML text is held to before yaml-cpp builds its tree (docs/scenario-format.md
-// "YAML"): nesting depth, and the number of nodes after expanding aliases (a chain of aliases
-// doubles at every step). A repeated key in a map is an error, not "the first one wins".
+// "YAML"): nesting depth; the nodes that aliases stand for, each alias counted as everything
+// below its anchor (a chain of aliases doubles at every step); and all nodes, scalars, lists
+// and maps with the aliases expanded (a 10,000-person file written out is about 200,000). A
+// repeated key in a map is an error, not "the first one wins".
 inline constexpr int kMaxYamlDepth = 64;
-inline constexpr std::size_t kMaxYamlNodes = 100000;
+inline constexpr std::size_t kMaxYamlAliasNodes = 100000;
+inline constexpr std::size_t kMaxYamlNodes = 2000000;
 
 // Parses a YAML file; syntax errors, repeated keys and the limits above become ConfigError
 // with file:line:col.

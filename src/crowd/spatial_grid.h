@@ -1,9 +1,11 @@
 // A uniform grid over points (docs/crowds.md#neighbours): rebuilt once per crowd step by a
-// counting sort, then queried for the points within a radius, so a crowd's neighbour search
-// costs O(n · k) instead of O(n²). Cells cover the points' bounding box only.
+// counting sort, then queried for the points within a radius or for the k nearest, so a
+// crowd's neighbour search costs O(n · k) instead of O(n²). Cells cover the points' bounding
+// box only; the buffers are kept from one rebuild to the next.
 #pragma once
 
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "common/types.h"
@@ -17,6 +19,13 @@ class SpatialGrid {
   // Indices of the points within radius_m of p (excluding none), ascending per cell visit
   // order; appended to *out (cleared first).
   void Query(Vec2 p_m, double radius_m, std::vector<int>* out) const;
+  // The k points nearest p_m within radius_m (d² ≤ radius²) other than `exclude`, as (d², index)
+  // nearest first, ties by index: exactly the first k of all of them fully sorted, found without
+  // sorting them as RVO2's Agent::insertAgentNeighbor does (van den Berg et al.'s reference
+  // library, docs/crowds.md#neighbours): an insertion into a sorted list of at most k whose last
+  // entry shrinks the range, over the cells in rings outward from p_m's cell, a cell or ring
+  // beyond the range skipped. Into *out (cleared first).
+  void Nearest(Vec2 p_m, double radius_m, int k, int exclude, std::vector<std::pair<double, int>>* out) const;
 
  private:
   int CellIndex(int cx, int cy) const { return cy * width_ + cx; }
@@ -26,6 +35,7 @@ class SpatialGrid {
   int width_ = 0, height_ = 0;
   std::vector<int> cell_start_;  // width·height + 1 offsets into items_
   std::vector<int> items_;       // point indices sorted by cell, ascending within a cell
+  std::vector<int> cell_of_, fill_;  // Rebuild's scratch
 };
 
 }  // namespace hrisim

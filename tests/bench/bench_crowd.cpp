@@ -5,6 +5,7 @@
 #include <time.h>
 
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -108,6 +109,63 @@ void BM_CrowdStep(benchmark::State& state, bool all_pairs) {
   state.SetItemsProcessed(state.iterations());
 }
 
+// n members of one model at a fixed density, 0.5 people per m² on a square lattice of side
+// √(2n) m, alternate rows walking east and west across it and back (cycle): every member sees
+// the same neighbourhood whatever n, so the cost per person-step should stay flat. Per crowd
+// step after 100 steps (2 s) of warm-up; counters: µs per person-step.
+void BM_FixedDensityStep(benchmark::State& state, CrowdModel model) {
+  const int n = static_cast<int>(state.range(0));
+  const int per_row = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(n))));
+  const double spacing_m = std::sqrt(2.0), side_m = per_row * spacing_m;
+  Crowd crowd;
+  for (int k = 0; k < n; ++k) {
+    CrowdMemberConfig c;
+    c.model = model;
+    const int row = k / per_row, col = k % per_row;
+    const double y = row * spacing_m;
+    c.start = {(col + 0.5) * spacing_m, y, 0};
+    const bool east = row % 2 == 0;
+    c.goals_m = {Vec2(east ? side_m + 1 : -1, y), Vec2(east ? -1 : side_m + 1, y)};
+    c.cycle = true;
+    crowd.Join(c);
+  }
+  for (int k = 0; k < n; ++k) {
+    Rng rng(MixSeed(1, k));
+    crowd.Reset(k, rng);
+  }
+  double t = 0;
+  for (int s = 0; s < 100; ++s) benchmark::DoNotOptimize(crowd.PoseAt(0, t += 0.02));
+  for (auto _ : state) benchmark::DoNotOptimize(crowd.PoseAt(0, t += 0.02));
+  state.counters["us_per_person_step"] =
+      benchmark::Counter(1e-6 * n, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
+// RVO2's circle swap (van den Berg et al. 2011): n ORCA members 0.8 m apart on a circle, each
+// walking to the antipode, hrisim's default ORCA parameters (docs/performance.md puts RVO2's own
+// time for the same case beside it). The first 500 steps (10 s), per crowd step.
+void BM_OrcaCircleSwapStep(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  const double radius_m = 0.8 * n / (2 * kPi);
+  Crowd crowd;
+  for (int k = 0; k < n; ++k) {
+    CrowdMemberConfig c;
+    c.model = CrowdModel::kOrca;
+    const Vec2 p = radius_m * Heading(2 * kPi * k / n);
+    c.start = {p.x(), p.y(), 0};
+    c.goals_m = {-p};
+    c.speed_sd_mps = 0;
+    crowd.Join(c);
+  }
+  for (int k = 0; k < n; ++k) {
+    Rng rng(MixSeed(1, k));
+    crowd.Reset(k, rng);
+  }
+  double t = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(crowd.PoseAt(0, t += 0.02));
+  state.counters["us_per_person_step"] =
+      benchmark::Counter(1e-6 * n, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
 BENCHMARK_CAPTURE(BM_CrowdCorridorTrial, sf50_go_to_goal, 50, "{type: go_to_goal}")
     ->Unit(benchmark::kMillisecond)
     ->Iterations(2);
@@ -119,6 +177,14 @@ BENCHMARK_CAPTURE(BM_CrowdCorridorTrial, sf50_hanp_context, 50,
 BENCHMARK_CAPTURE(BM_CrowdCorridorTrial, sf50_no_robot, 50, "")->Unit(benchmark::kMillisecond)->Iterations(2);
 BENCHMARK_CAPTURE(BM_CrowdStep, grid, false)->Arg(10)->Arg(50)->Arg(200)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_CrowdStep, all_pairs, true)->Arg(10)->Arg(50)->Arg(200)->Unit(benchmark::kMicrosecond);
+// BM_OrcaStep, BM_SocialForceStep, BM_PowerLawStep: the fixed-density crowd.
+void BM_OrcaStep(benchmark::State& state) { BM_FixedDensityStep(state, CrowdModel::kOrca); }
+void BM_SocialForceStep(benchmark::State& state) { BM_FixedDensityStep(state, CrowdModel::kSocialForce); }
+void BM_PowerLawStep(benchmark::State& state) { BM_FixedDensityStep(state, CrowdModel::kPowerLaw); }
+BENCHMARK(BM_OrcaStep)->Arg(50)->Arg(100)->Arg(200)->Arg(500)->Arg(1000)->Arg(2000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_SocialForceStep)->Arg(50)->Arg(100)->Arg(200)->Arg(500)->Arg(1000)->Arg(2000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_PowerLawStep)->Arg(50)->Arg(100)->Arg(200)->Arg(500)->Arg(1000)->Arg(2000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_OrcaCircleSwapStep)->Arg(50)->Arg(100)->Arg(200)->Arg(250)->Iterations(500)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace hrisim
