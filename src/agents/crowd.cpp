@@ -8,6 +8,7 @@ namespace hrisim {
 namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kMinTurnSpeedMps = 0.1;  // slower: the body keeps its heading
+constexpr double kOrcaPointsPerCell = 3.0;  // ORCA's grid (Crowd::Step); measured 2–4 alike
 }  // namespace
 
 const char* ReactionName(Reaction r) {
@@ -70,6 +71,7 @@ int Crowd::Join(const CrowdMemberConfig& config) {
   members_.push_back(m);
   h_ = members_.size() == 1 ? config.step_s : std::min(h_, config.step_s);
   range_m_ = members_.size() == 1 ? config.interaction_range_m : std::max(range_m_, config.interaction_range_m);
+  (config.model == CrowdModel::kOrca ? has_orca_ : has_forces_) = true;
   if (config.agent_index >= 0) {
     if (member_of_agent_.size() <= static_cast<std::size_t>(config.agent_index))
       member_of_agent_.resize(config.agent_index + 1, -1);
@@ -384,7 +386,7 @@ Vec2 Crowd::OrcaVelocity(int i, Vec2 desired, const std::vector<Other>& others) 
     hard = static_cast<int>(lines_.size());
   }
   // The max_neighbors nearest within neighbor_dist, nearest first.
-  grid_.Nearest(m.p, o.neighbor_dist_m, o.max_neighbors, i, &nearest_);
+  orca_grid_.Nearest(m.p, o.neighbor_dist_m, o.max_neighbors, i, &nearest_);
   for (const auto& [d2, j] : nearest_) {
     const Member& n = members_[j];
     const double share = n.c.model == CrowdModel::kOrca ? 0.5 : 1.0;  // only ORCA agents reciprocate
@@ -477,7 +479,7 @@ void Crowd::CountCollisions() {
   touching_next_.clear();
   for (std::size_t i = 0; i < members_.size(); ++i) {
     const Member& m = members_[i];
-    grid_.Query(m.p, 2.0 * m.c.radius_m + 0.5, &near_);
+    (has_forces_ ? grid_ : orca_grid_).Query(m.p, 2.0 * m.c.radius_m + 0.5, &near_);
     for (int j : near_)
       if (j > static_cast<int>(i) && (members_[j].p - m.p).norm() < m.c.radius_m + members_[j].c.radius_m)
         touching_next_.emplace_back(static_cast<int>(i), j);
@@ -495,7 +497,17 @@ void Crowd::Step() {
   Transitions();
   positions_.resize(members_.size());
   for (std::size_t i = 0; i < members_.size(); ++i) positions_[i] = members_[i].p;
-  grid_.Rebuild(positions_, range_m_);
+  if (has_forces_) grid_.Rebuild(positions_, range_m_);
+  if (has_orca_) {
+    // ORCA's k nearest: cells holding about kOrcaPointsPerCell members at the crowd's mean
+    // density over its bounding box, so the search reads a few cells whatever the crowd's size
+    // or spread (a 3 m cell of a dense crowd holds dozens). Any cell size finds the same
+    // neighbours (SpatialGrid::Nearest is exact), so this only sets the speed.
+    Vec2 lo = positions_[0], hi = positions_[0];
+    for (const Vec2& p : positions_) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+    const double area_m2 = std::max(1.0, (hi.x() - lo.x()) * (hi.y() - lo.y()));
+    orca_grid_.Rebuild(positions_, std::clamp(std::sqrt(kOrcaPointsPerCell * area_m2 / positions_.size()), 0.5, 10.0));
+  }
   CountCollisions();
   // The others where they are now (constant velocity since they were seen).
   others_ = seen_;

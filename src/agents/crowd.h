@@ -186,7 +186,9 @@ class Crowd {
   std::vector<int> member_of_agent_;
   double t_k_ = 0, h_ = 0.02, range_m_ = 3.0;
   bool computed_ = false;
-  SpatialGrid grid_;
+  bool has_orca_ = false, has_forces_ = false;  // members of ORCA, of the social force or power law
+  SpatialGrid grid_;       // cells of range_m_: the social force's and power law's range queries
+  SpatialGrid orca_grid_;  // cells for ORCA's k nearest (Crowd::Step)
   // Per-step buffers, kept across steps.
   std::vector<Vec2> positions_;
   std::vector<int> near_;

@@ -66,19 +66,25 @@ void SpatialGrid::Nearest(Vec2 p_m, double radius_m, int k, int exclude,
   // when (d², index) precedes the last entry, so ties go to the lower index as in a full sort.
   const double radius2 = radius_m * radius_m;
   double range2 = radius2;
+  out->resize(k_max);
+  std::pair<double, int>* list = out->data();
+  std::size_t count = 0;
+  const Vec2* points = points_->data();
   auto consider = [&](int j) {
     if (j == exclude) return;
-    const double d2 = ((*points_)[j] - p_m).squaredNorm();
-    const std::pair<double, int> candidate(d2, j);
-    if (out->size() < k_max) {
+    const double d2 = (points[j] - p_m).squaredNorm();
+    std::size_t at;
+    if (count < k_max) {
       if (d2 > radius2) return;
-      out->push_back(candidate);
+      at = count++;
     } else {
-      if (!(candidate < out->back())) return;
-      out->back() = candidate;
+      if (d2 > range2 || (d2 == range2 && j > list[count - 1].second)) return;
+      at = count - 1;  // the last one drops out
     }
-    for (std::size_t s = out->size() - 1; s > 0 && (*out)[s] < (*out)[s - 1]; --s) std::swap((*out)[s], (*out)[s - 1]);
-    if (out->size() == k_max) range2 = out->back().first;
+    for (; at > 0 && (d2 < list[at - 1].first || (d2 == list[at - 1].first && j < list[at - 1].second)); --at)
+      list[at] = list[at - 1];
+    list[at] = {d2, j};
+    if (count == k_max) range2 = list[count - 1].first;
   };
   // A cell is skipped when its box, widened against rounding, lies beyond the range.
   const double slack_m = 1e-9 * (cell_m_ + std::abs(p_m.x()) + std::abs(p_m.y()));
@@ -107,6 +113,7 @@ void SpatialGrid::Nearest(Vec2 p_m, double radius_m, int k, int exclude,
       }
     }
   }
+  out->resize(count);
 }
 
 }  // namespace hrisim

@@ -16,6 +16,7 @@
 #include "common/config_error.h"
 #include "common/data_dir.h"
 #include "planning/grid.h"
+#include "sim/crowd_generator.h"
 
 namespace hrisim {
 namespace {
@@ -495,12 +496,14 @@ bool Scenario::Removed(const std::string& agent) const {
   return std::find(counterfactual_removed.begin(), counterfactual_removed.end(), agent) != counterfactual_removed.end();
 }
 
-Scenario ParseScenario(const ConfigNode& root, const std::string& base_dir, WorldCache* cache) {
-  root.CheckKeys({"name", "world", "models_dir", "seed", "timing", "agents", "items", "counterfactual"});
+Scenario ParseScenario(const ConfigNode& given, const std::string& base_dir, WorldCache* cache) {
+  given.CheckKeys({"name", "world", "models_dir", "seed", "timing", "agents", "crowds", "items", "counterfactual"});
   Scenario s;
-  s.file = *root.file;
-  s.name = root.GetString("name", fs::path(s.file).stem().string());
-  s.seed = root.Has("seed") ? root["seed"].AsUint64() : 1;
+  s.file = *given.file;
+  s.name = given.GetString("name", fs::path(s.file).stem().string());
+  s.seed = given.Has("seed") ? given["seed"].AsUint64() : 1;
+  // A crowd's people are agents from here on (sim/crowd_generator.h).
+  const ConfigNode root = ExpandCrowds(given, s.seed);
   if (root.Has("timing")) s.timing = ParseTiming(root["timing"]);
   WorldConfig wc = ParseWorldFiles(root, base_dir, s.timing);
 

@@ -82,6 +82,7 @@ Trial::Trial(const Scenario& scenario, uint64_t seed, TrialOptions options)
   in_contact_.assign((n + 1) * (n + 1), 0);
   touching_.assign((n + 1) * (n + 1), 0);
   overlapping_.assign(n * n, 0);
+  min_distance2_m2_.assign(n * n, std::numeric_limits<double>::infinity());
   path_checks_.resize(n);
   freezing_.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
@@ -245,15 +246,23 @@ void Trial::UpdateMetrics() {
   const double dt = steps_ > 0 ? m_->opt.timestep : 0.0;
   for (std::size_t i = 0; i < n; ++i) {
     AgentResult& r = results_[i];
-    for (std::size_t j = i + 1; j < n; ++j) {
-      if (!present_[i] || !present_[j]) continue;  // an absent agent is out of the world
-      const double dist = (poses_[i].position() - poses_[j].position()).norm();
-      r.min_distance_m[j] = std::min(r.min_distance_m[j], dist);
-      results_[j].min_distance_m[i] = r.min_distance_m[j];
-      const bool overlap = dist < perception_.agents[i].radius_m + perception_.agents[j].radius_m;
-      uint8_t& was = overlapping_[i * n + j];
-      if (overlap && !was) ++r.radius_overlaps, ++results_[j].radius_overlaps;
-      was = overlap;
+    // Every pair on every step, row by row through contiguous memory (n = 1,000 is 500,000 pairs
+    // a step); the square root only where the sum of radii is near.
+    if (present_[i]) {
+      const Vec2 p = poses_[i].position();
+      const double radius_m = perception_.agents[i].radius_m;
+      double* min2 = &min_distance2_m2_[i * n];
+      uint8_t* was = &overlapping_[i * n];
+      for (std::size_t j = i + 1; j < n; ++j) {
+        if (!present_[j]) continue;  // an absent agent is out of the world
+        const double d2 = (p - poses_[j].position()).squaredNorm();
+        min2[j] = std::min(min2[j], d2);
+        const double together_m = radius_m + perception_.agents[j].radius_m;
+        // √d2 < together exactly as before, decided without the root when d2 is clearly larger.
+        const bool overlap = d2 <= 1.0000001 * together_m * together_m && std::sqrt(d2) < together_m;
+        if (overlap && !was[j]) ++r.radius_overlaps, ++results_[j].radius_overlaps;
+        was[j] = overlap;
+      }
     }
     const AgentStatus& status = status_[i];
     const bool open = status.has_goal && !status.done;
@@ -379,6 +388,13 @@ TrialResult Trial::Result() const {
   r.sim_time_s = d_->time;
   r.steps = steps_;
   r.agents = results_;
+  const std::size_t n = r.agents.size();
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = i + 1; j < n; ++j) {
+      const double d2 = min_distance2_m2_[i * n + j];
+      if (std::isinf(d2)) continue;  // never both present: stays infinite
+      r.agents[i].min_distance_m[j] = r.agents[j].min_distance_m[i] = std::sqrt(d2);
+    }
   r.standing_at_end = standing_at_end_;
   const std::vector<MotionSummary> motion = motion_.Summaries();
   for (std::size_t i = 0; i < r.agents.size(); ++i) {

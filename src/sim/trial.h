@@ -143,6 +143,10 @@ class Trial {
   std::vector<uint8_t> in_contact_;  // (n+1)^2 pairs, slot n = static geometry
   std::vector<uint8_t> touching_;
   std::vector<uint8_t> overlapping_;  // n^2 pairs: centre distance below the sum of radii
+  // Per pair i < j at i·n + j: the smallest squared centre distance so far. sqrt is monotonic
+  // and correctly rounded, so the square root of the smallest square is the smallest distance
+  // bit for bit; Result() writes it into each AgentResult::min_distance_m.
+  std::vector<double> min_distance2_m2_;
   std::vector<TrajectorySample> trajectory_;
   std::vector<int> recorded_plan_id_;  // per agent, the plan id of its last recorded plan
   MotionMetrics motion_;

@@ -2,7 +2,9 @@
 
 #include "common/io.h"
 
+#include <algorithm>
 #include <cctype>
+#include <cstdlib>
 #include <cmath>
 #include <filesystem>
 #include <cstring>
@@ -155,6 +157,31 @@ int Require(const mjModel* m, mjtObj type, const std::string& name, const std::s
   return id;
 }
 
+// MuJoCo 2.2.2's buffers are fixed when mjData is made (the XML reference's <size>: nstack in
+// mjtNums, nconmax contacts): mj_collision puts its broad-phase pair list on the stack, up to
+// nbody·(nbody − 1)/2 entries, and every person's capsule lists its floor contact, so a world of
+// thousands of people overflows the stack a world file sizes for tens ("Stack overflow" at 2,000
+// people). With more than kManyBodies bodies spliced in, a second <size> (MJCF merges repeated
+// ones, the later winning) gives the stack twice the pair list on top of the file's own and room
+// for four contacts per body; smaller worlds keep the file's sizes untouched.
+constexpr std::size_t kManyBodies = 300;
+
+std::string LargeWorldSize(const std::string& xml, std::size_t spliced_bodies) {
+  if (spliced_bodies <= kManyBodies) return "";
+  auto attribute = [&](const std::string& name, long long fallback) {
+    const std::size_t size_at = xml.find("<size");
+    if (size_at == std::string::npos) return fallback;
+    const std::size_t end = xml.find('>', size_at);
+    const std::size_t at = xml.find(name + "=\"", size_at);
+    if (at == std::string::npos || at > end) return fallback;
+    return std::atoll(xml.c_str() + at + name.size() + 2);
+  };
+  const long long n = static_cast<long long>(spliced_bodies) + 64;  // the world's own bodies, generously
+  const long long nstack = attribute("nstack", 300000) + n * (n - 1);
+  const long long nconmax = std::max(attribute("nconmax", 150), 300 + 4 * n);
+  return fmt::format("  <size nstack=\"{}\" nconmax=\"{}\"/>\n", nstack, nconmax);
+}
+
 }  // namespace
 
 ModelPtr LoadMjcfString(const std::string& xml, const std::string& name) {
@@ -229,6 +256,11 @@ std::shared_ptr<const World> World::Load(const WorldConfig& config, WorldCache* 
     const std::size_t end_at = xml.rfind("</mujoco>");
     if (end_at == std::string::npos) throw ConfigError(fmt::format("{}: no closing </mujoco>", file));
     xml.insert(end_at, "<actuator>" + actuators + "</actuator>\n");
+  }
+  if (const std::string size = LargeWorldSize(xml, config.agents.size() + config.items.size()); !size.empty()) {
+    const std::size_t end_at = xml.rfind("</mujoco>");
+    if (end_at == std::string::npos) throw ConfigError(fmt::format("{}: no closing </mujoco>", file));
+    xml.insert(end_at, size);
   }
   w->mjcf_ = xml;
   w->source_digest_ = fmt::format("{:016x}", Fnv1a64(sources));
