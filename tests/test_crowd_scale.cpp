@@ -132,7 +132,8 @@ crowds:
 )";
   const ConfigNode root = ExpandCrowds(ParseYamlString(yaml, "crowds.yaml"), 1);
   std::vector<Vec2> starts;
-  for (const YAML::Node& a : root.node["agents"]) starts.emplace_back(a["start"][0].as<double>(), a["start"][1].as<double>());
+  for (const YAML::Node& a : root.node["agents"])
+    starts.emplace_back(a["start"][0].as<double>(), a["start"][1].as<double>());
   ASSERT_EQ(starts.size(), 400u);
   double closest_m = 1e9;
   for (std::size_t i = 0; i < starts.size(); ++i) {
@@ -144,8 +145,9 @@ crowds:
 crowds:
   - {name: c, count: 400, area: [[0, 0], [5, 5]], goals: [[30, 0]], behaviour: {type: orca}}
 )";
-  EXPECT_NE(test::ConfigErrorOf([&] { ExpandCrowds(ParseYamlString(full, "crowds.yaml"), 1); })
-                .find("crowds.yaml:3:5: cannot place 400 people 0.6 m apart in a 5 × 5 m area"),
+  EXPECT_NE(test::ConfigErrorOf([&] {
+              ExpandCrowds(ParseYamlString(full, "crowds.yaml"), 1);
+            }).find("crowds.yaml:3:5: cannot place 400 people 0.6 m apart in a 5 × 5 m area"),
             std::string::npos);
 }
 
@@ -164,7 +166,8 @@ constexpr const char* kHall = R"(<mujoco model="hall">
 TEST(CrowdScale, TwoThousandPeopleCompileStepAndWriteTheirResults) {
   const std::string dir = test::TempDir();
   test::WriteFile(dir, "hall.xml", kHall);
-  const std::string path = test::WriteFile(dir, "crowd.yaml", fmt::format(R"(world: hall.xml
+  const std::string path = test::WriteFile(dir, "crowd.yaml",
+                                           fmt::format(R"(world: hall.xml
 models_dir: {}/models
 timing: {{timeout_s: 0.2}}
 crowds:
@@ -172,7 +175,7 @@ crowds:
   - {{name: w, count: 1000, area: [[1, -28], [28, 28]], goals: [[[-28, -28], [-20, 28]]],
      behaviour: {{type: social_force}}}}
 )",
-                                                                                       test::SourceDir()));
+                                                       test::SourceDir()));
   const auto t0 = std::chrono::steady_clock::now();
   const Scenario s = LoadScenario(path);
   ASSERT_EQ(s.agents.size(), 2000u);

@@ -7,7 +7,7 @@ namespace hrisim {
 
 namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr double kMinTurnSpeedMps = 0.1;  // slower: the body keeps its heading
+constexpr double kMinTurnSpeedMps = 0.1;    // slower: the body keeps its heading
 constexpr double kOrcaPointsPerCell = 3.0;  // ORCA's grid (Crowd::Step); measured 2–4 alike
 }  // namespace
 

@@ -187,8 +187,8 @@ class Crowd {
   double t_k_ = 0, h_ = 0.02, range_m_ = 3.0;
   bool computed_ = false;
   bool has_orca_ = false, has_forces_ = false;  // members of ORCA, of the social force or power law
-  SpatialGrid grid_;       // cells of range_m_: the social force's and power law's range queries
-  SpatialGrid orca_grid_;  // cells for ORCA's k nearest (Crowd::Step)
+  SpatialGrid grid_;                            // cells of range_m_: the social force's and power law's range queries
+  SpatialGrid orca_grid_;                       // cells for ORCA's k nearest (Crowd::Step)
   // Per-step buffers, kept across steps.
   std::vector<Vec2> positions_;
   std::vector<int> near_;

@@ -33,8 +33,8 @@ class SpatialGrid {
   Vec2 origin_m_ = Vec2::Zero();
   double cell_m_ = 1.0;
   int width_ = 0, height_ = 0;
-  std::vector<int> cell_start_;  // width·height + 1 offsets into items_
-  std::vector<int> items_;       // point indices sorted by cell, ascending within a cell
+  std::vector<int> cell_start_;      // width·height + 1 offsets into items_
+  std::vector<int> items_;           // point indices sorted by cell, ascending within a cell
   std::vector<int> cell_of_, fill_;  // Rebuild's scratch
 };
 

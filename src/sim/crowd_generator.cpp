@@ -56,9 +56,10 @@ std::vector<Vec2> DrawStarts(const ConfigNode& crowd, const Area& area, int coun
   for (int64_t draws = 0; static_cast<int>(out.size()) < count; ++draws) {
     if (draws >= max_draws) {
       const Vec2 size = area.hi - area.lo;
-      crowd.Fail(fmt::format("cannot place {} people {} m apart in a {} × {} m area (placed {} in {} draws); "
-                             "enlarge the area, lower the count or the spacing_m",
-                             count, spacing_m, size.x(), size.y(), out.size(), draws));
+      crowd.Fail(
+          fmt::format("cannot place {} people {} m apart in a {} × {} m area (placed {} in {} draws); "
+                      "enlarge the area, lower the count or the spacing_m",
+                      count, spacing_m, size.x(), size.y(), out.size(), draws));
     }
     const Vec2 p = Draw(area, rng);
     const int64_t cx = cell(p.x(), area.lo.x()), cy = cell(p.y(), area.lo.y());
@@ -81,7 +82,18 @@ ConfigNode ExpandCrowds(const ConfigNode& root, uint64_t scenario_seed) {
   if (!root.IsMap() || !root.Has("crowds")) return root;
   const ConfigNode crowds = root["crowds"];
   if (!crowds.IsSequence() || crowds.size() == 0) crowds.Fail("expected a non-empty list of crowds");
-  YAML::Node agents(YAML::NodeType::Sequence);
+  // One yaml-cpp memory for the whole result: the first node taken over from the document
+  // merges the document's nodes into the new map's memory, and every node made through it
+  // (operator[], push_back into it) joins that memory at no cost. A person built as a free
+  // node and given the crowd's behaviour values would copy the whole document's node set into
+  // its own, per person: 2,000 people took 20 s.
+  YAML::Node expanded(YAML::NodeType::Map);
+  for (const auto& kv : root.node) {
+    const std::string key = kv.first.as<std::string>();
+    if (key != "crowds" && key != "agents") expanded.force_insert(kv.first, kv.second);
+  }
+  YAML::Node agents = expanded["agents"];
+  agents = YAML::Node(YAML::NodeType::Sequence);
   if (root.Has("agents")) {
     const ConfigNode given = root["agents"];
     if (!given.IsSequence()) given.Fail("expected a list of agents");
@@ -115,14 +127,17 @@ ConfigNode ExpandCrowds(const ConfigNode& root, uint64_t scenario_seed) {
     Rng rng(MixSeed(seed, Fnv1a64(name)));
     const std::vector<Vec2> starts = DrawStarts(crowd, area, count, spacing_m, rng);
     for (int i = 0; i < count; ++i) {
-      YAML::Node person(YAML::NodeType::Map);
+      agents.push_back(YAML::Node(YAML::NodeType::Map));
+      YAML::Node person = agents[agents.size() - 1];
       person["name"] = fmt::format("{}_{}", name, i);
       person["kind"] = "human";
       if (crowd.Has("model")) person["model"] = crowd["model"].node;
       if (crowd.Has("radius_m")) person["radius_m"] = crowd["radius_m"].node;
-      YAML::Node b(YAML::NodeType::Map);
+      person["behaviour"] = YAML::Node(YAML::NodeType::Map);
+      YAML::Node b = person["behaviour"];
       for (const auto& kv : behaviour.node) b.force_insert(kv.first, kv.second);
-      YAML::Node legs(YAML::NodeType::Sequence);
+      b["goals"] = YAML::Node(YAML::NodeType::Sequence);
+      YAML::Node legs = b["goals"];
       Vec2 first = starts[i];
       for (std::size_t k = 0; k < goals.size(); ++k) {
         if (!is_area[k]) {
@@ -133,23 +148,14 @@ ConfigNode ExpandCrowds(const ConfigNode& root, uint64_t scenario_seed) {
         if (k == 0) first = g;
         legs.push_back(Point(g));
       }
-      b["goals"] = legs;
-      person["behaviour"] = b;
       // Facing the first goal when it was drawn; otherwise along +x.
       const Vec2 d = first - starts[i];
       const double yaw_deg = d.norm() > 1e-9 ? std::atan2(d.y(), d.x()) * 180.0 / kPi : 0.0;
       YAML::Node start = Point(starts[i]);
       start.push_back(fmt::format("{}", yaw_deg));
       person["start"] = start;
-      agents.push_back(person);
     }
   }
-  YAML::Node expanded(YAML::NodeType::Map);
-  for (const auto& kv : root.node) {
-    const std::string key = kv.first.as<std::string>();
-    if (key != "crowds" && key != "agents") expanded.force_insert(kv.first, kv.second);
-  }
-  expanded["agents"] = agents;
   return {expanded, root.file, root.path};
 }
 

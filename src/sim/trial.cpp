@@ -79,8 +79,6 @@ Trial::Trial(const Scenario& scenario, uint64_t seed, TrialOptions options)
   results_.resize(n);
   progress_anchor_.resize(n);
   progress_anchor_t_.assign(n, 0.0);
-  in_contact_.assign((n + 1) * (n + 1), 0);
-  touching_.assign((n + 1) * (n + 1), 0);
   overlapping_.assign(n * n, 0);
   min_distance2_m2_.assign(n * n, std::numeric_limits<double>::infinity());
   path_checks_.resize(n);
@@ -294,7 +292,9 @@ void Trial::AttributeEnd() {
 void Trial::CountContacts() {
   const std::size_t n = agents_.size();
   const std::vector<int>& owner = scenario_.world->geom_agent();
-  std::fill(touching_.begin(), touching_.end(), 0);
+  // The touching pairs as sorted indices ia · (n + 1) + ib (ia < ib, slot n = static geometry):
+  // a step costs its contacts, not the (n + 1)² pairs (2,000 people: 4 million).
+  touching_.clear();
   for (int c = 0; c < d_->ncon; ++c) {
     const mjContact& con = d_->contact[c];
     if (con.dist > 0) continue;
@@ -306,17 +306,17 @@ void Trial::CountContacts() {
       continue;
     const std::size_t ia = a < 0 ? n : static_cast<std::size_t>(a);
     const std::size_t ib = b < 0 ? n : static_cast<std::size_t>(b);
-    touching_[std::min(ia, ib) * (n + 1) + std::max(ia, ib)] = 1;
+    touching_.push_back(std::min(ia, ib) * (n + 1) + std::max(ia, ib));
   }
-  for (std::size_t ia = 0; ia < n; ++ia)
-    for (std::size_t ib = ia + 1; ib <= n; ++ib) {
-      const std::size_t k = ia * (n + 1) + ib;
-      if (touching_[k] && !in_contact_[k]) {
-        ++results_[ia].collisions;
-        if (ib < n) ++results_[ib].collisions;
-      }
-      in_contact_[k] = touching_[k];
+  std::sort(touching_.begin(), touching_.end());
+  touching_.erase(std::unique(touching_.begin(), touching_.end()), touching_.end());
+  for (const std::size_t k : touching_)
+    if (!std::binary_search(in_contact_.begin(), in_contact_.end(), k)) {  // an onset
+      const std::size_t ia = k / (n + 1), ib = k % (n + 1);
+      ++results_[ia].collisions;
+      if (ib < n) ++results_[ib].collisions;
     }
+  in_contact_.swap(touching_);
 }
 
 void Trial::Record() {

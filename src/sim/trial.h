@@ -140,9 +140,9 @@ class Trial {
   std::vector<AgentResult> results_;
   std::vector<Vec2> progress_anchor_;
   std::vector<double> progress_anchor_t_;
-  std::vector<uint8_t> in_contact_;  // (n+1)^2 pairs, slot n = static geometry
-  std::vector<uint8_t> touching_;
-  std::vector<uint8_t> overlapping_;  // n^2 pairs: centre distance below the sum of radii
+  std::vector<std::size_t> in_contact_;  // pairs in contact after the last step (CountContacts)
+  std::vector<std::size_t> touching_;    // this step's, then swapped in
+  std::vector<uint8_t> overlapping_;     // n^2 pairs: centre distance below the sum of radii
   // Per pair i < j at i·n + j: the smallest squared centre distance so far. sqrt is monotonic
   // and correctly rounded, so the square root of the smallest square is the smallest distance
   // bit for bit; Result() writes it into each AgentResult::min_distance_m.

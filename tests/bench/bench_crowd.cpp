@@ -78,6 +78,57 @@ void BM_CrowdCorridorTrial(benchmark::State& state, int n, std::string robot) {
   state.counters["x_realtime_wall"] = sim_s / wall_s;
 }
 
+// A 60 m × 60 m hall (the trial sizes MuJoCo's buffers for the people) with n people of one
+// model at 0.5 per m² in two flows crossing it (the `crowds` key) and a hanp robot with the
+// context cost model driving through both, 10 s; counters as BM_CrowdCorridorTrial.
+const Scenario& CachedHall(int n, const std::string& model) {
+  static std::map<std::string, Scenario> cache;
+  const std::string key = fmt::format("{}-{}", n, model);
+  if (!cache.count(key)) {
+    const std::string dir = fmt::format("/tmp/hrisim-bench-crowd-{}", ::getpid());
+    std::filesystem::create_directories(dir);
+    std::ofstream(dir + "/hall.xml") << R"(<mujoco model="hall">
+  <compiler angle="radian"/>
+  <option timestep="0.002" integrator="implicit"/>
+  <size njmax="300" nconmax="150" nstack="300000"/>
+  <worldbody><geom name="floor" type="plane" size="30 30 0.1"/></worldbody>
+</mujoco>
+)";
+    const double width_m = (n / 2) / (0.5 * 50.0);  // each flow's area: n / 2 people, 50 m long
+    const std::string path = fmt::format("{}/hall-{}.yaml", dir, key);
+    std::ofstream(path) << fmt::format(
+        R"(world: hall.xml
+models_dir: {0}/models
+timing: {{timeout_s: 10}}
+agents:
+  - {{name: robot, kind: robot, start: [0, -28, 90], goal: [0, 28], limits: {{max_speed_mps: 0.6}},
+     controller: {{type: hanp, cost_model: context, cell_size_m: 0.15, replan_rate_hz: 10,
+                  velocity_mode: {{type: keep_distance, min_distance_m: 1.3}}}}}}
+crowds:
+  - {{name: e, count: {1}, area: [[{2}, -25], [-1, 25]], goals: [[[20, -25], [28, 25]], [[-28, -25], [-20, 25]]],
+     behaviour: {{type: {3}, cycle: true}}}}
+  - {{name: w, count: {1}, area: [[1, -25], [{4}, 25]], goals: [[[-28, -25], [-20, 25]], [[20, -25], [28, 25]]],
+     behaviour: {{type: {3}, cycle: true}}}}
+)",
+        HRISIM_SOURCE_DIR, n / 2, -1 - width_m, model, 1 + width_m);
+    cache.emplace(key, LoadScenario(path));
+  }
+  return cache.at(key);
+}
+
+void BM_HallCrowdTrial(benchmark::State& state, std::string model) {
+  const Scenario& s = CachedHall(static_cast<int>(state.range(0)), model);
+  double cpu_s = 0, sim_s = 0;
+  for (auto _ : state) {
+    const double c0 = ThreadCpuSeconds();
+    const TrialResult r = RunTrial(s, 1);
+    cpu_s += ThreadCpuSeconds() - c0;
+    sim_s += r.sim_time_s;
+  }
+  state.counters["sim_s"] = sim_s / state.iterations();
+  state.counters["x_realtime_cpu"] = sim_s / cpu_s;
+}
+
 // The crowd alone: n members in the corridor, 20 ms steps; per crowd step.
 void BM_CrowdStep(benchmark::State& state, bool all_pairs) {
   const int n = static_cast<int>(state.range(0));
@@ -182,8 +233,20 @@ void BM_OrcaStep(benchmark::State& state) { BM_FixedDensityStep(state, CrowdMode
 void BM_SocialForceStep(benchmark::State& state) { BM_FixedDensityStep(state, CrowdModel::kSocialForce); }
 void BM_PowerLawStep(benchmark::State& state) { BM_FixedDensityStep(state, CrowdModel::kPowerLaw); }
 BENCHMARK(BM_OrcaStep)->Arg(50)->Arg(100)->Arg(200)->Arg(500)->Arg(1000)->Arg(2000)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_SocialForceStep)->Arg(50)->Arg(100)->Arg(200)->Arg(500)->Arg(1000)->Arg(2000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_SocialForceStep)
+    ->Arg(50)
+    ->Arg(100)
+    ->Arg(200)
+    ->Arg(500)
+    ->Arg(1000)
+    ->Arg(2000)
+    ->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_PowerLawStep)->Arg(50)->Arg(100)->Arg(200)->Arg(500)->Arg(1000)->Arg(2000)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_HallCrowdTrial, orca_hanp, "orca")->Arg(1000)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK_CAPTURE(BM_HallCrowdTrial, social_force_hanp, "social_force")
+    ->Arg(1000)
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1);
 BENCHMARK(BM_OrcaCircleSwapStep)->Arg(50)->Arg(100)->Arg(200)->Arg(250)->Iterations(500)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
