@@ -286,7 +286,7 @@ Vec2 Crowd::BodyForces(int i, const std::vector<Other>& others) {
   Vec2 f = Vec2::Zero();
   grid_.Query(m.p, m.c.interaction_range_m, &near_);
   for (int j : near_)
-    if (j != i) f += BodyForce(m.p - members_[j].p, m.v, members_[j].v, m.c.radius_m + members_[j].c.radius_m, b);
+    if (j != i) f += BodyForce(m.p - bodies_[j].p, m.v, bodies_[j].v, m.c.radius_m + bodies_[j].radius_m, b);
   for (const Other& o : others) {
     const Vec2 r = m.p - o.p;
     if (r.norm() > m.c.interaction_range_m || (!o.is_human && m.c.robot_strength_m2ps2 <= 0)) continue;
@@ -317,10 +317,9 @@ Vec2 Crowd::MolnarForces(int i, Vec2 e, const std::vector<Other>& others) {
   grid_.Query(m.p, m.c.interaction_range_m, &near_);
   for (int j : near_) {
     if (j == i) continue;
-    const Vec2 r = m.p - members_[j].p;
-    f += ViewWeight(e, -r, cos_fov, s.out_of_view_weight) * PedestrianRepulsion(gap(r, members_[j].c.radius_m),
-                                                                                members_[j].v, s.step_s,
-                                                                                s.ped_strength_m2ps2, s.ped_range_m);
+    const Vec2 r = m.p - bodies_[j].p;
+    f += ViewWeight(e, -r, cos_fov, s.out_of_view_weight) *
+         PedestrianRepulsion(gap(r, bodies_[j].radius_m), bodies_[j].v, s.step_s, s.ped_strength_m2ps2, s.ped_range_m);
   }
   for (const Other& o : others) {
     const Vec2 r = m.p - o.p;
@@ -388,9 +387,9 @@ Vec2 Crowd::OrcaVelocity(int i, Vec2 desired, const std::vector<Other>& others) 
   // The max_neighbors nearest within neighbor_dist, nearest first.
   orca_grid_.Nearest(m.p, o.neighbor_dist_m, o.max_neighbors, i, &nearest_);
   for (const auto& [d2, j] : nearest_) {
-    const Member& n = members_[j];
-    const double share = n.c.model == CrowdModel::kOrca ? 0.5 : 1.0;  // only ORCA agents reciprocate
-    lines_.push_back(OrcaAgentLine(m.v, n.p - m.p, m.v - n.v, m.c.radius_m + n.c.radius_m + o.safety_space_m,
+    const Body& n = bodies_[j];
+    const double share = n.orca ? 0.5 : 1.0;  // only ORCA agents reciprocate
+    lines_.push_back(OrcaAgentLine(m.v, n.p - m.p, m.v - n.v, m.c.radius_m + n.radius_m + o.safety_space_m,
                                    o.time_horizon_s, h_, share));
   }
   for (const Other& a : others) {
@@ -419,7 +418,7 @@ Vec2 Crowd::PowerLawVelocity(int i, Vec2 desired, const std::vector<Other>& othe
   grid_.Query(m.p, p.neighbor_dist_m, &near_);
   for (int j : near_) {
     if (j == i) continue;
-    f += PowerLawAgentForce(members_[j].p - m.p, m.v - members_[j].v, m.c.radius_m + members_[j].c.radius_m, p);
+    f += PowerLawAgentForce(bodies_[j].p - m.p, m.v - bodies_[j].v, m.c.radius_m + bodies_[j].radius_m, p);
   }
   for (const Other& o : others) {
     if ((o.p - m.p).norm() > p.neighbor_dist_m) continue;
@@ -496,7 +495,12 @@ void Crowd::CountCollisions() {
 void Crowd::Step() {
   Transitions();
   positions_.resize(members_.size());
-  for (std::size_t i = 0; i < members_.size(); ++i) positions_[i] = members_[i].p;
+  bodies_.resize(members_.size());
+  for (std::size_t i = 0; i < members_.size(); ++i) {
+    const Member& m = members_[i];
+    positions_[i] = m.p;
+    bodies_[i] = {m.p, m.v, m.c.radius_m, m.c.model == CrowdModel::kOrca};
+  }
   if (has_forces_) grid_.Rebuild(positions_, range_m_);
   if (has_orca_) {
     // ORCA's k nearest: cells holding about kOrcaPointsPerCell members at the crowd's mean

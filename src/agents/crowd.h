@@ -190,6 +190,12 @@ class Crowd {
   SpatialGrid grid_;                            // cells of range_m_: the social force's and power law's range queries
   SpatialGrid orca_grid_;                       // cells for ORCA's k nearest (Crowd::Step)
   // Per-step buffers, kept across steps.
+  struct Body {  // a member as its neighbours see it during a step, packed for the cache
+    Vec2 p = Vec2::Zero(), v = Vec2::Zero();
+    double radius_m = 0;
+    bool orca = false;
+  };
+  std::vector<Body> bodies_;
   std::vector<Vec2> positions_;
   std::vector<int> near_;
   std::vector<std::pair<double, int>> nearest_;  // ORCA's neighbours: (d², member), nearest first

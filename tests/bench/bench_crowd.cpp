@@ -78,7 +78,7 @@ void BM_CrowdCorridorTrial(benchmark::State& state, int n, std::string robot) {
   state.counters["x_realtime_wall"] = sim_s / wall_s;
 }
 
-// A 60 m × 60 m hall (the trial sizes MuJoCo's buffers for the people) with n people of one
+// A walled 60 m × 60 m hall (the trial sizes MuJoCo's buffers for the people) with n people of one
 // model at 0.5 per m² in two flows crossing it (the `crowds` key) and a hanp robot with the
 // context cost model driving through both, 10 s; counters as BM_CrowdCorridorTrial.
 const Scenario& CachedHall(int n, const std::string& model) {
@@ -91,7 +91,13 @@ const Scenario& CachedHall(int n, const std::string& model) {
   <compiler angle="radian"/>
   <option timestep="0.002" integrator="implicit"/>
   <size njmax="300" nconmax="150" nstack="300000"/>
-  <worldbody><geom name="floor" type="plane" size="30 30 0.1"/></worldbody>
+  <worldbody>
+    <geom name="floor" type="plane" size="30 30 0.1"/>
+    <geom name="wall_s" type="box" pos="0 -30 0.5" size="30 0.1 0.5"/>
+    <geom name="wall_n" type="box" pos="0 30 0.5" size="30 0.1 0.5"/>
+    <geom name="wall_w" type="box" pos="-30 0 0.5" size="0.1 30 0.5"/>
+    <geom name="wall_e" type="box" pos="30 0 0.5" size="0.1 30 0.5"/>
+  </worldbody>
 </mujoco>
 )";
     const double width_m = (n / 2) / (0.5 * 50.0);  // each flow's area: n / 2 people, 50 m long
