@@ -151,6 +151,20 @@ crowds:
             std::string::npos);
 }
 
+TEST(YamlLimits, ManyPlainNodesAreReadAndAliasesAreCountedApart) {
+  // 40,000 two-key maps: 120,001 nodes and no alias, as a 10,000-person file written out has.
+  std::string many = "people:\n";
+  for (int i = 0; i < 40000; ++i) many += fmt::format("  - {{a: {}, b: 2}}\n", i);
+  EXPECT_EQ(ParseYamlString(many, "many.yaml")["people"].size(), 40000u);
+  // An alias chain doubling 20 times stands for a million nodes.
+  std::string chain = "a0: &a0 [x, x]\n";
+  for (int k = 1; k <= 20; ++k) chain += fmt::format("a{}: &a{} [*a{}, *a{}]\n", k, k, k - 1, k - 1);
+  EXPECT_NE(test::ConfigErrorOf([&] {
+              ParseYamlString(chain, "chain.yaml");
+            }).find("more than 100000 YAML nodes from aliases (an alias chain?)"),
+            std::string::npos);
+}
+
 // An open hall, 60 × 60 m, sized for a few people as hrisim's worlds are (the trial sizes
 // MuJoCo's buffers for the people itself).
 constexpr const char* kHall = R"(<mujoco model="hall">
