@@ -7,7 +7,8 @@ namespace hrisim {
 
 namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr double kMinTurnSpeedMps = 0.1;  // slower: the body keeps its heading
+constexpr double kMinTurnSpeedMps = 0.1;    // slower: the body keeps its heading
+constexpr double kOrcaPointsPerCell = 3.0;  // ORCA's grid (Crowd::Step); measured 2–4 alike
 }  // namespace
 
 const char* ReactionName(Reaction r) {
@@ -70,6 +71,7 @@ int Crowd::Join(const CrowdMemberConfig& config) {
   members_.push_back(m);
   h_ = members_.size() == 1 ? config.step_s : std::min(h_, config.step_s);
   range_m_ = members_.size() == 1 ? config.interaction_range_m : std::max(range_m_, config.interaction_range_m);
+  (config.model == CrowdModel::kOrca ? has_orca_ : has_forces_) = true;
   if (config.agent_index >= 0) {
     if (member_of_agent_.size() <= static_cast<std::size_t>(config.agent_index))
       member_of_agent_.resize(config.agent_index + 1, -1);
@@ -284,7 +286,7 @@ Vec2 Crowd::BodyForces(int i, const std::vector<Other>& others) {
   Vec2 f = Vec2::Zero();
   grid_.Query(m.p, m.c.interaction_range_m, &near_);
   for (int j : near_)
-    if (j != i) f += BodyForce(m.p - members_[j].p, m.v, members_[j].v, m.c.radius_m + members_[j].c.radius_m, b);
+    if (j != i) f += BodyForce(m.p - bodies_[j].p, m.v, bodies_[j].v, m.c.radius_m + bodies_[j].radius_m, b);
   for (const Other& o : others) {
     const Vec2 r = m.p - o.p;
     if (r.norm() > m.c.interaction_range_m || (!o.is_human && m.c.robot_strength_m2ps2 <= 0)) continue;
@@ -315,10 +317,9 @@ Vec2 Crowd::MolnarForces(int i, Vec2 e, const std::vector<Other>& others) {
   grid_.Query(m.p, m.c.interaction_range_m, &near_);
   for (int j : near_) {
     if (j == i) continue;
-    const Vec2 r = m.p - members_[j].p;
-    f += ViewWeight(e, -r, cos_fov, s.out_of_view_weight) * PedestrianRepulsion(gap(r, members_[j].c.radius_m),
-                                                                                members_[j].v, s.step_s,
-                                                                                s.ped_strength_m2ps2, s.ped_range_m);
+    const Vec2 r = m.p - bodies_[j].p;
+    f += ViewWeight(e, -r, cos_fov, s.out_of_view_weight) *
+         PedestrianRepulsion(gap(r, bodies_[j].radius_m), bodies_[j].v, s.step_s, s.ped_strength_m2ps2, s.ped_range_m);
   }
   for (const Other& o : others) {
     const Vec2 r = m.p - o.p;
@@ -384,16 +385,11 @@ Vec2 Crowd::OrcaVelocity(int i, Vec2 desired, const std::vector<Other>& others) 
     hard = static_cast<int>(lines_.size());
   }
   // The max_neighbors nearest within neighbor_dist, nearest first.
-  grid_.Query(m.p, o.neighbor_dist_m, &near_);
-  std::vector<std::pair<double, int>> by_distance;
-  for (int j : near_)
-    if (j != i) by_distance.emplace_back((members_[j].p - m.p).squaredNorm(), j);
-  std::sort(by_distance.begin(), by_distance.end());
-  if (static_cast<int>(by_distance.size()) > o.max_neighbors) by_distance.resize(o.max_neighbors);
-  for (const auto& [d2, j] : by_distance) {
-    const Member& n = members_[j];
-    const double share = n.c.model == CrowdModel::kOrca ? 0.5 : 1.0;  // only ORCA agents reciprocate
-    lines_.push_back(OrcaAgentLine(m.v, n.p - m.p, m.v - n.v, m.c.radius_m + n.c.radius_m + o.safety_space_m,
+  orca_grid_.Nearest(m.p, o.neighbor_dist_m, o.max_neighbors, i, &nearest_);
+  for (const auto& [d2, j] : nearest_) {
+    const Body& n = bodies_[j];
+    const double share = n.orca ? 0.5 : 1.0;  // only ORCA agents reciprocate
+    lines_.push_back(OrcaAgentLine(m.v, n.p - m.p, m.v - n.v, m.c.radius_m + n.radius_m + o.safety_space_m,
                                    o.time_horizon_s, h_, share));
   }
   for (const Other& a : others) {
@@ -422,7 +418,7 @@ Vec2 Crowd::PowerLawVelocity(int i, Vec2 desired, const std::vector<Other>& othe
   grid_.Query(m.p, p.neighbor_dist_m, &near_);
   for (int j : near_) {
     if (j == i) continue;
-    f += PowerLawAgentForce(members_[j].p - m.p, m.v - members_[j].v, m.c.radius_m + members_[j].c.radius_m, p);
+    f += PowerLawAgentForce(bodies_[j].p - m.p, m.v - bodies_[j].v, m.c.radius_m + bodies_[j].radius_m, p);
   }
   for (const Other& o : others) {
     if ((o.p - m.p).norm() > p.neighbor_dist_m) continue;
@@ -482,7 +478,7 @@ void Crowd::CountCollisions() {
   touching_next_.clear();
   for (std::size_t i = 0; i < members_.size(); ++i) {
     const Member& m = members_[i];
-    grid_.Query(m.p, 2.0 * m.c.radius_m + 0.5, &near_);
+    (has_forces_ ? grid_ : orca_grid_).Query(m.p, 2.0 * m.c.radius_m + 0.5, &near_);
     for (int j : near_)
       if (j > static_cast<int>(i) && (members_[j].p - m.p).norm() < m.c.radius_m + members_[j].c.radius_m)
         touching_next_.emplace_back(static_cast<int>(i), j);
@@ -499,15 +495,33 @@ void Crowd::CountCollisions() {
 void Crowd::Step() {
   Transitions();
   positions_.resize(members_.size());
-  for (std::size_t i = 0; i < members_.size(); ++i) positions_[i] = members_[i].p;
-  grid_.Rebuild(positions_, range_m_);
+  bodies_.resize(members_.size());
+  for (std::size_t i = 0; i < members_.size(); ++i) {
+    const Member& m = members_[i];
+    positions_[i] = m.p;
+    bodies_[i] = {m.p, m.v, m.c.radius_m, m.c.model == CrowdModel::kOrca};
+  }
+  if (has_forces_) grid_.Rebuild(positions_, range_m_);
+  if (has_orca_) {
+    // ORCA's k nearest: cells holding about kOrcaPointsPerCell members at the crowd's mean
+    // density over its bounding box, so the search reads a few cells whatever the crowd's size
+    // or spread (a 3 m cell of a dense crowd holds dozens). Any cell size finds the same
+    // neighbours (SpatialGrid::Nearest is exact), so this only sets the speed.
+    Vec2 lo = positions_[0], hi = positions_[0];
+    for (const Vec2& p : positions_) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+    const double area_m2 = std::max(1.0, (hi.x() - lo.x()) * (hi.y() - lo.y()));
+    orca_grid_.Rebuild(positions_, std::clamp(std::sqrt(kOrcaPointsPerCell * area_m2 / positions_.size()), 0.5, 10.0));
+  }
   CountCollisions();
   // The others where they are now (constant velocity since they were seen).
-  std::vector<Other> others = seen_;
-  for (Other& o : others) o.p += o.v * std::max(0.0, t_k_ - seen_t_s_);
+  others_ = seen_;
+  for (Other& o : others_) o.p += o.v * std::max(0.0, t_k_ - seen_t_s_);
+  const std::vector<Other>& others = others_;
   const Other* robot = nullptr;  // the nearest robot, per member
-  std::vector<Vec2> next(members_.size());
-  std::vector<bool> face(members_.size(), false);
+  std::vector<Vec2>& next = next_v_;
+  std::vector<char>& face = face_;
+  next.resize(members_.size());
+  face.assign(members_.size(), 0);
   for (std::size_t i = 0; i < members_.size(); ++i) {
     const Member& m = members_[i];
     robot = nullptr;

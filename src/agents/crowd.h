@@ -190,9 +190,22 @@ class Crowd {
   std::vector<int> member_of_agent_;
   double t_k_ = 0, h_ = 0.02, range_m_ = 3.0;
   bool computed_ = false;
-  SpatialGrid grid_;
+  bool has_orca_ = false, has_forces_ = false;  // members of ORCA, of the social force or power law
+  SpatialGrid grid_;                            // cells of range_m_: the social force's and power law's range queries
+  SpatialGrid orca_grid_;                       // cells for ORCA's k nearest (Crowd::Step)
+  // Per-step buffers, kept across steps.
+  struct Body {  // a member as its neighbours see it during a step, packed for the cache
+    Vec2 p = Vec2::Zero(), v = Vec2::Zero();
+    double radius_m = 0;
+    bool orca = false;
+  };
+  std::vector<Body> bodies_;
   std::vector<Vec2> positions_;
   std::vector<int> near_;
+  std::vector<std::pair<double, int>> nearest_;  // ORCA's neighbours: (d², member), nearest first
+  std::vector<Other> others_;                    // the non-members where they are at this step
+  std::vector<Vec2> next_v_;                     // the members' new velocities
+  std::vector<char> face_;                       // whether each member turns to face the robot
   std::vector<Vec2> wall_points_;
   std::vector<int> wall_segments_;
   std::vector<OrcaLine> lines_;

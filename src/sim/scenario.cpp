@@ -19,6 +19,7 @@
 #include "common/data_dir.h"
 #include "planning/grid.h"
 #include "sim/scenario_tree.h"
+#include "sim/crowd_generator.h"
 
 namespace hrisim {
 namespace {
@@ -544,20 +545,23 @@ bool Scenario::Removed(const std::string& agent) const {
   return std::find(counterfactual_removed.begin(), counterfactual_removed.end(), agent) != counterfactual_removed.end();
 }
 
-Scenario ParseScenario(const ConfigNode& root, const std::string& base_dir, WorldCache* cache) {
-  root.CheckKeys({"name", "world", "models_dir", "seed", "timing", "agents", "items", "counterfactual", "crowd_model"});
+Scenario ParseScenario(const ConfigNode& given, const std::string& base_dir, WorldCache* cache) {
+  given.CheckKeys(
+      {"name", "world", "models_dir", "seed", "timing", "agents", "crowds", "items", "counterfactual", "crowd_model"});
   Scenario s;
-  s.file = *root.file;
+  s.file = *given.file;
   // The name is the results directory's (results/<name>) and every trials.csv row's: held to
   // the name rules, or `name: ../../x` writes outside results/ (docs/scenario-format.md#names).
-  if (root.Has("name")) {
-    s.name = root["name"].AsName("scenario name");
+  if (given.Has("name")) {
+    s.name = given["name"].AsName("scenario name");
   } else {
     s.name = fs::path(s.file).stem().string();
     if (!IsValidName(s.name))
-      root.Fail(NameRuleMessage("scenario name", s.name) + "; it is the file's stem: set `name:`");
+      given.Fail(NameRuleMessage("scenario name", s.name) + "; it is the file's stem: set `name:`");
   }
-  s.seed = root.Has("seed") ? root["seed"].AsUint64() : 1;
+  s.seed = given.Has("seed") ? given["seed"].AsUint64() : 1;
+  // A crowd's people are agents from here on (sim/crowd_generator.h).
+  const ConfigNode root = ExpandCrowds(given, s.seed);
   if (root.Has("timing")) s.timing = ParseTiming(root["timing"]);
   if (root.Has("crowd_model")) {
     s.crowd_model = root["crowd_model"].AsString();

@@ -5,6 +5,7 @@
 #include <time.h>
 
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -77,6 +78,63 @@ void BM_CrowdCorridorTrial(benchmark::State& state, int n, std::string robot) {
   state.counters["x_realtime_wall"] = sim_s / wall_s;
 }
 
+// A walled 60 m × 60 m hall (the trial sizes MuJoCo's buffers for the people) with n people of one
+// model at 0.5 per m² in two flows crossing it (the `crowds` key) and a hanp robot with the
+// context cost model driving through both, 10 s; counters as BM_CrowdCorridorTrial.
+const Scenario& CachedHall(int n, const std::string& model) {
+  static std::map<std::string, Scenario> cache;
+  const std::string key = fmt::format("{}-{}", n, model);
+  if (!cache.count(key)) {
+    const std::string dir = fmt::format("/tmp/hrisim-bench-crowd-{}", ::getpid());
+    std::filesystem::create_directories(dir);
+    std::ofstream(dir + "/hall.xml") << R"(<mujoco model="hall">
+  <compiler angle="radian"/>
+  <option timestep="0.002" integrator="implicit"/>
+  <size njmax="300" nconmax="150" nstack="300000"/>
+  <worldbody>
+    <geom name="floor" type="plane" size="30 30 0.1"/>
+    <geom name="wall_s" type="box" pos="0 -30 0.5" size="30 0.1 0.5"/>
+    <geom name="wall_n" type="box" pos="0 30 0.5" size="30 0.1 0.5"/>
+    <geom name="wall_w" type="box" pos="-30 0 0.5" size="0.1 30 0.5"/>
+    <geom name="wall_e" type="box" pos="30 0 0.5" size="0.1 30 0.5"/>
+  </worldbody>
+</mujoco>
+)";
+    const double width_m = (n / 2) / (0.5 * 50.0);  // each flow's area: n / 2 people, 50 m long
+    const std::string path = fmt::format("{}/hall-{}.yaml", dir, key);
+    std::ofstream(path) << fmt::format(
+        R"(world: hall.xml
+models_dir: {0}/models
+timing: {{timeout_s: 10}}
+agents:
+  - {{name: robot, kind: robot, start: [0, -28, 90], goal: [0, 28], limits: {{max_speed_mps: 0.6}},
+     controller: {{type: hanp, cost_model: context, cell_size_m: 0.15, replan_rate_hz: 10,
+                  velocity_mode: {{type: keep_distance, min_distance_m: 1.3}}}}}}
+crowds:
+  - {{name: e, count: {1}, area: [[{2}, -25], [-1, 25]], goals: [[[20, -25], [28, 25]], [[-28, -25], [-20, 25]]],
+     behaviour: {{type: {3}, cycle: true}}}}
+  - {{name: w, count: {1}, area: [[1, -25], [{4}, 25]], goals: [[[-28, -25], [-20, 25]], [[20, -25], [28, 25]]],
+     behaviour: {{type: {3}, cycle: true}}}}
+)",
+        HRISIM_SOURCE_DIR, n / 2, -1 - width_m, model, 1 + width_m);
+    cache.emplace(key, LoadScenario(path));
+  }
+  return cache.at(key);
+}
+
+void BM_HallCrowdTrial(benchmark::State& state, std::string model) {
+  const Scenario& s = CachedHall(static_cast<int>(state.range(0)), model);
+  double cpu_s = 0, sim_s = 0;
+  for (auto _ : state) {
+    const double c0 = ThreadCpuSeconds();
+    const TrialResult r = RunTrial(s, 1);
+    cpu_s += ThreadCpuSeconds() - c0;
+    sim_s += r.sim_time_s;
+  }
+  state.counters["sim_s"] = sim_s / state.iterations();
+  state.counters["x_realtime_cpu"] = sim_s / cpu_s;
+}
+
 // The crowd alone: n members in the corridor, 20 ms steps; per crowd step.
 void BM_CrowdStep(benchmark::State& state, bool all_pairs) {
   const int n = static_cast<int>(state.range(0));
@@ -108,6 +166,63 @@ void BM_CrowdStep(benchmark::State& state, bool all_pairs) {
   state.SetItemsProcessed(state.iterations());
 }
 
+// n members of one model at a fixed density, 0.5 people per m² on a square lattice of side
+// √(2n) m, alternate rows walking east and west across it and back (cycle): every member sees
+// the same neighbourhood whatever n, so the cost per person-step should stay flat. Per crowd
+// step after 100 steps (2 s) of warm-up; counters: µs per person-step.
+void BM_FixedDensityStep(benchmark::State& state, CrowdModel model) {
+  const int n = static_cast<int>(state.range(0));
+  const int per_row = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(n))));
+  const double spacing_m = std::sqrt(2.0), side_m = per_row * spacing_m;
+  Crowd crowd;
+  for (int k = 0; k < n; ++k) {
+    CrowdMemberConfig c;
+    c.model = model;
+    const int row = k / per_row, col = k % per_row;
+    const double y = row * spacing_m;
+    c.start = {(col + 0.5) * spacing_m, y, 0};
+    const bool east = row % 2 == 0;
+    c.goals_m = {Vec2(east ? side_m + 1 : -1, y), Vec2(east ? -1 : side_m + 1, y)};
+    c.cycle = true;
+    crowd.Join(c);
+  }
+  for (int k = 0; k < n; ++k) {
+    Rng rng(MixSeed(1, k));
+    crowd.Reset(k, rng);
+  }
+  double t = 0;
+  for (int s = 0; s < 100; ++s) benchmark::DoNotOptimize(crowd.PoseAt(0, t += 0.02));
+  for (auto _ : state) benchmark::DoNotOptimize(crowd.PoseAt(0, t += 0.02));
+  state.counters["us_per_person_step"] =
+      benchmark::Counter(1e-6 * n, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
+// RVO2's circle swap (van den Berg et al. 2011): n ORCA members 0.8 m apart on a circle, each
+// walking to the antipode, hrisim's default ORCA parameters (docs/performance.md puts RVO2's own
+// time for the same case beside it). The first 500 steps (10 s), per crowd step.
+void BM_OrcaCircleSwapStep(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  const double radius_m = 0.8 * n / (2 * kPi);
+  Crowd crowd;
+  for (int k = 0; k < n; ++k) {
+    CrowdMemberConfig c;
+    c.model = CrowdModel::kOrca;
+    const Vec2 p = radius_m * Heading(2 * kPi * k / n);
+    c.start = {p.x(), p.y(), 0};
+    c.goals_m = {-p};
+    c.speed_sd_mps = 0;
+    crowd.Join(c);
+  }
+  for (int k = 0; k < n; ++k) {
+    Rng rng(MixSeed(1, k));
+    crowd.Reset(k, rng);
+  }
+  double t = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(crowd.PoseAt(0, t += 0.02));
+  state.counters["us_per_person_step"] =
+      benchmark::Counter(1e-6 * n, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
 BENCHMARK_CAPTURE(BM_CrowdCorridorTrial, sf50_go_to_goal, 50, "{type: go_to_goal}")
     ->Unit(benchmark::kMillisecond)
     ->Iterations(2);
@@ -119,6 +234,26 @@ BENCHMARK_CAPTURE(BM_CrowdCorridorTrial, sf50_hanp_context, 50,
 BENCHMARK_CAPTURE(BM_CrowdCorridorTrial, sf50_no_robot, 50, "")->Unit(benchmark::kMillisecond)->Iterations(2);
 BENCHMARK_CAPTURE(BM_CrowdStep, grid, false)->Arg(10)->Arg(50)->Arg(200)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_CrowdStep, all_pairs, true)->Arg(10)->Arg(50)->Arg(200)->Unit(benchmark::kMicrosecond);
+// BM_OrcaStep, BM_SocialForceStep, BM_PowerLawStep: the fixed-density crowd.
+void BM_OrcaStep(benchmark::State& state) { BM_FixedDensityStep(state, CrowdModel::kOrca); }
+void BM_SocialForceStep(benchmark::State& state) { BM_FixedDensityStep(state, CrowdModel::kSocialForce); }
+void BM_PowerLawStep(benchmark::State& state) { BM_FixedDensityStep(state, CrowdModel::kPowerLaw); }
+BENCHMARK(BM_OrcaStep)->Arg(50)->Arg(100)->Arg(200)->Arg(500)->Arg(1000)->Arg(2000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_SocialForceStep)
+    ->Arg(50)
+    ->Arg(100)
+    ->Arg(200)
+    ->Arg(500)
+    ->Arg(1000)
+    ->Arg(2000)
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_PowerLawStep)->Arg(50)->Arg(100)->Arg(200)->Arg(500)->Arg(1000)->Arg(2000)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_HallCrowdTrial, orca_hanp, "orca")->Arg(1000)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK_CAPTURE(BM_HallCrowdTrial, social_force_hanp, "social_force")
+    ->Arg(1000)
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1);
+BENCHMARK(BM_OrcaCircleSwapStep)->Arg(50)->Arg(100)->Arg(200)->Arg(250)->Iterations(500)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace hrisim
