@@ -267,7 +267,7 @@ TEST(HumanValidation, APersonWalkingAloneOnAStraightLineScoresAboutZero) {
   // differ only by stopping at the goal where the recorded person walks through it: braking
   // from 1.2 m/s within ≈ 0.5–1 s (the social force's τ = 0.5 s, walking's 1.5 m/s², ORCA's
   // goal approach), a lag ≤ 0.6 m over the last second of 10 s, so ADE ≤ 0.06 m.
-  for (const std::string m : {"walking", "social_force_surface", "social_force_centre", "orca"}) {
+  for (const std::string m : {"walking", "social_force", "social_force_surface", "social_force_centre", "orca"}) {
     SCOPED_TRACE(m);
     const PersonScore& p = Only(s, m);
     EXPECT_EQ(p.outcome, "success");

@@ -43,6 +43,11 @@ std::string ModelBehaviour(const std::string& model, Vec2 goal, double speed_mps
   if (model == "walking")
     return fmt::format("{{type: walking, goal: {}, preferred_speed_mps: {}, initial_speed_mps: {}}}", g, v,
                        Exact(v0_mps.norm()));
+  if (model == "social_force")  // the behaviour's default: Helbing, Farkas & Vicsek (2000)
+    return fmt::format(
+        "{{type: social_force, goal: {}, preferred_speed_mps: {}, speed_sd_mps: 0, initial_velocity_mps: {}, "
+        "force_model: helbing2000{}}}",
+        g, v, v0, in_group);
   if (model == "social_force_surface" || model == "social_force_centre")
     return fmt::format(
         "{{type: social_force, goal: {}, preferred_speed_mps: {}, speed_sd_mps: 0, initial_velocity_mps: {}, "
@@ -187,8 +192,8 @@ Track SimulatedTrack(const TrialResult& r, const Track& self) {
 }  // namespace
 
 const std::vector<std::string>& HumanModelNames() {
-  static const std::vector<std::string> names = {"walking", "social_force_surface", "social_force_centre", "orca",
-                                                 "power_law"};
+  static const std::vector<std::string> names = {
+      "walking", "social_force", "social_force_surface", "social_force_centre", "orca", "power_law"};
   return names;
 }
 
@@ -213,7 +218,7 @@ SceneScores ScoreScene(const Recording& rec, const std::string& recording_dir, c
     if (!IsBaseline(m) && std::find(HumanModelNames().begin(), HumanModelNames().end(), m) == HumanModelNames().end())
       throw ConfigError(
           fmt::format("--models: unknown '{}'; expected constant_velocity, straight_line, walking, "
-                      "social_force_surface, social_force_centre, orca or power_law",
+                      "social_force, social_force_surface, social_force_centre, orca or power_law",
                       m));
   SceneScores out;
   out.scene = rec.name;

@@ -46,7 +46,8 @@ CommandAction AddScoreHumansCommand(CLI::App& app) {
   cmd->add_option("scenes", o->scenes, "recorded scene folders (models/recordings/eth ...)")->required();
   cmd->add_option("--out", o->out, "folder for scores.csv, scores.md, people.csv and plots/")->required();
   cmd->add_option("--models", o->models,
-                  "comma-separated: constant_velocity, straight_line, walking, social_force_surface, "
+                  "comma-separated: constant_velocity, straight_line, walking, social_force (helbing2000), "
+                  "social_force_surface, "
                   "social_force_centre, orca, power_law (default: all)");
   cmd->add_option("--jobs", o->jobs, "worker threads (results do not depend on it)")->check(CLI::Range(1, 256));
   cmd->add_option("--min-track", o->min_track_s, "score people with at least this much track [s] (8)")
