@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include "fixture.h"
@@ -80,10 +81,8 @@ std::string Scenario(const std::string& robot_name = "robot", const std::string&
 std::string AliasChain(int n, bool flow_map = false) {
   std::string s = flow_map ? "{k0: &a0 [x, x]" : "a0: &a0 [x, x]\n";
   for (int i = 1; i < n; ++i)
-    s += flow_map ? ", k" + std::to_string(i) + ": &a" + std::to_string(i) + " [*a" + std::to_string(i - 1) + ", *a" +
-                        std::to_string(i - 1) + "]"
-                  : "a" + std::to_string(i) + ": &a" + std::to_string(i) + " [*a" + std::to_string(i - 1) + ", *a" +
-                        std::to_string(i - 1) + "]\n";
+    s += flow_map ? fmt::format(", k{0}: &a{0} [*a{1}, *a{1}]", i, i - 1)
+                  : fmt::format("a{0}: &a{0} [*a{1}, *a{1}]\n", i, i - 1);
   return flow_map ? s + "}" : s;
 }
 

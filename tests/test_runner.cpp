@@ -175,29 +175,34 @@ TEST(Runner, ResumeRunsOnlyTheMissingTrialsAndReproducesTheFile) {
 }
 
 TEST(Runner, AnErroringTrialIsRecordedAndTheSweepGoesOn) {
-  // Point 1 starts the robot beyond MuJoCo's position limit (1e10): bad qpos at the first step.
+  // Point 1's planner process crashes at its second control step: the trial ends in `error`.
   const std::string dir = test::TempDir();
-  const std::string file =
-      test::WriteFile(dir, "sweep.yaml", "world: " + test::SourceDir() + R"(/models/worlds/crossing_room.xml
-trials: 2
-sweep:
-  agents.robot.start: [robot_start, [2.0e10, 2.4]]
-agents:
-  - {name: robot, kind: robot, start: robot_start, goal: robot_goal, controller: {type: go_to_goal}}
-)");
+  const std::string planner = test::SourceDir() + "/tests/planners/misbehaving.py";
+  const std::string file = test::WriteFile(dir, "sweep.yaml",
+                                           "world: " + test::SourceDir() +
+                                               "/models/worlds/crossing_room.xml\n"
+                                               "trials: 2\n"
+                                               "sweep:\n"
+                                               "  agents.robot.controller.command: [[python3, " +
+                                               planner + ", good], [python3, " + planner +
+                                               ", crash]]\n"
+                                               "agents:\n"
+                                               "  - {name: robot, kind: robot, start: robot_start, goal: robot_goal, "
+                                               "controller: {type: external, command: [python3, " +
+                                               planner + "]}}\n");
   RunInto(dir + "/out", "run " + file + " -q -j2", 1);
   const CsvTable t = ParseCsv(Read(dir + "/out/trials.csv"), "trials.csv");
   ASSERT_EQ(t.rows.size(), 4u);
-  EXPECT_EQ(t.header[3], "agents.robot.start");
+  EXPECT_EQ(t.header[3], "agents.robot.controller.command");
   EXPECT_EQ(t.rows[0].fields[5], "success");
   EXPECT_EQ(t.rows[1].fields[5], "success");
-  EXPECT_EQ(t.rows[2].fields[3], "[2.0e10, 2.4]");
   for (std::size_t i : {2, 3}) {
+    EXPECT_NE(t.rows[i].fields[3].find("crash"), std::string::npos) << t.rows[i].text;
     EXPECT_EQ(t.rows[i].fields[5], "error");
-    EXPECT_NE(t.rows[i].fields.back().find("physics diverged"), std::string::npos) << t.rows[i].text;
+    EXPECT_NE(t.rows[i].fields.back().find("exited with status 3"), std::string::npos) << t.rows[i].text;
   }
   const std::string summary = Read(dir + "/out/summary.csv");
-  EXPECT_NE(summary.find("\"[2.0e10, 2.4]\",2,0,0,0,0,2,"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("crash]\",2,0,0,0,0,2,"), std::string::npos) << summary;
   EXPECT_NE(Read(dir + "/out/manifest.yaml").find("errors: 2\n"), std::string::npos);
 }
 
