@@ -79,11 +79,15 @@ std::string Scenario(const std::string& robot_name = "robot", const std::string&
 // "&a0 [x, x] / &a1 [*a0, *a0] ..." : 2^n nodes once expanded.
 std::string AliasChain(int n, bool flow_map = false) {
   std::string s = flow_map ? "{k0: &a0 [x, x]" : "a0: &a0 [x, x]\n";
-  for (int i = 1; i < n; ++i)
-    s += flow_map ? ", k" + std::to_string(i) + ": &a" + std::to_string(i) + " [*a" + std::to_string(i - 1) + ", *a" +
-                        std::to_string(i - 1) + "]"
-                  : "a" + std::to_string(i) + ": &a" + std::to_string(i) + " [*a" + std::to_string(i - 1) + ", *a" +
-                        std::to_string(i - 1) + "]\n";
+  // Appended piece by piece: GCC 12's -Wrestrict misfires on `"literal" + std::string&&` here
+  // (GCC PR 105329), which fails the build with HRISIM_WERROR.
+  for (int i = 1; i < n; ++i) {
+    const std::string k = std::to_string(i), prev = std::to_string(i - 1);
+    for (const std::string& piece :
+         {std::string(flow_map ? ", k" : "a"), k, std::string(": &a"), k, std::string(" [*a"), prev,
+          std::string(", *a"), prev, std::string(flow_map ? "]" : "]\n")})
+      s += piece;
+  }
   return flow_map ? s + "}" : s;
 }
 
