@@ -81,7 +81,7 @@ def scenario(model, rho, two_way, rng, extra="", seed=SEED):
         rng.shuffle(east)
     timeout = WINDOW_S[1] + 0.05
     lines = [
-        f"name: fd-{model}-{rho}{'-two-way' if two_way else ''}",
+        f"name: fd-{model}-{str(rho).replace('.', 'p')}{'-two-way' if two_way else ''}",
         f"world: {WORLD}",
         f"seed: {seed}",
         "trials: 1",
