@@ -364,7 +364,17 @@ void Trial::Record() {
   TrajectorySample s;
   s.t_s = d_->time;
   s.poses = poses_;
-  for (const Vec2& v : velocities_) s.speeds_mps.push_back(v.norm());
+  // The mean speed since the previous sample (path walked over the time), not the last physics
+  // step's: a one-step difference turns the walking model's last step onto its goal (up to
+  // goal_tolerance_m) into 25 m/s when that step is a sampled one
+  // (docs/results-browser.md#what-the-time-series-record-for-it).
+  const double since_s = trajectory_.empty() ? 0.0 : s.t_s - trajectory_.back().t_s;
+  recorded_path_m_.resize(agents_.size(), 0.0);
+  for (std::size_t i = 0; i < agents_.size(); ++i) {
+    const double walked_m = results_[i].path_length_m - recorded_path_m_[i];
+    s.speeds_mps.push_back(since_s > 0 ? walked_m / since_s : velocities_[i].norm());
+    recorded_path_m_[i] = results_[i].path_length_m;
+  }
   recorded_plan_id_.resize(agents_.size(), -1);
   for (std::size_t i = 0; i < agents_.size(); ++i) {
     const AgentStatus& a = status_[i];

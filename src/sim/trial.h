@@ -55,7 +55,7 @@ struct AgentResult {
 struct TrajectorySample {
   double t_s = 0.0;
   std::vector<Pose2> poses;
-  std::vector<double> speeds_mps;
+  std::vector<double> speeds_mps;            // mean speed since the previous sample (path length / time)
   std::vector<int> plan_ids;                 // -1 for agents without a plan
   std::vector<const char*> states;           // the agents' execution states (static strings)
   std::vector<const char*> velocity_phases;  // their velocity modes' phases ("" without one)
@@ -166,7 +166,8 @@ class Trial {
   // bit for bit; Result() writes it into each AgentResult::min_distance_m.
   std::vector<double> min_distance2_m2_;
   std::vector<TrajectorySample> trajectory_;
-  std::vector<int> recorded_plan_id_;  // per agent, the plan id of its last recorded plan
+  std::vector<int> recorded_plan_id_;    // per agent, the plan id of its last recorded plan
+  std::vector<double> recorded_path_m_;  // per agent, its path length at the last sample
   MotionMetrics motion_;
   std::vector<std::unique_ptr<PathCheck>> path_checks_;  // per agent; null without a freezing check
   std::vector<FreezingMeter> freezing_;
