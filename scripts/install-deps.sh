@@ -11,6 +11,7 @@ packages=(
   libmujoco-dev libqhull-dev          # MuJoCo 2.2.2; its CMake config needs qhull
   libeigen3-dev libyaml-cpp-dev libfmt-dev libosmesa6-dev libcli11-dev liblodepng-dev
   libgtest-dev libbenchmark-dev
+  ffmpeg                              # render --frames-fps's video.mp4 and --video FILE.mp4|FILE.gif
   nlohmann-json3-dev                  # the external planner protocol's JSON (docs/external-planners.md)
   slurm-wlm munge                     # the Slurm job-array test starts a private single-node Slurm
   python3 python3-matplotlib python3-numpy python3-yaml  # plot scripts (run with /usr/bin/python3)

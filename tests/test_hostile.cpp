@@ -1020,11 +1020,16 @@ std::vector<Case> Cases() {
        2,
        "--out: '.*d' is a directory",
        [](const std::string& d) { fs::create_directories(d + "/d"); }});
-  add({"render_frames_out_missing",
-       {{"s.yaml", ok}},
-       "render s.yaml --out $D/nope --frames-fps 5",
+  add({"render_frames_out_is_a_file",
+       {{"s.yaml", ok}, {"f", "x"}},
+       "render s.yaml --out $D/f --frames-fps 5",
        2,
-       "--out: with --frames-fps, '.*nope' must be an existing directory"});
+       "--out: with --frames-fps, '.*f' names the frames' directory, but it is a file"});
+  add({"render_video_extension",
+       {{"s.yaml", ok}},
+       "render s.yaml --out $D/frames --frames-fps 5 --video $D/v.avi",
+       2,
+       "--video: '.*v.avi' must end in .mp4 or .gif"});
   add({"planner_invalid_utf8",
        {{"s.yaml", WithController(kExternal)},
         {"p.py", "import sys, os\nos.write(2, b'bad bytes \\xff\\xfe\\xc3( end\\n')\nsys.exit(3)\n"}},

@@ -1,6 +1,7 @@
 // Whole trials in every world: completion, determinism, end rules, CSV and render output.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <thread>
 #include <filesystem>
@@ -177,6 +178,37 @@ TEST(Cli, RenderWritesAFrameSequence) {
   ASSERT_EQ(std::system(cmd.c_str()), 0);
   for (int k = 0; k <= 4; ++k) EXPECT_TRUE(std::filesystem::exists(fmt::format("{}/frame_{:05d}.png", dir, k))) << k;
   EXPECT_FALSE(std::filesystem::exists(dir + "/frame_00005.png"));
+}
+
+// ffprobe's count of the frames it decodes from FILE; -1 when it cannot read it.
+int CountedFrames(const std::string& file) {
+  const std::string cmd =
+      "ffprobe -v error -count_frames -select_streams v:0 -show_entries stream=nb_read_frames "
+      "-of csv=p=0 '" +
+      file + "'";
+  FILE* p = popen(cmd.c_str(), "r");
+  if (!p) return -1;
+  int n = -1;
+  if (std::fscanf(p, "%d", &n) != 1) n = -1;
+  pclose(p);
+  return n;
+}
+
+// --frames-fps creates its folder; --video encodes the frames as an MP4 or a GIF with every
+// frame in it (issue 28).
+TEST(Cli, RenderVideoHasEveryFrameAsMp4AndGif) {
+  if (std::system("command -v ffprobe >/dev/null 2>&1") != 0)
+    GTEST_SKIP() << "ffprobe is not installed (scripts/install-deps.sh installs ffmpeg, which has it)";
+  for (const std::string ext : {"mp4", "gif"}) {
+    const std::string dir = test::TempDir() + "/not/yet/there";
+    const std::string video = test::TempDir() + "/trial." + ext;
+    const std::string cmd = std::string(HRISIM_BINARY) + " render " + test::SourceDir() +
+                            "/scenarios/go-to-goal/lab.yaml --frames-fps 5 --at 1.4 --width 64 --height 48 --out " +
+                            dir + " --video " + video + " >/dev/null";
+    ASSERT_EQ(std::system(cmd.c_str()), 0) << ext;
+    EXPECT_TRUE(std::filesystem::exists(dir + "/frame_00007.png")) << ext;  // t = 0, 0.2, ..., 1.4
+    EXPECT_EQ(CountedFrames(video), 8) << ext;
+  }
 }
 
 }  // namespace

@@ -31,11 +31,25 @@ struct RenderCommandOptions {
   int width_px = 640;
   int height_px = 480;
   double frames_fps = 0.0;  // > 0: a frame sequence (and an MP4 when ffmpeg is there) into --out
+  std::string video;        // with --frames-fps: FILE.mp4 or FILE.gif to encode (ffmpeg required)
 };
 
+bool HasFfmpeg() { return std::system("command -v ffmpeg >/dev/null 2>&1") == 0; }
+
+// The ffmpeg command that encodes DIR/frame_%05d.png into an MP4 (H.264 in yuv420p, which
+// players expect; even sizes) or a GIF (its own 256-colour palette, as ffmpeg's palettegen
+// documents).
+std::string EncodeCommand(const std::string& dir, double fps, const std::string& video) {
+  const bool gif = std::filesystem::path(video).extension() == ".gif";
+  const std::string filter =
+      gif ? "split[a][b];[a]palettegen[p];[b][p]paletteuse" : "scale=trunc(iw/2)*2:trunc(ih/2)*2,format=yuv420p";
+  return fmt::format("ffmpeg -y -loglevel error -framerate {} -i '{}/frame_%05d.png' -vf '{}' '{}'", fps, dir, filter,
+                     video);
+}
+
 // Frames from t = 0 to --at (the trial's end when --at is 0) into DIR/frame_NNNNN.png, encoded
-// on their own thread; then DIR/video.mp4 if ffmpeg is installed (README "Commands": frame sequences for
-// videos).
+// on their own thread; then --video, or DIR/video.mp4 when ffmpeg is installed (README
+// "Commands": frame sequences for videos).
 int RenderFrames(const RenderCommandOptions& o, const Scenario& s, Trial& trial, CameraView camera) {
   const double until_s = o.at_s > 0 ? o.at_s : s.timing.timeout_s;
   Renderer renderer(s.world->model(), o.width_px, o.height_px);
@@ -54,13 +68,17 @@ int RenderFrames(const RenderCommandOptions& o, const Scenario& s, Trial& trial,
     if (encoder.Finish() > 0) throw std::runtime_error(fmt::format("{}: some frames could not be written", o.out));
   }
   fmt::print("wrote {} frames to {} (t = 0 .. {:.2f} s at {} fps)\n", frame, o.out, trial.time_s(), o.frames_fps);
-  if (std::system("command -v ffmpeg >/dev/null 2>&1") == 0) {
-    const std::string cmd =
-        fmt::format("ffmpeg -y -loglevel error -framerate {} -i '{}/frame_%05d.png' -pix_fmt yuv420p '{}/video.mp4'",
-                    o.frames_fps, o.out, o.out);
-    if (std::system(cmd.c_str()) != 0) throw std::runtime_error(fmt::format("ffmpeg failed: {}", cmd));
-    fmt::print("wrote {}/video.mp4\n", o.out);
+  if (o.video.empty() && !HasFfmpeg()) {
+    fmt::print(stderr,
+               "render: ffmpeg is not installed, so no video was made; the frames are kept in {} "
+               "(bash scripts/install-deps.sh installs it)\n",
+               o.out);
+    return 0;
   }
+  const std::string video = o.video.empty() ? o.out + "/video.mp4" : o.video;
+  const std::string cmd = EncodeCommand(o.out, o.frames_fps, video);
+  if (std::system(cmd.c_str()) != 0) throw std::runtime_error(fmt::format("--video: ffmpeg failed: {}", cmd));
+  fmt::print("wrote {}\n", video);
   return 0;
 }
 
@@ -79,15 +97,32 @@ int Render(const RenderCommandOptions& o) {
   // Before any work: the PNG would be rendered, then fail to replace the directory.
   if (o.frames_fps == 0 && std::filesystem::is_directory(o.out, ec))
     throw ConfigError(fmt::format("--out: '{}' is a directory; without --frames-fps it names the PNG to write", o.out));
-  if (o.frames_fps > 0 && !std::filesystem::is_directory(o.out, ec))
-    throw ConfigError(fmt::format("--out: with --frames-fps, '{}' must be an existing directory", o.out));
+  if (o.frames_fps > 0 && std::filesystem::exists(o.out, ec) && !std::filesystem::is_directory(o.out, ec))
+    throw ConfigError(
+        fmt::format("--out: with --frames-fps, '{}' names the frames' directory, but it is a file", o.out));
+  if (!o.video.empty()) {
+    const std::string ext = std::filesystem::path(o.video).extension().string();
+    if (o.frames_fps == 0) throw ConfigError("--video: needs --frames-fps (the frames it encodes)");
+    if (ext != ".mp4" && ext != ".gif")
+      throw ConfigError(fmt::format("--video: '{}' must end in .mp4 or .gif", o.video));
+    if (std::filesystem::is_directory(o.video, ec))
+      throw ConfigError(fmt::format("--video: '{}' is a directory; expected the video file to write", o.video));
+    // Before any work: frames without the video asked for would be a silent half-result.
+    if (!HasFfmpeg())
+      throw std::runtime_error(fmt::format(
+          "--video: ffmpeg is not installed, so '{}' cannot be encoded (bash scripts/install-deps.sh installs it)",
+          o.video));
+  }
   const Sweep sweep = LoadSweep(o.file);
   const SweepConfiguration& config = FindConfiguration(sweep, o.variant);
   const Scenario& s = config.scenario;
   TrialOptions options;
   options.record_trajectory = true;
   Trial trial(s, o.seed.value_or(TrialSeed(s.seed, config.variant, config.point_text, 0)), options);
-  if (o.frames_fps > 0) return RenderFrames(o, s, trial, camera);
+  if (o.frames_fps > 0) {
+    std::filesystem::create_directories(o.out);  // throws with the path and the reason
+    return RenderFrames(o, s, trial, camera);
+  }
   trial.RunUntil(o.at_s);
   Renderer renderer(s.world->model(), o.width_px, o.height_px);
   WritePng(o.out, renderer.Render(trial.data(), camera, TrialOverlays(s, trial.Result())));
@@ -110,8 +145,10 @@ CommandAction AddRenderCommand(CLI::App& app) {
   render->add_option("--variant", o->variant, "variant of the scenario (default: the first)");
   render
       ->add_option("--frames-fps", o->frames_fps,
-                   "write a frame sequence at this rate into the directory --out (and video.mp4 with ffmpeg)")
+                   "write a frame sequence at this rate into the directory --out, created when missing (and "
+                   "video.mp4 with ffmpeg)")
       ->check(FiniteIn(0, 120));
+  render->add_option("--video", o->video, "with --frames-fps: encode the frames into FILE.mp4 or FILE.gif (ffmpeg)");
   return [o] { return Render(*o); };
 }
 
