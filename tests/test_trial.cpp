@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <regex>
 #include <thread>
 #include <filesystem>
 #include <fstream>
@@ -208,6 +209,10 @@ TEST(Cli, RenderVideoHasEveryFrameAsMp4AndGif) {
     ASSERT_EQ(std::system(cmd.c_str()), 0) << ext;
     EXPECT_TRUE(std::filesystem::exists(dir + "/frame_00007.png")) << ext;  // t = 0, 0.2, ..., 1.4
     EXPECT_EQ(CountedFrames(video), 8) << ext;
+    // Again into the same folder, shorter: the video has this run's frames, not the last run's.
+    const std::string again = std::regex_replace(cmd, std::regex("--at 1.4"), "--at 0.4");
+    ASSERT_EQ(std::system(again.c_str()), 0) << ext;
+    EXPECT_EQ(CountedFrames(video), 3) << ext;
   }
 }
 

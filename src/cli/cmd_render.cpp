@@ -38,13 +38,13 @@ bool HasFfmpeg() { return std::system("command -v ffmpeg >/dev/null 2>&1") == 0;
 
 // The ffmpeg command that encodes DIR/frame_%05d.png into an MP4 (H.264 in yuv420p, which
 // players expect; even sizes) or a GIF (its own 256-colour palette, as ffmpeg's palettegen
-// documents).
-std::string EncodeCommand(const std::string& dir, double fps, const std::string& video) {
+// documents). Only this run's `frames`: a reused directory may hold a longer run's after them.
+std::string EncodeCommand(const std::string& dir, double fps, int frames, const std::string& video) {
   const bool gif = std::filesystem::path(video).extension() == ".gif";
   const std::string filter =
       gif ? "split[a][b];[a]palettegen[p];[b][p]paletteuse" : "scale=trunc(iw/2)*2:trunc(ih/2)*2,format=yuv420p";
-  return fmt::format("ffmpeg -y -loglevel error -framerate {} -i '{}/frame_%05d.png' -vf '{}' '{}'", fps, dir, filter,
-                     video);
+  return fmt::format("ffmpeg -y -loglevel error -framerate {} -i '{}/frame_%05d.png' -frames:v {} -vf '{}' '{}'", fps,
+                     dir, frames, filter, video);
 }
 
 // Frames from t = 0 to --at (the trial's end when --at is 0) into DIR/frame_NNNNN.png, encoded
@@ -76,7 +76,7 @@ int RenderFrames(const RenderCommandOptions& o, const Scenario& s, Trial& trial,
     return 0;
   }
   const std::string video = o.video.empty() ? o.out + "/video.mp4" : o.video;
-  const std::string cmd = EncodeCommand(o.out, o.frames_fps, video);
+  const std::string cmd = EncodeCommand(o.out, o.frames_fps, frame, video);
   if (std::system(cmd.c_str()) != 0) throw std::runtime_error(fmt::format("--video: ffmpeg failed: {}", cmd));
   fmt::print("wrote {}\n", video);
   return 0;
