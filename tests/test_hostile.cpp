@@ -80,6 +80,8 @@ std::string Scenario(const std::string& robot_name = "robot", const std::string&
 // "&a0 [x, x] / &a1 [*a0, *a0] ..." : 2^n nodes once expanded.
 std::string AliasChain(int n, bool flow_map = false) {
   std::string s = flow_map ? "{k0: &a0 [x, x]" : "a0: &a0 [x, x]\n";
+  // fmt, not `"literal" + std::string&&`: GCC 12's -Wrestrict misfires on that here (GCC PR
+  // 105329), which fails the build with HRISIM_WERROR.
   for (int i = 1; i < n; ++i)
     s += flow_map ? fmt::format(", k{0}: &a{0} [*a{1}, *a{1}]", i, i - 1)
                   : fmt::format("a{0}: &a{0} [*a{1}, *a{1}]\n", i, i - 1);
@@ -1015,11 +1017,16 @@ std::vector<Case> Cases() {
        2,
        "--out: '.*d' is a directory",
        [](const std::string& d) { fs::create_directories(d + "/d"); }});
-  add({"render_frames_out_missing",
-       {{"s.yaml", ok}},
-       "render s.yaml --out $D/nope --frames-fps 5",
+  add({"render_frames_out_is_a_file",
+       {{"s.yaml", ok}, {"f", "x"}},
+       "render s.yaml --out $D/f --frames-fps 5",
        2,
-       "--out: with --frames-fps, '.*nope' must be an existing directory"});
+       "--out: with --frames-fps, '.*f' names the frames' directory, but it is a file"});
+  add({"render_video_extension",
+       {{"s.yaml", ok}},
+       "render s.yaml --out $D/frames --frames-fps 5 --video $D/v.avi",
+       2,
+       "--video: '.*v.avi' must end in .mp4 or .gif"});
   add({"planner_invalid_utf8",
        {{"s.yaml", WithController(kExternal)},
         {"p.py", "import sys, os\nos.write(2, b'bad bytes \\xff\\xfe\\xc3( end\\n')\nsys.exit(3)\n"}},
