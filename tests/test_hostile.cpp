@@ -1235,7 +1235,9 @@ TEST(Hostile, HasAtLeastEightyCases) { EXPECT_GE(Cases().size(), 80u); }
 TEST(PlannerProcess, DiesWithSigkilledHrisim) {
   const std::string dir = test::TempDir();
   std::ofstream(dir + "/s.yaml") << Expand(
-      WithController(kExternal, "timing: {timeout_s: 600, deadlock_window_s: 500}\n"), dir);
+      // Simulated time far beyond what 4 s of wall time reach, however fast the steps run: the
+      // trial must still be running when hrisim is killed.
+      WithController(kExternal, "timing: {timeout_s: 360000, deadlock_window_s: 300000}\n"), dir);
   std::string s = Slurp(dir + "/s.yaml");
   Replace(&s, "timing: {timeout_s: 1}\n", "");
   std::ofstream(dir + "/s.yaml") << s;
