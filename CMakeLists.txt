@@ -286,6 +286,13 @@ else()
   message(STATUS "pybind11 not found: no Python module (install pybind11-dev, scripts/install-deps.sh)")
 endif()
 
+# The plot scripts' own tests (tests/plots/: compare_planners.py, the bootstrap intervals), with
+# Debian's interpreter and its numpy, matplotlib and pytest (scripts/install-deps.sh).
+if(Python_EXECUTABLE)
+  add_test(NAME plots_python COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_SOURCE_DIR}/tests/plots)
+  set_tests_properties(plots_python PROPERTIES TIMEOUT 300)
+endif()
+
 include(scripts/cmake/install.cmake)
 
 # The install tree and the extension built against it (examples/extension/), and the .deb. The

@@ -8,7 +8,8 @@ installed (tests/test_reproduce_report.cpp compares them with SciPy where it is)
 - Mann–Whitney U (two-sided; normal approximation with tie and continuity correction, SciPy's
   method="asymptotic");
 - Cliff's delta, P(X > Y) − P(X < Y) (= the rank-biserial correlation 2U/(nm) − 1), with
-  Romano et al.'s magnitude labels.
+  Romano et al.'s magnitude labels;
+- bootstrap_ci: a percentile bootstrap interval from a fixed seed (COMPARE.md).
 """
 import math
 
@@ -156,3 +157,30 @@ def delta_magnitude(d):
         return ""
     d = abs(d)
     return "negligible" if d < 0.147 else "small" if d < 0.33 else "medium" if d < 0.474 else "large"
+
+
+# Bootstrap intervals (COMPARE.md, scripts/plots/compare_planners.py): the percentile method
+# (Efron & Tibshirani 1993, §13.3) over BOOTSTRAP_RESAMPLES resamples drawn by NumPy's PCG64
+# from BOOTSTRAP_SEED, a fresh generator per interval, so an interval depends only on its data,
+# not on which other intervals were computed before it. 10,000 resamples put the Monte-Carlo
+# error of a 2.5 % quantile well under the interval's width for the 30 trials per variant of
+# scenarios/compare-your-planner.yaml; the seed is arbitrary (the thesis' year) and fixed.
+BOOTSTRAP_SEED = 2014
+BOOTSTRAP_RESAMPLES = 10000
+
+
+def bootstrap_ci(values, statistic=np.mean, level=0.95, resamples=BOOTSTRAP_RESAMPLES, seed=BOOTSTRAP_SEED):
+    """Percentile bootstrap interval (lo, hi) of statistic over values (NaNs dropped), or
+    (nan, nan) without values. statistic takes an array and axis=1 (np.mean, np.median)."""
+    a = clean(values)
+    if a.size == 0:
+        return math.nan, math.nan
+    rng = np.random.Generator(np.random.PCG64(seed))
+    stats = np.empty(resamples)
+    chunk = max(1, 2_000_000 // a.size)  # bounded memory for long runs
+    for start in range(0, resamples, chunk):
+        k = min(chunk, resamples - start)
+        stats[start : start + k] = statistic(a[rng.integers(0, a.size, size=(k, a.size))], axis=1)
+    tail = 100.0 * (1.0 - level) / 2.0
+    lo, hi = np.percentile(stats, [tail, 100.0 - tail])
+    return float(lo), float(hi)
