@@ -155,6 +155,17 @@ TEST(ResultsView, ViewOfARunHasEveryTrialAndItsSeries) {
   EXPECT_NE(index.find("\"slow/1\":{\"world\":0"), std::string::npos);
   EXPECT_NE(index.find("\"name\":\"interferer\",\"kind\":\"human\",\"radius_m\":"), std::string::npos);
   EXPECT_EQ(index.find("\"report_md\":null"), index.find("\"report_md\""));
+  // The Compare tab's file is always there, so the page's <script src> always finds it: null
+  // without a COMPARE.md, the file's text with one (rewritten by the next view).
+  EXPECT_EQ(Read(dir + "/view/compare.js"), "HRISIM_COMPARE(null);\n");
+  EXPECT_NE(page.find("<script src=\"view/compare.js\">"), std::string::npos);
+  test::WriteFile(dir, "COMPARE.md", "## Compare\n\n| a |\n|---|\n| </script> |\n\n![box](compare/spl.svg)\n");
+  WriteResultsView(dir);
+  const std::string compare = Read(dir + "/view/compare.js");
+  EXPECT_TRUE(compare.starts_with("HRISIM_COMPARE(\"## Compare\\n")) << compare;
+  EXPECT_NE(compare.find("compare/spl.svg"), std::string::npos);
+  EXPECT_EQ(compare.find("</script>"), std::string::npos) << "'<' is escaped in the data";
+  fs::remove(dir + "/COMPARE.md");
   const std::string series = Read(dir + "/view/series/run/slow_0_0.js");
   const std::string csv = Read(dir + "/timeseries/slow_0_0.csv");
   ASSERT_TRUE(series.starts_with("HRISIM_SERIES(\"run/slow_0_0\",\"t_s,robot.x_m,"));

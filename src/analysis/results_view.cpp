@@ -205,6 +205,11 @@ ResultsViewReport WriteResultsView(const std::string& dir_text) {
   MakeDirectories((dir / "view").string());
   WriteFileAtomic((dir / "view" / "worlds.json").string(), "[" + world_list + "]\n");
   WriteFileAtomic((dir / "view" / "index.js").string(), index);
+  // The Compare tab's COMPARE.md (scripts/plots/compare_planners.py writes the same file beside
+  // it), or null: the page always loads view/compare.js, so it always finds one.
+  const std::string compare_md = OptionalFile(dir / "COMPARE.md");
+  WriteFileAtomic((dir / "view" / "compare.js").string(),
+                  "HRISIM_COMPARE(" + (compare_md.empty() ? std::string("null") : JsonString(compare_md)) + ");\n");
   const std::string page =
       ReplaceOnce(ReplaceOnce(Asset(kResultsPageHtml), "/*@CSS@*/", InlineSafe(Asset(kResultsPageCss))), "/*@JS@*/",
                   InlineSafe(Asset(kResultsPageJs)));

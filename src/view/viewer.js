@@ -68,6 +68,10 @@ function HRISIM_INDEX(data) {
   if (document.readyState === "loading") document.addEventListener("DOMContentLoaded", start);
   else start();
 }
+function HRISIM_COMPARE(md) {
+  View.compareMd = md;
+  if (View.started) renderCompare();
+}
 function hrisimIndexMissing() {
   document.getElementById("warnings").textContent =
     "view/index.js is missing: run `hrisim view DIR` to (re)write this page's data.";
@@ -79,6 +83,7 @@ function HRISIM_SERIES(key, csv) {
 }
 window.HRISIM_INDEX = HRISIM_INDEX;
 window.HRISIM_SERIES = HRISIM_SERIES;
+window.HRISIM_COMPARE = HRISIM_COMPARE;
 window.hrisimIndexMissing = hrisimIndexMissing;
 
 function loadSeries(exp, stem) {
@@ -168,6 +173,8 @@ function start() {
   setupTabs();
   setupReplayControls();
   renderReport(d.report_md);
+  View.started = true;
+  renderCompare();
   renderSummaries();
   applyFilters();
 }
@@ -213,10 +220,11 @@ function sortRows() {
 
 function renderTable() {
   const table = document.getElementById("trials");
-  const head = el("tr", {}, el("th", {}, "replay"));
+  // Numbers right-aligned under right-aligned headers, text left under left ones (viewer.css).
+  const head = el("tr", {}, el("th", { class: "text" }, "replay"));
   for (const c of View.columns) {
-    const th = el("th", { title: "sort by " + c, "data-column": c }, c);
-    if (View.sort.column === c) th.className = View.sort.dir > 0 ? "sorted-asc" : "sorted-desc";
+    const th = el("th", { title: "sort by " + c, "data-column": c, class: View.numeric[c] ? "num" : "text" }, c);
+    if (View.sort.column === c) th.classList.add(View.sort.dir > 0 ? "sorted-asc" : "sorted-desc");
     th.addEventListener("click", () => {
       View.sort = { column: c, dir: View.sort.column === c ? -View.sort.dir : 1 };
       sortRows(); renderTable();
@@ -230,7 +238,7 @@ function renderTable() {
     const tr = el("tr", { "data-trial": r.fields.experiment + "/" + r.fields.trial_id });
     if (a && a.row === r) tr.className = "sel-a";
     else if (b && b.row === r) tr.className = "sel-b";
-    const actions = el("td", { class: "actions" });
+    const actions = el("td", { class: "actions text" });
     if (r.exp.seriesSet.has(r.stem)) {
       actions.append(el("button", { class: "replay-a", title: "replay this trial", onclick: () => openReplay(r, 0) }, "▶"),
         el("button", { class: "replay-b", title: "replay beside A, in sync", onclick: () => openReplay(r, 1) }, "B"));
@@ -238,7 +246,7 @@ function renderTable() {
     tr.append(actions);
     for (const c of View.columns) {
       const v = r.fields[c] === undefined ? "" : r.fields[c];
-      const td = el("td", { class: View.numeric[c] ? "" : "text" }, View.numeric[c] && v !== "" ? fmtNum(Number(v), v) : v);
+      const td = el("td", { class: View.numeric[c] ? "num" : "text" }, View.numeric[c] && v !== "" ? fmtNum(Number(v), v) : v);
       if (c === "outcome") td.classList.add("outcome-" + v);
       if (c === "message") td.classList.add("message");
       if (View.numeric[c]) td.title = v;
@@ -267,16 +275,17 @@ function renderGroups() {
   const outcomes = [...new Set(View.filtered.map((r) => r.fields.outcome).filter(Boolean))].sort();
   const metrics = View.columns.filter((c) => View.numeric[c] && c !== "seed");
   const table = document.getElementById("groups");
-  table.tHead.replaceChildren(el("tr", {}, ...["experiment", "variant", "sweep point", "trials", ...outcomes, ...metrics.map((m) => "mean " + m)].map((h) => el("th", {}, h))));
+  table.tHead.replaceChildren(el("tr", {}, ...["experiment", "variant", "sweep point"].map((h) => el("th", { class: "text" }, h)),
+    ...["trials", ...outcomes, ...metrics.map((m) => "mean " + m)].map((h) => el("th", { class: "num" }, h))));
   const body = document.createDocumentFragment();
   for (const g of groups.values()) {
     const tr = el("tr", {}, el("td", { class: "text" }, g.experiment), el("td", { class: "text" }, g.variant),
-      el("td", { class: "text" }, g.point), el("td", {}, g.rows.length));
-    for (const o of outcomes) tr.append(el("td", {}, g.rows.filter((r) => r.fields.outcome === o).length));
+      el("td", { class: "text" }, g.point), el("td", { class: "num" }, g.rows.length));
+    for (const o of outcomes) tr.append(el("td", { class: "num" }, g.rows.filter((r) => r.fields.outcome === o).length));
     for (const m of metrics) {
       let sum = 0, n = 0;
       for (const r of g.rows) { const v = r.fields[m]; if (v !== undefined && v !== "") { sum += Number(v); n++; } }
-      tr.append(el("td", {}, n ? fmtNum(sum / n) : ""));
+      tr.append(el("td", { class: "num" }, n ? fmtNum(sum / n) : ""));
     }
     body.append(tr);
   }
@@ -290,9 +299,11 @@ function renderSummaries() {
     if (!exp.summary_csv) continue;
     const t = parseCsv(exp.summary_csv);
     box.append(el("h3", {}, "summary.csv of " + exp.key));
-    const table = el("table", {}, el("thead", {}, el("tr", {}, ...t.header.map((h) => el("th", {}, h)))));
+    // A column is numeric when every non-empty value is a number: its header aligns with it.
+    const numeric = t.header.map((_, i) => t.rows.some((r) => isNumber(r[i] || "")) && t.rows.every((r) => !r[i] || isNumber(r[i])));
+    const table = el("table", {}, el("thead", {}, el("tr", {}, ...t.header.map((h, i) => el("th", { class: numeric[i] ? "num" : "text" }, h)))));
     const body = el("tbody");
-    for (const r of t.rows) body.append(el("tr", {}, ...r.map((v) => el("td", { class: isNumber(v) ? "" : "text", title: v }, isNumber(v) ? fmtNum(Number(v)) : v))));
+    for (const r of t.rows) body.append(el("tr", {}, ...r.map((v, i) => el("td", { class: numeric[i] ? "num" : "text", title: v }, isNumber(v) ? fmtNum(Number(v)) : v))));
     table.append(body);
     box.append(el("div", { class: "table-wrap" }, table));
   }
@@ -341,7 +352,17 @@ function inline(text, parent) {
 function renderReport(md) {
   if (!md) return;
   document.getElementById("report-tab").hidden = false;
-  const out = document.getElementById("report");
+  renderMarkdown(md, document.getElementById("report"));
+}
+// COMPARE.md (scripts/plots/compare_planners.py), from view/compare.js: `hrisim view` writes it
+// from DIR/COMPARE.md (or as HRISIM_COMPARE(null) without one), compare_planners.py with it.
+function renderCompare() {
+  const md = View.compareMd, out = document.getElementById("compare");
+  if (!md || out.childElementCount) return;
+  document.getElementById("compare-tab").hidden = false;
+  renderMarkdown(md, out);
+}
+function renderMarkdown(md, out) {
   const lines = md.split("\n");
   const cells = (l) => l.trim().replace(/^\|/, "").replace(/\|$/, "").split("|").map((c) => c.trim());
   for (let i = 0; i < lines.length;) {
@@ -375,7 +396,27 @@ function renderReport(md) {
 }
 
 // ---------- replay ----------
-const kColors = ["#1565c0", "#e65100", "#2e7d32", "#6a1b9a", "#c62828", "#00838f", "#5d4037", "#ad1457"];
+// Agent colours: the rule of the C++ renderer (src/render/palette.h) and the matplotlib plots.
+// Agents in scenario order; the k-th robot gets kRobotColors[k % 4], the k-th human
+// kHumanColors[k % 10]. Keep the three in step.
+const kRobotColors = ["#d62728", "#ff7f0e", "#8c564b", "#e377c2"];
+const kHumanColors = ["#1f77b4", "#2ca02c", "#17becf", "#9467bd", "#bcbd22", "#7f7f7f", "#aec7e8", "#98df8a", "#9edae5", "#c5b0d5"];
+// More people than this make a crowd: robots on top and labelled, one "nearest person" distance
+// per robot, state chips as counts. The same bound as trials.csv's per-person columns
+// (kPairColumnsMaxHumans, src/results/crowd_columns.h).
+const kCrowdMinHumans = 5;
+
+// Per agent of a series: its kind (the configuration's; without one, an agent that ever
+// adopted a plan is a robot) and its colour.
+function agentStyles(series, config) {
+  let robots = 0, humans = 0;
+  return series.agents.map((a) => {
+    const info = config ? config.agents.find((c) => c.name === a.name) : null;
+    const kind = info ? info.kind : a.plans.some((p) => p.points.length) ? "robot" : "human";
+    const color = kind === "robot" ? kRobotColors[robots++ % kRobotColors.length] : kHumanColors[humans++ % kHumanColors.length];
+    return { kind, color, info };
+  });
+}
 
 async function openReplay(row, slot) {
   let series;
@@ -389,7 +430,10 @@ async function openReplay(row, slot) {
   const config = row.exp.configurations[(row.fields.trial_id || "").split("/").slice(0, 2).join("/")] || null;
   const world = config ? View.data.worlds[config.world] : null;
   const pane = View.panes[slot] || makePane(slot);
-  Object.assign(pane, { row, series, config, world, frame: computeFrame(series, world, config) });
+  const styles = agentStyles(series, config);
+  const crowd = styles.filter((s) => s.kind === "human").length >= kCrowdMinHumans;
+  Object.assign(pane, { row, series, config, world, styles, crowd, frame: computeFrame(series, world, config) });
+  pane.quantities = plotQuantities(pane);
   pane.title.textContent = (slot ? "B: " : "A: ") + row.fields.experiment + " / " + row.fields.trial_id +
     " — " + (row.fields.outcome || "") + (row.fields.sim_time_s ? ", " + fmtNum(Number(row.fields.sim_time_s)) + " s" : "");
   pane.message.textContent = row.fields.message || "";
@@ -410,7 +454,7 @@ function makePane(slot) {
   const message = el("p", { class: "message" });
   const map = el("canvas", { width: 640, height: 480, class: "map" });
   const states = el("div", { class: "states" });
-  const plot = el("canvas", { width: 640, height: 220, class: "plot" });
+  const plot = el("canvas", { width: 640, height: 250, class: "plot" });
   root.append(title, message, map, states, plot);
   const panes = document.getElementById("panes");
   if (slot === 0) panes.prepend(root); else panes.append(root);
@@ -431,11 +475,67 @@ function computeFrame(series, world, config) {
   return { x0, y0, x1, y1 };
 }
 
+// The map's margins hold its axes: tick labels in metres left and below.
+const kMapMargin = { left: 34, right: 8, top: 8, bottom: 22 };
+
 function transform(pane) {
-  const c = pane.map, f = pane.frame, pad = 10;
-  const s = Math.min((c.width - 2 * pad) / (f.x1 - f.x0), (c.height - 2 * pad) / (f.y1 - f.y0));
-  const ox = pad + ((c.width - 2 * pad) - s * (f.x1 - f.x0)) / 2, oy = pad + ((c.height - 2 * pad) - s * (f.y1 - f.y0)) / 2;
-  return { s, px: (x) => ox + (x - f.x0) * s, py: (y) => c.height - (oy + (y - f.y0) * s) };
+  const c = pane.map, f = pane.frame, m = kMapMargin;
+  const w = c.width - m.left - m.right, h = c.height - m.top - m.bottom;
+  const s = Math.min(w / (f.x1 - f.x0), h / (f.y1 - f.y0));
+  const ox = m.left + (w - s * (f.x1 - f.x0)) / 2, oy = m.bottom + (h - s * (f.y1 - f.y0)) / 2;
+  return { s, px: (x) => ox + (x - f.x0) * s, py: (y) => c.height - (oy + (y - f.y0) * s),
+    wx: (px) => f.x0 + (px - ox) / s, wy: (py) => f.y0 + (c.height - py - oy) / s };
+}
+
+// A "nice" step (1, 2 or 5 × 10^k) for about `count` ticks over `span`.
+function niceStep(span, count) {
+  if (!(span > 0)) return 1;
+  const raw = span / Math.max(1, count), p = Math.pow(10, Math.floor(Math.log10(raw)));
+  const f = raw / p;
+  return (f < 1.5 ? 1 : f < 3.5 ? 2 : f < 7.5 ? 5 : 10) * p;
+}
+function ticks(lo, hi, count) {
+  const step = niceStep(hi - lo, count), out = [];
+  for (let v = Math.ceil(lo / step - 1e-9) * step; v <= hi + step * 1e-9; v += step) out.push(Math.abs(v) < step * 1e-9 ? 0 : v);
+  return out;
+}
+function tickText(v) { return String(Math.round(v * 1000) / 1000); }
+
+// Axes in metres with ticks and a light grid, and a scale bar (bottom right).
+function drawMapAxes(ctx, c, T) {
+  const m = kMapMargin, left = m.left, right = c.width - m.right, top = m.top, bottom = c.height - m.bottom;
+  const xs = ticks(T.wx(left), T.wx(right), 8), ys = ticks(T.wy(bottom), T.wy(top), 6);
+  ctx.save();
+  ctx.font = "10px system-ui, sans-serif"; ctx.fillStyle = "#555"; ctx.lineWidth = 1;
+  ctx.strokeStyle = "#f0f0f0";
+  ctx.beginPath();
+  for (const x of xs) { ctx.moveTo(T.px(x) + 0.5, top); ctx.lineTo(T.px(x) + 0.5, bottom); }
+  for (const y of ys) { ctx.moveTo(left, T.py(y) + 0.5); ctx.lineTo(right, T.py(y) + 0.5); }
+  ctx.stroke();
+  ctx.strokeStyle = "#888";
+  ctx.strokeRect(left + 0.5, top + 0.5, right - left, bottom - top);
+  ctx.beginPath();
+  ctx.textAlign = "center"; ctx.textBaseline = "top";
+  for (const x of xs) { ctx.moveTo(T.px(x) + 0.5, bottom); ctx.lineTo(T.px(x) + 0.5, bottom + 4); ctx.fillText(tickText(x), T.px(x), bottom + 6); }
+  ctx.textAlign = "right"; ctx.textBaseline = "middle";
+  for (const y of ys) { ctx.moveTo(left - 4, T.py(y) + 0.5); ctx.lineTo(left, T.py(y) + 0.5); ctx.fillText(tickText(y), left - 6, T.py(y)); }
+  ctx.stroke();
+  ctx.textAlign = "left"; ctx.textBaseline = "top"; ctx.fillText("x [m]", right - 26, bottom + 6);
+  ctx.textBaseline = "bottom"; ctx.fillText("y [m]", 2, top + 10);
+  ctx.restore();
+  return { xs, ys };
+}
+function drawScaleBar(ctx, c, T) {
+  const m = kMapMargin, metres = niceStep((c.width - m.left - m.right) / T.s, 5), len = metres * T.s;
+  const x1 = c.width - m.right - 12, x0 = x1 - len, y = c.height - m.bottom - 12;
+  ctx.save();
+  ctx.fillStyle = "rgba(255,255,255,0.85)"; ctx.fillRect(x0 - 6, y - 18, len + 12, 24);
+  ctx.strokeStyle = ctx.fillStyle = "#222"; ctx.lineWidth = 2;
+  ctx.beginPath(); ctx.moveTo(x0, y - 4); ctx.lineTo(x0, y); ctx.lineTo(x1, y); ctx.lineTo(x1, y - 4); ctx.stroke();
+  ctx.font = "11px system-ui, sans-serif"; ctx.textAlign = "center"; ctx.textBaseline = "bottom";
+  ctx.fillText(tickText(metres) + " m", (x0 + x1) / 2, y - 4);
+  ctx.restore();
+  return { metres, px: len };
 }
 
 function sampleAt(series, t) {  // the last sample at or before t
@@ -467,6 +567,11 @@ function drawMap(pane, t) {
   const ctx = pane.map.getContext("2d"), c = pane.map, T = transform(pane), series = pane.series;
   ctx.fillStyle = "#ffffff";
   ctx.fillRect(0, 0, c.width, c.height);
+  const axes = drawMapAxes(ctx, c, T);
+  ctx.save();
+  ctx.beginPath();  // nothing drawn over the axes' labels
+  ctx.rect(kMapMargin.left, kMapMargin.top, c.width - kMapMargin.left - kMapMargin.right, c.height - kMapMargin.top - kMapMargin.bottom);
+  ctx.clip();
   if (pane.world) {
     for (const g of pane.world.geoms) {
       if (g.z_max_m < 0.01 || g.z_min_m > 2.0) continue;  // floor decals, lamps: not obstacles
@@ -483,15 +588,19 @@ function drawMap(pane, t) {
   }
   const row = sampleAt(series, t);
   let planPoints = 0;
-  series.agents.forEach((a, k) => {
-    const color = kColors[k % kColors.length];
-    const info = agentInfo(pane, a.name);
-    if (info) for (const g of info.goals) {  // goals: crosses
+  // People first, robots last: on top. In a crowd the people are quieter (thin, faint trails, no
+  // names) and each robot has a halo and a boxed name.
+  const order = series.agents.map((a, k) => k).sort((i, j) => (pane.styles[i].kind === "robot") - (pane.styles[j].kind === "robot"));
+  const labels = [];
+  for (const k of order) {
+    const a = series.agents[k], { kind, color, info } = pane.styles[k];
+    const robot = kind === "robot", quiet = pane.crowd && !robot;
+    if (info && !quiet) for (const g of info.goals) {  // goals: crosses
       ctx.strokeStyle = color; ctx.lineWidth = 2;
       const x = T.px(g[0]), y = T.py(g[1]);
       ctx.beginPath(); ctx.moveTo(x - 5, y - 5); ctx.lineTo(x + 5, y + 5); ctx.moveTo(x + 5, y - 5); ctx.lineTo(x - 5, y + 5); ctx.stroke();
     }
-    if (row < 0) return;
+    if (row < 0) continue;
     const plan = planAt(a, row);
     if (plan && plan.points.length > 1) {  // the plan held now: dashed
       ctx.strokeStyle = color; ctx.lineWidth = 2; ctx.setLineDash([6, 4]);
@@ -500,66 +609,142 @@ function drawMap(pane, t) {
       ctx.stroke(); ctx.setLineDash([]);
       planPoints += plan.points.length;
     }
-    ctx.strokeStyle = color; ctx.lineWidth = 1.5; ctx.globalAlpha = 0.6;  // the trajectory so far
+    ctx.strokeStyle = color; ctx.lineWidth = quiet ? 1 : robot && pane.crowd ? 2.5 : 1.5; ctx.globalAlpha = quiet ? 0.25 : 0.6;  // the trajectory so far
     ctx.beginPath();
     for (let i = 0; i <= row; i++) (i ? ctx.lineTo(T.px(a.x[i]), T.py(a.y[i])) : ctx.moveTo(T.px(a.x[i]), T.py(a.y[i])));
     ctx.stroke(); ctx.globalAlpha = 1;
     const r = (info ? info.radius_m : 0.25) * T.s, x = T.px(a.x[row]), y = T.py(a.y[row]);
-    ctx.fillStyle = color; ctx.globalAlpha = 0.35;
+    if (robot && pane.crowd) {  // halo: the robot stands out from the crowd
+      ctx.fillStyle = "rgba(255,255,255,0.9)"; ctx.beginPath(); ctx.arc(x, y, r + 5, 0, 2 * Math.PI); ctx.fill();
+      ctx.strokeStyle = "#000"; ctx.lineWidth = 1.5; ctx.beginPath(); ctx.arc(x, y, r + 5, 0, 2 * Math.PI); ctx.stroke();
+      ctx.strokeStyle = color;
+    }
+    ctx.fillStyle = color; ctx.globalAlpha = robot ? 0.55 : 0.35;
     ctx.beginPath(); ctx.arc(x, y, r, 0, 2 * Math.PI); ctx.fill(); ctx.globalAlpha = 1;
-    ctx.lineWidth = 2; ctx.stroke();
+    ctx.lineWidth = robot ? 2.5 : quiet ? 1 : 2; ctx.stroke();
     ctx.beginPath(); ctx.moveTo(x, y); ctx.lineTo(x + Math.cos(a.yaw[row]) * r * 1.4, y - Math.sin(a.yaw[row]) * r * 1.4); ctx.stroke();
-    ctx.fillStyle = "#222"; ctx.font = "12px system-ui, sans-serif";
-    ctx.fillText(a.name, x + r + 3, y - r - 2);
-  });
-  pane.map.dataset.planPoints = planPoints;  // read by the browser test
-  pane.map.dataset.row = row;
-  pane.states.replaceChildren(...series.agents.filter((a) => a.state[row] || a.phase[row]).map((a) => {
-    const s = stateLabel(a, row);
-    return el("span", { class: "state " + s.cls, title: "state " + a.state[row] + ", velocity phase " + (a.phase[row] || "none") }, a.name + ": " + s.text);
-  }));
+    if (!quiet) labels.push({ text: a.name, x: x + r + 4, y: y - r - 3, boxed: robot && pane.crowd, color });
+  }
+  ctx.font = "12px system-ui, sans-serif";
+  for (const l of labels) {  // names last: over every disc and trail
+    if (l.boxed) {
+      const w = ctx.measureText(l.text).width;
+      ctx.fillStyle = "rgba(255,255,255,0.9)"; ctx.fillRect(l.x - 3, l.y - 12, w + 6, 16);
+      ctx.strokeStyle = l.color; ctx.lineWidth = 1.5; ctx.strokeRect(l.x - 3, l.y - 12, w + 6, 16);
+      ctx.font = "bold 12px system-ui, sans-serif";
+    }
+    ctx.fillStyle = "#222"; ctx.fillText(l.text, l.x, l.y);
+    ctx.font = "12px system-ui, sans-serif";
+  }
+  ctx.restore();
+  const bar = drawScaleBar(ctx, c, T);
+  // Read by the browser test.
+  Object.assign(pane.map.dataset, { planPoints, row, scaleBarM: bar.metres, scaleBarPx: bar.px.toFixed(2), metresPerPx: (1 / T.s).toFixed(6),
+    xTicks: axes.xs.map(tickText).join(" "), yTicks: axes.ys.map(tickText).join(" "), labels: labels.map((l) => l.text).join(" ") });
+  drawStates(pane, row);
 }
 
-// Speed of every agent and centre distance of every robot–human pair, with the time cursor.
+// The execution state of each agent; in a crowd each robot's and the people's as counts per state.
+function drawStates(pane, row) {
+  const series = pane.series, chips = [];
+  const chip = (a) => {
+    const s = stateLabel(a, row);
+    return el("span", { class: "state " + s.cls, title: "state " + a.state[row] + ", velocity phase " + (a.phase[row] || "none") }, a.name + ": " + s.text);
+  };
+  const counts = new Map();
+  series.agents.forEach((a, k) => {
+    if (!(a.state[row] || a.phase[row])) return;
+    if (!pane.crowd || pane.styles[k].kind === "robot") { chips.push(chip(a)); return; }
+    const s = stateLabel(a, row), c = counts.get(s.text) || { cls: s.cls, n: 0 };
+    c.n++; counts.set(s.text, c);
+  });
+  if (counts.size) {
+    const people = [...counts.values()].reduce((n, c) => n + c.n, 0);
+    chips.push(el("span", { class: "people" }, "people (" + people + "):"));
+    for (const [text, c] of [...counts.entries()].sort((x, y) => y[1].n - x[1].n))
+      chips.push(el("span", { class: "state count " + c.cls, title: c.n + " of the people " + text }, text + " × " + c.n));
+  }
+  pane.states.replaceChildren(...chips);
+}
+
+// The plotted quantities of a pane: speed of every agent (in a crowd: each robot's and the
+// people's mean), and the centre distance of each robot to each human and to the other robots
+// (in a crowd: to the nearest person).
+function plotQuantities(pane) {
+  const s = pane.series, st = pane.styles, n = s.n;
+  const robots = s.agents.map((a, k) => k).filter((k) => st[k].kind === "robot");
+  const humans = s.agents.map((a, k) => k).filter((k) => st[k].kind !== "robot");
+  const speed = [], dist = [];
+  if (pane.crowd) {
+    for (const k of robots) speed.push({ v: s.agents[k].speed, color: st[k].color, name: s.agents[k].name, width: 1.8 });
+    const mean = new Float64Array(n);
+    for (let i = 0; i < n; i++) { let sum = 0; for (const k of humans) sum += s.agents[k].speed[i]; mean[i] = sum / humans.length; }
+    speed.push({ v: mean, color: "#607d8b", name: "people (mean)", width: 1.2 });
+    for (const k of robots) {
+      const a = s.agents[k], d = new Float64Array(n);
+      for (let i = 0; i < n; i++) { let m = Infinity; for (const h of humans) m = Math.min(m, Math.hypot(a.x[i] - s.agents[h].x[i], a.y[i] - s.agents[h].y[i])); d[i] = m; }
+      dist.push({ v: d, color: st[k].color, name: a.name + "–nearest person", width: 1.8 });
+    }
+  } else {
+    s.agents.forEach((a, k) => speed.push({ v: a.speed, color: st[k].color, name: a.name, width: 1.2 }));
+    for (const i of robots) s.agents.forEach((b, j) => {
+      if (j === i || (st[j].kind === "robot" && j < i)) return;
+      const a = s.agents[i], d = new Float64Array(n);
+      for (let k = 0; k < n; k++) d[k] = Math.hypot(a.x[k] - b.x[k], a.y[k] - b.y[k]);
+      dist.push({ v: d, color: st[j].color, name: a.name + "–" + b.name, width: 1.2 });
+    });
+  }
+  const max = (lines) => { let m = 0; for (const l of lines) for (const v of l.v) if (isFinite(v)) m = Math.max(m, v); return m; };
+  return [{ key: "speed", label: "speed [m/s]", lines: speed, max: max(speed) }, { key: "distance", label: "distance [m]", lines: dist, max: max(dist) }];
+}
+
+// Speeds and distances against time, with the time cursor. Side-by-side panes share each
+// quantity's y range and the time axis, so equal heights mean equal values.
 function drawPlot(pane, t) {
   const c = pane.plot, ctx = c.getContext("2d"), s = pane.series;
   ctx.fillStyle = "#fff"; ctx.fillRect(0, 0, c.width, c.height);
   if (!s.n) return;
-  const tMax = Math.max(View.tEnd, 1e-9), left = 44, right = c.width - 8, half = (c.height - 20) / 2;
+  const tMax = Math.max(View.tEnd, 1e-9), left = 44, right = c.width - 8, half = (c.height - 44) / 2;
   const px = (tt) => left + (tt / tMax) * (right - left);
-  const kinds = {};
-  for (const a of s.agents) { const info = agentInfo(pane, a.name); kinds[a.name] = info ? info.kind : "robot"; }
-  const dist = [];
-  s.agents.forEach((a, i) => s.agents.forEach((b, j) => {
-    if (kinds[a.name] === "robot" && (kinds[b.name] === "human" || (kinds[b.name] === "robot" && j > i)) && i !== j) {
-      const d = new Float64Array(s.n);
-      for (let k = 0; k < s.n; k++) d[k] = Math.hypot(a.x[k] - b.x[k], a.y[k] - b.y[k]);
-      dist.push({ name: a.name + "–" + b.name, d, color: kColors[i % kColors.length] });
-    }
-  }));
-  const panels = [
-    { label: "speed m/s", top: 4, lines: s.agents.map((a, i) => ({ v: a.speed, color: kColors[i % kColors.length], name: a.name })) },
-    { label: "distance m", top: 16 + half, lines: dist.map((p) => ({ v: p.d, color: p.color, name: p.name })) },
-  ];
-  ctx.font = "11px system-ui, sans-serif";
-  for (const p of panels) {
+  const times = ticks(0, tMax, 10), ranges = {};
+  ctx.font = "10px system-ui, sans-serif";
+  pane.quantities.forEach((q, qi) => {
+    const top = 4 + qi * (half + 20);
     let vMax = 0;
-    for (const l of p.lines) for (const v of l.v) if (isFinite(v)) vMax = Math.max(vMax, v);
+    for (const p of View.panes) if (p && p.quantities) vMax = Math.max(vMax, p.quantities[qi].max);
     vMax = vMax > 0 ? vMax * 1.05 : 1;
-    const py = (v) => p.top + half - (v / vMax) * half;
-    ctx.strokeStyle = "#ccc"; ctx.lineWidth = 1; ctx.strokeRect(left, p.top, right - left, half);
-    ctx.fillStyle = "#555"; ctx.fillText(p.label, 2, p.top + 10); ctx.fillText(fmtNum(vMax), 2, p.top + 24); ctx.fillText("0", 2, p.top + half);
+    ranges[q.key] = vMax;
+    const py = (v) => top + half - (v / vMax) * half;
+    ctx.lineWidth = 1; ctx.strokeStyle = "#f0f0f0"; ctx.beginPath();
+    const ys = ticks(0, vMax, 4);
+    for (const v of ys) { ctx.moveTo(left, py(v) + 0.5); ctx.lineTo(right, py(v) + 0.5); }
+    for (const tt of times) { ctx.moveTo(px(tt) + 0.5, top); ctx.lineTo(px(tt) + 0.5, top + half); }
+    ctx.stroke();
+    ctx.strokeStyle = "#888"; ctx.strokeRect(left + 0.5, top + 0.5, right - left, half);
+    ctx.fillStyle = "#555"; ctx.beginPath();
+    ctx.textAlign = "right"; ctx.textBaseline = "middle";
+    for (const v of ys) { ctx.moveTo(left - 3, py(v) + 0.5); ctx.lineTo(left, py(v) + 0.5); ctx.fillText(tickText(v), left - 5, py(v)); }
+    ctx.textAlign = "center"; ctx.textBaseline = "top";
+    for (const tt of times) { ctx.moveTo(px(tt) + 0.5, top + half); ctx.lineTo(px(tt) + 0.5, top + half + 3); ctx.fillText(tickText(tt), px(tt), top + half + 4); }
+    ctx.stroke();
+    ctx.textAlign = "left"; ctx.textBaseline = "alphabetic";
+    ctx.fillStyle = "#333"; ctx.font = "11px system-ui, sans-serif"; ctx.fillText(q.label, left + 4, top + 12);
     let legend = right - 4;  // the lines' names, right-aligned in their colours
     ctx.textAlign = "right";
-    for (const l of [...p.lines].reverse()) { ctx.fillStyle = l.color; ctx.fillText(l.name, legend, p.top + 12); legend -= ctx.measureText(l.name).width + 10; }
-    ctx.textAlign = "left";
-    for (const l of p.lines) {
-      ctx.strokeStyle = l.color; ctx.lineWidth = 1.2; ctx.beginPath();
+    for (const l of [...q.lines].reverse()) { ctx.fillStyle = l.color; ctx.fillText(l.name, legend, top + 12); legend -= ctx.measureText(l.name).width + 10; }
+    ctx.textAlign = "left"; ctx.font = "10px system-ui, sans-serif";
+    for (const l of q.lines) {
+      ctx.strokeStyle = l.color; ctx.lineWidth = l.width; ctx.beginPath();
       for (let k = 0; k < s.n; k++) (k ? ctx.lineTo(px(s.t[k]), py(l.v[k])) : ctx.moveTo(px(s.t[k]), py(l.v[k])));
       ctx.stroke();
     }
-  }
-  ctx.strokeStyle = "#d32f2f"; ctx.lineWidth = 1.5; ctx.beginPath(); ctx.moveTo(px(t), 0); ctx.lineTo(px(t), c.height); ctx.stroke();
+  });
+  ctx.fillStyle = "#555"; ctx.textAlign = "right"; ctx.textBaseline = "bottom"; ctx.fillText("t [s]", right, c.height);
+  ctx.textAlign = "left"; ctx.textBaseline = "alphabetic";
+  ctx.strokeStyle = "#d32f2f"; ctx.lineWidth = 1.5; ctx.beginPath(); ctx.moveTo(px(t), 0); ctx.lineTo(px(t), c.height - 14); ctx.stroke();
+  // Read by the browser test.
+  Object.assign(c.dataset, { speedMax: ranges.speed.toFixed(4), distanceMax: ranges.distance.toFixed(4), timeTicks: times.map(tickText).join(" "),
+    lines: pane.quantities.map((q) => q.lines.length).join(" ") });
 }
 
 function setTime(t) {
@@ -605,6 +790,9 @@ function setupReplayControls() {
     if (View.panes[1]) View.panes[1].root.remove();
     View.panes.length = 1;
     document.getElementById("close-b").hidden = true;
+    const a = View.panes[0];  // A alone: its own clock and y ranges again
+    View.tEnd = a && a.series.n ? a.series.t[a.series.n - 1] : 0;
+    setTime(Math.min(View.t, View.tEnd));
     renderTable();
   });
   document.addEventListener("keydown", (e) => {

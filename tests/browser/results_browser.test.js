@@ -1,16 +1,56 @@
 // The results browser in Debian's chromium, headless, from file:// with no extra file-access
 // flag (tests/browser/test_results_browser.sh runs it on a small E1 sweep).
-// Usage: node results_browser.test.js PAGE.html [SCREENSHOT_DIR]
+// Usage: node results_browser.test.js PAGE.html CROWD_PAGE.html|- [SCREENSHOT_DIR]
 "use strict";
 const path = require("path");
 const puppeteer = require("puppeteer-core");
 
 const page_file = path.resolve(process.argv[2]);
-const shots = process.argv[3] || "";
+const crowd_file = process.argv[3] && process.argv[3] !== "-" ? path.resolve(process.argv[3]) : "";
+const shots = process.argv[4] || "";
 const failures = [];
 function check(ok, what) {
   console.log((ok ? "ok   " : "FAIL ") + what);
   if (!ok) failures.push(what);
+}
+
+// A crowd (scenarios/crowd-crossing.yaml): the robot on top, highlighted and alone labelled,
+// one "nearest person" distance per robot, the people's states as counts.
+async function crowdView(browser, errors) {
+  const page = await browser.newPage();
+  page.on("console", (m) => { if (m.type() === "error") errors.push("crowd console: " + m.text()); });
+  page.on("pageerror", (e) => errors.push("crowd page error: " + e.message));
+  await page.goto("file://" + crowd_file, { waitUntil: "load" });
+  await page.waitForSelector("#trials tbody tr button.replay-a", { timeout: 20000 });
+  await page.click("#trials tbody tr button.replay-a");
+  await page.waitForSelector("#pane-a canvas.map[data-row]", { timeout: 20000 });
+  const v = await page.evaluate(() => {
+    const V = window.HRISIM_VIEW;
+    setTime(V.tEnd * 0.5);
+    const p = V.panes[0], c = p.map, T = transform(p), row = Number(c.dataset.row);
+    const robots = p.series.agents.filter((a, k) => p.styles[k].kind === "robot");
+    const px = (a) => c.getContext("2d").getImageData(Math.round(T.px(a.x[row])), Math.round(T.py(a.y[row])), 1, 1).data;
+    return { crowd: p.crowd, people: p.styles.filter((s) => s.kind === "human").length, robots: robots.map((a) => a.name),
+      robotColors: robots.map((a, k) => p.styles[p.series.agents.indexOf(a)].color), centre: robots.map((a) => [...px(a)]),
+      labels: c.dataset.labels, lines: p.plot.dataset.lines.split(" ").map(Number),
+      legend: p.quantities[1].lines.map((l) => l.name),
+      chips: [...p.states.querySelectorAll(".state")].map((s) => s.textContent) };
+  });
+  check(v.crowd && v.people >= 20, `crowd-crossing opens as a crowd (${v.people} people)`);
+  check(v.labels === v.robots.join(" "), `only the robots are labelled ("${v.labels}")`);
+  check(v.robotColors[0] === "#d62728", `the first robot has the palette's first robot colour (${v.robotColors[0]})`);
+  // Drawn on top: the robot's centre shows its own colour (#d62728 at 55 % over white), not a person's.
+  check(v.centre.every((p) => p[0] > 200 && p[1] < 170 && p[2] < 170), `each robot is drawn on top of the crowd (centre pixel ${v.centre.map((p) => p.slice(0, 3).join(",")).join("; ")})`);
+  check(v.lines[1] === v.robots.length && v.legend.every((n) => n.endsWith("–nearest person")),
+    `one "nearest person" distance line per robot (${v.legend.join(", ")})`);
+  check(v.lines[0] === v.robots.length + 1, `speeds: each robot's and the people's mean (${v.lines[0]} lines)`);
+  const robotChips = v.chips.filter((c) => v.robots.some((r) => c.startsWith(r + ": ")));
+  const counts = v.chips.filter((c) => / × \d+$/.test(c));
+  const total = counts.reduce((n, c) => n + Number(c.split(" × ")[1]), 0);
+  check(robotChips.length === v.robots.length && counts.length >= 1 && counts.length <= 4 && total === v.people && v.chips.length === robotChips.length + counts.length,
+    `state chips: the robots' and the people's as counts (${v.chips.join(" | ")})`);
+  if (shots) await page.screenshot({ path: path.join(shots, "results-browser-crowd.png") });
+  await page.close();
 }
 
 (async () => {
@@ -38,6 +78,22 @@ function check(ok, what) {
     const columns = await page.$$eval("#trials thead th", (t) => t.map((x) => x.textContent));
     check(columns.includes("outcome") && columns.includes("robot.time_to_goal_s"), "the list has trials.csv's columns");
     check(columns.indexOf("message") === columns.indexOf("outcome") + 1, "the message stands beside the outcome");
+    // Every column aligned with its header: numbers right under right-aligned headers, text left.
+    const align = await page.evaluate(() => {
+      const ths = [...document.querySelectorAll("#trials thead th")];
+      const tds = [...document.querySelector("#trials tbody tr").children];
+      return ths.map((th, i) => ({ name: th.textContent, th: getComputedStyle(th).textAlign, td: getComputedStyle(tds[i]).textAlign }));
+    });
+    const byName = Object.fromEntries(align.map((a) => [a.name.replace(/ [▲▼]$/, ""), a]));
+    const mismatched = align.filter((a) => a.th !== a.td).map((a) => a.name);
+    check(mismatched.length === 0, `every header is aligned as its column (${mismatched.length ? "not: " + mismatched.join(", ") : align.length + " columns"})`);
+    check(byName["robot.time_to_goal_s"].td === "right" && byName["outcome"].td === "left" && byName["trial_id"].td === "left",
+      `numbers right, text left (time_to_goal ${byName["robot.time_to_goal_s"].td}, outcome ${byName["outcome"].td}, trial_id ${byName["trial_id"].td})`);
+    const groupAlign = await page.evaluate(() => {
+      const ths = [...document.querySelectorAll("#groups thead th")], tds = [...document.querySelector("#groups tbody tr").children];
+      return ths.filter((th, i) => getComputedStyle(th).textAlign !== getComputedStyle(tds[i]).textAlign).map((th) => th.textContent);
+    });
+    check(groupAlign.length === 0, `the per-configuration table's headers align with their columns${groupAlign.length ? " (not: " + groupAlign.join(", ") + ")" : ""}`);
     const stuck = await page.$eval('#trials tbody tr[data-trial="run/stuck/0/0"] td.message', (td) => td.textContent);
     check(/^timeout at t=4\.0 s: robot at \(-?[0-9.]+, -?[0-9.]+\) [a-z]/.test(stuck),
       `a timeout's message names who did not finish, where and in which state ("${stuck}")`);
@@ -69,6 +125,24 @@ function check(ok, what) {
       function transformForTest(p) { return transform(p); }
     });
     check(at.row === 0 && at.tEnd > 5, `the replay opens at the start (row ${at.row}, ${at.tEnd.toFixed(1)} s long)`);
+    // The map's metre scale: a bar of a round length, drawn as long as that many metres are on
+    // the map, dark where it is drawn; axes with ticks in metres; time ticks under the plots.
+    const scale = await page.evaluate(() => {
+      const V = window.HRISIM_VIEW, pane = V.panes[0], c = pane.map, d = c.dataset, T = transform(pane);
+      const ctx = c.getContext("2d");
+      const x1 = c.width - kMapMargin.right - 12, y = c.height - kMapMargin.bottom - 12, len = Number(d.scaleBarPx);
+      const dark = (x, yy) => { const p = ctx.getImageData(Math.round(x), Math.round(yy), 1, 1).data; return p[0] + p[1] + p[2] < 200; };
+      return { m: Number(d.scaleBarM), px: len, s: T.s, xTicks: d.xTicks.split(" ").map(Number), yTicks: d.yTicks.split(" ").map(Number),
+        barDrawn: dark(x1 - len / 2, y) && dark(x1 - len * 0.1, y) && dark(x1 - len * 0.9, y),
+        timeTicks: pane.plot.dataset.timeTicks.split(" ").map(Number) };
+    });
+    const round = (v) => [1, 2, 5].some((f) => Math.abs(Math.log10(v / f) - Math.round(Math.log10(v / f))) < 1e-9);
+    check(round(scale.m) && Math.abs(scale.px - scale.m * scale.s) < 0.01 && scale.px > 30 && scale.barDrawn,
+      `the map has a scale bar: ${scale.m} m drawn ${scale.px.toFixed(1)} px long at ${scale.s.toFixed(1)} px/m`);
+    const even = (v) => v.length >= 3 && v.every((x, i) => i < 2 || Math.abs((x - v[i - 1]) - (v[1] - v[0])) < 1e-9);
+    check(even(scale.xTicks) && even(scale.yTicks), `the map's axes have ticks in metres (x ${scale.xTicks.join(" ")}; y ${scale.yTicks.join(" ")})`);
+    check(even(scale.timeTicks) && scale.timeTicks[0] === 0 && scale.timeTicks[scale.timeTicks.length - 1] <= at.tEnd + 1e-9,
+      `the plots have time ticks (${scale.timeTicks.join(" ")} s)`);
     if (shots) {
       await page.evaluate(() => window.HRISIM_VIEW && setTime(window.HRISIM_VIEW.tEnd * 0.45));
       await page.screenshot({ path: path.join(shots, "results-browser-replay.png") });
@@ -118,12 +192,34 @@ function check(ok, what) {
     });
     check(Math.abs(sync[0] - sync[2]) <= 0.1 + 1e-9 && Math.abs(sync[1] - sync[2]) <= 0.1 + 1e-9,
       `A and B show the same moment (${sync.map((v) => v.toFixed(2)).join(", ")})`);
+    const ranges = await page.evaluate(() => window.HRISIM_VIEW.panes.map((p) => ({ speed: Number(p.plot.dataset.speedMax),
+      distance: Number(p.plot.dataset.distanceMax), own: p.quantities.map((q) => q.max) })));
+    check(ranges[0].speed === ranges[1].speed && ranges[0].distance === ranges[1].distance &&
+      ranges[0].speed >= Math.max(ranges[0].own[0], ranges[1].own[0]) && ranges[0].distance >= Math.max(ranges[0].own[1], ranges[1].own[1]),
+      `A and B share one y range per quantity (speed ${ranges.map((r) => r.speed).join(" / ")} m/s, distance ${ranges.map((r) => r.distance).join(" / ")} m)`);
     if (shots) await page.screenshot({ path: path.join(shots, "results-browser-side-by-side.png") });
     await page.click('#trials tbody tr[data-trial="run/stuck/0/0"] button.replay-a');
     await page.waitForFunction(() => window.HRISIM_VIEW.panes[0].row.fields.variant === "stuck", { timeout: 20000 });
     const shown = await page.$eval("#pane-a p.message", (p) => (p.hidden ? "" : p.textContent));
     check(shown === stuck, `the replay of a timed-out trial shows its message ("${shown}")`);
 
+
+    // COMPARE.md (the shell script ran compare_planners.py where numpy and matplotlib are).
+    const compare = await page.evaluate(() => ({ tab: !document.getElementById("compare-tab").hidden, md: window.HRISIM_VIEW.compareMd }));
+    if (compare.md) {
+      await page.click("#compare-tab");
+      await page.waitForFunction(() => [...document.querySelectorAll("#compare img")].every((i) => i.complete), { timeout: 20000 });
+      const shown = await page.evaluate(() => ({ tables: document.querySelectorAll("#compare table").length,
+        text: document.getElementById("compare").textContent,
+        images: [...document.querySelectorAll("#compare img")].map((i) => ({ src: i.getAttribute("src"), w: i.naturalWidth })) }));
+      check(compare.tab && shown.tables >= 3 && /SPL/.test(shown.text) && /bootstrap 95 % interval/.test(shown.text),
+        `the Compare tab shows COMPARE.md (${shown.tables} tables)`);
+      check(shown.images.length >= 5 && shown.images.every((i) => i.w > 0),
+        `its box plots load (${shown.images.length}, ${shown.images.filter((i) => i.w > 0).length} with pixels)`);
+      if (shots) await page.screenshot({ path: path.join(shots, "results-browser-compare.png") });
+    } else console.log("skip the Compare tab: no COMPARE.md (compare_planners.py needs numpy and matplotlib)");
+
+    if (crowd_file) await crowdView(browser, errors);
     check(errors.length === 0, "no console errors" + (errors.length ? ": " + errors.join("; ") : ""));
   } finally {
     await browser.close();

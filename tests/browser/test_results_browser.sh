@@ -3,7 +3,7 @@
 # --timeseries writes index.html; Debian's chromium, driven headless by puppeteer-core (pinned
 # in tests/browser/package.json, fetched into BUILD/browser-test/ by the set-up), opens it from
 # file:// without --allow-file-access-from-files and checks the trial list, the filters and a
-# replay (results_browser.test.js). Skipped (exit 77) when chromium, node or the fetched
+# replay, and a crowd's replay (results_browser.test.js). Skipped (exit 77) when chromium, node or the fetched
 # puppeteer-core is missing and CI is not set (with CI set, a failure); scripts/install-deps.sh
 # installs chromium and node, scripts/fetch-browser-deps.sh (run by scripts/build.sh) the npm packages.
 # Usage: test_results_browser.sh HRISIM BUILD_DIR [SCREENSHOT_DIR]
@@ -46,4 +46,14 @@ test -f "$work/e1/index.html"
 status=0
 "$hrisim" view "$work/e1/timeseries" 2>"$work/err.txt" || status=$?
 [[ $status -eq 2 ]] && grep -q "no results here" "$work/err.txt" || { cat "$work/err.txt" >&2; echo "view of a directory without results: exit $status" >&2; exit 1; }
-NODE_PATH="$deps/node_modules" CHROMIUM="$chromium" node "$here/results_browser.test.js" "$work/e1/index.html" "$shots"
+# COMPARE.md of the sweep for the Compare tab, where Debian's Python has numpy and matplotlib.
+if /usr/bin/python3 -c "import numpy, matplotlib" 2>/dev/null; then
+  /usr/bin/python3 "$repo/scripts/plots/compare_planners.py" "$work/e1" >/dev/null
+else
+  echo "no numpy or matplotlib for /usr/bin/python3: the Compare tab is not tested" >&2
+fi
+# A crowd: one trial of crowd-crossing (24 people), its first 25 s.
+"$hrisim" run "$repo/scenarios/crowd-crossing.yaml" --trials 1 -j2 -q --timeseries --set timing.timeout_s=25 \
+  --out "$work/crowd" >"$work/crowd.log"
+NODE_PATH="$deps/node_modules" CHROMIUM="$chromium" node "$here/results_browser.test.js" "$work/e1/index.html" \
+  "$work/crowd/index.html" "$shots"
