@@ -520,8 +520,7 @@ function drawMapAxes(ctx, c, T) {
   ctx.textAlign = "right"; ctx.textBaseline = "middle";
   for (const y of ys) { ctx.moveTo(left - 4, T.py(y) + 0.5); ctx.lineTo(left, T.py(y) + 0.5); ctx.fillText(tickText(y), left - 6, T.py(y)); }
   ctx.stroke();
-  ctx.textAlign = "left"; ctx.textBaseline = "top"; ctx.fillText("x [m]", right - 26, bottom + 6);
-  ctx.textBaseline = "bottom"; ctx.fillText("y [m]", 2, top + 10);
+  ctx.textAlign = "left"; ctx.textBaseline = "top"; ctx.fillText("[m]", 2, bottom + 6);  // the unit of both axes, in the corner
   ctx.restore();
   return { xs, ys };
 }
@@ -728,16 +727,23 @@ function drawPlot(pane, t) {
     for (const tt of times) { ctx.moveTo(px(tt) + 0.5, top + half); ctx.lineTo(px(tt) + 0.5, top + half + 3); ctx.fillText(tickText(tt), px(tt), top + half + 4); }
     ctx.stroke();
     ctx.textAlign = "left"; ctx.textBaseline = "alphabetic";
-    ctx.fillStyle = "#333"; ctx.font = "11px system-ui, sans-serif"; ctx.fillText(q.label, left + 4, top + 12);
-    let legend = right - 4;  // the lines' names, right-aligned in their colours
-    ctx.textAlign = "right";
-    for (const l of [...q.lines].reverse()) { ctx.fillStyle = l.color; ctx.fillText(l.name, legend, top + 12); legend -= ctx.measureText(l.name).width + 10; }
-    ctx.textAlign = "left"; ctx.font = "10px system-ui, sans-serif";
     for (const l of q.lines) {
       ctx.strokeStyle = l.color; ctx.lineWidth = l.width; ctx.beginPath();
       for (let k = 0; k < s.n; k++) (k ? ctx.lineTo(px(s.t[k]), py(l.v[k])) : ctx.moveTo(px(s.t[k]), py(l.v[k])));
       ctx.stroke();
     }
+    // The quantity's name, left, and the lines' names in their colours, right, over the lines.
+    ctx.font = "11px system-ui, sans-serif";
+    const names = q.lines.map((l) => l.name), widths = names.map((n) => ctx.measureText(n).width);
+    const legendWidth = widths.reduce((a, b) => a + b + 10, 0);
+    ctx.fillStyle = "rgba(255,255,255,0.85)";
+    ctx.fillRect(left + 2, top + 2, ctx.measureText(q.label).width + 4, 14);
+    if (names.length) ctx.fillRect(right - 2 - legendWidth, top + 2, legendWidth, 14);
+    ctx.fillStyle = "#333"; ctx.fillText(q.label, left + 4, top + 13);
+    let legend = right - 4;
+    ctx.textAlign = "right";
+    for (let i = q.lines.length - 1; i >= 0; i--) { ctx.fillStyle = q.lines[i].color; ctx.fillText(names[i], legend, top + 13); legend -= widths[i] + 10; }
+    ctx.textAlign = "left"; ctx.font = "10px system-ui, sans-serif";
   });
   ctx.fillStyle = "#555"; ctx.textAlign = "right"; ctx.textBaseline = "bottom"; ctx.fillText("t [s]", right, c.height);
   ctx.textAlign = "left"; ctx.textBaseline = "alphabetic";
