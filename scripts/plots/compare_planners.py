@@ -246,7 +246,8 @@ def section(run_dirs, robot="robot", out_dir=None, figures=True):
         for label, _, kind, values in present:
             name = slug(label) + ".svg"
             box_plot(os.path.join(fig_dir, name), label, names, values, kind == "rate")
-            out.append(f"![{label}](compare/{name})")
+            alt = label.replace("[", "(").replace("]", ")")  # Markdown's alt text holds no brackets
+            out.append(f"![{alt}](compare/{name})")
         out.append("")
     if notes:
         out += ["Notes:", ""] + [f"- {n}" for n in notes] + [""]

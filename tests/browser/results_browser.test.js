@@ -208,13 +208,19 @@ async function crowdView(browser, errors) {
     const compare = await page.evaluate(() => ({ tab: !document.getElementById("compare-tab").hidden, md: window.HRISIM_VIEW.compareMd }));
     if (compare.md) {
       await page.click("#compare-tab");
-      await page.waitForFunction(() => [...document.querySelectorAll("#compare img")].every((i) => i.complete), { timeout: 20000 });
-      const shown = await page.evaluate(() => ({ tables: document.querySelectorAll("#compare table").length,
+      // (the page's images load lazily, as they scroll into view: each is loaded here on its own)
+      const shown = await page.evaluate(async () => ({ tables: document.querySelectorAll("#compare table").length,
         text: document.getElementById("compare").textContent,
-        images: [...document.querySelectorAll("#compare img")].map((i) => ({ src: i.getAttribute("src"), w: i.naturalWidth })) }));
+        images: await Promise.all([...document.querySelectorAll("#compare img")].map((i) => new Promise((done) => {
+          const probe = new Image();
+          probe.onload = () => done({ src: i.getAttribute("src"), w: probe.naturalWidth });
+          probe.onerror = () => done({ src: i.getAttribute("src"), w: 0 });
+          probe.src = i.src;
+        }))) }));
       check(compare.tab && shown.tables >= 3 && /SPL/.test(shown.text) && /bootstrap 95 % interval/.test(shown.text),
         `the Compare tab shows COMPARE.md (${shown.tables} tables)`);
-      check(shown.images.length >= 5 && shown.images.every((i) => i.w > 0),
+      check(!/!\[/.test(shown.text), "every figure of COMPARE.md is an image, none left as Markdown text");
+      check(shown.images.length >= 20 && shown.images.every((i) => i.w > 0),
         `its box plots load (${shown.images.length}, ${shown.images.filter((i) => i.w > 0).length} with pixels)`);
       if (shots) await page.screenshot({ path: path.join(shots, "results-browser-compare.png") });
     } else console.log("skip the Compare tab: no COMPARE.md (compare_planners.py needs numpy and matplotlib)");

@@ -2,6 +2,7 @@
 intervals reproducible from the fixed seed and right on data with a known answer; COMPARE.md of
 several result folders, a crowd's among them, with its box plots."""
 import csv
+import re
 import os
 import subprocess
 import sys
@@ -86,8 +87,8 @@ def test_compare_planners_several_folders_with_a_crowd(tmp_path):
     assert "bootstrap 95 % interval" in md and f"seed {hrisim_stats.BOOTSTRAP_SEED}" in md
     figures = sorted(os.listdir(out / "compare"))
     assert "spl.svg" in figures and "success-rate.svg" in figures
-    for f in figures:
-        assert f"(compare/{f})" in md
+    images = re.findall(r"!\[([^\]]*)\]\(compare/([^)]+)\)", md)  # as the results browser reads them
+    assert sorted(f for _, f in images) == figures
     js = (out / "view" / "compare.js").read_text()
     assert js.startswith("HRISIM_COMPARE(") and "<" not in js
     # Reproducible: the same files again.
