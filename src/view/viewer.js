@@ -745,7 +745,7 @@ function drawPlot(pane, t) {
     for (let i = q.lines.length - 1; i >= 0; i--) { ctx.fillStyle = q.lines[i].color; ctx.fillText(names[i], legend, top + 13); legend -= widths[i] + 10; }
     ctx.textAlign = "left"; ctx.font = "10px system-ui, sans-serif";
   });
-  ctx.fillStyle = "#555"; ctx.textAlign = "right"; ctx.textBaseline = "bottom"; ctx.fillText("t [s]", right, c.height);
+  ctx.fillStyle = "#555"; ctx.textAlign = "left"; ctx.textBaseline = "bottom"; ctx.fillText("t [s]", 2, c.height - 2);  // the corner: no tick there
   ctx.textAlign = "left"; ctx.textBaseline = "alphabetic";
   ctx.strokeStyle = "#d32f2f"; ctx.lineWidth = 1.5; ctx.beginPath(); ctx.moveTo(px(t), 0); ctx.lineTo(px(t), c.height - 14); ctx.stroke();
   // Read by the browser test.
