@@ -558,10 +558,6 @@ function stateLabel(agent, row) {
   return { text: state, cls: "" };
 }
 
-function agentInfo(pane, name) {
-  return pane.config ? pane.config.agents.find((a) => a.name === name) : null;
-}
-
 function drawMap(pane, t) {
   const ctx = pane.map.getContext("2d"), c = pane.map, T = transform(pane), series = pane.series;
   ctx.fillStyle = "#ffffff";
