@@ -170,8 +170,8 @@ def box_plot(path, label, names, values, rate):
         off = 0.0 if rate else 0.33
         ax.errorbar([x + off], [m], yerr=[[m - lo], [hi - m]], fmt="o", color="#d62728", markersize=4, capsize=3)
     ax.set_xticks(pos)
-    ax.set_xticklabels(names, rotation=20 if len(names) > 3 else 0, ha="right" if len(names) > 3 else "center",
-                       fontsize=8)
+    turn = max(len(n) for n in names) * len(names) > 40  # long names: slanted so they do not overlap
+    ax.set_xticklabels(names, rotation=25 if turn else 0, ha="right" if turn else "center", fontsize=8)
     ax.set_xlim(0.4, len(names) + 0.7)
     ax.set_title(label, fontsize=9)
     ax.tick_params(axis="y", labelsize=8)
@@ -180,7 +180,7 @@ def box_plot(path, label, names, values, rate):
         ax.set_ylim(-0.05, 1.05)
     fig.text(0.99, 0.01, "red: mean and its bootstrap 95 % interval" + ("" if rate else "; box: quartiles"),
              ha="right", va="bottom", fontsize=6, color="#666666")
-    fig.tight_layout()
+    fig.tight_layout(rect=(0, 0.04, 1, 1))  # room for the note below
     fig.savefig(path, format="svg", metadata={"Date": None})
     plt.close(fig)
 
