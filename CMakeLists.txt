@@ -182,6 +182,16 @@ target_include_directories(hostile_plugin PRIVATE ${CMAKE_SOURCE_DIR}/include)
 target_compile_options(hostile_plugin PRIVATE ${HRISIM_WARNINGS} -std=gnu99 -fvisibility=hidden)
 set_target_properties(hostile_plugin PROPERTIES PREFIX lib LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/planners)
 
+# One plugin source built for ABI versions 1 (loaded: the version before the intent fields) and
+# 3 (refused) for tests/test_external_planner.cpp.
+foreach(abi 1 3)
+  add_library(abi${abi}_plugin MODULE ${CMAKE_SOURCE_DIR}/tests/planners/abi_version_plugin.c)
+  target_include_directories(abi${abi}_plugin PRIVATE ${CMAKE_SOURCE_DIR}/include)
+  target_compile_definitions(abi${abi}_plugin PRIVATE PLUGIN_ABI=${abi})
+  target_compile_options(abi${abi}_plugin PRIVATE ${HRISIM_WARNINGS} -std=c99 -fvisibility=hidden)
+  set_target_properties(abi${abi}_plugin PROPERTIES PREFIX lib LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/planners)
+endforeach()
+
 enable_testing()
 find_package(GTest REQUIRED)
 file(GLOB TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/*.cpp ${CMAKE_SOURCE_DIR}/tests/plugins/*.cpp)
@@ -192,10 +202,10 @@ target_compile_options(hrisim_tests PRIVATE ${HRISIM_WARNINGS})
 target_compile_definitions(hrisim_tests PRIVATE HRISIM_BINARY="$<TARGET_FILE:hrisim>" HRISIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 set_source_files_properties(${CMAKE_SOURCE_DIR}/tests/test_external_planner.cpp ${CMAKE_SOURCE_DIR}/tests/test_conformance_components.cpp
   ${CMAKE_SOURCE_DIR}/tests/bench/bench_external_planner.cpp
-  PROPERTIES COMPILE_DEFINITIONS HRISIM_EXAMPLE_PLUGIN="$<TARGET_FILE:straight_to_goal_planner>")
+  PROPERTIES COMPILE_DEFINITIONS "HRISIM_EXAMPLE_PLUGIN=\"$<TARGET_FILE:straight_to_goal_planner>\";HRISIM_ABI1_PLUGIN=\"$<TARGET_FILE:abi1_plugin>\";HRISIM_ABI3_PLUGIN=\"$<TARGET_FILE:abi3_plugin>\"")
 set_source_files_properties(${CMAKE_SOURCE_DIR}/tests/test_hostile.cpp
   PROPERTIES COMPILE_DEFINITIONS HRISIM_HOSTILE_PLUGIN="$<TARGET_FILE:hostile_plugin>")
-add_dependencies(hrisim_tests hrisim straight_to_goal_planner hostile_plugin)
+add_dependencies(hrisim_tests hrisim straight_to_goal_planner hostile_plugin abi1_plugin abi3_plugin)
 include(GoogleTest)
 gtest_discover_tests(hrisim_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 

@@ -16,7 +16,9 @@
  * (NUL-terminated, at most error_size bytes) in the message.
  *
  * This header is self-contained (C99 or C++) and versioned: HRISIM_PLANNER_ABI_VERSION changes
- * whenever a struct or a signature below does; hrisim refuses a plugin built against another.
+ * whenever a struct or a signature below does. hrisim loads plugins built against version 1 or
+ * 2 (version 2 added the intent fields at the end of hrisim_command; hrisim zeroes them for a
+ * version 1 plugin, which never writes them) and refuses any other.
  */
 #ifndef HRISIM_PLANNER_H_
 #define HRISIM_PLANNER_H_
@@ -28,7 +30,8 @@
 extern "C" {
 #endif
 
-#define HRISIM_PLANNER_ABI_VERSION 1
+#define HRISIM_PLANNER_ABI_VERSION 2
+#define HRISIM_PLANNER_ABI_VERSION_MIN 1 /* the oldest version hrisim still loads */
 
 typedef struct hrisim_pose {
   double x_m, y_m, yaw_rad;
@@ -91,12 +94,28 @@ enum hrisim_command_kind {
 };
 
 /* The answer; hrisim zeroes it before each step. path_xy: num_path_points (x, y) pairs owned by
- * the plugin, valid until its next call. */
+ * the plugin, valid until its next call.
+ *
+ * Since ABI version 2, optionally, what the planner intends (docs/external-planners.md#intent):
+ * drawn by the results browser's replay and kept in the time series, never followed. Set
+ * has_intent to 1 to declare one (all its parts may be empty: that clears the one shown); with
+ * has_intent 0 the last intent declared stays shown. intent_path_xy: num_intent_path_points
+ * (x, y) pairs; intent_predictions_xy: the points of num_intent_predictions tracks one after
+ * the other, track k having intent_prediction_lengths[k] points; intent_text: NUL-terminated
+ * UTF-8 (cut at 200 bytes) or NULL. All owned by the plugin, valid until its next call. */
 typedef struct hrisim_command {
   int32_t kind;
   double v_mps, omega_radps;
   const double* path_xy;
   int32_t num_path_points;
+  /* ABI version 2: */
+  int32_t has_intent;
+  const double* intent_path_xy;
+  int32_t num_intent_path_points;
+  const double* intent_predictions_xy;
+  const int32_t* intent_prediction_lengths;
+  int32_t num_intent_predictions;
+  const char* intent_text;
 } hrisim_command;
 
 typedef struct hrisim_planner hrisim_planner; /* the plugin's own type */

@@ -9,15 +9,18 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <sstream>
 
 #include <gtest/gtest.h>
 
+#include "agents/robot_controllers/foreign_controller.h"
 #include "batch/runner.h"
 #include "batch/sweep.h"
 #include "common/io.h"
 #include "results/csv_table.h"
+#include "results/timeseries.h"
 #include "fixture.h"
 #include "sim/trial.h"
 
@@ -125,6 +128,104 @@ TEST(ExternalPlanner, ThePythonExampleWithoutSlowingDownIsGoToGoal) {
   EXPECT_EQ(Robot(rp).time_to_goal_s, Robot(rb).time_to_goal_s);
   EXPECT_EQ(Robot(rp).path_length_m, Robot(rb).path_length_m);
   EXPECT_EQ(Robot(rp).motion.total_rotation_rad, Robot(rb).motion.total_rotation_rad);
+}
+
+// The intent channel (docs/external-planners.md#intent): the Python example and its C twin
+// declare the same intent (their straight line, each person's constant-velocity track, why),
+// the time series keeps it where it changed, and it never drives: the trial is the one without.
+TEST(ExternalPlanner, AnIntentIsKeptInTheTimeSeriesAndNeverDrives) {
+  TrialOptions record;
+  record.record_trajectory = true;
+  const Scenario plain = test::ScenarioFromYaml(CrossingYaml(ExternalController(Example())));
+  const Scenario py =
+      test::ScenarioFromYaml(CrossingYaml(ExternalController(Example(), "", ", config: {intent: true}")));
+  const Scenario c = test::ScenarioFromYaml(
+      CrossingYaml(std::string("{type: plugin, library: ") + HRISIM_EXAMPLE_PLUGIN + ", config: {intent: true}}"));
+  const TrialResult r0 = RunTrial(plain, 7, record), rp = RunTrial(py, 7, record), rc = RunTrial(c, 7, record);
+  ASSERT_EQ(rp.outcome, TrialOutcome::kSuccess) << rp.message;
+  ASSERT_EQ(rc.outcome, TrialOutcome::kSuccess) << rc.message;
+  EXPECT_EQ(rp.steps, r0.steps);
+  EXPECT_EQ(Robot(rp).time_to_goal_s, Robot(r0).time_to_goal_s);
+  EXPECT_EQ(Robot(rp).path_length_m, Robot(r0).path_length_m);
+
+  const std::string csv_py = FormatTimeseriesCsv(py, rp);
+  EXPECT_EQ(csv_py, FormatTimeseriesCsv(c, rc));  // the twins' intents, to the centimetre
+  const CsvTable t = ParseCsv(csv_py, "timeseries.csv");
+  const int path = ColumnIndex(t, "robot.intent_path"), tracks = ColumnIndex(t, "robot.intent_predictions"),
+            text = ColumnIndex(t, "robot.intent_text");
+  ASSERT_GE(path, 0);
+  ASSERT_GE(tracks, 0);
+  ASSERT_GE(text, 0);
+  EXPECT_EQ(ColumnIndex(t, "interferer.intent_path"), -1);  // only who declares one has the columns
+  EXPECT_EQ(ColumnIndex(ParseCsv(FormatTimeseriesCsv(plain, r0), "plain.csv"), "robot.intent_path"), -1);
+  int changed = 0, slowing = 0;
+  for (const CsvRecord& row : t.rows) {
+    if (row.fields[text].empty()) {  // unchanged: all three cells empty
+      EXPECT_TRUE(row.fields[path].empty() && row.fields[tracks].empty());
+      continue;
+    }
+    ++changed;
+    if (row.fields[text] == "slowing for interferer") ++slowing;
+    // The straight line from where it is to the goal: two points; one person: one track of
+    // four points (now, 1, 2 and 3 s ahead).
+    std::istringstream p(row.fields[path]), q(row.fields[tracks]);
+    EXPECT_EQ(std::distance(std::istream_iterator<double>(p), std::istream_iterator<double>()), 4) << row.text;
+    EXPECT_EQ(std::distance(std::istream_iterator<double>(q), std::istream_iterator<double>()), 8) << row.text;
+  }
+  EXPECT_GT(changed, 10);                               // it changes as the robot moves
+  EXPECT_GT(slowing, 0);                                // and says why it slows down
+  EXPECT_LT(changed, static_cast<int>(t.rows.size()));  // not after it reached its goal
+}
+
+// Bad intents end the trial as an error naming what was wrong; a long or raw text is cleaned.
+TEST(ExternalPlanner, AnIntentsPointsAreCheckedAndItsTextCleaned) {
+  auto reply = [](const std::string& intent) {
+    ForeignReply r = ParseStepReplyLine(R"({"type":"command","v_mps":0,"omega_radps":0,"intent":)" + intent + "}");
+    CheckForeignReply(&r, Vec2(0, 0));
+    return r;
+  };
+  EXPECT_FALSE(reply("null").has_intent);  // null: the last intent stays
+  EXPECT_TRUE(reply("{}").has_intent);     // {}: clears it
+  EXPECT_EQ(reply(R"({"path":[[1,2],[3,4]]})").intent.path_m.size(), 2u);
+  EXPECT_EQ(reply(R"({"predictions":[[[1,2]],[[3,4],[5,6]]]})").intent.predictions_m.at(1).size(), 2u);
+  auto fails = [&](const std::string& intent, const std::string& says) {
+    try {
+      reply(intent);
+      ADD_FAILURE() << intent << " was accepted";
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find(says), std::string::npos) << e.what();
+    }
+  };
+  fails("[1]", "'intent' must be an object");
+  fails(R"({"path":[[1]]})", "must be [x, y]");
+  fails(R"({"predictions":[[1,2]]})", "must be [x, y]");
+  fails(R"({"path":[[1e300,0]]})", "more than 10000 m from the robot");
+  fails(R"({"text":5})", "'intent.text' must be a string");
+  std::string many = R"({"path":[)";
+  for (std::size_t k = 0; k <= kMaxIntentPoints; ++k) many += std::string(k ? "," : "") + "[0,0]";
+  fails(many + "]}", "at most 10000");
+  // One line of valid UTF-8, at most 200 bytes, cut at a character: 150 'é' are 300 bytes.
+  std::string accents;
+  for (int k = 0; k < 150; ++k) accents += "\u00e9";
+  const std::string text = reply(R"({"text":"a\nb\u001b[31m)" + accents + R"("})").intent.text;
+  EXPECT_EQ(text.substr(0, 8), "a b [31m");
+  EXPECT_EQ(text.size(), kMaxIntentTextBytes);  // 8 bytes, then 96 whole 2-byte characters
+}
+
+// ABI version 2 added the intent fields at the end of hrisim_command: a plugin built for
+// version 1 still loads and drives, and what it leaves in has_intent is not read; a version
+// hrisim does not know is refused at load, naming the versions it loads.
+TEST(PluginPlanner, AVersion1PluginStillLoadsAndAnUnknownVersionIsRefused) {
+  TrialOptions record;
+  record.record_trajectory = true;
+  const Scenario v1 =
+      test::ScenarioFromYaml(CrossingYaml(std::string("{type: plugin, library: ") + HRISIM_ABI1_PLUGIN + "}"));
+  const TrialResult r = RunTrial(v1, 7, record);
+  EXPECT_EQ(r.outcome, TrialOutcome::kSuccess) << r.message;
+  EXPECT_EQ(FormatTimeseriesCsv(v1, r).find("intent"), std::string::npos);
+  const std::string refused = test::ConfigErrorOf(
+      [] { test::ScenarioFromYaml(CrossingYaml(std::string("{type: plugin, library: ") + HRISIM_ABI3_PLUGIN + "}")); });
+  EXPECT_NE(refused.find("built for ABI version 3, hrisim loads versions 1 to 2"), std::string::npos) << refused;
 }
 
 TEST(ExternalPlanner, APathReplyIsFollowedByHrisimsLocalPlanner) {
@@ -329,9 +430,9 @@ TEST(ExternalPlanner, EveryMessageOfATrialIsValidAgainstTheSchema) {
     yaml.replace(yaml.find("timeout_s: 30"), 13, "timeout_s: 2");
     return test::ScenarioFromYaml(yaml);
   };
-  const TrialResult r = RunTrial(
-      short_trial(CrossingYaml("{type: external, command: [" + relay + Example() + "], config: {slow_gap_m: 1.2}}")),
-      7);
+  const TrialResult r = RunTrial(short_trial(CrossingYaml("{type: external, command: [" + relay + Example() +
+                                                          "], config: {slow_gap_m: 1.2, intent: true}}")),
+                                 7);
   ASSERT_EQ(r.outcome, TrialOutcome::kTimeout) << r.message;
   const TrialResult path =
       RunTrial(short_trial(CrossingYaml("{type: external, command: [" + relay + Misbehaving() + ", path, 0]}")), 7);
@@ -346,6 +447,8 @@ TEST(ExternalPlanner, EveryMessageOfATrialIsValidAgainstTheSchema) {
   for (const char* kind : {"to_planner hello", "to_planner reset", "to_planner step", "to_planner end",
                            "from_planner hello", "from_planner ready", "from_planner command", "from_planner path"})
     EXPECT_NE(out.find(kind), std::string::npos) << kind << "\n" << out;
+  EXPECT_NE(ReadFile(log, "messages").find("\"intent\": {\"path\""),
+            std::string::npos);  // the example's intents, validated
 }
 
 }  // namespace

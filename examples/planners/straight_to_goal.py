@@ -24,6 +24,8 @@ DEFAULTS = {
     "slow_gap_m": 1.0,           # a person ahead closer than this (surface to surface) slows us
     "stop_gap_m": 0.3,           # ... and closer than this stops us
     "ahead_rad": 1.5708,         # "ahead": within this angle of our heading (< 0: never slow down)
+    "intent": False,             # also declare an intent (docs/external-planners.md#intent)
+    "prediction_horizon_s": 3.0,  # ... with each person's constant-velocity track this far ahead
 }
 
 
@@ -58,6 +60,7 @@ class StraightToGoal:
         if abs(error) < p["align_threshold_rad"]:
             v = min(p["approach_gain_per_s"] * math.sqrt(dx * dx + dy * dy), msg["limits"]["max_speed_mps"])
         radius = self.robot["radius_m"]
+        slowed_for = None
         for other in msg["others"]:
             if not other["is_human"]:
                 continue
@@ -67,8 +70,28 @@ class StraightToGoal:
                 continue
             gap = math.sqrt(ox * ox + oy * oy) - radius - other["radius_m"]
             scale = (gap - p["stop_gap_m"]) / (p["slow_gap_m"] - p["stop_gap_m"])
+            if scale < 1.0:
+                slowed_for = other["name"]
             v *= min(1.0, max(0.0, scale))
-        return {"type": "command", "v_mps": v, "omega_radps": omega}
+        reply = {"type": "command", "v_mps": v, "omega_radps": omega}
+        if p["intent"]:
+            reply["intent"] = self.intent(msg, slowed_for)
+        return reply
+
+    def intent(self, msg, slowed_for):
+        """What this planner means to do, for the replay: the straight line to the goal, where it
+        expects each person (constant velocity, every second up to the horizon), and why."""
+        x, y, _ = msg["robot"]["pose"]
+        gx, gy, _ = msg["goal"]
+        steps = int(self.p["prediction_horizon_s"])
+        predictions = []
+        for o in msg["others"]:
+            if o["is_human"]:
+                ox, oy, _ = o["pose"]
+                vx, vy = o["velocity"]
+                predictions.append([[ox + vx * k, oy + vy * k] for k in range(steps + 1)])
+        text = ("slowing for " + slowed_for) if slowed_for else "to goal %d" % msg["goal_index"]
+        return {"path": [[x, y], [gx, gy]], "predictions": predictions, "text": text}
 
 
 def main():

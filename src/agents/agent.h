@@ -51,6 +51,18 @@ struct BaseCommand {
   double omega_radps = 0.0;
 };
 
+// What a planner from outside says it intends (docs/external-planners.md#intent): the path it
+// means to take, where it predicts the others go, a short text. Drawn by the replay and kept
+// in the time series; it never drives the robot.
+struct AgentIntent {
+  std::vector<Vec2> path_m;
+  std::vector<std::vector<Vec2>> predictions_m;  // one track per predicted agent
+  std::string text;
+  bool operator==(const AgentIntent& o) const {
+    return path_m == o.path_m && predictions_m == o.predictions_m && text == o.text;
+  }
+};
+
 // An agent's status at one moment (RobotController::Status and HumanBehaviour::Status fill
 // it; RobotAgent and HumanAgent hand it on).
 struct AgentStatus {
@@ -65,6 +77,10 @@ struct AgentStatus {
   // one; it changes with every adopted plan). Owned by the agent, valid until it next acts.
   const std::vector<Vec2>* plan = nullptr;
   int plan_id = -1;
+  // The intent it last declared, if it declares one, and its id (-1 without one; it changes with
+  // every different intent). Owned by the agent, valid until it next acts.
+  const AgentIntent* intent = nullptr;
+  int intent_id = -1;
   const char* state = "";           // a state name (a static string); "" without one
   const char* velocity_phase = "";  // the velocity mode's phase (cruise / brake / wait / restart, Fig 3.26)
   // The agent (index in the world) whose conflict this one waits for; −1 when it waits for none

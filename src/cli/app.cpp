@@ -8,6 +8,7 @@
 #include <atomic>
 #include <cstdio>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -27,11 +28,12 @@ namespace {
 // choose is reported and turned into status 1 (README "Exit status"). `_exit`, `abort` and
 // crashes run no handler: their status or signal is the process's, as the README says.
 struct ExitGuard {
-  std::atomic<bool> armed{true};
+  std::atomic<int> depth{0};  // RunCli calls running now (the Python module may nest or repeat them)
 };
+static_assert(std::is_trivially_destructible_v<ExitGuard>, "must outlive static destructors (see below)");
 
 void OnExitDuringCommand(int status, void* arg) {
-  if (!static_cast<ExitGuard*>(arg)->armed.load()) return;
+  if (static_cast<ExitGuard*>(arg)->depth.load() == 0) return;
   char message[400];
   const int n = std::snprintf(message, sizeof message,
                               "error: something inside hrisim (a controller plugin?) called exit(%d) before the "
@@ -46,12 +48,21 @@ void OnExitDuringCommand(int status, void* arg) {
   ::_exit(1);  // now: the other threads still run, and static destructors must not race them
 }
 
-// Arms a guard for the lifetime of this object. The guard itself is never freed: the handler
-// may run after RunCli has returned (disarmed, then it only returns).
+// The one guard of the process, registered once. glibc's on_exit list is process-wide and its
+// handler may run after RunCli has returned, so the guard lives as long as the process; it is
+// trivially destructible, so no static destructor can end it before the handler runs.
+ExitGuard* ProcessExitGuard() {
+  static ExitGuard guard;
+  static const bool registered = ::on_exit(OnExitDuringCommand, &guard) == 0;
+  (void)registered;
+  return &guard;
+}
+
+// Arms the process's guard for the lifetime of this object.
 class ArmedExitGuard {
  public:
-  ArmedExitGuard() : guard_(new ExitGuard) { ::on_exit(OnExitDuringCommand, guard_); }
-  ~ArmedExitGuard() { guard_->armed.store(false); }
+  ArmedExitGuard() : guard_(ProcessExitGuard()) { guard_->depth.fetch_add(1); }
+  ~ArmedExitGuard() { guard_->depth.fetch_sub(1); }
   ArmedExitGuard(const ArmedExitGuard&) = delete;
   ArmedExitGuard& operator=(const ArmedExitGuard&) = delete;
 

@@ -26,12 +26,26 @@ void Simplify(const std::vector<Vec2>& p, std::size_t a, std::size_t b, double t
   Simplify(p, at, b, tol, keep);
 }
 
-std::string FormatPlan(const std::vector<Vec2>& plan) {
-  if (plan.empty()) return "-";
+std::string FormatPoints(const std::vector<Vec2>& points) {
   std::string out;
-  for (const Vec2& v : SimplifyPolyline(plan, kPlanTolerance_m))
-    out += fmt::format("{}{:.2f} {:.2f}", out.empty() ? "" : " ", v.x(), v.y());
+  for (const Vec2& v : points) out += fmt::format("{}{:.2f} {:.2f}", out.empty() ? "" : " ", v.x(), v.y());
   return out;
+}
+
+std::string FormatPlan(const std::vector<Vec2>& plan) {
+  return plan.empty() ? "-" : FormatPoints(SimplifyPolyline(plan, kPlanTolerance_m));
+}
+
+// An intent's three cells: its path (as a plan), its predictions (tracks separated by ";",
+// each unsimplified: its points are moments) and its text; "-" for an empty part.
+std::string FormatIntent(const AgentIntent& intent) {
+  std::string tracks;
+  for (const std::vector<Vec2>& t : intent.predictions_m) {
+    if (!tracks.empty()) tracks += ';';
+    tracks += FormatPoints(t);
+  }
+  return fmt::format(",{},{},{}", FormatPlan(intent.path_m), tracks.empty() ? "-" : tracks,
+                     intent.text.empty() ? "-" : FormatCsvField(intent.text));
 }
 
 }  // namespace
@@ -48,17 +62,26 @@ std::vector<Vec2> SimplifyPolyline(const std::vector<Vec2>& points_m, double tol
 }
 
 std::string FormatTimeseriesCsv(const Scenario& s, const TrialResult& r) {
+  // Intent columns only for the agents that declared one (planners from outside).
+  std::vector<bool> intents(s.agents.size(), false);
+  for (const TrajectorySample& t : r.trajectory)
+    for (const auto& [agent, intent] : t.new_intents)
+      if (agent < intents.size()) intents[agent] = true;
   std::string out = "t_s";
-  for (const AgentConfig& a : s.agents) {
-    const std::string name = FormatCsvField(a.name);
+  for (std::size_t i = 0; i < s.agents.size(); ++i) {
+    const std::string name = FormatCsvField(s.agents[i].name);
     out += fmt::format(",{0}.x_m,{0}.y_m,{0}.yaw_rad,{0}.speed_mps,{0}.plan_id,{0}.state,{0}.phase,{0}.plan", name);
+    if (intents[i]) out += fmt::format(",{0}.intent_path,{0}.intent_predictions,{0}.intent_text", name);
   }
   out += "\n";
-  std::vector<std::string> plans(s.agents.size());
+  std::vector<std::string> plans(s.agents.size()), intent_cells(s.agents.size());
   for (const TrajectorySample& t : r.trajectory) {
     for (std::string& p : plans) p.clear();
+    for (std::string& c : intent_cells) c = ",,,";
     for (const auto& [agent, plan] : t.new_plans)
       if (agent < plans.size()) plans[agent] = FormatPlan(plan);
+    for (const auto& [agent, intent] : t.new_intents)
+      if (agent < intent_cells.size()) intent_cells[agent] = FormatIntent(intent);
     out += fmt::format("{:.9g}", t.t_s);
     for (std::size_t i = 0; i < s.agents.size(); ++i) {
       const Pose2 p = i < t.poses.size() ? t.poses[i] : Pose2{};
@@ -68,6 +91,7 @@ std::string FormatTimeseriesCsv(const Scenario& s, const TrialResult& r) {
       const char* phase = i < t.velocity_phases.size() && t.velocity_phases[i] ? t.velocity_phases[i] : "";
       out += fmt::format(",{:.9g},{:.9g},{:.9g},{:.9g},{},{},{},{}", p.x_m, p.y_m, p.yaw_rad, v, plan, state, phase,
                          plans[i]);
+      if (intents[i]) out += intent_cells[i];
     }
     out += "\n";
   }

@@ -4,6 +4,9 @@
 // waypoints of a plan adopted since the previous row ("x y x y ..." in metres, cm precision,
 // points within 1 cm of the line through their neighbours dropped), empty when the plan did not
 // change, "-" when it became empty. The plan at time t is the last non-empty .plan at or before t.
+// An agent that declared an intent (docs/external-planners.md#intent) has three more columns
+// after .plan: .intent_path, .intent_predictions (tracks separated by ";") and .intent_text,
+// filled in the rows where its intent changed ("-" for an empty part), empty in the others.
 #pragma once
 
 #include <string>

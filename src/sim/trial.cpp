@@ -376,6 +376,7 @@ void Trial::Record() {
     recorded_path_m_[i] = results_[i].path_length_m;
   }
   recorded_plan_id_.resize(agents_.size(), -1);
+  recorded_intent_id_.resize(agents_.size(), -1);
   for (std::size_t i = 0; i < agents_.size(); ++i) {
     const AgentStatus& a = status_[i];
     s.plan_ids.push_back(a.plan_id);
@@ -384,6 +385,10 @@ void Trial::Record() {
     if (a.plan && a.plan_id != recorded_plan_id_[i] && (!a.plan->empty() || recorded_plan_id_[i] >= 0)) {
       s.new_plans.emplace_back(i, *a.plan);
       recorded_plan_id_[i] = a.plan_id;
+    }
+    if (a.intent && a.intent_id != recorded_intent_id_[i]) {
+      s.new_intents.emplace_back(i, *a.intent);
+      recorded_intent_id_[i] = a.intent_id;
     }
   }
   trajectory_.push_back(std::move(s));

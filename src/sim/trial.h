@@ -62,6 +62,8 @@ struct TrajectorySample {
   // The plans adopted since the previous sample: (agent index, waypoints), each agent's first
   // plan at the first sample it has one (the replay draws the last plan at or before a time).
   std::vector<std::pair<std::size_t, std::vector<Vec2>>> new_plans;
+  // The intents declared since the previous sample (agent index, intent), the same way.
+  std::vector<std::pair<std::size_t, AgentIntent>> new_intents;
 };
 
 struct TrialResult {
@@ -167,6 +169,7 @@ class Trial {
   std::vector<double> min_distance2_m2_;
   std::vector<TrajectorySample> trajectory_;
   std::vector<int> recorded_plan_id_;    // per agent, the plan id of its last recorded plan
+  std::vector<int> recorded_intent_id_;  // ... and the intent id of its last recorded intent
   std::vector<double> recorded_path_m_;  // per agent, its path length at the last sample
   MotionMetrics motion_;
   std::vector<std::unique_ptr<PathCheck>> path_checks_;  // per agent; null without a freezing check

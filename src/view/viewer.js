@@ -115,14 +115,68 @@ function parseSeries(csv) {
       for (let r = 0; r < n; r++) {
         const v = rows[r][p];
         if (v === "") continue;
-        const pts = [];
-        if (v !== "-") { const xs = v.split(" ").map(Number); for (let k = 0; k + 1 < xs.length; k += 2) pts.push([xs[k], xs[k + 1]]); }
-        a.plans.push({ row: r, points: pts });
+        a.plans.push({ row: r, points: parsePoints(v) });
       }
     }
+    a.intents = parseIntents(rows, col, name);
     agents.push(a);
   }
   return { t: num(col["t_s"]), agents, n };
+}
+
+// "x y x y ..." as [[x, y], ...]; "-" or "" as [].
+function parsePoints(v) {
+  const pts = [];
+  if (!v || v === "-") return pts;
+  const xs = v.split(" ").map(Number);
+  for (let k = 0; k + 1 < xs.length; k += 2) pts.push([xs[k], xs[k + 1]]);
+  return pts;
+}
+
+// A planner's declared intents (docs/external-planners.md#intent): [{row, path, predictions,
+// text}] at the rows where it changed; [] for an agent without the columns.
+function parseIntents(rows, col, name) {
+  const p = col[name + ".intent_path"], q = col[name + ".intent_predictions"], w = col[name + ".intent_text"];
+  const out = [];
+  if (p === undefined || q === undefined || w === undefined) return out;
+  rows.forEach((r, row) => {
+    if (r[p] === "" && r[q] === "" && r[w] === "") return;  // unchanged
+    const tracks = r[q] === "-" ? [] : r[q].split(";").map(parsePoints);
+    out.push({ row, path: parsePoints(r[p]), predictions: tracks, text: r[w] === "-" ? "" : r[w] });
+  });
+  return out;
+}
+
+function intentAt(agent, row) {
+  let intent = null;
+  for (const i of agent.intents) { if (i.row <= row) intent = i; else break; }
+  return intent;
+}
+
+// An intent over the map: its path dotted, each predicted track as a thin line of dots (earlier
+// points larger), its text under the agent's name. Returns the points drawn.
+function drawIntent(ctx, T, intent, color, x, y, r) {
+  if (!intent) return 0;
+  let n = 0;
+  ctx.strokeStyle = color; ctx.lineWidth = 2; ctx.setLineDash([2, 4]);
+  ctx.beginPath();
+  intent.path.forEach((p, i) => (i ? ctx.lineTo(T.px(p[0]), T.py(p[1])) : ctx.moveTo(T.px(p[0]), T.py(p[1]))));
+  ctx.stroke(); ctx.setLineDash([]);
+  n += intent.path.length;
+  ctx.fillStyle = color; ctx.lineWidth = 1; ctx.globalAlpha = 0.7;
+  for (const track of intent.predictions) {
+    ctx.beginPath();
+    track.forEach((p, i) => (i ? ctx.lineTo(T.px(p[0]), T.py(p[1])) : ctx.moveTo(T.px(p[0]), T.py(p[1]))));
+    ctx.stroke();
+    track.forEach((p, i) => { ctx.beginPath(); ctx.arc(T.px(p[0]), T.py(p[1]), Math.max(1.5, 4 - i), 0, 2 * Math.PI); ctx.fill(); });
+    n += track.length;
+  }
+  ctx.globalAlpha = 1;
+  if (intent.text) {
+    ctx.fillStyle = "#444"; ctx.font = "italic 11px system-ui, sans-serif";
+    ctx.fillText(intent.text, x + r + 3, y + r + 10);
+  }
+  return n;
 }
 
 // ---------- start ----------
@@ -482,7 +536,8 @@ function drawMap(pane, t) {
     }
   }
   const row = sampleAt(series, t);
-  let planPoints = 0;
+  let planPoints = 0, intentPoints = 0;
+  const intentTexts = [];
   series.agents.forEach((a, k) => {
     const color = kColors[k % kColors.length];
     const info = agentInfo(pane, a.name);
@@ -511,8 +566,13 @@ function drawMap(pane, t) {
     ctx.beginPath(); ctx.moveTo(x, y); ctx.lineTo(x + Math.cos(a.yaw[row]) * r * 1.4, y - Math.sin(a.yaw[row]) * r * 1.4); ctx.stroke();
     ctx.fillStyle = "#222"; ctx.font = "12px system-ui, sans-serif";
     ctx.fillText(a.name, x + r + 3, y - r - 2);
+    const intent = intentAt(a, row);
+    intentPoints += drawIntent(ctx, T, intent, color, x, y, r);
+    if (intent && intent.text) intentTexts.push(intent.text);
   });
   pane.map.dataset.planPoints = planPoints;  // read by the browser test
+  pane.map.dataset.intentPoints = intentPoints;
+  pane.map.dataset.intentText = intentTexts.join(" | ");
   pane.map.dataset.row = row;
   pane.states.replaceChildren(...series.agents.filter((a) => a.state[row] || a.phase[row]).map((a) => {
     const s = stateLabel(a, row);

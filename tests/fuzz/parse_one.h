@@ -93,7 +93,8 @@ inline void ParseOne(Target target, const std::string& text, const std::string& 
         break;
       case Target::kPlannerReply:
         try {
-          CheckForeignReply(ParseStepReplyLine(text), Vec2(1, 2));
+          ForeignReply r = ParseStepReplyLine(text);
+          CheckForeignReply(&r, Vec2(1, 2));
         } catch (const std::runtime_error&) {
           // a malformed or refused reply: the trial ends as `error`
         }
@@ -109,7 +110,7 @@ inline void ParseOne(Target target, const std::string& text, const std::string& 
         if (v.size() > 2) r.omega_radps = v[2];
         for (std::size_t k = 1; r.has_path && k + 1 < v.size(); k += 2) r.path_m.emplace_back(v[k], v[k + 1]);
         try {
-          CheckForeignReply(r, Vec2(1, 2));
+          CheckForeignReply(&r, Vec2(1, 2));
         } catch (const std::runtime_error&) {
         }
         break;

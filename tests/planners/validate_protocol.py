@@ -18,7 +18,7 @@ validators = {
     for d in ("to_planner", "from_planner")
 }
 # Keys a message may leave out (the schema marks them optional).
-optional = {"hello": ("name",), "error": ("message",)}
+optional = {"hello": ("name",), "error": ("message",), "command": ("intent",), "path": ("intent",)}
 seen = {}
 failures = 0
 for n, line in enumerate(open(sys.argv[2]), 1):
@@ -53,6 +53,13 @@ for n, line in enumerate(open(sys.argv[2]), 1):
             b = copy.deepcopy(msg)
             b[key] = "text"
             broken.append(("with %s a string" % key, b))
+    if isinstance(msg.get("intent"), dict):
+        b = copy.deepcopy(msg)
+        b["intent"]["path"] = [[1]]
+        broken.append(("with an intent path point of one number", b))
+        b = copy.deepcopy(msg)
+        b["intent"]["text"] = 5
+        broken.append(("with an intent text that is a number", b))
     for why, b in broken:
         if v.is_valid(b) and not (why.startswith("without") and why[8:] in optional.get(msg["type"], ())):
             failures += 1

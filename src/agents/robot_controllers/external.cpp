@@ -141,6 +141,36 @@ json ParseReply(const std::string& line, const std::string& want, const std::str
 }
 
 // A step's answer: a velocity command or a path (docs/external-planners.md).
+// `points`, a list of [x, y] (`what` names it in the error).
+std::vector<Vec2> Points(const json& points, const char* what) {
+  if (!points.is_array()) Malformed(fmt::format("{} must be a list of [x, y], got {}", what, points.dump()));
+  std::vector<Vec2> out;
+  out.reserve(std::min<std::size_t>(points.size(), kMaxIntentPoints + 1));
+  for (const json& q : points) {
+    if (!q.is_array() || q.size() != 2 || !q[0].is_number() || !q[1].is_number())
+      Malformed(fmt::format("a point of {} must be [x, y] (numbers), got {}", what, q.dump()));
+    out.emplace_back(q[0].get<double>(), q[1].get<double>());
+  }
+  return out;
+}
+
+// The optional "intent": {"path": [[x, y], ...], "predictions": [[[x, y], ...], ...], "text": "..."}
+// (docs/external-planners.md#intent); every key optional, others ignored.
+AgentIntent Intent(const json& intent) {
+  if (!intent.is_object()) Malformed(fmt::format("'intent' must be an object, got {}", intent.dump().substr(0, 200)));
+  AgentIntent out;
+  if (const auto it = intent.find("path"); it != intent.end()) out.path_m = Points(*it, "'intent.path'");
+  if (const auto it = intent.find("predictions"); it != intent.end()) {
+    if (!it->is_array()) Malformed("'intent.predictions' must be a list of tracks, each a list of [x, y]");
+    for (const json& track : *it) out.predictions_m.push_back(Points(track, "a track of 'intent.predictions'"));
+  }
+  if (const auto it = intent.find("text"); it != intent.end()) {
+    if (!it->is_string()) Malformed(fmt::format("'intent.text' must be a string, got {}", it->dump().substr(0, 200)));
+    out.text = it->get<std::string>();
+  }
+  return out;
+}
+
 ForeignReply StepReply(const json& reply) {
   ForeignReply r;
   const std::string type = reply["type"].get<std::string>();
@@ -151,13 +181,13 @@ ForeignReply StepReply(const json& reply) {
     const auto it = reply.find("path");
     if (it == reply.end() || !it->is_array()) Malformed("a path reply needs 'path', a list of [x, y]");
     r.has_path = true;
-    for (const json& q : *it) {
-      if (!q.is_array() || q.size() != 2 || !q[0].is_number() || !q[1].is_number())
-        Malformed(fmt::format("a path point must be [x, y] (numbers), got {}", q.dump()));
-      r.path_m.emplace_back(q[0].get<double>(), q[1].get<double>());
-    }
+    r.path_m = Points(*it, "'path'");
   } else {
     Malformed(fmt::format("expected a reply of type 'command' or 'path', got '{}'", type));
+  }
+  if (const auto it = reply.find("intent"); it != reply.end() && !it->is_null()) {
+    r.has_intent = true;
+    r.intent = Intent(*it);
   }
   return r;
 }

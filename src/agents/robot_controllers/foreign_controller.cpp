@@ -6,6 +6,8 @@
 #include <fmt/core.h>
 #include <nlohmann/json.hpp>
 
+#include "common/json.h"
+
 namespace hrisim {
 namespace {
 
@@ -46,25 +48,51 @@ nlohmann::json YamlToJson(const YAML::Node& n) {
   return s;
 }
 
-}  // namespace
-
-void CheckForeignReply(const ForeignReply& r, Vec2 robot_m) {
-  if (!r.has_path) {
-    CheckFinite(r.v_mps, "v_mps");
-    CheckFinite(r.omega_radps, "omega_radps");
-    return;
-  }
-  if (r.path_m.empty()) throw std::runtime_error("path has no points");
-  for (const Vec2& q : r.path_m) {
-    CheckFinite(q.x(), "a path point's x");
-    CheckFinite(q.y(), "a path point's y");
-    // Finite but absurd ([1e300, -1e300]) overflows the follower's geometry into NaN commands.
+// Finite points within kMaxPathPointDistance_m of the robot: finite but absurd ([1e300,
+// -1e300]) overflows the follower's geometry into NaN commands, and the replay's scale.
+void CheckPoints(const std::vector<Vec2>& points, Vec2 robot_m, const char* what) {
+  for (const Vec2& q : points) {
+    CheckFinite(q.x(), fmt::format("{}'s x", what).c_str());
+    CheckFinite(q.y(), fmt::format("{}'s y", what).c_str());
     if ((q - robot_m).norm() > kMaxPathPointDistance_m)
       throw std::runtime_error(
-          fmt::format("a path point ({:g}, {:g}) is more than {:g} m from the robot at ({:.2f}, {:.2f}) "
+          fmt::format("{} ({:g}, {:g}) is more than {:g} m from the robot at ({:.2f}, {:.2f}) "
                       "(docs/external-planners.md)",
-                      q.x(), q.y(), kMaxPathPointDistance_m, robot_m.x(), robot_m.y()));
+                      what, q.x(), q.y(), kMaxPathPointDistance_m, robot_m.x(), robot_m.y()));
   }
+}
+
+void CheckIntent(AgentIntent* intent, Vec2 robot_m) {
+  std::size_t points = intent->path_m.size();
+  for (const std::vector<Vec2>& track : intent->predictions_m) points += track.size();
+  if (points > kMaxIntentPoints)
+    throw std::runtime_error(
+        fmt::format("an intent of {} points; at most {} (docs/external-planners.md#intent)", points, kMaxIntentPoints));
+  CheckPoints(intent->path_m, robot_m, "an intent path point");
+  for (const std::vector<Vec2>& track : intent->predictions_m) CheckPoints(track, robot_m, "an intent prediction");
+  // One line of valid UTF-8 (it goes into a CSV cell and onto the replay), cut at a character.
+  std::string text = ValidUtf8(intent->text);
+  for (char& c : text)
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = ' ';
+  if (text.size() > kMaxIntentTextBytes) {
+    std::size_t cut = kMaxIntentTextBytes;
+    while (cut > 0 && (static_cast<unsigned char>(text[cut]) & 0xC0) == 0x80) --cut;
+    text.resize(cut);
+  }
+  intent->text = std::move(text);
+}
+
+}  // namespace
+
+void CheckForeignReply(ForeignReply* r, Vec2 robot_m) {
+  if (r->has_intent) CheckIntent(&r->intent, robot_m);
+  if (!r->has_path) {
+    CheckFinite(r->v_mps, "v_mps");
+    CheckFinite(r->omega_radps, "omega_radps");
+    return;
+  }
+  if (r->path_m.empty()) throw std::runtime_error("path has no points");
+  CheckPoints(r->path_m, robot_m, "a path point");
 }
 
 std::string ConfigJson(const ConfigNode& params) {
@@ -149,6 +177,8 @@ void ForeignController::Reset(Rng& rng) {
   goal_ = 0;
   step_ = 0;
   paths_ = 0;
+  intent_ = {};
+  intent_id_ = -1;
   velocity_replies_ = 0;
   last_limit_mps_ = 0.0;
   state_ = "idle";
@@ -215,7 +245,11 @@ BaseCommand ForeignController::Compute(const Perception& p) {
 BaseCommand ForeignController::Answer(ForeignReply r, const Perception& p) {
   const AgentView& me = p.agents[shared_->self];
   const std::vector<HumanEstimate>& others = tracker_.others();
-  CheckForeignReply(r, me.pose.position());
+  CheckForeignReply(&r, me.pose.position());
+  if (r.has_intent && (intent_id_ < 0 || !(r.intent == intent_))) {
+    intent_ = std::move(r.intent);
+    ++intent_id_;
+  }
   if (!r.has_path) {
     follower_.Clear();
     ++velocity_replies_;

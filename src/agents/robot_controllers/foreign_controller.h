@@ -84,18 +84,28 @@ struct ForeignTrial {
   const OccupancyGrid* map = nullptr;  // null when map_cell_size_m is 0
 };
 
-// A planner's answer: (v, ω), or a path for hrisim's local planner.
+// A planner's answer: (v, ω), or a path for hrisim's local planner; and, optionally, what it
+// intends (shown, never followed). Without an intent the last one declared stays shown.
 struct ForeignReply {
   bool has_path = false;
   double v_mps = 0.0;
   double omega_radps = 0.0;
   std::vector<Vec2> path_m;
+  bool has_intent = false;
+  AgentIntent intent;
 };
+
+// An intent's limits (docs/external-planners.md#intent): a longer text is cut at a character
+// boundary, more points are refused.
+constexpr std::size_t kMaxIntentTextBytes = 200;
+constexpr std::size_t kMaxIntentPoints = 10000;
 
 // The checks every reply of either kind passes before it drives the robot at `robot_m`
 // (docs/external-planners.md "Failures"): finite numbers, a path with points, none of them
-// farther than 10 km from the robot. Throws std::runtime_error saying what is wrong.
-void CheckForeignReply(const ForeignReply& r, Vec2 robot_m);
+// farther than 10 km from the robot; an intent's points the same, at most kMaxIntentPoints of
+// them. Cuts an intent's text to kMaxIntentTextBytes, invalid UTF-8 and control characters
+// replaced. Throws std::runtime_error saying what is wrong.
+void CheckForeignReply(ForeignReply* r, Vec2 robot_m);
 // An `external` planner's answer to a step (one line of protocol v1) as a reply, unchecked;
 // throws std::runtime_error ("malformed reply: ...", the planner's own error) as a trial would
 // end on it. The parser the fuzz target runs (tests/fuzz/parse_one.h).
@@ -147,6 +157,8 @@ class ForeignController : public RobotController {
             .done = done(),
             .plan = &follower_.path(),
             .plan_id = paths_,
+            .intent = intent_id_ >= 0 ? &intent_ : nullptr,
+            .intent_id = intent_id_,
             .state = state_};
   }
   void AppendMetrics(AgentMetrics* out) const override;
@@ -165,6 +177,8 @@ class ForeignController : public RobotController {
   std::size_t goal_ = 0;
   long step_ = 0;
   int paths_ = 0;  // path replies that changed the path being followed
+  AgentIntent intent_;
+  int intent_id_ = -1;  // intents that differed from the one before
   int velocity_replies_ = 0;
   double last_limit_mps_ = 0.0;
   bool begun_ = false, ended_ = false;

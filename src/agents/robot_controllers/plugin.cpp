@@ -5,6 +5,7 @@
 // at its first trial, reset at each, destroyed with the controller.
 #include <dlfcn.h>
 
+#include <cstring>
 #include <filesystem>
 
 #include <fmt/core.h>
@@ -46,6 +47,36 @@ struct PluginLibrary {
     if (handle) dlclose(handle);
   }
 };
+
+// A command's intent (ABI version 2, include/hrisim_planner.h) into `r`; counts and pointers are
+// checked here, the points by CheckForeignReply as a process's.
+void ReadIntent(const hrisim_command& c, int64_t step, const std::string& path, ForeignReply* r) {
+  auto fail = [&](const std::string& what) {
+    throw std::runtime_error(fmt::format("plugin {} at step {}: intent: {}", path, step, what));
+  };
+  auto count = [&](int64_t n, const void* data, const char* what) {
+    if (n < 0 || (n > 0 && !data)) fail(fmt::format("{} is {} with {} data", what, n, data ? "its" : "no"));
+    if (static_cast<uint64_t>(n) > kMaxIntentPoints)
+      fail(fmt::format("{} is {}; at most {}", what, n, kMaxIntentPoints));
+    return static_cast<std::size_t>(n);
+  };
+  r->has_intent = true;
+  const std::size_t np = count(c.num_intent_path_points, c.intent_path_xy, "num_intent_path_points");
+  for (std::size_t k = 0; k < np; ++k)
+    r->intent.path_m.emplace_back(c.intent_path_xy[2 * k], c.intent_path_xy[2 * k + 1]);
+  const std::size_t tracks = count(c.num_intent_predictions, c.intent_prediction_lengths, "num_intent_predictions");
+  if (tracks > 0 && !c.intent_predictions_xy) fail("intent_predictions_xy is NULL");
+  std::size_t at = 0;
+  for (std::size_t t = 0; t < tracks; ++t) {
+    const std::size_t n = count(c.intent_prediction_lengths[t], c.intent_predictions_xy, "a prediction's length");
+    if (at + n > kMaxIntentPoints) fail(fmt::format("more than {} prediction points", kMaxIntentPoints));
+    std::vector<Vec2>& track = r->intent.predictions_m.emplace_back();
+    for (std::size_t k = 0; k < n; ++k, ++at)
+      track.emplace_back(c.intent_predictions_xy[2 * at], c.intent_predictions_xy[2 * at + 1]);
+  }
+  // A string without its NUL within reach is cut, not read past: at most twice the kept length.
+  if (c.intent_text) r->intent.text.assign(c.intent_text, strnlen(c.intent_text, 2 * kMaxIntentTextBytes));
+}
 
 class PluginPlanner : public ForeignPlanner {
  public:
@@ -118,6 +149,8 @@ class PluginPlanner : public ForeignPlanner {
       throw std::runtime_error(
           fmt::format("plugin {} at step {}: unknown command kind {}", lib_->path, s.step, c.kind));
     }
+    if (lib_->api->abi_version >= 2 && c.has_intent)
+      ReadIntent(c, s.step, lib_->path, &r);  // a version-1 plugin has none
     return r;
   }
 
@@ -160,9 +193,9 @@ RobotControllerMaker PreparePlugin(const ConfigNode& params, const AgentContext&
     where.Fail(fmt::format("plugin {} does not export {} (include/hrisim_planner.h)", lib->path, HRISIM_PLANNER_ENTRY));
   lib->api = get();
   if (!lib->api) where.Fail(fmt::format("plugin {}: {} returned NULL", lib->path, HRISIM_PLANNER_ENTRY));
-  if (lib->api->abi_version != HRISIM_PLANNER_ABI_VERSION)
-    where.Fail(fmt::format("plugin {} was built for ABI version {}, hrisim has version {}", lib->path,
-                           lib->api->abi_version, HRISIM_PLANNER_ABI_VERSION));
+  if (lib->api->abi_version < HRISIM_PLANNER_ABI_VERSION_MIN || lib->api->abi_version > HRISIM_PLANNER_ABI_VERSION)
+    where.Fail(fmt::format("plugin {} was built for ABI version {}, hrisim loads versions {} to {}", lib->path,
+                           lib->api->abi_version, HRISIM_PLANNER_ABI_VERSION_MIN, HRISIM_PLANNER_ABI_VERSION));
   if (!lib->api->create || !lib->api->reset || !lib->api->step || !lib->api->destroy)
     where.Fail(fmt::format("plugin {}: its API table lacks create, reset, step or destroy", lib->path));
   lib->config_json = ConfigJson(params);
