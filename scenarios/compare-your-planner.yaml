@@ -42,7 +42,7 @@ agents:
 variants:
   static: {agents.robot.controller.cost_model: static}
   context: {agents.robot.controller.cost_model: context}
-  python:
-    agents.robot.controller: {type: external, command: [python3, ../examples/planners/straight_to_goal.py]}
+  python:                             # it also declares its intent (docs/external-planners.md#intent)
+    agents.robot.controller: {type: external, command: [python3, ../examples/planners/straight_to_goal.py], config: {intent: true}}
   c_plugin:
     agents.robot.controller: {type: plugin, library: ../build/examples/planners/libstraight_to_goal.so}

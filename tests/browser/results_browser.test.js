@@ -1,13 +1,14 @@
 // The results browser in Debian's chromium, headless, from file:// with no extra file-access
 // flag (tests/browser/test_results_browser.sh runs it on a small E1 sweep).
-// Usage: node results_browser.test.js PAGE.html CROWD_PAGE.html|- [SCREENSHOT_DIR]
+// Usage: node results_browser.test.js PAGE.html CROWD_PAGE.html|- [SCREENSHOT_DIR|- [INTENT_PAGE.html]]
 "use strict";
 const path = require("path");
 const puppeteer = require("puppeteer-core");
 
 const page_file = path.resolve(process.argv[2]);
 const crowd_file = process.argv[3] && process.argv[3] !== "-" ? path.resolve(process.argv[3]) : "";
-const shots = process.argv[4] || "";
+const shots = process.argv[4] && process.argv[4] !== "-" ? process.argv[4] : "";
+const intent_file = process.argv[5] ? path.resolve(process.argv[5]) : "";
 const failures = [];
 function check(ok, what) {
   console.log((ok ? "ok   " : "FAIL ") + what);
@@ -50,6 +51,34 @@ async function crowdView(browser, errors) {
   check(robotChips.length === v.robots.length && counts.length >= 1 && counts.length <= 4 && total === v.people && v.chips.length === robotChips.length + counts.length,
     `state chips: the robots' and the people's as counts (${v.chips.join(" | ")})`);
   if (shots) await page.screenshot({ path: path.join(shots, "results-browser-crowd.png") });
+  await page.close();
+}
+
+// A planner's declared intent (docs/external-planners.md#intent): compare-your-planner's Python
+// variant draws its straight line, the interferer's predicted track and says why it slows.
+async function intentView(browser, errors) {
+  const page = await browser.newPage();
+  page.on("console", (m) => { if (m.type() === "error") errors.push("intent console: " + m.text()); });
+  page.on("pageerror", (e) => errors.push("intent page error: " + e.message));
+  await page.goto("file://" + intent_file, { waitUntil: "load" });
+  await page.waitForSelector('#trials tbody tr[data-trial^="run/python/"] button.replay-a', { timeout: 20000 });
+  await page.click('#trials tbody tr[data-trial^="run/python/"] button.replay-a');
+  await page.waitForSelector("#pane-a canvas.map[data-row]", { timeout: 20000 });
+  const v = await page.evaluate(() => {
+    const texts = new Set(), points = [];
+    for (const t of [1, 4, 8, 11]) {
+      setTime(t);
+      const d = window.HRISIM_VIEW.panes[0].map.dataset;
+      points.push(Number(d.intentPoints));
+      if (d.intentText) texts.add(d.intentText);
+    }
+    return { points, texts: [...texts] };
+  });
+  // Its line (2 points) and the interferer's track (4 points) at every moment.
+  check(v.points.every((n) => n === 6), `the replay draws the planner's intent (points ${v.points.join(", ")})`);
+  check(v.texts.some((t) => t === "slowing for interferer") && v.texts.some((t) => t === "to goal 0"),
+    `and its text ("${v.texts.join('", "')}")`);
+  if (shots) await page.screenshot({ path: path.join(shots, "results-browser-intent.png") });
   await page.close();
 }
 
@@ -226,6 +255,7 @@ async function crowdView(browser, errors) {
     } else console.log("skip the Compare tab: no COMPARE.md (compare_planners.py needs numpy and matplotlib)");
 
     if (crowd_file) await crowdView(browser, errors);
+    if (intent_file) await intentView(browser, errors);
     check(errors.length === 0, "no console errors" + (errors.length ? ": " + errors.join("; ") : ""));
   } finally {
     await browser.close();

@@ -55,5 +55,8 @@ fi
 # A crowd: one trial of crowd-crossing (24 people), its first 25 s.
 "$hrisim" run "$repo/scenarios/crowd-crossing.yaml" --trials 1 -j2 -q --timeseries --set timing.timeout_s=25 \
   --out "$work/crowd" >"$work/crowd.log"
+# A planner that declares its intent: compare-your-planner's Python variant, its first 12 s.
+"$hrisim" run "$repo/scenarios/compare-your-planner.yaml" --trials 1 -j2 -q --timeseries --set timing.timeout_s=12 \
+  --out "$work/intent" >"$work/intent.log"
 NODE_PATH="$deps/node_modules" CHROMIUM="$chromium" node "$here/results_browser.test.js" "$work/e1/index.html" \
-  "$work/crowd/index.html" "$shots"
+  "$work/crowd/index.html" "$shots" "$work/intent/index.html"
