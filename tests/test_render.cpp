@@ -2,7 +2,10 @@
 #include <lodepng.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
+#include <set>
 #include <fstream>
 #include <stdexcept>
 #include <string>
@@ -189,6 +192,216 @@ TEST(WritePngTest, MalformedImageThrows) {
   im.height_px = 2;
   im.rgb.assign(5, 0);
   EXPECT_THROW(WritePng("/tmp/hrisim_bad.png", im), std::runtime_error);
+}
+
+// The agent body of kSceneXml drawn as a person in palette blue (#1f77b4).
+SceneLook PersonLook(const mjModel* m, Background background) {
+  SceneLook look;
+  look.background = background;
+  AgentLook a;
+  a.name = "walker";
+  a.body_id = mj_name2id(m, mjOBJ_BODY, "agent");
+  a.human = true;
+  a.radius_m = 0.25;
+  const float blue[4] = {0x1f / 255.0f, 0x77 / 255.0f, 0xb4 / 255.0f, 1.0f};
+  std::copy(blue, blue + 4, a.rgba);
+  look.agents.push_back(a);
+  return look;
+}
+
+// Pixel (column, row) of floor point (x, y) in a top view of `r` (the view is centred on the
+// floor's footprint, kSceneXml's is centred on 0).
+void FloorToPixel(const Renderer& r, double x, double y, int* col, int* row) {
+  *col = static_cast<int>(std::lround(r.width_px() / 2.0 + x / r.top_metres_per_px()));
+  *row = static_cast<int>(std::lround(r.height_px() / 2.0 - y / r.top_metres_per_px()));
+}
+
+const uint8_t* Pixel(const Image& im, int col, int row) {
+  return im.rgb.data() + (static_cast<size_t>(row) * im.width_px + col) * 3;
+}
+
+TEST(ParseBackgroundTest, KnownAndUnknownNames) {
+  Background b = Background::kFloor;
+  EXPECT_TRUE(ParseBackground("white", &b));
+  EXPECT_EQ(b, Background::kWhite);
+  EXPECT_TRUE(ParseBackground("transparent", &b));
+  EXPECT_EQ(b, Background::kTransparent);
+  EXPECT_TRUE(ParseBackground("floor", &b));
+  EXPECT_EQ(b, Background::kFloor);
+  EXPECT_FALSE(ParseBackground("black", &b));
+  EXPECT_EQ(b, Background::kFloor);
+}
+
+TEST_F(RenderTest, PersonFigureReplacesTheCapsuleInItsColours) {
+  Renderer renderer(model_, 640, 480, PersonLook(model_, Background::kWhite));
+  const Image im = renderer.Render(data_, CameraView::kTop);
+  int col = 0, row = 0;
+  FloorToPixel(renderer, -2.0, -1.0, &col, &row);
+  const int reach = static_cast<int>(0.3 / renderer.top_metres_per_px());
+  int shirt = 0, skin = 0, capsule_green = 0;
+  for (int y = row - reach; y <= row + reach; ++y) {
+    for (int x = col - reach; x <= col + reach; ++x) {
+      const uint8_t* p = Pixel(im, x, y);
+      if (p[2] > p[0] + 60 && p[2] > p[1] + 20) ++shirt;               // the palette's blue, shaded
+      if (p[0] > 180 && p[0] > p[1] + 20 && p[1] > p[2] + 10) ++skin;  // the head
+      if (p[1] > 200 && p[0] < 80 && p[2] < 80) ++capsule_green;       // the physics capsule's rgba
+    }
+  }
+  EXPECT_GT(shirt, 40) << "no shirt in the agent's colour around the body";
+  EXPECT_GT(skin, 10) << "no head";
+  EXPECT_EQ(capsule_green, 0) << "the physics capsule is still drawn";
+  // The model given to the renderer keeps its geoms as they were (the physics never changes).
+  EXPECT_EQ(model_->geom_group[model_->body_geomadr[mj_name2id(model_, mjOBJ_BODY, "agent")]], 0);
+}
+
+TEST_F(RenderTest, GaitMovesWithDistanceWalkedOnlyWhenWalking) {
+  Renderer renderer(model_, 320, 240, PersonLook(model_, Background::kWhite));
+  FrameOverlays a, b;
+  a.motion = {FigureMotion{0.0, 1.0}};
+  b.motion = {FigureMotion{0.3, 1.0}};
+  EXPECT_GT(CountDifferentPixels(renderer.Render(data_, CameraView::kPerspective, a),
+                                 renderer.Render(data_, CameraView::kPerspective, b)),
+            20);
+  a.motion = {FigureMotion{0.0, 0.0}};
+  b.motion = {FigureMotion{0.3, 0.0}};
+  EXPECT_EQ(CountDifferentPixels(renderer.Render(data_, CameraView::kPerspective, a),
+                                 renderer.Render(data_, CameraView::kPerspective, b)),
+            0);
+}
+
+// A 2.5 m high, 0.2 m thick wall near the picture's edge: a perspective camera over the room
+// would see its inner face as a band several pixels wide; the top view shows its top only.
+TEST(RenderTopViewTest, TallWallShowsNoInnerFace) {
+  constexpr const char* kWallXml = R"(<mujoco>
+    <worldbody>
+      <light pos="0 0 6" dir="0 0 -1"/>
+      <geom name="floor" type="plane" size="5 4 0.1" rgba="0.8 0.8 0.8 1"/>
+      <geom name="wall" type="box" pos="4.5 0 1.25" size="0.1 3 1.25" rgba="0.2 0.2 0.2 1"/>
+    </worldbody>
+  </mujoco>)";
+  mjModel* m = LoadMjcfString(kWallXml, "wall scene").release();
+  mjData* d = mj_makeData(m);
+  mj_forward(m, d);
+  SceneLook look;
+  look.background = Background::kWhite;
+  Renderer renderer(m, 640, 480, look);
+  const Image im = renderer.Render(d, CameraView::kTop);
+  int col = 0, row = 0;
+  FloorToPixel(renderer, 4.5, 0.0, &col, &row);
+  int dark = 0;
+  for (int x = 0; x < im.width_px; ++x) dark += Pixel(im, x, row)[0] < 200 ? 1 : 0;
+  const double wall_px = 0.2 / renderer.top_metres_per_px();
+  EXPECT_GE(dark, wall_px - 1.0);
+  EXPECT_LE(dark, wall_px + 1.0) << "the wall's inner face shows: " << dark << " px for a " << wall_px
+                                 << " px thick wall";
+  mj_deleteData(d);
+  mj_deleteModel(m);
+}
+
+// The scale bar's pixels against the scene's own metres: box_x of kSceneXml is 1 m wide.
+TEST_F(RenderTest, ScaleBarLengthMatchesItsMetres) {
+  SceneLook look;
+  look.background = Background::kWhite;
+  Renderer renderer(model_, 640, 480, look);
+  FrameOverlays frame;
+  frame.scale_bar = true;
+  const Image im = renderer.Render(data_, CameraView::kTop, frame);
+  const ScaleBar bar = renderer.last_scale_bar();
+  ASSERT_GT(bar.length_m, 0.0);
+  // Red box: the longest run of red pixels through its centre row.
+  int col = 0, row = 0;
+  FloorToPixel(renderer, 3.0, 0.0, &col, &row);
+  int box_px = 0;
+  for (int x = 0; x < im.width_px; ++x) {
+    const uint8_t* p = Pixel(im, x, row);
+    box_px += p[0] > 120 && p[1] < 60 && p[2] < 60 ? 1 : 0;
+  }
+  // The bar: the longest run of black pixels in the picture's bottom rows.
+  int bar_px = 0;
+  for (int y = im.height_px * 3 / 4; y < im.height_px; ++y) {
+    int run = 0;
+    for (int x = 0; x < im.width_px / 2; ++x) {
+      const uint8_t* p = Pixel(im, x, y);
+      run = p[0] < 40 && p[1] < 40 && p[2] < 40 ? run + 1 : 0;
+      bar_px = std::max(bar_px, run);
+    }
+  }
+  EXPECT_EQ(bar_px, bar.length_px);
+  const double px_per_m = box_px / 1.0;
+  EXPECT_NEAR(bar_px, bar.length_m * px_per_m, 0.02 * bar_px + 1.5)
+      << "bar " << bar_px << " px claims " << bar.length_m << " m; the 1 m box is " << box_px << " px";
+}
+
+TEST_F(RenderTest, TransparentBackgroundHasAlpha) {
+  SceneLook look;
+  look.background = Background::kTransparent;
+  Renderer renderer(model_, 320, 240, look);
+  const Image im = renderer.Render(data_, CameraView::kTop);
+  ASSERT_EQ(im.alpha.size(), 320u * 240u);
+  const auto clear = std::count(im.alpha.begin(), im.alpha.end(), 0);
+  EXPECT_GT(clear, 320 * 240 / 2) << "floor hidden: most of the picture is empty";
+  EXPECT_LT(clear, 320 * 240) << "the boxes are drawn";
+  const std::string path = TempPath("rgba.png");
+  WritePng(path, im);
+  std::vector<unsigned char> decoded;
+  unsigned w = 0, h = 0;
+  ASSERT_EQ(lodepng::decode(decoded, w, h, path, LCT_RGBA, 8), 0u);
+  EXPECT_EQ(decoded[3], im.alpha[0]);
+  std::filesystem::remove(path);
+}
+
+TEST_F(RenderTest, MultisamplingSmoothsEdges) {
+  auto distinct = [](const Image& im) {
+    std::set<uint32_t> colours;
+    for (size_t i = 0; i + 2 < im.rgb.size(); i += 3) {
+      colours.insert(im.rgb[i] << 16 | im.rgb[i + 1] << 8 | im.rgb[i + 2]);
+    }
+    return colours.size();
+  };
+  SceneLook plain, smooth;
+  plain.background = smooth.background = Background::kWhite;
+  smooth.multisamples = 4;
+  Renderer a(model_, 320, 240, plain);
+  Renderer b(model_, 320, 240, smooth);
+  const Image sharp = a.Render(data_, CameraView::kTop);
+  const Image soft = b.Render(data_, CameraView::kTop);
+  EXPECT_GT(distinct(soft), distinct(sharp) + 10) << "edges not blended";
+}
+
+TEST_F(RenderTest, LegendShowsTheAgentsColour) {
+  Renderer renderer(model_, 640, 480, PersonLook(model_, Background::kWhite));
+  FrameOverlays frame;
+  frame.legend = true;
+  frame.time_stamp = true;
+  frame.time_s = 12.5;
+  const Image with = renderer.Render(data_, CameraView::kTop, frame);
+  int swatch = 0;
+  for (int y = 0; y < 60; ++y) {
+    for (int x = with.width_px - 200; x < with.width_px; ++x) {
+      const uint8_t* p = Pixel(with, x, y);
+      swatch += p[0] == 0x1f && p[1] == 0x77 && p[2] == 0xb4 ? 1 : 0;
+    }
+  }
+  EXPECT_GT(swatch, 20) << "no swatch in the agent's exact colour at the top right";
+  const Image without = renderer.Render(data_, CameraView::kTop);
+  int stamp = 0;  // dark text pixels at the top left
+  for (int y = 0; y < 40; ++y) {
+    for (int x = 0; x < 120; ++x) stamp += Pixel(with, x, y)[0] < 100 && Pixel(without, x, y)[0] > 200 ? 1 : 0;
+  }
+  EXPECT_GT(stamp, 20) << "no time stamp";
+}
+
+TEST(CroppedHeightTest, MatchesTheWallsAspect) {
+  constexpr const char* kCorridorXml = R"(<mujoco>
+    <worldbody>
+      <geom type="plane" size="20 20 0.1"/>
+      <geom type="box" pos="0 1 0.5" size="5 0.1 0.5"/>
+      <geom type="box" pos="0 -1 0.5" size="5 0.1 0.5"/>
+    </worldbody>
+  </mujoco>)";
+  mjModel* m = LoadMjcfString(kCorridorXml, "corridor").release();
+  EXPECT_EQ(CroppedHeightPx(m, 1000), 220);  // walls 10 m x 2.2 m
+  mj_deleteModel(m);
 }
 
 }  // namespace

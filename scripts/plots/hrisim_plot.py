@@ -12,8 +12,28 @@ from hrisim_stats import clean  # noqa: E402
 
 plt.rcParams.update({"figure.dpi": 100, "savefig.dpi": 110, "font.size": 9, "axes.titlesize": 9})
 
-ROBOT_COLOR = "#d62728"
-HUMAN_COLOR = "#1f5fbf"
+# One colour per agent, the same in renders (src/render/palette.h) and the results browser
+# (src/view/viewer.js): agents in scenario order, the k-th robot ROBOT_COLORS[k % 4], the k-th
+# human HUMAN_COLORS[k % 10] (docs/renders.md#colours). Keep the three lists equal.
+ROBOT_COLORS = ["#d62728", "#ff7f0e", "#8c564b", "#e377c2"]
+HUMAN_COLORS = ["#1f77b4", "#2ca02c", "#17becf", "#9467bd", "#bcbd22", "#7f7f7f", "#aec7e8", "#98df8a",
+                "#9edae5", "#c5b0d5"]
+ROBOT_COLOR = ROBOT_COLORS[0]  # the first robot's
+HUMAN_COLOR = HUMAN_COLORS[0]  # the first human's
+
+
+def agent_colors(kinds):
+    """Colours of agents given their kinds ("robot" or "human") in scenario order."""
+    robots = humans = 0
+    colors = []
+    for kind in kinds:
+        if kind == "robot":
+            colors.append(ROBOT_COLORS[robots % len(ROBOT_COLORS)])
+            robots += 1
+        else:
+            colors.append(HUMAN_COLORS[humans % len(HUMAN_COLORS)])
+            humans += 1
+    return colors
 VARIANT_COLORS = ["#4c72b0", "#dd8452", "#55a868", "#c44e52", "#8172b3", "#937860", "#da8bc3", "#8c8c8c"]
 
 

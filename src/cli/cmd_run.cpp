@@ -81,11 +81,11 @@ TrialObserver MakeRenderObserver(const std::string& dir, PngEncoder* encoder, st
         if (!state->renderer || state->model != s.world->model()) {
           std::lock_guard<std::mutex> lock(*state->gl_mutex);
           state->renderer.reset();
-          state->renderer = std::make_unique<Renderer>(s.world->model(), 640, 480);
+          state->renderer = std::make_unique<Renderer>(s.world->model(), 640, 480, TrialSceneLook(s));
           state->model = s.world->model();
         }
         encoder->Write(fmt::format("{}/{}.png", dir, TrialFileStem(t.id)),
-                       state->renderer->Render(trial.data(), CameraView::kTop, TrialOverlays(s, r)));
+                       state->renderer->Render(trial.data(), CameraView::kTop, TrialFrame(s, r, trial.data())));
       };
 }
 
