@@ -597,6 +597,28 @@ std::vector<Case> Cases() {
        "render s.yaml --out $D --frames-fps inf",
        2,
        "--frames-fps: expected a number"});
+  add({"render_background_unknown",
+       {{"s.yaml", ok}},
+       "render s.yaml --out $D/x.png --background black",
+       2,
+       "--background: unknown background 'black'; expected floor, white or transparent"});
+  add({"render_style_unknown",
+       {{"s.yaml", ok}},
+       "render s.yaml --out $D/x.png --style fancy",
+       2,
+       "--style: unknown style 'fancy'"});
+  add({"render_overlay_unknown",
+       {{"s.yaml", ok}},
+       "render s.yaml --out $D/x.png --overlay scale,compass",
+       2,
+       "--overlay: unknown overlay 'compass'"});
+  add({"render_msaa_odd", {{"s.yaml", ok}}, "render s.yaml --out $D/x.png --msaa 3", 2, "--msaa: 3 samples"});
+  add({"render_trials_zero", {{"s.yaml", ok}}, "render s.yaml --out $D/x.png --trials 0", 2, "--trials: 0"});
+  add({"render_crop_perspective",
+       {{"s.yaml", ok}},
+       "render s.yaml --out $D/x.png --crop --camera perspective",
+       2,
+       "--crop: only for --camera top"});
   add({"costmap_at_nan",
        {{"s.yaml", ok}},
        "costmap s.yaml --agent robot --out $D/c.png --at nan",

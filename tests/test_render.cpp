@@ -361,10 +361,15 @@ TEST_F(RenderTest, MultisamplingSmoothsEdges) {
   SceneLook plain, smooth;
   plain.background = smooth.background = Background::kWhite;
   smooth.multisamples = 4;
-  Renderer a(model_, 320, 240, plain);
-  Renderer b(model_, 320, 240, smooth);
-  const Image sharp = a.Render(data_, CameraView::kTop);
-  const Image soft = b.Render(data_, CameraView::kTop);
+  Renderer b(model_, 640, 480, smooth);
+  // A diagonal line: its edges cross pixels (the boxes' edges lie on the pixel grid).
+  FrameOverlays frame;
+  Polyline2 line;
+  line.points_m = {{-4.0, 3.0}, {4.0, -2.0}};
+  frame.lines.push_back(line);
+  const Image soft = b.Render(data_, CameraView::kTop, frame);
+  Renderer a(model_, 640, 480, plain);
+  const Image sharp = a.Render(data_, CameraView::kTop, frame);
   EXPECT_GT(distinct(soft), distinct(sharp) + 10) << "edges not blended";
 }
 

@@ -56,7 +56,8 @@ constexpr double kLegRadius_m = 0.065;
 constexpr double kShoulderHeight_m = 1.43;
 constexpr double kArmLength_m = 0.6;
 constexpr double kArmRadius_m = 0.045;
-constexpr double kHeadRadius_m = 0.11;
+constexpr double kHeadRadius_m = 0.1;
+constexpr double kShoulderRadius_m = 0.09;
 constexpr double kHeadHeight_m = 1.63;
 // The gait: one cycle (two steps) every kStrideLength_m walked; legs swing up to
 // kMaxLegSwing_rad (arms half as far, opposite), fully from kFullSwingSpeed_mps, less when
@@ -204,8 +205,10 @@ Renderer::Renderer(const mjModel* m, int width_px, int height_px, SceneLook look
     // recolour geoms without touching the caller's model (or its physics).
     model_ = mj_copyModel(nullptr, m);
     if (model_ == nullptr) throw std::runtime_error("Renderer: mj_copyModel failed");
-    model_->vis.global.offwidth = std::max(model_->vis.global.offwidth, width_px);
-    model_->vis.global.offheight = std::max(model_->vis.global.offheight, height_px);
+    // Exactly the picture's size: with a larger multisampled buffer, llvmpipe resolved 320 x 240
+    // renders without anti-aliasing.
+    model_->vis.global.offwidth = width_px;
+    model_->vis.global.offheight = height_px;
     model_->vis.quality.offsamples = look_.multisamples > 1 ? look_.multisamples : 0;
 
     for (const AgentLook& a : look_.agents) {
@@ -441,6 +444,10 @@ void Renderer::AddPerson(const AgentLook& look, const double pos[3], double yaw,
   ToWorld(pos, yaw, 0.0, 0.0, 0.5 * (kHipHeight_m + kShoulderHeight_m) + 0.02, p);
   const mjtNum torso[3] = {0.45 * w + 0.02, w, 0.5 * (kShoulderHeight_m - kHipHeight_m) + 0.06};
   AddGeom(mjGEOM_ELLIPSOID, torso, p, mat, look.rgba);
+  // The shoulders, what a person shows from above besides the head: a bar in the shirt's colour.
+  ToWorld(pos, yaw, 0.0, w - kShoulderRadius_m, kShoulderHeight_m - 0.02, a);
+  ToWorld(pos, yaw, 0.0, -(w - kShoulderRadius_m), kShoulderHeight_m - 0.02, b);
+  AddConnector(mjGEOM_CAPSULE, kShoulderRadius_m, a, b, look.rgba);
   ToWorld(pos, yaw, 0.0, 0.0, kHeadHeight_m - 0.14, p);
   const mjtNum neck[3] = {0.05, 0.05, 0.05};
   AddGeom(mjGEOM_CAPSULE, neck, p, mat, kSkin);
@@ -695,6 +702,7 @@ Image Renderer::Render(const mjData* d, CameraView camera, const FrameOverlays& 
   AddItemDiscs(d);
 
   const mjrRect viewport = {0, 0, width_px_, height_px_};
+  if (context_.offSamples > 0) glEnable(GL_MULTISAMPLE);
   mjr_render(viewport, &scene_, &context_);
   const bool mask = look_.background != Background::kFloor;
   const size_t pixels = static_cast<size_t>(width_px_) * height_px_;

@@ -124,7 +124,7 @@ int CroppedHeightPx(const mjModel* m, int width_px);
 // Owns an OSMesa context + mjvScene + mjrContext. Not thread-safe; one per thread.
 class Renderer {
  public:
-  // Keeps a private copy of `m` (offscreen buffer enlarged to width x height if needed,
+  // Keeps a private copy of `m` (offscreen buffer of width x height,
   // multisampling as `look` says, agents' and floor geoms hidden or recoloured as `look` says);
   // `m` itself need not outlive the Renderer. Throws std::runtime_error if OSMesa or MuJoCo's GL
   // context can't be created.
