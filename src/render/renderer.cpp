@@ -375,39 +375,36 @@ void Renderer::MakeTopOrthographic() {
   }
 }
 
-void Renderer::AddGeom(int type, const mjtNum size[3], const mjtNum pos[3], const mjtNum mat[9], const float rgba[4],
-                       float emission) {
-  if (scene_.ngeom >= scene_.maxgeom) return;  // scene full: drop the rest
-  mjvGeom* geom = scene_.geoms + scene_.ngeom;
+mjvGeom* Renderer::NewGeom(int type, const mjtNum size[3], const mjtNum pos[3], const mjtNum mat[9],
+                           const float rgba[4]) {
+  if (scene_.ngeom >= scene_.maxgeom) return nullptr;  // scene full: drop the rest
+  mjvGeom* geom = scene_.geoms + scene_.ngeom++;
   mjv_initGeom(geom, type, size, pos, mat, rgba);
   geom->category = mjCAT_DECOR;
   geom->objtype = mjOBJ_UNKNOWN;
   geom->objid = -1;
   geom->segid = -1;
-  geom->emission = emission;
   geom->specular = 0.2f;
-  ++scene_.ngeom;
+  return geom;
+}
+
+void Renderer::AddGeom(int type, const mjtNum size[3], const mjtNum pos[3], const mjtNum mat[9], const float rgba[4],
+                       float emission) {
+  if (mjvGeom* geom = NewGeom(type, size, pos, mat, rgba)) geom->emission = emission;
 }
 
 void Renderer::AddConnector(int type, double width, const double a[3], const double b[3], const float rgba[4]) {
-  if (scene_.ngeom >= scene_.maxgeom) return;
   double d2 = 0.0;
   for (int i = 0; i < 3; ++i) d2 += (b[i] - a[i]) * (b[i] - a[i]);
   if (d2 < 1e-18) return;  // zero length has no direction
-  mjvGeom* geom = scene_.geoms + scene_.ngeom;
-  mjv_initGeom(geom, type, nullptr, nullptr, nullptr, rgba);
-  geom->category = mjCAT_DECOR;
-  geom->objtype = mjOBJ_UNKNOWN;
-  geom->objid = -1;
-  geom->segid = -1;
-  geom->specular = 0.2f;
+  mjvGeom* geom = NewGeom(type, nullptr, nullptr, nullptr, rgba);
+  if (geom == nullptr) return;
   if (type == mjGEOM_LINE) {
     // Lines have no useful normals; full emission keeps their colour independent of lights.
     geom->emission = 1.0f;
     geom->specular = 0.0f;
   }
   mjv_makeConnector(geom, type, width, a[0], a[1], a[2], b[0], b[1], b[2]);
-  ++scene_.ngeom;
 }
 
 void Renderer::AddPerson(const AgentLook& look, const double pos[3], double yaw, const FigureMotion& motion) {

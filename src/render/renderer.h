@@ -148,6 +148,7 @@ class Renderer {
  private:
   void SetCamera(CameraView camera);
   void MakeTopOrthographic();
+  mjvGeom* NewGeom(int type, const mjtNum size[3], const mjtNum pos[3], const mjtNum mat[9], const float rgba[4]);
   void AddGeom(int type, const mjtNum size[3], const mjtNum pos[3], const mjtNum mat[9], const float rgba[4],
                float emission = 0.0f);
   void AddConnector(int type, double width, const double a[3], const double b[3], const float rgba[4]);
