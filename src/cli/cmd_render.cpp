@@ -1,6 +1,7 @@
 // hrisim render: off-screen (OSMesa) picture of a scenario at a given simulated time, with
 // each agent's trajectory so far drawn on the floor, in the figure styles of docs/renders.md.
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <stdexcept>
@@ -8,6 +9,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <fmt/core.h>
@@ -130,13 +132,16 @@ int RenderFrames(const RenderCommandOptions& o, const Scenario& s, Trial& trial,
   const double until_s = o.at_s > 0 ? o.at_s : s.timing.timeout_s;
   Renderer renderer(s.world->model(), look.width_px, look.height_px, look.scene);
   int frame = 0;
+  double render_s = 0.0;  // wall time in Render (drawing the frame and its overlays, read-back)
   {
     PngEncoder encoder(8);
     for (double t = 0.0; t <= until_s + 1e-9; t = ++frame / o.frames_fps) {
       trial.RunUntil(t);
-      encoder.Write(fmt::format("{}/frame_{:05d}.png", o.out, frame),
-                    renderer.Render(trial.data(), look.camera,
-                                    TrialFrame(s, trial.Result(), trial.data(), look.drawing, others)));
+      const auto start = std::chrono::steady_clock::now();
+      Image image =
+          renderer.Render(trial.data(), look.camera, TrialFrame(s, trial.Result(), trial.data(), look.drawing, others));
+      render_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      encoder.Write(fmt::format("{}/frame_{:05d}.png", o.out, frame), std::move(image));
       if (trial.finished()) {
         ++frame;
         break;
@@ -144,7 +149,8 @@ int RenderFrames(const RenderCommandOptions& o, const Scenario& s, Trial& trial,
     }
     if (encoder.Finish() > 0) throw std::runtime_error(fmt::format("{}: some frames could not be written", o.out));
   }
-  fmt::print("wrote {} frames to {} (t = 0 .. {:.2f} s at {} fps)\n", frame, o.out, trial.time_s(), o.frames_fps);
+  fmt::print("wrote {} frames to {} (t = 0 .. {:.2f} s at {} fps; {:.1f} ms a frame to render)\n", frame, o.out,
+             trial.time_s(), o.frames_fps, 1000.0 * render_s / std::max(frame, 1));
   if (o.video.empty() && !HasFfmpeg()) {
     fmt::print(stderr,
                "render: ffmpeg is not installed, so no video was made; the frames are kept in {} "

@@ -86,8 +86,8 @@ struct SceneLook {
   Background background = Background::kFloor;
   // Fit the top view to the walls (static geometry other than the floor) instead of the floor.
   bool crop = false;
-  // Multisample anti-aliasing: samples a pixel (0 or 1: off). 4 costs about 1.4x a frame in
-  // llvmpipe (docs/renders.md#speed).
+  // Multisample anti-aliasing: samples a pixel (0 or 1: off). 4 costs 2 to 3 times a frame in
+  // llvmpipe (docs/renders.md#speed-and-size).
   int multisamples = 0;
   std::vector<AgentLook> agents;  // empty: agents are drawn as their physics geoms
   std::vector<ItemLook> items;
