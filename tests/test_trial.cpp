@@ -158,6 +158,25 @@ TEST(Cli, RenderWritesAPngOfTheRequestedSize) {
   EXPECT_TRUE(varied) << "single-colour image";
 }
 
+// --crop shrinks the height to the walls' aspect; transparent writes RGBA with empty pixels clear;
+// the overlays and a footprint figure over two trials render (docs/renders.md).
+TEST(Cli, RenderCropsToTheSceneWithATransparentBackground) {
+  const std::string png = test::TempDir() + "/figure.png";
+  const std::string cmd = std::string(HRISIM_BINARY) + " render " + Scenario_("kitchen") + " --out " + png +
+                          " --at 3 --width 320 --height 320 --crop --background transparent --overlay scale,legend,time"
+                          " --style footprints --interval 1 --trials 2 >/dev/null";
+  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  std::vector<unsigned char> rgba;
+  unsigned w = 0, h = 0;
+  ASSERT_EQ(lodepng::decode(rgba, w, h, png, LCT_RGBA, 8), 0u);
+  EXPECT_EQ(w, 320u);
+  EXPECT_LT(h, 320u) << "the kitchen is wider than high";
+  std::size_t clear = 0, opaque = 0;
+  for (std::size_t i = 3; i < rgba.size(); i += 4) (rgba[i] == 0 ? clear : opaque) += 1;
+  EXPECT_GT(clear, 0u) << "nothing transparent";
+  EXPECT_GT(opaque, w * h / 20) << "walls, robots and overlays missing";
+}
+
 TEST(Cli, RenderRejectsAnUnknownCamera) {
   const std::string cmd =
       std::string(HRISIM_BINARY) + " render " + Scenario_("kitchen") + " --out /tmp/x.png --camera fisheye 2>/dev/null";
