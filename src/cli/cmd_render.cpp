@@ -15,7 +15,7 @@
 #include <fmt/core.h>
 
 #include "cli/commands.h"
-#include "cli/overlays.h"
+#include "batch/trial_drawing.h"
 #include "render/png_encoder.h"
 #include "common/config_error.h"
 #include "batch/sweep.h"

@@ -16,7 +16,7 @@
 #include <fmt/core.h>
 
 #include "cli/commands.h"
-#include "cli/overlays.h"
+#include "batch/trial_drawing.h"
 #include "common/config_error.h"
 #include "common/io.h"
 #include "batch/runner.h"

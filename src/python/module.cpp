@@ -21,6 +21,7 @@
 #include "agents/components.h"
 #include "agents/robot_controllers/registry.h"
 #include "batch/runner.h"
+#include "batch/trial_drawing.h"
 #include "common/config_error.h"
 #include "python/env_core.h"
 #include "python/step_pool.h"
@@ -293,7 +294,9 @@ class PyEnv {
       throw py::value_error(fmt::format("camera: 'top' or 'perspective', got '{}'", camera));
     if (!renderer_ || renderer_->width_px() != width_px || renderer_->height_px() != height_px) {
       renderer_.reset();
-      renderer_ = std::make_unique<Renderer>(core_.scenario().world->model(), width_px, height_px);
+      // The agents' figures in their palette colours, as `hrisim render` (docs/renders.md).
+      renderer_ = std::make_unique<Renderer>(core_.scenario().world->model(), width_px, height_px,
+                                             TrialSceneLook(core_.scenario()));
     }
     const Image image = renderer_->Render(core_.data(), view);
     py::array_t<uint8_t> out({image.height_px, image.width_px, 3});

@@ -1,6 +1,7 @@
 // What renders draw for a trial (docs/renders.md): each agent drawn as a person or a B21 in its
 // palette colour (render/palette.h), its trajectory so far in that colour, each robot's current
-// plan dashed, and the thesis' figure styles. Shared by `render` and `run --render`.
+// plan dashed, and the thesis' figure styles. Shared by `render`, `run --render` and the Python
+// module's `render()`.
 #pragma once
 
 #include <string>

@@ -1,4 +1,4 @@
-#include "cli/overlays.h"
+#include "batch/trial_drawing.h"
 
 #include <algorithm>
 #include <cmath>
