@@ -7,9 +7,11 @@
 #include <filesystem>
 #include <set>
 #include <fstream>
+#include <iterator>
 #include <stdexcept>
 #include <string>
 
+#include "render/palette.h"
 #include "render/renderer.h"
 #include "world/world.h"
 
@@ -407,6 +409,41 @@ TEST(CroppedHeightTest, MatchesTheWallsAspect) {
   mjModel* m = LoadMjcfString(kCorridorXml, "corridor").release();
   EXPECT_EQ(CroppedHeightPx(m, 1000), 220);  // walls 10 m x 2.2 m
   mj_deleteModel(m);
+}
+
+}  // namespace
+}  // namespace hrisim
+
+namespace hrisim {
+namespace {
+
+// The quoted "#rrggbb" strings of the list `name = [...]` in `file` (a JS const or a Python
+// list, on one line or several).
+std::vector<std::string> ColourList(const std::string& file, const std::string& name) {
+  std::ifstream in(file);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::size_t at = text.find(name + " = [");
+  if (at == std::string::npos) {
+    ADD_FAILURE() << "no " << name << " in " << file;
+    return {};
+  }
+  const std::size_t end = text.find(']', at);
+  std::vector<std::string> out;
+  for (std::size_t q = text.find('"', at); q < end; q = text.find('"', q + 9)) out.push_back(text.substr(q + 1, 7));
+  return out;
+}
+
+// One colour per agent in renders, the results browser and the plots (docs/renders.md#colours):
+// the browser's and the plots' copies of the palette are the renderer's.
+TEST(Palette, TheBrowserAndThePlotsUseTheRenderersColours) {
+  const std::vector<std::string> robots(kRobotColours.begin(), kRobotColours.end());
+  const std::vector<std::string> humans(kHumanColours.begin(), kHumanColours.end());
+  const std::string js = std::string(HRISIM_SOURCE_DIR) + "/src/view/viewer.js";
+  const std::string py = std::string(HRISIM_SOURCE_DIR) + "/scripts/plots/hrisim_plot.py";
+  EXPECT_EQ(ColourList(js, "const kRobotColors"), robots);
+  EXPECT_EQ(ColourList(js, "const kHumanColors"), humans);
+  EXPECT_EQ(ColourList(py, "ROBOT_COLORS"), robots);
+  EXPECT_EQ(ColourList(py, "HUMAN_COLORS"), humans);
 }
 
 }  // namespace
