@@ -205,7 +205,7 @@ class Evaluator {
     std::string why;
     switch (c.kind) {
       case BaselineCheck::Kind::kStatistic: {
-        std::optional<MetricStats> s = Stats(t, c, c.metric, &why);
+        std::optional<MetricStats> s = Stats(c, c.metric, &why);
         if (!s) break;
         const double v = Pick(*s, c.statistic);
         r.measured = fmt::format("{} (n {})", Num(v), s->n);
@@ -213,30 +213,19 @@ class Evaluator {
         return r;
       }
       case BaselineCheck::Kind::kRate: {
-        std::vector<std::size_t> rows;
-        const int col = Column(t, c.metric.columns[0], &why);
-        if (col < 0 || !Select(t, c, c.metric.variant, &rows, &why)) break;
+        const std::optional<std::vector<double>> hit = RateValues(c, &why);
+        if (!hit) break;
         std::size_t hits = 0;
-        const std::optional<double> b = ParseNumber(c.value);
-        for (std::size_t i : rows) {
-          const std::string& cell = t.table->rows[i].fields[col];
-          const std::optional<double> a = ParseNumber(cell);
-          if (a && b)
-            hits += Compare(*a, c.op, *b);
-          else if (c.op == "=")
-            hits += cell == c.value;
-          else if (c.op == "!=")
-            hits += cell != c.value;
-        }
-        const double rate = static_cast<double>(hits) / static_cast<double>(rows.size());
-        r.measured = fmt::format("{} ({}/{})", Num(rate), hits, rows.size());
+        for (const double h : *hit) hits += h > 0;
+        const double rate = static_cast<double>(hits) / static_cast<double>(hit->size());
+        r.measured = fmt::format("{} ({}/{})", Num(rate), hits, hit->size());
         r.pass = Within(c, rate);
         return r;
       }
       case BaselineCheck::Kind::kOrder: {
-        std::optional<MetricStats> a = Stats(t, c, c.metric, &why);
+        std::optional<MetricStats> a = Stats(c, c.metric, &why);
         if (!a) break;
-        std::optional<MetricStats> b = Stats(t, c, c.right, &why);
+        std::optional<MetricStats> b = Stats(c, c.right, &why);
         if (!b) break;
         const double va = Pick(*a, c.statistic), vb = Pick(*b, c.statistic);
         r.measured = fmt::format("{} {} {} (n {}, {})", Num(va), c.op, Num(vb), a->n, b->n);
@@ -307,8 +296,47 @@ class Evaluator {
     return false;
   }
 
-  static std::optional<MetricStats> Stats(const LoadedTable& t, const BaselineCheck& c, const MetricSelector& m,
-                                          std::string* why) {
+ public:
+  // A kRate check's condition per selected trial: 1 where it holds, 0 where not.
+  std::optional<std::vector<double>> RateValues(const BaselineCheck& c, std::string* why) {
+    const LoadedTable& t = Table(c.scenario);
+    if (!t.table) {
+      *why = t.missing;
+      return std::nullopt;
+    }
+    std::vector<std::size_t> rows;
+    const int col = Column(t, c.metric.columns[0], why);
+    if (col < 0 || !Select(t, c, c.metric.variant, &rows, why)) return std::nullopt;
+    const std::optional<double> b = ParseNumber(c.value);
+    std::vector<double> hit;
+    for (std::size_t i : rows) {
+      const std::string& cell = t.table->rows[i].fields[col];
+      const std::optional<double> a = ParseNumber(cell);
+      bool h = false;
+      if (a && b)
+        h = Compare(*a, c.op, *b);
+      else if (c.op == "=")
+        h = cell == c.value;
+      else if (c.op == "!=")
+        h = cell != c.value;
+      hit.push_back(h ? 1.0 : 0.0);
+    }
+    return hit;
+  }
+
+  std::optional<MetricStats> Stats(const BaselineCheck& c, const MetricSelector& m, std::string* why) {
+    std::optional<std::vector<double>> values = Values(c, m, why);
+    if (!values) return std::nullopt;
+    return ComputeStats(*values);
+  }
+
+  // The selector's value (its columns summed) in every selected trial that has all of them.
+  std::optional<std::vector<double>> Values(const BaselineCheck& c, const MetricSelector& m, std::string* why) {
+    const LoadedTable& t = Table(c.scenario);
+    if (!t.table) {
+      *why = t.missing;
+      return std::nullopt;
+    }
     std::vector<int> cols;
     for (const std::string& name : m.columns) {
       cols.push_back(Column(t, name, why));
@@ -340,9 +368,24 @@ class Evaluator {
       *why = fmt::format("{}: no values in {} trials", m.Text(), rows.size());
       return std::nullopt;
     }
-    return ComputeStats(values);
+    return values;
   }
 
+  // The variants of a scenario's trials, in the order they first appear (empty without results).
+  std::vector<std::string> Variants(const std::string& scenario) {
+    std::vector<std::string> out;
+    const LoadedTable& t = Table(scenario);
+    if (!t.table) return out;
+    const int vcol = ColumnIndex(*t.table, "variant");
+    if (vcol < 0) return out;
+    for (const CsvRecord& r : t.table->rows)
+      if (std::find(out.begin(), out.end(), r.fields[vcol]) == out.end()) out.push_back(r.fields[vcol]);
+    return out;
+  }
+
+  bool Has(const std::string& scenario) { return Table(scenario).table.has_value(); }
+
+ private:
   static double Pick(const MetricStats& s, const std::string& statistic) {
     if (statistic == "mean") return s.mean;
     if (statistic == "q1") return s.q1;
@@ -415,6 +458,29 @@ std::vector<CheckResult> EvaluateBaseline(const Baseline& baseline, const std::s
   for (const BaselineCheck& c : baseline.checks) out.push_back(e.Evaluate(c));
   return out;
 }
+
+struct CheckSampler::Impl {
+  explicit Impl(std::string dir) : evaluator(std::move(dir)) {}
+  Evaluator evaluator;
+};
+
+CheckSampler::CheckSampler(std::string results_dir) : impl_(std::make_unique<Impl>(std::move(results_dir))) {}
+CheckSampler::~CheckSampler() = default;
+
+std::optional<std::vector<double>> CheckSampler::Values(const BaselineCheck& c, const MetricSelector& m,
+                                                        std::string* why) {
+  return impl_->evaluator.Values(c, m, why);
+}
+
+std::optional<std::vector<double>> CheckSampler::RateValues(const BaselineCheck& c, std::string* why) {
+  return impl_->evaluator.RateValues(c, why);
+}
+
+std::vector<std::string> CheckSampler::Variants(const std::string& scenario) {
+  return impl_->evaluator.Variants(scenario);
+}
+
+bool CheckSampler::Has(const std::string& scenario) { return impl_->evaluator.Has(scenario); }
 
 std::string FormatCheckReport(const std::vector<CheckResult>& results) {
   std::vector<std::array<std::string, 5>> rows = {{"scenario", "check", "measured", "expected", "result"}};

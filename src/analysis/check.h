@@ -16,6 +16,7 @@
 // success`). Conditions compare as numbers when both sides are numbers, else as text.
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -65,6 +66,25 @@ struct CheckResult {
 // variants or columns are failed checks (a regression), not input errors; a damaged trials.csv
 // throws ConfigError.
 std::vector<CheckResult> EvaluateBaseline(const Baseline& baseline, const std::string& results_dir);
+
+// The samples behind checks, read from one results directory (tables read once), for tests
+// that compare two directories (analysis/equivalence.h) rather than one against bands.
+class CheckSampler {
+ public:
+  explicit CheckSampler(std::string results_dir);
+  ~CheckSampler();
+  // The selector's value (its columns summed) in every trial of its variant that passes the
+  // check's `where` and has every column; nullopt and why when there is none.
+  std::optional<std::vector<double>> Values(const BaselineCheck& check, const MetricSelector& metric, std::string* why);
+  // A rate check's condition per selected trial: 1 where it holds, 0 where not.
+  std::optional<std::vector<double>> RateValues(const BaselineCheck& check, std::string* why);
+  std::vector<std::string> Variants(const std::string& scenario);  // in trials.csv order
+  bool Has(const std::string& scenario);                           // a trials.csv with trials
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
 
 // The table `check` prints: scenario, check, measured, expected, result; then each failure
 // with the place it was stated.

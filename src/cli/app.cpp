@@ -84,9 +84,9 @@ int RunCli(int argc, char** argv) {
                                                 mj_versionString()));
 
   std::vector<std::pair<CLI::App*, CommandAction>> commands;
-  for (auto add :
-       {AddRunCommand, AddRenderCommand, AddValidateCommand, AddMergeCommand, AddCostmapCommand, AddReproduceCommand,
-        AddCheckCommand, AddListCommand, AddViewCommand, AddImportRecordingCommand, AddScoreHumansCommand}) {
+  for (auto add : {AddRunCommand, AddRenderCommand, AddValidateCommand, AddMergeCommand, AddCostmapCommand,
+                   AddReproduceCommand, AddCheckCommand, AddEquivalenceCommand, AddListCommand, AddViewCommand,
+                   AddImportRecordingCommand, AddScoreHumansCommand}) {
     const std::size_t before = app.get_subcommands({}).size();
     CommandAction action = add(app);
     commands.emplace_back(app.get_subcommands({})[before], std::move(action));

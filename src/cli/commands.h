@@ -67,6 +67,7 @@ CommandAction AddMergeCommand(CLI::App& app);
 CommandAction AddCostmapCommand(CLI::App& app);
 CommandAction AddReproduceCommand(CLI::App& app);
 CommandAction AddCheckCommand(CLI::App& app);
+CommandAction AddEquivalenceCommand(CLI::App& app);
 CommandAction AddListCommand(CLI::App& app);
 CommandAction AddViewCommand(CLI::App& app);
 CommandAction AddImportRecordingCommand(CLI::App& app);
