@@ -177,6 +177,47 @@ constexpr const char* kHall = R"(<mujoco model="hall">
 </mujoco>
 )";
 
+// A crowd's trial with its cheap paths (pair distances of the robots only, distant people out
+// of MuJoCo's collision pass) against the same trial with every pair and every person: the same
+// collisions, overlaps, robot distances and motion; only two people's pair is no longer kept.
+TEST(CrowdScale, CheapCrowdPathsReportWhatTheFullPassesReport) {
+  const std::string dir = test::TempDir();
+  test::WriteFile(dir, "hall.xml", kHall);
+  auto load = [&](const std::string& timing) {
+    return LoadScenario(test::WriteFile(dir, "crowd.yaml",
+                                        fmt::format(R"(world: hall.xml
+models_dir: {}/models
+timing: {{timeout_s: 25{}}}
+agents:
+  - {{name: robot, kind: robot, start: [-15, 0, 0], goal: [15, 0], controller: go_to_goal}}
+crowds:
+  - {{name: e, count: 40, area: [[-12, -6], [-2, 6]], goals: [[[10, -6], [14, 6]]], behaviour: {{type: orca}}}}
+  - {{name: w, count: 40, area: [[2, -6], [12, 6]], goals: [[[-14, -6], [-10, 6]]],
+     behaviour: {{type: social_force}}}}
+)",
+                                                    test::SourceDir(), timing)));
+  };
+  const Scenario cheap = load(""), full = load(", pair_distances: all, cull_distant_people: false");
+  const TrialResult a = RunTrial(cheap, 3), b = RunTrial(full, 3);
+  ASSERT_NE(a.outcome, TrialOutcome::kError) << a.message;
+  EXPECT_EQ(a.outcome, b.outcome);
+  EXPECT_EQ(a.steps, b.steps);
+  ASSERT_EQ(a.agents.size(), 81u);
+  double touches = 0;
+  for (std::size_t i = 0; i < a.agents.size(); ++i) {
+    EXPECT_EQ(a.agents[i].collisions, b.agents[i].collisions) << a.agents[i].name;
+    EXPECT_EQ(a.agents[i].radius_overlaps, b.agents[i].radius_overlaps) << a.agents[i].name;
+    EXPECT_EQ(a.agents[i].path_length_m, b.agents[i].path_length_m) << a.agents[i].name;
+    EXPECT_EQ(a.agents[0].min_distance_m[i], b.agents[0].min_distance_m[i]) << a.agents[i].name;
+    touches += a.agents[i].collisions + a.agents[i].radius_overlaps;
+  }
+  EXPECT_EQ(a.agents[0].min_distance_to_humans_m, b.agents[0].min_distance_to_humans_m);
+  EXPECT_GT(a.agents[0].collisions, 0) << "the robot drives into the crowd: contacts to compare";
+  EXPECT_GT(touches, a.agents[0].collisions) << "people overlap each other too";
+  EXPECT_TRUE(std::isnan(a.agents[1].min_distance_m[2]));  // two people: not kept
+  EXPECT_TRUE(std::isfinite(b.agents[1].min_distance_m[2]));
+}
+
 TEST(CrowdScale, TwoThousandPeopleCompileStepAndWriteTheirResults) {
   const std::string dir = test::TempDir();
   test::WriteFile(dir, "hall.xml", kHall);

@@ -17,8 +17,6 @@
 
 namespace hrisim {
 
-inline constexpr std::size_t kPairColumnsMaxHumans = 4;
-
 bool UsesCrowdColumns(const Scenario& scenario);
 
 void AppendCrowdColumns(const Scenario& scenario, const TrialResult& result, bool have, std::vector<MetricValue>* out);

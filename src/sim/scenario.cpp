@@ -67,7 +67,8 @@ Pose2 SitePoseFromWorld(const World& world, const ConfigNode& at, const std::str
 
 TimingConfig ParseTiming(const ConfigNode& n) {
   n.CheckKeys({"physics_dt_s", "control_rate_hz", "timeout_s", "deadlock_window_s", "deadlock_progress_m",
-               "stop_speed_mps", "record_period_s", "control_phase_jitter", "sleeping_items", "integrator"});
+               "stop_speed_mps", "record_period_s", "control_phase_jitter", "sleeping_items", "integrator",
+               "pair_distances", "cull_distant_people"});
   TimingConfig t;
   t.physics_dt_s = n.GetDouble("physics_dt_s", t.physics_dt_s);
   t.control_rate_hz = n.GetDouble("control_rate_hz", t.control_rate_hz);
@@ -78,12 +79,24 @@ TimingConfig ParseTiming(const ConfigNode& n) {
   t.record_period_s = n.GetDouble("record_period_s", t.record_period_s);
   t.control_phase_jitter = n.GetBool("control_phase_jitter", t.control_phase_jitter);
   t.sleeping_items = n.GetBool("sleeping_items", t.sleeping_items);
+  t.cull_distant_people = n.GetBool("cull_distant_people", t.cull_distant_people);
   if (n.Has("integrator")) {
     const std::string name = n["integrator"].AsString();
     const std::optional<Integrator> integrator = ParseIntegrator(name);
     if (!integrator)
       n["integrator"].Fail(fmt::format("unknown integrator '{}'; expected one of {}", name, IntegratorNames()));
     t.integrator = *integrator;
+  }
+  if (n.Has("pair_distances")) {
+    const std::string mode = n["pair_distances"].AsString();
+    if (mode == "auto")
+      t.pair_distances = TimingConfig::PairDistances::kAuto;
+    else if (mode == "all")
+      t.pair_distances = TimingConfig::PairDistances::kAll;
+    else if (mode == "robots")
+      t.pair_distances = TimingConfig::PairDistances::kRobots;
+    else
+      n["pair_distances"].Fail(fmt::format("unknown pair_distances '{}'; expected one of auto, all, robots", mode));
   }
   if (t.physics_dt_s <= 0 || t.physics_dt_s > 0.05) n["physics_dt_s"].Fail("physics_dt_s must be in (0, 0.05]");
   if (t.control_rate_hz <= 0 || t.control_rate_hz > 1.0 / t.physics_dt_s)

@@ -37,7 +37,23 @@ struct TimingConfig {
   // the world file's <option integrator> (implicit in hrisim's worlds); implicitfast drops the
   // Coriolis derivatives that make 2.2.2's implicit expensive, keeping the servos implicit.
   Integrator integrator = Integrator::kModel;
+  // Which pairs' smallest centre distance a trial keeps (AgentResult::min_distance_m,
+  // docs/metrics.md#pair-distances). kAll: every pair, measured on every physics step (n²/2
+  // pairs a step). kRobots: only pairs with a robot in them; a pair of two people reads NaN. kAuto:
+  // kAll up to kPairColumnsMaxHumans people, kRobots beyond, where trials.csv writes no
+  // person-to-person column (docs/crowds.md#columns), so no reported value changes. Radius
+  // overlaps are counted for every pair in every mode.
+  enum class PairDistances { kAuto, kAll, kRobots };
+  PairDistances pair_distances = PairDistances::kAuto;
+  // Beyond kPairColumnsMaxHumans people, people far from every robot and item leave MuJoCo's
+  // collision pass until something comes near (world/person_culling.h): the same contacts at a
+  // fraction of the broad phase's cost. False: every person in every pass.
+  bool cull_distant_people = true;
 };
+
+// Beyond this many people a trial's row gives per-person and per-pair columns up for the
+// crowd's aggregates (results/crowd_columns.h, docs/crowds.md#columns).
+inline constexpr std::size_t kPairColumnsMaxHumans = 4;
 
 enum class AgentKind { kRobot, kHuman };
 

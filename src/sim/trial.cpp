@@ -27,6 +27,20 @@ MotionMetrics MakeMotionMetrics(const Scenario& s, const std::vector<std::unique
   return MotionMetrics(c, starts, goals);
 }
 
+// More people than trials.csv gives columns of their own (docs/crowds.md#columns).
+bool IsCrowd(const Scenario& s) {
+  std::size_t humans = 0;
+  for (const AgentConfig& a : s.agents) humans += a.kind == AgentKind::kHuman;
+  return humans > kPairColumnsMaxHumans;
+}
+
+bool Culls(const Scenario& s) { return s.timing.cull_distant_people && IsCrowd(s); }
+
+// √d2 < the sum of radii, decided without the root when d2 is clearly larger.
+bool Overlap(double d2, double together_m) {
+  return d2 <= 1.0000001 * together_m * together_m && std::sqrt(d2) < together_m;
+}
+
 }  // namespace
 
 void StandardMetrics(const Scenario& s, std::size_t i, AgentResult* a) {
@@ -49,7 +63,7 @@ void StandardMetrics(const Scenario& s, std::size_t i, AgentResult* a) {
 
 Trial::Trial(const Scenario& scenario, uint64_t seed, TrialOptions options)
     : scenario_(scenario),
-      sleep_(*scenario.world, SleepConfig{.enabled = scenario.timing.sleeping_items}),
+      sleep_(*scenario.world, SleepConfig{.enabled = scenario.timing.sleeping_items, .copy_model = Culls(scenario)}),
       m_(sleep_.model()),
       stepper_(m_, scenario.timing.integrator),
       seed_(seed),
@@ -57,6 +71,7 @@ Trial::Trial(const Scenario& scenario, uint64_t seed, TrialOptions options)
       agents_(BuildAgents(scenario, options.objects)),
       motion_(MakeMotionMetrics(scenario, agents_)) {
   InstallMujocoHandlers();
+  if (Culls(scenario)) culling_ = std::make_unique<PersonCulling>(*scenario.world, sleep_.own_model());
   d_ = mj_makeData(m_);
   mj_resetData(m_, d_);
   motion_every_steps_ = std::max(1L, std::lround(motion_.period_s() / m_->opt.timestep));
@@ -80,8 +95,26 @@ Trial::Trial(const Scenario& scenario, uint64_t seed, TrialOptions options)
   results_.resize(n);
   progress_anchor_.resize(n);
   progress_anchor_t_.assign(n, 0.0);
-  overlapping_.assign(n * n, 0);
+  for (std::size_t i = 0; i < n; ++i)
+    if (scenario.agents[i].kind != AgentKind::kHuman) robots_.push_back(i);
+  using PairDistances = TimingConfig::PairDistances;
+  const PairDistances pairs = scenario.timing.pair_distances;
+  all_pair_distances_ = pairs == PairDistances::kAll || (pairs == PairDistances::kAuto && !IsCrowd(scenario));
   min_distance2_m2_.assign(n * n, std::numeric_limits<double>::infinity());
+  if (all_pair_distances_) {
+    overlapping_.assign(n * n, 0);
+  } else {
+    // Two people's pair is not measured: NaN, not infinity (infinity: never both present).
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t j = i + 1; j < n; ++j)
+        if (scenario.agents[i].kind == AgentKind::kHuman && scenario.agents[j].kind == AgentKind::kHuman)
+          min_distance2_m2_[i * n + j] = std::numeric_limits<double>::quiet_NaN();
+    double largest_m = 0;
+    for (const AgentHandle& h : handles) largest_m = std::max(largest_m, h.radius_m);
+    // Every overlap is closer than the sum of two radii; the margin keeps the grid's own d² test
+    // from dropping a pair the overlap test below would count.
+    overlap_reach_m_ = std::max(2.0 * largest_m * 1.001, 1e-3);
+  }
   path_checks_.resize(n);
   freezing_.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
@@ -214,6 +247,7 @@ bool Trial::Step() {
   }
   // Kinematic bodies take the pose of the step's end, so a pose read after mj_step is exact.
   for (auto& a : agents_) a->Actuate(d_, d_->time + dt, dt);
+  if (culling_) culling_->BeforeStep(d_);
   sleep_.BeforeStep(d_);
   stepper_.Step(d_);
   sleep_.AfterStep(d_);
@@ -248,29 +282,80 @@ void Trial::RunUntil(double t_s) {
   while (!finished() && d_->time + 0.5 * m_->opt.timestep < t_s) Step();
 }
 
+void Trial::UpdateAllPairs() {
+  const std::size_t n = agents_.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    // Every pair on every step, row by row through contiguous memory (n = 1,000 is 500,000 pairs
+    // a step); the square root only where the sum of radii is near.
+    if (!present_[i]) continue;
+    AgentResult& r = results_[i];
+    const Vec2 p = poses_[i].position();
+    const double radius_m = perception_.agents[i].radius_m;
+    double* min2 = &min_distance2_m2_[i * n];
+    uint8_t* was = &overlapping_[i * n];
+    for (std::size_t j = i + 1; j < n; ++j) {
+      if (!present_[j]) continue;  // an absent agent is out of the world
+      const double d2 = (p - poses_[j].position()).squaredNorm();
+      min2[j] = std::min(min2[j], d2);
+      const bool overlap = Overlap(d2, radius_m + perception_.agents[j].radius_m);
+      if (overlap && !was[j]) ++r.radius_overlaps, ++results_[j].radius_overlaps;
+      was[j] = overlap;
+    }
+  }
+}
+
+void Trial::UpdateNearPairs() {
+  const std::size_t n = agents_.size();
+  // The robots' rows: every pair with a robot in it (n per robot, not n²/2).
+  for (const std::size_t k : robots_) {
+    if (!present_[k]) continue;
+    for (std::size_t j = 0; j < n; ++j) {
+      if (j == k || !present_[j]) continue;
+      if (j < k && scenario_.agents[j].kind != AgentKind::kHuman) continue;  // in j's row
+      const std::size_t a = std::min(j, k), b = std::max(j, k);
+      const double d2 = (poses_[a].position() - poses_[b].position()).squaredNorm();
+      double& min2 = min_distance2_m2_[a * n + b];
+      min2 = std::min(min2, d2);
+    }
+  }
+  // Overlaps of every pair, as UpdateAllPairs counts them: an onset where a pair of present
+  // agents overlaps now and did not after the last step; a pair with an absent agent keeps its
+  // state until both are back.
+  grid_points_.clear();
+  grid_agent_.clear();
+  for (std::size_t i = 0; i < n; ++i)
+    if (present_[i]) grid_points_.push_back(poses_[i].position()), grid_agent_.push_back(i);
+  overlap_grid_.Rebuild(grid_points_, overlap_reach_m_);
+  overlap_now_.clear();
+  for (std::size_t a = 0; a < grid_points_.size(); ++a) {
+    overlap_grid_.Query(grid_points_[a], overlap_reach_m_, &near_);
+    const std::size_t i = grid_agent_[a];
+    for (const int b : near_) {
+      const std::size_t j = grid_agent_[b];
+      if (j <= i) continue;
+      const double d2 = (poses_[i].position() - poses_[j].position()).squaredNorm();
+      if (Overlap(d2, perception_.agents[i].radius_m + perception_.agents[j].radius_m))
+        overlap_now_.push_back(i * n + j);
+    }
+  }
+  for (const std::size_t k : overlap_pairs_)
+    if (!present_[k / n] || !present_[k % n]) overlap_now_.push_back(k);
+  std::sort(overlap_now_.begin(), overlap_now_.end());
+  for (const std::size_t k : overlap_now_)
+    if (!std::binary_search(overlap_pairs_.begin(), overlap_pairs_.end(), k))
+      ++results_[k / n].radius_overlaps, ++results_[k % n].radius_overlaps;
+  overlap_pairs_.swap(overlap_now_);
+}
+
 void Trial::UpdateMetrics() {
   const std::size_t n = agents_.size();
   const double dt = steps_ > 0 ? m_->opt.timestep : 0.0;
+  if (all_pair_distances_)
+    UpdateAllPairs();
+  else
+    UpdateNearPairs();
   for (std::size_t i = 0; i < n; ++i) {
     AgentResult& r = results_[i];
-    // Every pair on every step, row by row through contiguous memory (n = 1,000 is 500,000 pairs
-    // a step); the square root only where the sum of radii is near.
-    if (present_[i]) {
-      const Vec2 p = poses_[i].position();
-      const double radius_m = perception_.agents[i].radius_m;
-      double* min2 = &min_distance2_m2_[i * n];
-      uint8_t* was = &overlapping_[i * n];
-      for (std::size_t j = i + 1; j < n; ++j) {
-        if (!present_[j]) continue;  // an absent agent is out of the world
-        const double d2 = (p - poses_[j].position()).squaredNorm();
-        min2[j] = std::min(min2[j], d2);
-        const double together_m = radius_m + perception_.agents[j].radius_m;
-        // √d2 < together exactly as before, decided without the root when d2 is clearly larger.
-        const bool overlap = d2 <= 1.0000001 * together_m * together_m && std::sqrt(d2) < together_m;
-        if (overlap && !was[j]) ++r.radius_overlaps, ++results_[j].radius_overlaps;
-        was[j] = overlap;
-      }
-    }
     const AgentStatus& status = status_[i];
     const bool open = status.has_goal && !status.done;
     const bool standing = open && velocities_[i].norm() < scenario_.timing.stop_speed_mps;

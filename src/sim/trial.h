@@ -10,11 +10,13 @@
 #include <string>
 #include <vector>
 
+#include "crowd/spatial_grid.h"
 #include "sim/freezing.h"
 #include "sim/motion_metrics.h"
 #include "sim/outcome.h"
 #include "sim/scenario.h"
 #include "world/integrator.h"
+#include "world/person_culling.h"
 #include "world/sleep.h"
 
 namespace hrisim {
@@ -125,6 +127,8 @@ class Trial {
   void SampleMotion();
   void Record();
   void UpdateMetrics();
+  void UpdateAllPairs();   // TimingConfig::PairDistances::kAll: every pair's distance and overlap
+  void UpdateNearPairs();  // kRobots: the robots' pairs' distances; overlaps through the grid
   void CountContacts();
   void CheckEnd();
   // Who stood when a deadlock or a timeout ended the trial, and which robots were frozen then.
@@ -141,6 +145,9 @@ class Trial {
   ItemSleep sleep_;  // before m_: it owns the model this trial steps
   const mjModel* m_;
   PhysicsStepper stepper_;  // TimingConfig::integrator over m_
+  // Beyond kPairColumnsMaxHumans people: people far from anything that moves leave MuJoCo's
+  // collision pass (world/person_culling.h); null otherwise.
+  std::unique_ptr<PersonCulling> culling_;
   mjData* d_ = nullptr;
   uint64_t seed_;
   TrialOptions options_;
@@ -165,6 +172,16 @@ class Trial {
   // and correctly rounded, so the square root of the smallest square is the smallest distance
   // bit for bit; Result() writes it into each AgentResult::min_distance_m.
   std::vector<double> min_distance2_m2_;
+  bool all_pair_distances_ = true;   // TimingConfig::pair_distances resolved
+  std::vector<std::size_t> robots_;  // the agents that are not people (kRobots: their rows)
+  // kRobots' radius overlaps: the pairs overlapping after the last step as sorted i·n + j (i < j),
+  // found through a grid over the present agents with cells of twice the largest radius.
+  std::vector<std::size_t> overlap_pairs_, overlap_now_;
+  SpatialGrid overlap_grid_;
+  std::vector<Vec2> grid_points_;
+  std::vector<std::size_t> grid_agent_;
+  std::vector<int> near_;
+  double overlap_reach_m_ = 0.0;
   std::vector<TrajectorySample> trajectory_;
   std::vector<int> recorded_plan_id_;    // per agent, the plan id of its last recorded plan
   std::vector<double> recorded_path_m_;  // per agent, its path length at the last sample

@@ -8,8 +8,8 @@ namespace hrisim {
 
 ItemSleep::ItemSleep(const World& world, SleepConfig config) : world_(world), config_(config) {
   const mjModel* m = world.model();
+  if (config_.copy_model || (config_.enabled && !world.items().empty())) model_ = mj_copyModel(nullptr, m);
   if (!config_.enabled || world.items().empty()) return;
-  model_ = mj_copyModel(nullptr, m);
   items_.resize(world.items().size());
   item_of_body_.assign(m->nbody, -1);
   for (std::size_t i = 0; i < world.items().size(); ++i) {
@@ -98,7 +98,7 @@ void ItemSleep::Wake(mjData* d, int item) {
 }
 
 void ItemSleep::BeforeStep(mjData* d) {
-  if (!model_) return;
+  if (items_.empty()) return;
   for (std::size_t i = 0; i < items_.size(); ++i)
     if (items_[i].asleep && (Written(d, static_cast<int>(i)) || InContactRange(d, static_cast<int>(i))))
       Wake(d, static_cast<int>(i));
@@ -118,7 +118,7 @@ void ItemSleep::BeforeStep(mjData* d) {
 }
 
 void ItemSleep::AfterStep(mjData* d) {
-  if (!model_) return;
+  if (items_.empty()) return;
   const std::vector<ItemHandle>& handles = world_.items();
   // Gravity moved the frozen items during the step (their contacts were off): back to the pose.
   for (std::size_t i = 0; i < items_.size(); ++i) {

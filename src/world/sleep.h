@@ -28,6 +28,9 @@ struct SleepConfig {
   double rest_time_s = 0.5;
   // Contact range: bounding spheres of an item and another moving geom closer than this.
   double wake_margin_m = 0.05;
+  // A per-trial model copy even with sleeping off or without items, for the trial's other
+  // per-trial switches of the same arrays (world/person_culling.h).
+  bool copy_model = false;
 };
 
 class ItemSleep {
@@ -40,6 +43,7 @@ class ItemSleep {
 
   // The model every mj_step/mj_forward of this trial uses.
   const mjModel* model() const { return model_ ? model_ : world_.model(); }
+  mjModel* own_model() { return model_; }  // the trial's copy, or null
   // Before mj_step: wakes items whose pose someone wrote (a gripper), that have a moving geom
   // in contact range, or whose support woke.
   void BeforeStep(mjData* d);
