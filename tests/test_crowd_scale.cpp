@@ -189,7 +189,8 @@ TEST(CrowdScale, CheapCrowdPathsReportWhatTheFullPassesReport) {
 models_dir: {}/models
 timing: {{timeout_s: 25{}}}
 agents:
-  - {{name: robot, kind: robot, start: [-15, 0, 0], goal: [15, 0], controller: go_to_goal}}
+  - {{name: robot, kind: robot, start: [-15, 0, 0], goal: [15, 0], controller: {{type: go_to_goal}}}}
+  - {{name: walker, kind: human, start: [15, 0], behaviour: {{type: script, steps: [{{move_to: [-15, 0], speed_mps: 1}}]}}}}
 crowds:
   - {{name: e, count: 40, area: [[-12, -6], [-2, 6]], goals: [[[10, -6], [14, 6]]], behaviour: {{type: orca}}}}
   - {{name: w, count: 40, area: [[2, -6], [12, 6]], goals: [[[-14, -6], [-10, 6]]],
@@ -202,20 +203,22 @@ crowds:
   ASSERT_NE(a.outcome, TrialOutcome::kError) << a.message;
   EXPECT_EQ(a.outcome, b.outcome);
   EXPECT_EQ(a.steps, b.steps);
-  ASSERT_EQ(a.agents.size(), 81u);
+  ASSERT_EQ(a.agents.size(), 82u);
   double touches = 0;
   for (std::size_t i = 0; i < a.agents.size(); ++i) {
     EXPECT_EQ(a.agents[i].collisions, b.agents[i].collisions) << a.agents[i].name;
     EXPECT_EQ(a.agents[i].radius_overlaps, b.agents[i].radius_overlaps) << a.agents[i].name;
     EXPECT_EQ(a.agents[i].path_length_m, b.agents[i].path_length_m) << a.agents[i].name;
-    EXPECT_EQ(a.agents[0].min_distance_m[i], b.agents[0].min_distance_m[i]) << a.agents[i].name;
+    if (i > 0) {
+      EXPECT_EQ(a.agents[0].min_distance_m[i], b.agents[0].min_distance_m[i]) << a.agents[i].name;
+    }
     touches += a.agents[i].collisions + a.agents[i].radius_overlaps;
   }
   EXPECT_EQ(a.agents[0].min_distance_to_humans_m, b.agents[0].min_distance_to_humans_m);
-  EXPECT_GT(a.agents[0].collisions, 0) << "the robot drives into the crowd: contacts to compare";
+  EXPECT_GT(a.agents[0].collisions, 0) << "the walker meets the robot head-on: contacts to compare";
   EXPECT_GT(touches, a.agents[0].collisions) << "people overlap each other too";
-  EXPECT_TRUE(std::isnan(a.agents[1].min_distance_m[2]));  // two people: not kept
-  EXPECT_TRUE(std::isfinite(b.agents[1].min_distance_m[2]));
+  EXPECT_TRUE(std::isnan(a.agents[2].min_distance_m[3]));  // two people: not kept
+  EXPECT_TRUE(std::isfinite(b.agents[2].min_distance_m[3]));
 }
 
 TEST(CrowdScale, TwoThousandPeopleCompileStepAndWriteTheirResults) {
