@@ -15,6 +15,8 @@
 #include "common/geometry.h"
 #include "execution/velocity_modes/velocity_mode.h"
 #include "execution/velocity_modes/registry.h"
+#include "execution/plan_execution.h"
+#include "planning/social_planner.h"
 
 namespace hrisim {
 namespace {
@@ -61,6 +63,59 @@ TEST(Conflict, ClassifiesGoalPathAndPotentialFuture) {
 
 std::unique_ptr<VelocityMode> Mode(const std::string& yaml) {
   return PrepareVelocityMode(ParseYamlString(yaml, "test.yaml"))();
+}
+
+// The start times of one robot's periodic plans on an empty 20 m strip, driving towards a goal
+// it does not reach in `duration_s` (docs/models.md#plan-execution: the replan clock).
+std::vector<double> PlanStarts(ReplanClock clock, uint64_t seed, double duration_s) {
+  ExecutionConfig config;
+  config.latency_mean_s = 0.3;
+  config.latency_jitter_s = 0.1;
+  config.replan_clock = clock;
+  auto grid = std::make_shared<const OccupancyGrid>(MakeEmptyGrid({0, -1}, {20, 1}, 0.15));
+  const ConfigNode params =
+      ParseYamlString("{cost_model: optimistic, safe_cost_model: static, planner: astar}", "t.yaml");
+  const CostModelContext context{kB21Radius_m};
+  const SocialPlannerMaker optimistic = PrepareSocialPlanner(params["cost_model"], params["planner"], context);
+  const SocialPlannerMaker safe = PrepareSocialPlanner(params["safe_cost_model"], params["planner"], context);
+  PlanExecutor executor(config, grid, optimistic(), safe(), Mode("none"));
+  executor.Reset(seed, {19.5, 0.0});
+  std::vector<double> starts;
+  ExecutionInput in;
+  in.pose = {0.5, 0.0, 0.0};
+  for (int tick = 0; tick * 0.05 <= duration_s; ++tick) {  // the 20 Hz control loop
+    in.t_s = tick * 0.05;
+    const int before = executor.stats().plans;
+    executor.Step(in);
+    if (executor.stats().plans > before) starts.push_back(in.t_s);
+  }
+  return starts;
+}
+
+TEST(PlanExecution, FixedReplanClockKeepsTwoRobotsInLockstep) {
+  // Whatever each plan took, both robots start planning at 0, 1, 2, … s: they look at the world
+  // at the same instants for the whole trial (E2a's A and B, docs/models.md#plan-execution).
+  const std::vector<double> a = PlanStarts(ReplanClock::kFixed, 1, 30.0);
+  const std::vector<double> b = PlanStarts(ReplanClock::kFixed, 2, 30.0);
+  ASSERT_EQ(a.size(), 31u);
+  EXPECT_EQ(a, b);
+}
+
+TEST(PlanExecution, AfterPlanClockDriftsWithEachPlansComputationTime) {
+  const std::vector<double> a = PlanStarts(ReplanClock::kAfterPlan, 1, 100.0);
+  const std::vector<double> b = PlanStarts(ReplanClock::kAfterPlan, 2, 100.0);
+  // One plan per second on average (the latency's mean is idled away, not added)...
+  for (const std::vector<double>* s : {&a, &b}) {
+    ASSERT_GE(s->size(), 90u);
+    EXPECT_NEAR((s->back() - s->front()) / static_cast<double>(s->size() - 1), 1.0, 0.05);
+  }
+  // ...but each plan's own time shifts every later start: the two clocks drift apart (a random
+  // walk of sd 0.1 s · √(2n): ≈ 1.4 s after 100 plans), by more than a control tick.
+  ASSERT_EQ(a.front(), b.front());
+  double max_offset_s = 0.0;
+  for (std::size_t k = 0; k < std::min(a.size(), b.size()); ++k)
+    max_offset_s = std::max(max_offset_s, std::abs(a[k] - b[k]));
+  EXPECT_GT(max_offset_s, 0.2);
 }
 
 TEST(Conflict, PlanPassingSideIsRelativeToTheNearestMovingHuman) {

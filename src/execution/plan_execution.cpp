@@ -64,7 +64,7 @@ void PlanExecutor::Reset(uint64_t seed, Vec2 goal_m) {
   safe_mode_ = false;
   pending_ = false;
   pending_safe_ = false;
-  last_request_s_ = -1e9;
+  next_request_s_ = -1e9;
   no_plan_since_s_ = -1.0;
   plan_id_ = 0;
   follower_.Clear();
@@ -78,12 +78,16 @@ void PlanExecutor::Request(const ExecutionInput& in, bool safe) {
   pending_side_ = pending_plan_.found() ? PlanPassingSide(pending_plan_.path_m, in.others) : PassingSide::kNone;
   pending_ = true;
   adopt_at_s_ = in.t_s + std::max(0.0, rng_.Normal(config_.latency_mean_s, config_.latency_jitter_s));
-  last_request_s_ = in.t_s;
+  if (config_.replan_clock == ReplanClock::kFixed) next_request_s_ = in.t_s + config_.replan_period_s;
   pending_safe_ = safe;
 }
 
 void PlanExecutor::Adopt(const ExecutionInput& in) {
   pending_ = false;
+  // From the moment the plan was ready, not the control tick that adopts it: the planner runs
+  // beside the control loop, so the 50 ms ticks add no delay of their own to its cycle.
+  if (config_.replan_clock == ReplanClock::kAfterPlan)
+    next_request_s_ = adopt_at_s_ + std::max(0.0, config_.replan_period_s - config_.latency_mean_s);
   if (!pending_plan_.found()) {
     ++stats_.plan_failures;
     if (no_plan_since_s_ < 0) no_plan_since_s_ = in.t_s;
@@ -121,7 +125,7 @@ FollowCommand PlanExecutor::Step(const ExecutionInput& in) {
     stats_.failure = pending_plan_.failure.empty() ? "no plan" : pending_plan_.failure;
     return stop;
   }
-  if (!pending_ && (!follower_.has_path() || in.t_s - last_request_s_ >= config_.replan_period_s - 1e-9))
+  if (!pending_ && (!follower_.has_path() || in.t_s >= next_request_s_ - 1e-9))
     Request(in, safe_mode_ && in.t_s < safe_until_s_);
   if (!follower_.has_path()) return stop;  // the first plan is still being computed
   if (state_ == ExecutionState::kIdle) state_ = safe_mode_ ? ExecutionState::kSafe : ExecutionState::kMoving;

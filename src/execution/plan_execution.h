@@ -20,10 +20,23 @@
 
 namespace hrisim {
 
+// When the next periodic plan starts (docs/models.md#plan-execution).
+enum class ReplanClock {
+  // On a fixed grid: 1/replan_rate_hz after the previous plan started, whatever it took. Two
+  // robots that start together then look at the world at the same instants for the whole trial.
+  kFixed,
+  // The planner loop idles replan_period − latency_mean after each plan is ready: on average
+  // one plan per period, but every plan's own computation time shifts all later ones, so two
+  // robots' planning instants drift apart (§3.2.5.1: "variances in planning duration of the
+  // individual robots").
+  kAfterPlan,
+};
+
 struct ExecutionConfig {
   double replan_period_s = 1.0;    // E1: 1 Hz (§3.3.1); E5: 0.1 s (§3.4: 10 Hz)
   double latency_mean_s = 0.3;     // §3.3.1: "about 300 ms per global plan"
   double latency_jitter_s = 0.05;  // sd of the latency; not in the thesis
+  ReplanClock replan_clock = ReplanClock::kFixed;
   // Fig 3.9 "wait time-out"; not quantified in the thesis. Longer than E1's interferer needs to
   // cross the robot's area of conflict at 0.2 m/s (≈ 5 s), so waiting for a passing human does
   // not turn into a detour.
@@ -116,7 +129,7 @@ class PlanExecutor {
   PlanResult pending_plan_;
   PassingSide pending_side_ = PassingSide::kNone;  // of pending_plan_, against the humans at request time
   double adopt_at_s_ = 0.0;
-  double last_request_s_ = -1e9;
+  double next_request_s_ = -1e9;  // the periodic clock's next plan (ReplanClock)
   double wait_since_s_ = 0.0;
   double no_plan_since_s_ = -1.0;
   double safe_until_s_ = 0.0;

@@ -110,6 +110,9 @@ const ParamTable<HanpConfig>& HanpParamTable() {
                  "time a plan takes before it is adopted (§3.3.1: ≈ 300 ms)"),
       ParamAt<C>("latency_jitter_s", e([](ExecutionConfig& x) -> double& { return x.latency_jitter_s; }), "s",
                  "sd of the latency (not in the thesis)"),
+      ParamField("replan_clock", &C::replan_clock, "",
+                 "fixed: plans start every 1/replan_rate_hz; after_plan: the planner idles 1/replan_rate_hz − "
+                 "latency_s after each plan is ready, so each plan's time shifts the later ones (§3.2.5.1)"),
       ParamAt<C>("wait_timeout_s", e([](ExecutionConfig& x) -> double& { return x.wait_timeout_s; }), "s",
                  "Fig 3.9's wait time-out before a safe plan"),
       ParamAt<C>("safe_hold_s", e([](ExecutionConfig& x) -> double& { return x.safe_hold_s; }), "s",
@@ -155,6 +158,13 @@ std::shared_ptr<const HanpShared> PrepareHanpShared(const ConfigNode& params, co
   if (e.latency_mean_s < 0 || e.latency_jitter_s < 0) params.Fail("latency_s and latency_jitter_s must be >= 0");
   if (e.wait_timeout_s <= 0 || e.fail_timeout_s <= 0) params.Fail("wait_timeout_s and fail_timeout_s must be positive");
   if (c.start_jitter_s < 0) params["start_jitter_s"].Fail("start_jitter_s must be >= 0");
+  if (c.replan_clock == "fixed") {
+    c.execution.replan_clock = ReplanClock::kFixed;
+  } else if (c.replan_clock == "after_plan") {
+    c.execution.replan_clock = ReplanClock::kAfterPlan;
+  } else {
+    params["replan_clock"].Fail(fmt::format("replan_clock is '{}'; expected fixed or after_plan", c.replan_clock));
+  }
   if (c.perception_noise_m < 0 || c.speed_jitter < 0 || c.speed_jitter >= 1)
     params.Fail("perception_noise_m must be >= 0 and speed_jitter in [0, 1)");
   if (c.cell_size_m < 0.01 || c.cell_size_m > 1.0) params["cell_size_m"].Fail("cell_size_m must be in [0.01, 1]");

@@ -5,6 +5,7 @@
 
 #include <functional>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "agents/robot_agent.h"
@@ -24,6 +25,8 @@ struct HanpConfig {
   // The navigation process starts a uniform [0, j) s late (no plan, no motion before): "natural
   // dithering in the process starting times" (§3.3.1), of the robot as of the scripted agents.
   double start_jitter_s = 0.0;
+  // "fixed" or "after_plan": execution.replan_clock (docs/models.md#plan-execution).
+  std::string replan_clock = "fixed";
   double robot_radius_m = kB21Radius_m;
   double max_speed_mps = kDefaultMaxSpeed_mps;  // from the agent's limits
   double max_accel_mps2 = kDefaultMaxAccel_mps2;
