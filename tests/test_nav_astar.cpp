@@ -141,6 +141,73 @@ TEST(NavAstar, CostEqualsReferenceDijkstraOnRandomGrids) {
   EXPECT_GT(restriction_mattered, 0);
 }
 
+// Growing the search from the goal, or breaking ties mirrored or by a draw, changes only which of
+// the equally cheap paths is returned: the cost is still the reference's.
+TEST(NavAstar, SearchDirectionAndTieSideKeepTheOptimalCost) {
+  std::mt19937 rng(20141225);
+  int found = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    PlannerConfig cfg;
+    cfg.neighborhood = trial % 2 == 0 ? Neighborhood::kEight : Neighborhood::kSixteen;
+    cfg.search_from_goal = (trial / 2) % 2 == 1;
+    cfg.tie_side = std::array{PlannerConfig::TieSide::kFixed, PlannerConfig::TieSide::kMirrored,
+                              PlannerConfig::TieSide::kRandom}[(trial / 4) % 3];
+    OccupancyGrid g = RandomGrid(rng, 24, 18, 0.22);
+    CostLayer c = RandomCosts(rng, g, trial % 3 == 0);
+    std::uniform_int_distribution<int> ux(0, g.width - 1), uy(0, g.height - 1);
+    const Cell start{ux(rng), uy(rng)}, goal{ux(rng), uy(rng)};
+    g.occupied[g.Index(start)] = 0;
+    g.occupied[g.Index(goal)] = 0;
+    c.blocked[g.Index(goal)] = 0;
+    GridPlanner planner(cfg);
+    planner.SetTieDraw(trial % 5 < 2);
+    const PlanResult r = planner.Plan(g, c, CellCenter(g, start), CellCenter(g, goal));
+    const double reference = ReferenceCost(g, c, start, goal, *cfg.neighborhood, cfg);
+    if (std::isinf(reference)) {
+      EXPECT_FALSE(r.found()) << "trial " << trial;
+      continue;
+    }
+    ++found;
+    ASSERT_TRUE(r.found()) << "trial " << trial << ": " << r.failure;
+    EXPECT_NEAR(r.cost, reference, 1e-9 * std::max(1.0, reference)) << "trial " << trial;
+    ASSERT_GE(r.cells.size(), 1u);
+    EXPECT_EQ(r.cells.front(), start) << "trial " << trial;
+    EXPECT_EQ(r.cells.back(), goal) << "trial " << trial;
+  }
+  EXPECT_GE(found, 20);
+}
+
+// A corridor along x, 5 cells wide, with a costly blob on its centre line: a detour through
+// free space costs the same wherever it starts. From the start the search takes it as late as
+// possible, from the goal as early as possible; mirrored ties take the other side.
+TEST(NavAstar, FreeSpaceDetourIsLateFromTheStartEarlyFromTheGoal) {
+  OccupancyGrid grid = MakeEmptyGrid({0, 0}, {40 * 0.15, 5 * 0.15}, 0.15);
+  CostLayer costs;
+  costs.Reset(grid, false);
+  for (int x = 26; x <= 30; ++x) costs.social[grid.Index({x, 2})] = 100.0f;
+  const Vec2 a = CellCenter(grid, {1, 2}), b = CellCenter(grid, {38, 2});
+  auto first_off_line = [](const PlanResult& r) {
+    for (const Cell& c : r.cells)
+      if (c.y != 2) return c;
+    return Cell{-1, -1};
+  };
+  PlannerConfig forward;
+  PlannerConfig reverse;
+  reverse.search_from_goal = true;
+  const PlanResult late = GridPlanner(forward).Plan(grid, costs, a, b);
+  const PlanResult early = GridPlanner(reverse).Plan(grid, costs, a, b);
+  ASSERT_TRUE(late.found() && early.found());
+  EXPECT_NEAR(late.cost, early.cost, 1e-9 * late.cost);
+  EXPECT_GE(first_off_line(late).x, 20);
+  EXPECT_LE(first_off_line(early).x, 5);
+  PlannerConfig mirrored = forward;
+  mirrored.tie_side = PlannerConfig::TieSide::kMirrored;
+  const PlanResult other = GridPlanner(mirrored).Plan(grid, costs, a, b);
+  ASSERT_TRUE(other.found());
+  EXPECT_NEAR(other.cost, late.cost, 1e-9 * late.cost);
+  EXPECT_EQ(first_off_line(other).y - 2, -(first_off_line(late).y - 2));
+}
+
 TEST(NavAstar, SixteenNeighboursGiveShorterPathsThanEightInOpenRooms) {
   const OccupancyGrid grid = MakeEmptyGrid({0, 0}, {6, 4}, 0.15);
   CostLayer costs;

@@ -73,6 +73,7 @@ void PlanExecutor::Reset(uint64_t seed, Vec2 goal_m) {
 
 void PlanExecutor::Request(const ExecutionInput& in, bool safe) {
   SocialPlanner& planner = safe ? safe_ : optimistic_;
+  if (planner.draws_ties()) planner.SetTieDraw((rng_.Next() & 1) != 0);
   pending_plan_ = planner.Plan(*grid_, in.others, in.pose.position(), goal_m_);
   ++stats_.plans;
   pending_side_ = pending_plan_.found() ? PlanPassingSide(pending_plan_.path_m, in.others) : PassingSide::kNone;

@@ -25,6 +25,8 @@ class SocialPlanner {
   const CostModel& model() const { return *model_; }
   const CostLayer& cost_layer() const { return layer_; }  // of the last Plan
   std::span<const int> expanded_cells() const { return planner_->expanded_cells(); }
+  bool draws_ties() const { return planner_->draws_ties(); }
+  void SetTieDraw(bool mirrored) { planner_->SetTieDraw(mirrored); }
 
  private:
   std::unique_ptr<CostModel> model_;

@@ -139,6 +139,18 @@ PlanResult GridPlanner::Plan(const OccupancyGrid& grid, const CostLayer& costs, 
       slots = kNumDirections + 1;
       goal_state = Search(grid, costs, start_i, goal_i, hood, slots, &result.expansions);
     }
+  } else if (config_.search_from_goal) {
+    // Grown from the goal: parent_ points towards the goal, so the chain from the start state
+    // is the path in travel order.
+    const int32_t start_state = Search(grid, costs, goal_i, start_i, hood, 1, &result.expansions, true);
+    if (start_state >= 0) {
+      result.status = PlanStatus::kFound;
+      result.cost = g_[start_state];
+      for (int32_t s = start_state; s >= 0; s = parent_[s]) result.cells.push_back(grid.CellOf(s));
+      FillPath(grid, start_m, goal_m, &result);
+      return result;
+    }
+    goal_state = -1;
   } else {
     goal_state = Search(grid, costs, start_i, goal_i, hood, 1, &result.expansions);
   }
@@ -153,22 +165,29 @@ PlanResult GridPlanner::Plan(const OccupancyGrid& grid, const CostLayer& costs, 
   result.cost = g_[goal_state];
   for (int32_t s = goal_state; s >= 0; s = parent_[s]) result.cells.push_back(grid.CellOf(s / slots));
   std::reverse(result.cells.begin(), result.cells.end());
-  result.path_m.reserve(std::max<size_t>(2, result.cells.size()));
-  result.path_m.push_back(start_m);
-  for (size_t i = 1; i + 1 < result.cells.size(); ++i) result.path_m.push_back(CellCenter(grid, result.cells[i]));
-  result.path_m.push_back(goal_m);
-  for (size_t i = 1; i < result.path_m.size(); ++i) result.length_m += (result.path_m[i] - result.path_m[i - 1]).norm();
+  FillPath(grid, start_m, goal_m, &result);
   return result;
 }
 
+void GridPlanner::FillPath(const OccupancyGrid& grid, Vec2 start_m, Vec2 goal_m, PlanResult* result) {
+  result->path_m.reserve(std::max<size_t>(2, result->cells.size()));
+  result->path_m.push_back(start_m);
+  for (size_t i = 1; i + 1 < result->cells.size(); ++i) result->path_m.push_back(CellCenter(grid, result->cells[i]));
+  result->path_m.push_back(goal_m);
+  for (size_t i = 1; i < result->path_m.size(); ++i)
+    result->length_m += (result->path_m[i] - result->path_m[i - 1]).norm();
+}
+
 int32_t GridPlanner::Search(const OccupancyGrid& grid, const CostLayer& costs, int start_i, int goal_i,
-                            Neighborhood hood, int slots, int* expansions) {
+                            Neighborhood hood, int slots, int* expansions, bool reverse) {
   NextRun();
   heap_.clear();
   const bool directional_states = slots > 1;
   const int no_incoming = kNumDirections;  // slot of the start state
   const Vec2 goal_c = CellCenter(grid, grid.CellOf(goal_i));
   const double w_dist = config_.distance_weight_per_m;
+  const bool mirrored = config_.tie_side == PlannerConfig::TieSide::kMirrored ||
+                        (config_.tie_side == PlannerConfig::TieSide::kRandom && drawn_mirrored_);
   auto heuristic = [&](int cx, int cy) {
     return w_dist * (grid.cell_size_m * Vec2(cx + 0.5, cy + 0.5) + grid.origin_m - goal_c).norm();
   };
@@ -201,7 +220,9 @@ int32_t GridPlanner::Search(const OccupancyGrid& grid, const CostLayer& costs, i
     const int cx = cell % grid.width;
     const int cy = cell / grid.width;
     const int incoming = directional_states ? s % slots : no_incoming;
-    for (int d = 0; d < kNumDirections; ++d) {
+    for (int k = 0; k < kNumDirections; ++k) {
+      // Mirrored about the x axis: (dx, dy) → (dx, −dy) is direction 16 − k.
+      const int d = mirrored ? (kNumDirections - k) % kNumDirections : k;
       if (hood == Neighborhood::kEight && IsKnightMove(d)) continue;
       if (directional_states && incoming != no_incoming && TurnSteps(d, incoming) > 4) continue;
       const Step& st = steps_[d];
@@ -212,7 +233,11 @@ int32_t GridPlanner::Search(const OccupancyGrid& grid, const CostLayer& costs, i
       if (blocked_[n] || blocked_[cell + st.side_a] || blocked_[cell + st.side_b]) continue;
       const int32_t ns = n * slots + (directional_states ? d : 0);
       if (closed_[ns] == run_) continue;
-      const double ng = top.g + w_dist * st.length_m + st.social_factor * costs.Social(n, d);
+      // Grown backwards, the step cell → n is the edge n → cell travelled the other way: it
+      // pays the σ of `cell` entered in the opposite direction (a blocked-cell check is the same
+      // either way: an edge and its reverse cross the same cells).
+      const double sigma = reverse ? costs.Social(cell, (d + kNumDirections / 2) % kNumDirections) : costs.Social(n, d);
+      const double ng = top.g + w_dist * st.length_m + st.social_factor * sigma;
       if (seen_[ns] == run_ && ng >= g_[ns]) continue;
       seen_[ns] = run_;
       g_[ns] = ng;
@@ -259,13 +284,46 @@ Param<PlannerConfig> NeighborhoodParam() {
           }};
 }
 
+// `tie_side: fixed | mirrored | random`.
+Param<PlannerConfig> TieSideParam() {
+  return {"tie_side", "",
+          "which of two mirror-image equally cheap paths wins: fixed (neighbour order), mirrored, random "
+          "(a draw per plan; docs/models.md#search-direction)",
+          [](const ConfigNode& n, PlannerConfig& c) {
+            const std::string v = n.AsString();
+            if (v == "fixed")
+              c.tie_side = PlannerConfig::TieSide::kFixed;
+            else if (v == "mirrored")
+              c.tie_side = PlannerConfig::TieSide::kMirrored;
+            else if (v == "random")
+              c.tie_side = PlannerConfig::TieSide::kRandom;
+            else
+              n.Fail(fmt::format("unknown tie_side '{}'; known: fixed, mirrored, random", v));
+          },
+          [](const PlannerConfig& c) -> std::string {
+            switch (c.tie_side) {
+              case PlannerConfig::TieSide::kFixed:
+                return "fixed";
+              case PlannerConfig::TieSide::kMirrored:
+                return "mirrored";
+              case PlannerConfig::TieSide::kRandom:
+                return "random";
+            }
+            return "?";
+          }};
+}
+
 ParamTable<PlannerConfig> AstarParamTable() {
   using P = PlannerConfig;
   return {NeighborhoodParam(),
+          TieSideParam(),
           ParamField("distance_weight_per_m", &P::distance_weight_per_m, "1/m", "ω_δ of Eq. 2.3 (ω_δ/ω_σ = 10, §2.5)"),
           ParamField("social_weight", &P::social_weight, "", "ω_σ of Eq. 2.3"),
           ParamField("social_cost_length_m", &P::social_cost_length_m, "m",
-                     "σ charged per this much edge length; 0 = once per waypoint (docs/models.md#path-cost)")};
+                     "σ charged per this much edge length; 0 = once per waypoint (docs/models.md#path-cost)"),
+          ParamField("search_from_goal", &P::search_from_goal, "",
+                     "grow the search from the goal: among equally cheap paths the one that leaves the "
+                     "straight line earliest (docs/models.md#search-direction; 8 and 16 neighbourhoods)")};
 }
 
 }  // namespace

@@ -29,6 +29,17 @@ struct PlannerConfig {
   // size. So σ is charged per this much edge length instead: on the thesis' 15-cm grid a straight
   // step pays exactly Eq. 2.3's once. 0 = literally once per waypoint.
   double social_cost_length_m = 0.15;
+  // Which end the search grows from (docs/models.md#search-direction). Both return a path of
+  // the same, minimal γ; they differ only among equally cheap paths. From the start (default),
+  // a detour through free space is taken as late as possible; from the goal, as early as
+  // possible. Only for the 8 and 16 neighbourhoods (forward16's turn rule is directional).
+  bool search_from_goal = false;
+  // Which of two mirror-image, equally cheap paths wins (docs/models.md#search-direction): the
+  // neighbour order decides ties; `mirrored` runs it mirrored about the x axis (ties go to the
+  // other side in the world), `random` draws fixed or mirrored for every plan from the planning
+  // agent's stream (GlobalPlanner::SetTieDraw).
+  enum class TieSide { kFixed, kMirrored, kRandom };
+  TieSide tie_side = TieSide::kFixed;
 };
 
 // The search with its scratch arrays. Sized to the largest grid seen; a plan after the first
@@ -47,6 +58,8 @@ class GridPlanner final : public GlobalPlanner {
 
   // Cells expanded by the last Plan, in expansion order, each once (for the cost-map picture).
   std::span<const int> expanded_cells() const override { return expanded_cells_; }
+  bool draws_ties() const override { return config_.tie_side == PlannerConfig::TieSide::kRandom; }
+  void SetTieDraw(bool mirrored) override { drawn_mirrored_ = mirrored; }
   const PlannerConfig& config() const { return config_; }
 
  private:
@@ -61,12 +74,15 @@ class GridPlanner final : public GlobalPlanner {
   };
 
   // One A* run; states are cells (slots = 1) or (cell, incoming direction) (slots = 17). Returns
-  // the goal state or −1; adds to *expansions.
+  // the goal state or −1; adds to *expansions. `reverse`: start_i is the plan's goal and goal_i
+  // its start; edges are charged as travelled towards start_i.
   int32_t Search(const OccupancyGrid& grid, const CostLayer& costs, int start_i, int goal_i, Neighborhood hood,
-                 int slots, int* expansions);
+                 int slots, int* expansions, bool reverse = false);
+  static void FillPath(const OccupancyGrid& grid, Vec2 start_m, Vec2 goal_m, PlanResult* result);
   void NextRun();
 
   PlannerConfig config_;
+  bool drawn_mirrored_ = false;  // the last SetTieDraw
   std::array<Step, kNumDirections> steps_{};
   uint32_t plan_ = 0;                  // stamp of the current Plan (cell_listed_)
   uint32_t run_ = 0;                   // stamp of the current Search; entries with older stamps are stale

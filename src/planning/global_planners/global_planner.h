@@ -58,6 +58,10 @@ class GlobalPlanner {
   virtual bool reads_directions() const = 0;
   // Cells expanded by the last Plan (the cost-map picture); empty if the planner does not say.
   virtual std::span<const int> expanded_cells() const { return {}; }
+  // A planner that breaks ties between equally cheap paths by a draw asks for one bit per plan
+  // from the planning agent's own stream (so results stay independent of thread count).
+  virtual bool draws_ties() const { return false; }
+  virtual void SetTieDraw(bool /*mirrored*/) {}
 };
 
 // What a planner's parser is told about the cost model it will plan with.
