@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -110,8 +111,11 @@ struct CliRun {
 CliRun Hrisim(const std::string& args, const std::string& dir) {
   const std::string log = dir + "/.output.txt";
   // `timeout`: a case that hangs (a FIFO, an exponential expansion) fails instead of blocking ctest.
+  // Under the sanitizers (scripts/sanitize.sh) hrisim runs several times slower: validating 3000
+  // configurations alone took longer than 120 s there.
+  const std::string limit_s = std::getenv("HRISIM_SANITIZED") ? "900" : "120";
   const std::string cmd =
-      "cd " + dir + " && timeout 120 " + std::string(HRISIM_BINARY) + " " + args + " >" + log + " 2>&1";
+      "cd " + dir + " && timeout " + limit_s + " " + std::string(HRISIM_BINARY) + " " + args + " >" + log + " 2>&1";
   const int st = std::system(cmd.c_str());
   CliRun r{WIFEXITED(st) ? WEXITSTATUS(st) : -1, Slurp(log)};
   fs::remove(log);
