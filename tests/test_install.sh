@@ -47,8 +47,9 @@ done
 "$stage/bin/hrisim" validate "$stage/share/hrisim/scenarios/examples/e1-my-variant.yaml" >/dev/null
 
 # The Python module (docs/python.md), when built: importable from the staged prefix, it finds
-# the data beside it and runs an episode.
-if [ -e "$build/python/hrisim/__init__.py" ]; then
+# the data beside it and runs an episode. Not under the sanitizers (scripts/sanitize.sh): ASan
+# refuses an instrumented module in Debian's uninstrumented python3.
+if [ -e "$build/python/hrisim/__init__.py" ] && [ -z "${HRISIM_SANITIZED:-}" ]; then
   PYTHONPATH="$stage/lib/python3/dist-packages" /usr/bin/python3 -c "
 import hrisim
 env = hrisim.Env('$stage/share/hrisim/scenarios/go-to-goal/crossing.yaml', sets={'timing.timeout_s': 1})
