@@ -36,18 +36,8 @@ else
   fuzzer=$out/fuzz_parsers
 fi
 corpus=$out/corpus
-mkdir -p "$corpus" "$out/findings"
-# Seeds as scripts/fuzz.sh makes them: the first byte picks the parser (tests/fuzz/parse_one.h).
-for f in "$src"/scenarios/*.yaml; do
-  { printf '\000'; sed "s|world: .*/\([a-z_]*\.xml\)|world: \$W/\1|" "$f"; } >"$corpus/scenario-$(basename "$f")"
-done
-printf '\001timing={timeout_s: 2}' >"$corpus/set-1"
-for f in "$src"/baselines/*.yaml; do { printf '\002'; cat "$f"; } >"$corpus/baseline-$(basename "$f")"; done
-printf '\003trial_id,outcome,message\nd/0/0,success,"a ""b"", c"\n' >"$corpus/trials-1"
-printf '\004{"type":"command","v_mps":0.2,"omega_radps":-0.1}' > "$corpus/reply-1"
-printf '\004{"type":"path","path":[[0,2.4],[1.0,2.0],[3.5,2.4]]}' > "$corpus/reply-2"
-printf '\005\001\000\000\000\000\000\000\000\000\000\000\000\000\000\360\077' > "$corpus/plugin-1"
-{ printf '\006'; head -c 4000 "$src"/models/recordings/eth/obsmat.txt; } > "$corpus/recording-eth"
+mkdir -p "$out/findings"
+bash "$src/scripts/fuzz-seeds.sh" "$src" "$corpus"
 export ASAN_OPTIONS="detect_leaks=1:allocator_may_return_null=1"
 export LSAN_OPTIONS="suppressions=$src/tests/sanitizer-suppressions.txt"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"

@@ -7,6 +7,8 @@
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <string>
+#include <unordered_set>
 
 #include <fmt/core.h>
 
@@ -383,13 +385,14 @@ const World& LoadBareWorld(BareWorld* bare) {
 }
 
 // One agent of the first pass: its configuration and its placement in the world.
-void ParseAgent(const ConfigNode& a, const TimingConfig& timing, BareWorld* bare, Scenario* s, WorldConfig* wc) {
+// `names` holds the names parsed so far (a set: crowds run to thousands of agents).
+void ParseAgent(const ConfigNode& a, const TimingConfig& timing, BareWorld* bare,
+                std::unordered_set<std::string>* names, Scenario* s, WorldConfig* wc) {
   a.CheckKeys({"name", "kind", "model", "start", "goal", "goals", "controller", "behaviour", "limits",
                "control_rate_hz", "radius_m", "blocks_physically"});
   AgentConfig ac;
   ac.name = a["name"].AsName("agent name");
-  for (const AgentConfig& other : s->agents)
-    if (other.name == ac.name) a["name"].Fail(fmt::format("duplicate agent name '{}'", ac.name));
+  if (!names->insert(ac.name).second) a["name"].Fail(fmt::format("duplicate agent name '{}'", ac.name));
   const std::string kind = a["kind"].AsString();
   if (kind == "robot")
     ac.kind = AgentKind::kRobot;
@@ -589,7 +592,8 @@ Scenario ParseScenario(const ConfigNode& given, const std::string& base_dir, Wor
   const ConfigNode agents = root["agents"];
   if (!agents.IsSequence() || agents.size() == 0) agents.Fail("expected a non-empty list of agents");
   BareWorld bare{&wc, cache, nullptr};
-  for (std::size_t i = 0; i < agents.size(); ++i) ParseAgent(agents.At(i), s.timing, &bare, &s, &wc);
+  std::unordered_set<std::string> agent_names;
+  for (std::size_t i = 0; i < agents.size(); ++i) ParseAgent(agents.At(i), s.timing, &bare, &agent_names, &s, &wc);
   if (root.Has("items")) {
     const ConfigNode items = root["items"];
     if (!items.IsSequence()) items.Fail("expected a list of items");
