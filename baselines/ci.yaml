@@ -14,8 +14,9 @@
 #   - rates have at least 0.1 slack (or the thesis' "never" where it holds exactly);
 #   - orderings are the thesis' effects that hold here, on medians.
 # Re-measured 2026-12-15 when each agent got its own random stream (trial seed and agent name):
-# E2b's A deadlocks in 5 of its first 8 trials (5/20 in the quick run), so its success bound is
-# per strategy now; every other check kept its band.
+# E2b's A deadlocked in 5 of its first 8 trials then (5/20 in the quick run), so its success bound is
+# per strategy; every other check kept its band. (Since HANP's cost functions, below, E2b's A
+# deadlocks in none: 0/8 here, 0/300 at full size, 2026-12-25.)
 # Re-measured 2026-12-15 for the thesis' comparison at its size (HANP's cost functions, the
 # walking human's crossing decision): E1 Static's time to goal now has the thesis-size band
 # 34–46 s, E2b's A and B detour more, E5's passing order is a rate band around the thesis' 25 %,
@@ -59,7 +60,7 @@ scenarios:
   e2b-curved-room:                    # thesis §3.2.5, Fig 3.13
     - {rate: B.outcome = success, at_least: 0.85}                              # 1.0
     - {rate: C.outcome = success, at_least: 0.85}                              # 1.0
-    - {rate: A.outcome = deadlock, at_most: 0.8}                               # CI 5/8 (20 trials: 5/20): deadlocks with A
+    - {rate: A.outcome = deadlock, at_most: 0.8}                               # CI 0/8 (2026-12-25; 5/8 on 2026-12-15, before HANP's costs); full size 0/300
     - {rate: C.outcome = deadlock, at_most: 0.1}                               # 0
     - {median: A.robot_sw.time_to_goal_s + robot_nw.time_to_goal_s, where: {outcome: success}, within: [83, 125]}    # CI 104 (HANP's costs: wider berths around the other robot)
     - {median: B.robot_sw.time_to_goal_s + robot_nw.time_to_goal_s, where: {outcome: success}, within: [85, 115]}    # CI 100
