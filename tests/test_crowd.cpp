@@ -505,22 +505,28 @@ agents:
   EXPECT_GE(0.3 + 5.0 * v.x(), 0.25 - 1e-9) << "within τ_obst the body stays out";
 }
 
-TEST(Orca, NobodyInsideAWallAtAnyStepOfTheCrowdCrossing) {
-  // scenarios/crowd-crossing.yaml with every person an ORCA pedestrian: at every recorded step
-  // every centre is at least its radius from the lab's walls (inner faces x = −1.5, 13,
-  // y = −8.5, 1.5).
+// scenarios/crowd-crossing.yaml (its robot, ContextCost) with every person an ORCA pedestrian
+// of the given extra keys, timeout_s instead of the file's 120 s.
+std::string OrcaCrowdCrossing(const std::string& orca_keys, int timeout_s) {
   std::ifstream in(test::SourceDir() + "/scenarios/crowd-crossing.yaml");
   std::stringstream ss;
   ss << in.rdbuf();
   std::string yaml = ss.str();
-  for (std::size_t at = 0; (at = yaml.find("type: social_force", at)) != std::string::npos;)
-    yaml.replace(at, 18, "type: orca");
+  const std::string orca = "type: orca" + orca_keys;
+  for (std::size_t at = 0; (at = yaml.find("type: social_force", at)) != std::string::npos; at += orca.size())
+    yaml.replace(at, 18, orca);
   yaml = yaml.substr(0, yaml.find("variants:"));
   const std::string world = "world: ../models/worlds/lab.xml";
   yaml.replace(yaml.find(world), world.size(), "world: $WORLDS/lab.xml");
-  yaml.replace(yaml.find("timeout_s: 120"), 14, "timeout_s: 60");
+  yaml.replace(yaml.find("timeout_s: 120"), 14, fmt::format("timeout_s: {}", timeout_s));
   yaml.erase(yaml.find("trials: 10\n"), 11);
-  const Scenario s = test::ScenarioFromYaml(yaml);
+  return yaml;
+}
+
+TEST(Orca, NobodyInsideAWallAtAnyStepOfTheCrowdCrossing) {
+  // At every recorded step every centre is at least its radius from the lab's walls (inner
+  // faces x = −1.5, 13, y = −8.5, 1.5).
+  const Scenario s = test::ScenarioFromYaml(OrcaCrowdCrossing("", 60));
   TrialOptions o;
   o.record_trajectory = true;
   const TrialResult r = RunTrial(s, 15, o);
@@ -536,6 +542,69 @@ TEST(Orca, NobodyInsideAWallAtAnyStepOfTheCrowdCrossing) {
   std::printf("[ ORCA crowd crossing: closest centre to a wall %.4f m, person collisions %d ]\n", closest,
               collisions / 2);
   EXPECT_GE(closest, 0.25 - 1e-6);
+}
+
+TEST(Orca, ALoneWalkerPassingAPillarKeepsItsLineAndSpeed) {
+  // A walker at 1.44 m/s (the Hotel walkers ORCA lost, median 1.44 m/s) passing a pillar of
+  // radius 0.15 m (a 16-gon as an RVO2 obstacle) 0.5, 0.8 and 1.4 m beside its centre, nobody
+  // else. With the obstacle horizon 5 s every pillar within τ_obst v_max + r ≈ 9.6 m gives
+  // lines, and where the walker's tangent to a silhouette vertex turns parallel to the next
+  // edge, that edge's right leg stops being "foreign" while its left one is: its velocity
+  // obstacle, approximated by the neighbouring edge, spans 135° and holds the walker's velocity,
+  // and the right leg's hard line sends it around the pillar's far side (docs/crowds.md#orca).
+  // RVO2 itself deviates the same 0.50, 1.20, 1.80 m. With the default 0.15 s it walks its line.
+  const std::string dir = test::TempDir();
+  test::WriteFile(dir, "world.xml", R"(<mujoco model="pillar"><worldbody>
+  <geom name="floor" type="plane" pos="5 0 0" size="12 8 0.1"/>
+  <geom name="pillar" type="cylinder" pos="5 0 0.5" size="0.15 0.5"/>
+</worldbody></mujoco>)");
+  auto walk = [&](double y, const std::string& keys) {
+    const std::string yaml = fmt::format(R"(world: world.xml
+models_dir: {}
+timing: {{timeout_s: 30}}
+agents:
+  - {{name: p, kind: human, start: [0, {}, 0], behaviour: {{type: orca, goal: [10, {}], preferred_speed_mps: 1.44, speed_sd_mps: 0, initial_velocity_mps: [1.44, 0]{}}}}}
+)",
+                                         test::SourceDir() + "/models", y, y, keys);
+    const TrialResult r = RunTrial(LoadScenario(test::WriteFile(dir, "scenario.yaml", yaml)), 1, TrialOptions{});
+    EXPECT_EQ(r.outcome, TrialOutcome::kSuccess) << r.message;
+    return r.agents.at(0);
+  };
+  for (const double y : {0.5, 0.8, 1.4}) {
+    SCOPED_TRACE(y);
+    const AgentResult a = walk(y, "");
+    const AgentResult before = walk(y, ", time_horizon_obst_s: 5");
+    std::printf("[ pillar %.1f m aside: lateral deviation %.4f m, %.2f s (τ_obst 5 s: %.3f m, %.2f s) ]\n", y,
+                a.motion.max_lateral_deviation_m, a.time_to_goal_s, before.motion.max_lateral_deviation_m,
+                before.time_to_goal_s);
+    EXPECT_LT(a.motion.max_lateral_deviation_m, 0.01);
+    // 9.7 m to the arrival radius at 1.44 m/s, then the goal's own approach.
+    EXPECT_LT(a.time_to_goal_s, 9.7 / 1.44 + 0.3);
+    EXPECT_GT(before.motion.max_lateral_deviation_m, 0.4)
+        << "the cause: a long obstacle horizon at a many-edged pillar";
+  }
+}
+
+TEST(Orca, PeopleKeepTheirClearanceFromTheRobotSeenThroughPerception) {
+  // The ORCA crowd crossing with its robot (the trial of the crowd crossing's ContextCost
+  // variant that touched most, 26 contact onsets in 120 s): at the bare radii
+  // (robot_clearance_m 0) people pass the robot at exactly 0.51 m as perceived, and the robot,
+  // extrapolated from the 20 Hz perception, is millimetres elsewhere: they touch it. With the
+  // default clearance nobody does (docs/crowds.md#orca, "The robot's contacts").
+  const uint64_t seed = 13873210725338554365ull;
+  auto run = [&](const std::string& keys) {
+    const TrialResult r = RunCrowd(OrcaCrowdCrossing(keys, 60), seed);
+    const AgentResult& robot = ByName(r, "robot");
+    return std::make_pair(robot.collisions, robot.min_distance_to_humans_m);
+  };
+  const auto [bare_contacts, bare_closest] = run(", robot_clearance_m: 0");
+  const auto [contacts, closest] = run("");
+  std::printf(
+      "[ robot contact onsets: %d at the bare radii (closest %.4f m), %d with the clearance (closest %.4f m) ]\n",
+      bare_contacts, bare_closest, contacts, closest);
+  EXPECT_GT(bare_contacts, 0) << "the cause: a pass at exactly the two radii touches the perceived robot";
+  EXPECT_EQ(contacts, 0);
+  EXPECT_GE(closest, 0.51);
 }
 
 TEST(Reactions, HuNavSimsValuesAreTheDefaultsAndListed) {

@@ -397,7 +397,7 @@ Vec2 Crowd::OrcaVelocity(int i, Vec2 desired, const std::vector<Other>& others) 
     if (!a.is_human && m.c.robot_strength_m2ps2 <= 0) continue;  // invisible robot
     const bool static_robot = !a.is_human && m.c.reaction.kind == Reaction::kImpassive;
     const Vec2 va = static_robot ? Vec2::Zero() : a.v;
-    double gap = o.safety_space_m;
+    double gap = o.safety_space_m + (a.is_human ? 0.0 : o.robot_clearance_m);
     if (!a.is_human && m.reacting && m.c.reaction.kind == Reaction::kScared)
       gap += m.c.reaction.orca_scared_gap_m;  // keeps a wider berth
     lines_.push_back(

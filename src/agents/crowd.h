@@ -83,6 +83,13 @@ struct OrcaParams {
   // 0.15 s: the ORCA default of FusionCrowd (a Menge derivative, its ORCAComponent).
   double time_horizon_obst_s = 0.15;
   double safety_space_m = 0.0;
+  // Added to the radii against a robot only: ORCA passes a non-reciprocating neighbour at exactly
+  // the two radii, and a robot seen through the 20 Hz perception and extrapolated at its
+  // perceived velocity is millimetres off its true place (measured on the crowd crossing: median
+  // 0.6 mm, 99th percentile 4 mm, largest 8 mm over a crowd step), so every close pass touched
+  // it. 0.01 m: CrowdNav's ORCA policy, which adds 0.01 m to every agent's radius
+  // (docs/crowds.md#orca, "The robot's contacts").
+  double robot_clearance_m = 0.01;
   // The preferred velocity plus a random vector of at most this length, drawn per step from the
   // member's stream: perfectly symmetric situations (a circle swap) are equilibria of ORCA,
   // which RVO2's own examples break the same way (a perturbation of 1e-4).

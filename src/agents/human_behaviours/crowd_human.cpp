@@ -186,6 +186,8 @@ HumanBehaviourMaker PrepareCrowdHuman(const ParamTable<CrowdMemberConfig>& table
       c.orca.neighbor_dist_m <= 0)
     params.Fail("time horizons and neighbor_dist_m must be positive, max_neighbors >= 0");
   if (c.robot_strength_m2ps2 < 0) params.Fail("robot_strength_m2ps2 must be >= 0");
+  if (c.orca.safety_space_m < 0 || c.orca.robot_clearance_m < 0)
+    params.Fail("safety_space_m and robot_clearance_m must be >= 0");
   if (c.power_law.k_m2 < 0 || c.power_law.tau0_s <= 0 || c.power_law.exponent <= 0 || c.power_law.relaxation_s <= 0 ||
       c.power_law.neighbor_dist_m <= 0 || c.power_law.max_accel_mps2 <= 0)
     params.Fail("k_m2 must be >= 0; tau0_s, exponent, relaxation_s, neighbor_dist_m and max_accel_mps2 positive");

@@ -23,6 +23,9 @@ std::vector<Param<C>> OrcaParamsList() {
       "random preferred-velocity perturbation per step, breaks symmetric equilibria (RVO2's examples: 1e-4)"));
   p.push_back(ParamAt<C>(
       "safety_space_m", [](C& c) -> double& { return c.orca.safety_space_m; }, "m", "added to the radii (0)"));
+  p.push_back(ParamAt<C>(
+      "robot_clearance_m", [](C& c) -> double& { return c.orca.robot_clearance_m; }, "m",
+      "added to the radii against a robot, seen through the perception (CrowdNav's radius + 0.01)"));
   return p;
 }
 
