@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <functional>
+#include <vector>
 
 #include "agents/human_behaviours/walking.h"
 
@@ -193,6 +194,122 @@ TEST(WalkingHuman, TwoWalkersKeepStraightAndAdaptSpeed) {
   EXPECT_LT(o.min_speed_mps, Config().preferred_speed_mps - 0.2);
   EXPECT_GT(o.min_distance_m, 0.5);
   EXPECT_LT(o.min_distance_m, 0.8);
+}
+
+// The person walking +x from (0, 0) to (11, 0) among several scripted agents; the person's
+// positions and the others' at each 10 ms step.
+struct Walk {
+  std::vector<double> t_s;
+  std::vector<Vec2> me;
+  std::vector<std::vector<Vec2>> others;  // [agent][step]
+  // The smallest distance between the person and agent i over the walk.
+  double MinDistance(std::size_t i) const {
+    double best = 1e9;
+    for (std::size_t k = 0; k < me.size(); ++k) best = std::min(best, (me[k] - others[i][k]).norm());
+    return best;
+  }
+  double Extreme(double sign) const {  // the largest (+1) or smallest (−1) y of the person
+    double best = -1e9;
+    for (const Vec2& m : me) best = std::max(best, sign * m.y());
+    return sign * best;
+  }
+  double TimeAt(bool person, std::size_t i, double x) const {  // first time its x reaches x
+    for (std::size_t k = 0; k < me.size(); ++k)
+      if ((person ? me[k] : others[i][k]).x() >= x) return t_s[k];
+    return -1;
+  }
+};
+
+Walk WalkAmong(const WalkingHumanConfig& config, const std::vector<Scripted>& agents, double t_end = 12) {
+  WalkingHuman h(Pose2{0, 0, 0}, 0.25, 0, config);
+  Rng rng(1);
+  h.Reset(rng);
+  Perception p;
+  p.self = 0;
+  p.agents.resize(1 + agents.size());
+  p.agents[0].radius_m = 0.25;
+  p.agents[0].is_human = true;
+  for (std::size_t i = 0; i < agents.size(); ++i) {
+    p.agents[1 + i].radius_m = agents[i].radius_m;
+    p.agents[1 + i].is_human = agents[i].is_human;
+  }
+  const double dt = 0.01;
+  Walk w;
+  w.others.resize(agents.size());
+  Pose2 me = h.pose(), me_prev = me;
+  for (int step = 0; step * dt < t_end && !h.Status().done; ++step) {
+    const double t = step * dt;
+    if (step % 5 == 0) {  // 20 Hz
+      p.t_s = t;
+      p.agents[0].pose = me;
+      p.agents[0].velocity_mps = (me.position() - me_prev.position()) / dt;
+      for (std::size_t i = 0; i < agents.size(); ++i) {
+        const Vec2 o = agents[i].at(t);
+        p.agents[1 + i].pose = {o.x(), o.y(), agents[i].yaw(t)};
+        p.agents[1 + i].velocity_mps = (agents[i].at(t + dt) - o) / dt;
+      }
+      h.Observe(p);
+    }
+    me_prev = me;
+    me = h.PoseAt(t + dt, dt);
+    w.t_s.push_back(t + dt);
+    w.me.push_back(me.position());
+    for (std::size_t i = 0; i < agents.size(); ++i) w.others[i].push_back(agents[i].at(t + dt));
+  }
+  return w;
+}
+
+Scripted Standing(Vec2 at) {
+  Scripted s;
+  s.at = [at](double) { return at; };
+  s.yaw = [](double) { return 0.0; };
+  return s;
+}
+
+// A group mate walking +x at 1.6 m/s on y = `y`, `ahead_m` ahead of the person, who walks at
+// that speed from the start too (WalkingTogether).
+Scripted Mate(double y, double ahead_m) {
+  Scripted s;
+  s.at = [y, ahead_m](double t) { return Vec2(ahead_m + 1.6 * t, y); };
+  s.yaw = [](double) { return 0.0; };
+  s.radius_m = 0.25;
+  s.is_human = true;
+  return s;
+}
+
+WalkingHumanConfig WalkingTogether() {
+  WalkingHumanConfig c = Config();
+  c.initial_speed_mps = 1.6;
+  return c;
+}
+
+TEST(WalkingHuman, PassesAStandingRobotOnTheSideNoMateWalksOn) {
+  // A robot stands on the person's line; the preferred side to walk around it is its left
+  // (+y, keep right), where a group mate walks level with the person 0.6 m to the side: the
+  // person takes the free side (−y) instead of stepping into the mate.
+  const Walk w = WalkAmong(WalkingTogether(), {Standing({7, 0}), Mate(0.6, 0.0)});
+  EXPECT_LT(w.Extreme(-1), -0.5);   // beside the robot on the right
+  EXPECT_LT(w.Extreme(1), 0.05);    // never towards the mate
+  EXPECT_GT(w.MinDistance(0), 0.51);
+  EXPECT_GT(w.MinDistance(1), 0.5);
+  // Without the mate it keeps right, walking around the robot on its left.
+  const Walk alone = WalkAmong(WalkingTogether(), {Standing({7, 0})});
+  EXPECT_GT(alone.Extreme(1), 0.5);
+  EXPECT_GT(alone.MinDistance(0), 0.51);
+}
+
+TEST(WalkingHuman, WithBothSidesTakenFallsIntoLine) {
+  // Mates on both sides: 0.2 m ahead on the preferred side (+y), 0.1 m behind on the other.
+  // No side is free: the person goes by on the preferred side behind the mate there, and
+  // touches nobody.
+  const Walk w = WalkAmong(WalkingTogether(), {Standing({7, 0}), Mate(0.7, 0.2), Mate(-0.7, -0.1)});
+  EXPECT_GT(w.Extreme(1), 0.5);
+  EXPECT_GT(w.Extreme(-1), -0.05);
+  EXPECT_GT(w.MinDistance(0), 0.51);
+  EXPECT_GT(w.MinDistance(1), 0.5);
+  EXPECT_GT(w.MinDistance(2), 0.5);
+  ASSERT_GT(w.TimeAt(true, 0, 7.0), 0);
+  EXPECT_LT(w.TimeAt(false, 1, 7.0), w.TimeAt(true, 0, 7.0));  // the mate ahead went by first
 }
 
 }  // namespace

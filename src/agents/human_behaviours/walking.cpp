@@ -13,10 +13,12 @@ constexpr double kVelocityWindowS = 0.3;
 constexpr double kBrakingWindowS = 0.6;
 constexpr double kAimLookaheadM = 1.0;  // the aim point runs this far ahead along the offset line
 constexpr double kMinClosingMps = 0.1;  // slower gains along my line are keeping pace, not passing
+constexpr double kMinLineS = 1.0;       // falling into line, a gap is made up over at least this long
 }  // namespace
 
-WalkingHuman::WalkingHuman(Pose2 start, double radius_m, int self, WalkingHumanConfig config)
-    : start_(start), radius_m_(radius_m), self_(self), config_(config) {
+WalkingHuman::WalkingHuman(Pose2 start, double radius_m, int self, WalkingHumanConfig config,
+                           std::shared_ptr<const ObstacleSegments> walls)
+    : start_(start), radius_m_(radius_m), self_(self), config_(config), walls_(std::move(walls)) {
   const Vec2 d = config_.goal_m - start_.position();
   if (d.norm() > 1e-9) dir_ = d / d.norm();
 }
@@ -190,6 +192,8 @@ WalkingHuman::Beside WalkingHuman::AssessBeside(const Perception& p, int j, bool
   // I gain on it along my line at this rate (it keeps pace or walks away: nothing to pass,
   // e.g. a group walking together).
   const double closing_mps = preferred_mps_ - u_along;
+  b.ahead_m = ahead_m;
+  b.closing_mps = closing_mps;
   if (committed) {
     // Over once it is behind me by the sideways distance (I may then return to my line), or it
     // walks away from me.
@@ -197,6 +201,8 @@ WalkingHuman::Beside WalkingHuman::AssessBeside(const Perception& p, int j, bool
     return b;
   }
   if (ahead_m <= 0 || closing_mps < kMinClosingMps) return b;
+  // One whose body is beyond my goal is not in my way: I stop before it.
+  if (b.along_m - clear_m > dir_.dot(config_.goal_m - start_.position())) return b;
   if (!standing && std::abs(n.dot(v)) >= speed * std::sin(config_.pass_angle_deg * kPi / 180.0)) return b;
   b.t_level_s = std::max(0.0, ahead_m - clear_m) / closing_mps;
   if (b.t_level_s > config_.decision_horizon_s) return b;
@@ -208,33 +214,138 @@ WalkingHuman::Beside WalkingHuman::AssessBeside(const Perception& p, int j, bool
   return b;
 }
 
-double WalkingHuman::BesideTarget(const Beside& b, int side) const {
-  // My lateral position (from my line) passing it on `side`: my line if that is far enough,
-  // else just far enough.
-  return side == kOnMyLeft ? std::min(0.0, b.lateral_m - b.need_m) : std::max(0.0, b.lateral_m + b.need_m);
+double WalkingHuman::BesideTarget(const Beside& b, int side, double gap_m) const {
+  // My lateral position (from my line) passing it on `side` with gap_m between our bodies: my
+  // line if that is far enough, else just far enough.
+  const double need_m = b.need_m - config_.pass_gap_m + gap_m;
+  return side == kOnMyLeft ? std::min(0.0, b.lateral_m - need_m) : std::max(0.0, b.lateral_m + need_m);
 }
 
-int WalkingHuman::ChooseSide(const Beside& b) const {
-  // The side needing the shorter sideways step, the preferred side and the side already chosen
+WalkingHuman::SideSpace WalkingHuman::Space(const Perception& p, int passed, const Beside& b, int side,
+                                            double gap_m) const {
+  // Where I walk beside it: at the sideways target, along my line at my preferred speed from
+  // when I come level with it until it is behind me by the passing distance (then I may return
+  // to my line), at most two decision horizons, and never past my goal (I stop there). Everyone
+  // else at constant velocity, as in the conflict tests. How I get to the target is left to the
+  // steering and the last-resort check.
+  SideSpace s;
+  const Vec2 n(-dir_.y(), dir_.x());
+  const double target_m = BesideTarget(b, side, gap_m);
+  const double closing_mps = std::max(b.closing_mps, kMinClosingMps);
+  const double need_m = b.need_m - config_.pass_gap_m + gap_m;
+  const double t_end_s = std::min(2 * config_.decision_horizon_s, std::max(0.0, b.ahead_m + need_m) / closing_mps);
+  const double t_level_s = std::isfinite(b.t_level_s) ? std::min(b.t_level_s, t_end_s) : 0.0;
+  const double along_me_m = dir_.dot(pos_ - start_.position());
+  const double along_goal_m = std::max(along_me_m, dir_.dot(config_.goal_m - start_.position()));
+  std::vector<Vec2> wall_points;
+  for (double t = t_level_s; t <= t_end_s + 1e-9; t += config_.step_s) {
+    const Vec2 me = start_.position() + std::min(along_goal_m, along_me_m + preferred_mps_ * t) * dir_ + target_m * n;
+    if (walls_) {
+      walls_->Near(me, radius_m_, &wall_points);
+      if (!wall_points.empty()) {
+        s.wall = true;
+        return s;
+      }
+    }
+    for (std::size_t j = 0; j < p.agents.size(); ++j) {
+      if (static_cast<int>(j) == self_ || static_cast<int>(j) == passed) continue;
+      const AgentView& o = p.agents[j];
+      const Vec2 v = SeenVelocity(p, static_cast<int>(j));
+      const double need_o_m = radius_m_ + o.radius_m + gap_m;
+      const double now_m = (pos_ - o.pose.position()).norm();
+      const Vec2 rel = o.pose.position() + t * v - me;
+      const double d_m = rel.norm();
+      // One walking my way ahead of me in that lane needs room to stop behind it should it stop
+      // (a safe following distance, as in Gipps' 1981 car following).
+      const bool lead = dir_.dot(v) >= kMinMovingMps && dir_.dot(rel) > 0 && std::abs(n.dot(rel)) < need_o_m;
+      // One already this close that I do not come closer to (walking beside me) leaves it free.
+      if ((d_m < need_o_m && d_m < now_m - 1e-3) || (lead && dir_.dot(rel) < need_o_m + StoppingM())) {
+        s.agent = static_cast<int>(j);
+        s.t_s = t;
+        return s;
+      }
+    }
+  }
+  return s;
+}
+
+int WalkingHuman::ChooseSide(const Perception& p, int passed, const Beside& b, SideSpace* space,
+                             double* gap_m) const {
+  // The side needing the shorter sideways step, the preferred side and the side already taken
   // each counting hysteresis_m in favour: a person does not cross the other's path to keep a
-  // convention, and does not change sides on a small change (people commit).
+  // convention, and does not change sides on a small change (people commit). Only a side that
+  // is free over the pass is taken: at the start of a pass the sides free with pass_gap_m, else
+  // those free with squeeze_gap_m (where space is short people pass closer), else those without
+  // a wall; later the side taken is left only for a side free with pass_gap_m (by the rule
+  // above, hysteresis included), and never once level with the one passed (that would cross its
+  // path). When the side taken is not free I
+  // fall into line there (LineSpeed); with no side free at the start, a side where I would go
+  // in front of the one walking there counts hysteresis_m in favour too (I keep my pace rather
+  // than wait: the one ahead goes first, as at a crossing).
   const bool right = config_.passing_side == "right";
   // Head-on the other passes on my left when I keep right; overtaking (or walking around a
   // standing agent) I go by on its left, it on my right.
   const int preferred = (b.head_on == right) ? kOnMyLeft : kOnMyRight;
   const double mine_m = Vec2(-dir_.y(), dir_.x()).dot(pos_ - start_.position());
+  const bool taken = pass_side_ != kNoPass;
+  const bool level = b.ahead_m <= radius_m_ + p.agents[passed].radius_m;
+  const int sides[2] = {preferred, -preferred};
+  SideSpace wide[2], narrow[2];
+  bool candidate[2];
+  for (int i = 0; i < 2; ++i) {
+    wide[i] = Space(p, passed, b, sides[i], config_.pass_gap_m);
+    narrow[i] = wide[i].Free() ? wide[i] : Space(p, passed, b, sides[i], config_.squeeze_gap_m);
+  }
+  if (taken) {
+    for (int i = 0; i < 2; ++i) candidate[i] = sides[i] == pass_side_ || (!level && wide[i].Free());
+  } else {
+    const bool any_wide = wide[0].Free() || wide[1].Free();
+    const bool any_narrow = narrow[0].Free() || narrow[1].Free();
+    const bool any_open = !wide[0].wall || !wide[1].wall;
+    for (int i = 0; i < 2; ++i)
+      candidate[i] = any_wide ? wide[i].Free() : any_narrow ? narrow[i].Free() : (!any_open || !wide[i].wall);
+  }
   double best_cost = kInf;
-  int best = preferred;
-  for (int side : {preferred, -preferred}) {
-    double cost = std::abs(BesideTarget(b, side) - mine_m);
+  int best = 0;
+  for (int i = 0; i < 2; ++i) {
+    if (!candidate[i]) continue;
+    const int side = sides[i];
+    const double gap = wide[i].Free() || !narrow[i].Free() ? config_.pass_gap_m : config_.squeeze_gap_m;
+    double cost = std::abs(BesideTarget(b, side, gap) - mine_m);
     if (side == preferred) cost -= config_.hysteresis_m;
     if (side == pass_side_) cost -= config_.hysteresis_m;
+    if (!taken && !narrow[i].Free() && wide[i].agent >= 0 &&
+        dir_.dot(p.agents[wide[i].agent].pose.position() - pos_) < 0)
+      cost -= config_.hysteresis_m;
     if (cost < best_cost) {
       best_cost = cost;
-      best = side;
+      best = i;
     }
   }
-  return best;
+  const bool squeeze = !wide[best].Free() && narrow[best].Free();
+  *gap_m = squeeze ? config_.squeeze_gap_m : config_.pass_gap_m;
+  *space = squeeze ? narrow[best] : wide[best];
+  return sides[best];
+}
+
+double WalkingHuman::StoppingM() const {
+  return preferred_mps_ * preferred_mps_ / (2 * config_.max_accel_mps2);
+}
+
+double WalkingHuman::LineSpeed(const Perception& p, int k, const Beside& b) const {
+  // In line the order is who is ahead along my line (as at a crossing, the one ahead goes
+  // first): behind it, the speed that closes up to need behind it, in front the one that gets
+  // me need ahead of it, each over the time until I come level with the one passed (at least
+  // kMinLineS).
+  const AgentView& o = p.agents[k];
+  const double u_mps = dir_.dot(SeenVelocity(p, k));
+  const double gap_m = dir_.dot(o.pose.position() - pos_);
+  const double need_m = radius_m_ + o.radius_m + config_.pass_gap_m;
+  const double t_s = std::max(kMinLineS, std::min(b.t_level_s, config_.decision_horizon_s));
+  const bool in_front = gap_m < 0 && u_mps >= kMinMovingMps;
+  const double v =
+      in_front ? u_mps + (gap_m + need_m) / t_s : std::max(0.0, u_mps) + (gap_m - need_m - StoppingM()) / t_s;
+  return std::clamp(v, 0.0, config_.max_speed_factor * preferred_mps_);
 }
 
 void WalkingHuman::PassBeside(const Perception& p) {
@@ -257,12 +368,20 @@ void WalkingHuman::PassBeside(const Perception& p) {
     if (pass_other_ < 0) return;
   }
   const Beside b = AssessBeside(p, pass_other_, false);
-  pass_side_ = ChooseSide(b);
+  SideSpace space;
+  double gap_m = config_.pass_gap_m;
+  pass_side_ = ChooseSide(p, pass_other_, b, &space, &gap_m);
+  // No side free: fall into line with the one walking on the side taken (Moussaïd et al. 2010).
+  if (space.agent >= 0) {
+    const double v = LineSpeed(p, space.agent, b);
+    target_mps_ = dir_.dot(p.agents[space.agent].pose.position() - pos_) < 0 ? std::max(target_mps_, v)
+                                                                             : std::min(target_mps_, v);
+  }
   // Aim at my sideways target where I come level with it (at least kAimLookaheadM ahead), then
   // walk beside it until it is behind me.
   const double along_me_m = dir_.dot(pos_ - start_.position());
   const double ahead_m = std::max(kAimLookaheadM, std::min(b.along_m - along_me_m, preferred_mps_ * b.t_level_s));
-  aim_ = start_.position() + (along_me_m + ahead_m) * dir_ + BesideTarget(b, pass_side_) * Vec2(-dir_.y(), dir_.x());
+  aim_ = start_.position() + (along_me_m + ahead_m) * dir_ + BesideTarget(b, pass_side_, gap_m) * Vec2(-dir_.y(), dir_.x());
 }
 
 int WalkingHuman::NearestConflict(const Perception& p, int skip, Conflict* best) const {
@@ -503,7 +622,9 @@ const ParamTable<WalkingHumanConfig>& WalkingHumanParamTable() {
                  "right or left: head-on steps to this side, overtakes on the other (Moussaïd et al. 2009)"),
       ParamField("pass_angle_deg", &C::pass_angle_deg, "deg",
                  "paths within this of parallel are passed side by side, not crossed in order"),
-      ParamField("pass_gap_m", &C::pass_gap_m, "m", "sideways body gap passing beside an agent (§3.4.4)")};
+      ParamField("pass_gap_m", &C::pass_gap_m, "m", "sideways body gap passing beside an agent (§3.4.4)"),
+      ParamField("squeeze_gap_m", &C::squeeze_gap_m, "m",
+                 "the smaller gap accepted when no side has pass_gap_m free (docs/human-model.md)")};
   return table;
 }
 
@@ -521,12 +642,23 @@ std::function<std::unique_ptr<HumanBehaviour>()> PrepareWalkingHuman(const Confi
     params.Fail("margin_sd_m, hysteresis_m, max_offset_m and rotation_window_s must be >= 0, steer_b and steer_kg > 0");
   if (c.passing_side != "right" && c.passing_side != "left")
     params["passing_side"].Fail("passing_side must be right or left");
-  if (!(c.pass_angle_deg >= 0 && c.pass_angle_deg < 90) || c.pass_gap_m < 0)
-    params.Fail("pass_angle_deg must be in [0, 90), pass_gap_m >= 0");
+  if (!(c.pass_angle_deg >= 0 && c.pass_angle_deg < 90) || c.pass_gap_m < 0 || c.squeeze_gap_m < 0 ||
+      c.squeeze_gap_m > c.pass_gap_m)
+    params.Fail("pass_angle_deg must be in [0, 90), 0 <= squeeze_gap_m <= pass_gap_m");
   const Pose2 start = context.start;
   const double radius = context.radius_m;
   const int self = context.index;
-  return [start, radius, self, c] { return std::make_unique<WalkingHuman>(start, radius, self, c); };
+  // The walls, for the sideways space passing beside an agent: built once per configuration and
+  // shared read-only by every walking person's trials.
+  std::shared_ptr<const ObstacleSegments> walls;
+  if (context.world) {
+    const mjModel* m = context.world->model();
+    auto build = [m] { return new ObstacleSegments(ObstacleSegments::FromWorld(m, 0.05, 1.0)); };
+    walls = context.prepared
+                ? std::shared_ptr<const ObstacleSegments>(context.prepared->GetOrMake<ObstacleSegments>("walking/walls", build))
+                : std::shared_ptr<const ObstacleSegments>(build());
+  }
+  return [start, radius, self, c, walls] { return std::make_unique<WalkingHuman>(start, radius, self, c, walls); };
 }
 
 // The entry registered in builtin.cpp.

@@ -27,15 +27,22 @@
 //    far enough sideways for contact + pass_gap_m, on the side the other already leaves open,
 //    else the preferred side (passing_side: right, Moussaïd et al. 2009; overtaking on the
 //    other side). A standing robot gives way: the person goes and walks around it.
+//    A side is taken only if it is free over the pass: no other agent within contact +
+//    pass_gap_m of where I would walk, and no wall within my body. When neither is free I fall
+//    into line on the side chosen as usual: behind the agent walking there if it is ahead of me,
+//    in front of it if it is behind (Moussaïd et al. 2010: walking groups turn from abreast into
+//    a line where there is no room; docs/human-model.md#groups-and-occupied-sides).
 #pragma once
 
 #include <deque>
 #include <functional>
 #include <limits>
+#include <memory>
 #include <string>
 
 #include "agents/human_agent.h"
 #include "common/params.h"
+#include "crowd/obstacle_segments.h"
 
 namespace hrisim {
 
@@ -100,6 +107,10 @@ struct WalkingHumanConfig {
   double pass_angle_deg = 30.0;
   // Sideways body gap kept passing beside an agent (§3.4.4: people dislike being passed close).
   double pass_gap_m = 0.2;
+  // When neither side has pass_gap_m free (e.g. between two people standing side by side), the
+  // smaller gap a person accepts to get through. Not measured: 5 cm, more than the last-resort
+  // check's 2 cm so that the steering, not that check, keeps the bodies apart.
+  double squeeze_gap_m = 0.05;
 };
 
 class WalkingHuman : public HumanBehaviour {
@@ -108,7 +119,10 @@ class WalkingHuman : public HumanBehaviour {
   // The side of me an agent passed side by side is on (kNoPass: none).
   static constexpr int kNoPass = 0, kOnMyLeft = 1, kOnMyRight = -1;
 
-  WalkingHuman(Pose2 start, double radius_m, int self, WalkingHumanConfig config);
+  // walls: the world's static geometry, for the sideways space passing beside an agent (may be
+  // null: no walls).
+  WalkingHuman(Pose2 start, double radius_m, int self, WalkingHumanConfig config,
+               std::shared_ptr<const ObstacleSegments> walls = nullptr);
   void Reset(Rng& rng) override;
   void Observe(const Perception& perception) override;
   Pose2 PoseAt(double t_s, double dt_s) override;
@@ -148,6 +162,14 @@ class WalkingHuman : public HumanBehaviour {
     double lateral_m = 0;  // its position across my line (+: left of my direction)
     double t_level_s = std::numeric_limits<double>::infinity();  // until its body and mine overlap along my line
     double need_m = 0;  // centre distance to keep sideways: contact + pass_gap_m
+    double ahead_m = 0;       // its position along my line ahead of mine
+    double closing_mps = 0;   // the rate I gain on it along my line
+  };
+  struct SideSpace {  // who, if anyone, is in the way on one side over the pass
+    bool wall = false;  // my body would be in a wall
+    int agent = -1;     // the agent within contact + pass_gap_m of my path first, -1 none
+    double t_s = std::numeric_limits<double>::infinity();  // when
+    bool Free() const { return !wall && agent < 0; }
   };
   // The velocity of agent j over the last moments seen.
   Vec2 SeenVelocity(const Perception& p, int j) const;
@@ -155,8 +177,17 @@ class WalkingHuman : public HumanBehaviour {
   Conflict Assess(const Perception& p, int j, bool committed) const;
   // committed: about the agent being passed (no conflict test, only whether it is behind me).
   Beside AssessBeside(const Perception& p, int j, bool committed) const;
-  double BesideTarget(const Beside& b, int side) const;  // my lateral position passing on `side`
-  int ChooseSide(const Beside& b) const;
+  // My lateral position passing on `side` with gap_m between our bodies.
+  double BesideTarget(const Beside& b, int side, double gap_m) const;
+  // The space on `side` while I pass b at my preferred speed, everyone else at constant velocity.
+  SideSpace Space(const Perception& p, int passed, const Beside& b, int side, double gap_m) const;
+  // The side to pass b on, the space there and the body gap it leaves (pass_gap_m, or
+  // squeeze_gap_m where only that is free).
+  int ChooseSide(const Perception& p, int passed, const Beside& b, SideSpace* space, double* gap_m) const;
+  // Falling into line on a side another agent walks on: the speed that puts me need behind it
+  // (it is ahead) or need in front of it (behind) when I come level with the one passed.
+  double LineSpeed(const Perception& p, int k, const Beside& b) const;
+  double StoppingM() const;  // my stopping distance from my preferred speed
   void PassBeside(const Perception& p);      // the nearest side-by-side encounter steers the aim
   double Required(const Conflict& k) const;  // passing distance needed to go first
   // The agent (not `skip` while a decision stands) I would reach the crossing with first
@@ -169,6 +200,7 @@ class WalkingHuman : public HumanBehaviour {
   double radius_m_;
   int self_;
   WalkingHumanConfig config_;
+  std::shared_ptr<const ObstacleSegments> walls_;
   Vec2 dir_ = Vec2::UnitX();  // my line, start → goal
   double preferred_mps_ = 1.5;
   double start_s_ = 0.0;
