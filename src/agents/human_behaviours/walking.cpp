@@ -251,6 +251,9 @@ WalkingHuman::SideSpace WalkingHuman::Space(const Perception& p, int passed, con
       if (static_cast<int>(j) == self_ || static_cast<int>(j) == passed) continue;
       const AgentView& o = p.agents[j];
       const Vec2 v = SeenVelocity(p, static_cast<int>(j));
+      // One crossing my line is decided in order at its crossing (Decide), not passed beside.
+      if (v.norm() >= kMinMovingMps && std::abs(n.dot(v)) >= v.norm() * std::sin(config_.pass_angle_deg * kPi / 180.0))
+        continue;
       const double need_o_m = radius_m_ + o.radius_m + gap_m;
       const double now_m = (pos_ - o.pose.position()).norm();
       const Vec2 rel = o.pose.position() + t * v - me;
