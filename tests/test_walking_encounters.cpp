@@ -171,6 +171,18 @@ TEST(WalkingEncounters, AGroupWalkingAbreastKeepsItsLines) {
   }
 }
 
+TEST(WalkingEncounters, AGroupMateOnThePreferredSideSendsThePersonRoundTheOtherSide) {
+  // A robot stands on the person's line; keep-right would take the person round its left (+y),
+  // where a mate walks abreast 0.7 m away. The person takes the free side (−y), the mate its
+  // own, and nobody touches anybody (docs/human-model.md#groups-and-occupied-sides).
+  const LabRun r = RunLab(BlindRobot("[8, -3.5, 0]", "[8, -3.5]") + Person("human", "[0, -3.5]", "[12.5, -3.5]") +
+                          Person("mate", "[0, -2.8]", "[12.5, -2.8]"));
+  ExpectAllThroughWithoutContact(r);
+  EXPECT_LT(r.MinY("human"), -3.5 - 0.5);
+  EXPECT_LT(r.MaxY("human"), -3.5 + 0.05);
+  EXPECT_GT(r.MinY("mate"), -3.5 + 0.5);  // the mate kept to the robot's left
+}
+
 TEST(WalkingEncounters, TwoPeopleCrossingTheRobotGetThroughTheSameForAnyNumberOfJobs) {
   const std::string dir = test::TempDir();
   for (const char* jobs : {"1", "2"}) {

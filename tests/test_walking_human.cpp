@@ -288,8 +288,8 @@ TEST(WalkingHuman, PassesAStandingRobotOnTheSideNoMateWalksOn) {
   // (+y, keep right), where a group mate walks level with the person 0.6 m to the side: the
   // person takes the free side (−y) instead of stepping into the mate.
   const Walk w = WalkAmong(WalkingTogether(), {Standing({7, 0}), Mate(0.6, 0.0)});
-  EXPECT_LT(w.Extreme(-1), -0.5);   // beside the robot on the right
-  EXPECT_LT(w.Extreme(1), 0.05);    // never towards the mate
+  EXPECT_LT(w.Extreme(-1), -0.5);  // beside the robot on the right
+  EXPECT_LT(w.Extreme(1), 0.05);   // never towards the mate
   EXPECT_GT(w.MinDistance(0), 0.51);
   EXPECT_GT(w.MinDistance(1), 0.5);
   // Without the mate it keeps right, walking around the robot on its left.

@@ -272,8 +272,7 @@ WalkingHuman::SideSpace WalkingHuman::Space(const Perception& p, int passed, con
   return s;
 }
 
-int WalkingHuman::ChooseSide(const Perception& p, int passed, const Beside& b, SideSpace* space,
-                             double* gap_m) const {
+int WalkingHuman::ChooseSide(const Perception& p, int passed, const Beside& b, SideSpace* space, double* gap_m) const {
   // The side needing the shorter sideways step, the preferred side and the side already taken
   // each counting hysteresis_m in favour: a person does not cross the other's path to keep a
   // convention, and does not change sides on a small change (people commit). Only a side that
@@ -331,9 +330,7 @@ int WalkingHuman::ChooseSide(const Perception& p, int passed, const Beside& b, S
   return sides[best];
 }
 
-double WalkingHuman::StoppingM() const {
-  return preferred_mps_ * preferred_mps_ / (2 * config_.max_accel_mps2);
-}
+double WalkingHuman::StoppingM() const { return preferred_mps_ * preferred_mps_ / (2 * config_.max_accel_mps2); }
 
 double WalkingHuman::LineSpeed(const Perception& p, int k, const Beside& b) const {
   // In line the order is who is ahead along my line (as at a crossing, the one ahead goes
@@ -384,7 +381,8 @@ void WalkingHuman::PassBeside(const Perception& p) {
   // walk beside it until it is behind me.
   const double along_me_m = dir_.dot(pos_ - start_.position());
   const double ahead_m = std::max(kAimLookaheadM, std::min(b.along_m - along_me_m, preferred_mps_ * b.t_level_s));
-  aim_ = start_.position() + (along_me_m + ahead_m) * dir_ + BesideTarget(b, pass_side_, gap_m) * Vec2(-dir_.y(), dir_.x());
+  aim_ = start_.position() + (along_me_m + ahead_m) * dir_ +
+         BesideTarget(b, pass_side_, gap_m) * Vec2(-dir_.y(), dir_.x());
 }
 
 int WalkingHuman::NearestConflict(const Perception& p, int skip, Conflict* best) const {
@@ -657,9 +655,9 @@ std::function<std::unique_ptr<HumanBehaviour>()> PrepareWalkingHuman(const Confi
   if (context.world) {
     const mjModel* m = context.world->model();
     auto build = [m] { return new ObstacleSegments(ObstacleSegments::FromWorld(m, 0.05, 1.0)); };
-    walls = context.prepared
-                ? std::shared_ptr<const ObstacleSegments>(context.prepared->GetOrMake<ObstacleSegments>("walking/walls", build))
-                : std::shared_ptr<const ObstacleSegments>(build());
+    walls = context.prepared ? std::shared_ptr<const ObstacleSegments>(
+                                   context.prepared->GetOrMake<ObstacleSegments>("walking/walls", build))
+                             : std::shared_ptr<const ObstacleSegments>(build());
   }
   return [start, radius, self, c, walls] { return std::make_unique<WalkingHuman>(start, radius, self, c, walls); };
 }

@@ -161,11 +161,11 @@ class WalkingHuman : public HumanBehaviour {
     double along_m = 0;    // its position along my line, from my start
     double lateral_m = 0;  // its position across my line (+: left of my direction)
     double t_level_s = std::numeric_limits<double>::infinity();  // until its body and mine overlap along my line
-    double need_m = 0;  // centre distance to keep sideways: contact + pass_gap_m
-    double ahead_m = 0;       // its position along my line ahead of mine
-    double closing_mps = 0;   // the rate I gain on it along my line
+    double need_m = 0;       // centre distance to keep sideways: contact + pass_gap_m
+    double ahead_m = 0;      // its position along my line ahead of mine
+    double closing_mps = 0;  // the rate I gain on it along my line
   };
-  struct SideSpace {  // who, if anyone, is in the way on one side over the pass
+  struct SideSpace {    // who, if anyone, is in the way on one side over the pass
     bool wall = false;  // my body would be in a wall
     int agent = -1;     // the agent within contact + pass_gap_m of my path first, -1 none
     double t_s = std::numeric_limits<double>::infinity();  // when
@@ -187,7 +187,7 @@ class WalkingHuman : public HumanBehaviour {
   // Falling into line on a side another agent walks on: the speed that puts me need behind it
   // (it is ahead) or need in front of it (behind) when I come level with the one passed.
   double LineSpeed(const Perception& p, int k, const Beside& b) const;
-  double StoppingM() const;  // my stopping distance from my preferred speed
+  double StoppingM() const;                  // my stopping distance from my preferred speed
   void PassBeside(const Perception& p);      // the nearest side-by-side encounter steers the aim
   double Required(const Conflict& k) const;  // passing distance needed to go first
   // The agent (not `skip` while a decision stands) I would reach the crossing with first
