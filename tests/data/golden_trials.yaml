@@ -14,7 +14,7 @@ trials_csv_fnv1a64:
   encounter-suite-corridor: "07167805a28fc008"
   encounter-suite-crossings: "e193c5fe3f60710f"
   encounter-suite-two-people: "13282a4f180edb5c"
-  encounter-suite-group: "b45a8b62c1c57919"
+  encounter-suite-group: "0a1f1b197f0c529a"
   encounter-suite-people: "871a20b651ce07ee"
   crowd-crossing: "bd2e1474d3e93a95"
   encounters-one-person: "b49d9ee1bd06df02"
