@@ -107,7 +107,7 @@ scenarios:
     - {median: context.robot.share_personal, at_most: 0.05}                     # 0: keeps 1.3 m (keep_distance)
     - {order: context.robot.share_personal < static.robot.share_personal}      # 0 < 0.062
   # encounter suite (issue 26): begin; written by scripts/update-suite-baselines.sh, do not edit by hand
-  # Measured 2026-12-22 at git fe085dc-dirty (`hrisim reproduce --ci`);
+  # Measured 2026-12-25 at git d030a10 (`hrisim reproduce --ci`);
   # bands: scripts/suite_baselines.py. The values are this code's, not targets: issue 26 asks for
   # 0 collisions and no deadlock or timeout the person causes.
   encounter-suite-corridor:
@@ -217,7 +217,7 @@ scenarios:
     - {rate: static.outcome = deadlock, within: [0, 0.1]}   # 0/3
     - {rate: static.outcome = timeout, within: [0, 0.1]}   # 0/3
     - {rate: static.robot.collision = 1, within: [0, 0.1]}   # 0/3
-    - {median: static.robot.freezing_s, within: [0, 4]}   # 0.92
+    - {median: static.robot.freezing_s, within: [0, 4.9]}   # 0.92
     - {rate: context.outcome = success, within: [0, 0.1]}   # 0/3
     - {rate: context.outcome = deadlock, within: [0.9, 1]}   # 3/3
     - {rate: context.outcome = timeout, within: [0, 0.1]}   # 0/3

@@ -96,7 +96,7 @@ scenarios:
     - {median: context.robot.share_personal, at_most: 0.05}                     # 0: keeps 1.3 m (keep_distance)
     - {order: context.robot.share_personal < static.robot.share_personal}      # 0 < 0.066
   # encounter suite (issue 26): begin; written by scripts/update-suite-baselines.sh, do not edit by hand
-  # Measured 2026-12-22 at git fe085dc-dirty (`hrisim reproduce --quick`);
+  # Measured 2026-12-25 at git d030a10-dirty (`hrisim reproduce --quick`);
   # bands: scripts/suite_baselines.py. The values are this code's, not targets: issue 26 asks for
   # 0 collisions and no deadlock or timeout the person causes.
   encounter-suite-corridor:
@@ -206,20 +206,20 @@ scenarios:
     - {rate: static.outcome = deadlock, within: [0, 0.1]}   # 0/10
     - {rate: static.outcome = timeout, within: [0, 0.1]}   # 0/10
     - {rate: static.robot.collision = 1, within: [0, 0.1]}   # 0/10
-    - {median: static.robot.freezing_s, within: [0, 3.8]}   # 1.26
+    - {median: static.robot.freezing_s, within: [0, 6.2]}   # 1.22
     - {rate: context.outcome = success, within: [0, 0.1]}   # 0/10
     - {rate: context.outcome = deadlock, within: [0.9, 1]}   # 10/10
     - {rate: context.outcome = timeout, within: [0, 0.1]}   # 0/10
     - {rate: context.robot.collision = 1, within: [0, 0.1]}   # 0/10
-    - {median: context.robot.freezing_s, within: [26.5, 32.5]}   # 29.47
+    - {median: context.robot.freezing_s, within: [26.5, 32.5]}   # 29.48
     - {rate: go_to_goal.outcome = success, within: [0.9, 1]}   # 10/10
     - {rate: go_to_goal.outcome = deadlock, within: [0, 0.1]}   # 0/10
     - {rate: go_to_goal.outcome = timeout, within: [0, 0.1]}   # 0/10
     - {rate: go_to_goal.robot.collision = 1, within: [0, 0.1]}   # 0/10
     - {median: go_to_goal.robot.freezing_s, within: [0, 0.6]}   # 0.03
-    - {rate: "*.g1.collision = 1", within: [0, 0.17]}   # 2/30
+    - {rate: "*.g1.collision = 1", within: [0, 0.14]}   # 1/30
     - {rate: "*.g2.collision = 1", within: [0, 0.1]}   # 0/30
-    - {rate: "*.g3.collision = 1", within: [0, 0.17]}   # 2/30
+    - {rate: "*.g3.collision = 1", within: [0, 0.14]}   # 1/30
   encounter-suite-people:
     - {rate: headon.outcome = success, within: [0.9, 1]}   # 10/10
     - {rate: headon.outcome = deadlock, within: [0, 0.1]}   # 0/10
