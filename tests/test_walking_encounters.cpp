@@ -174,7 +174,7 @@ TEST(WalkingEncounters, AGroupWalkingAbreastKeepsItsLines) {
 TEST(WalkingEncounters, AGroupMateOnThePreferredSideSendsThePersonRoundTheOtherSide) {
   // A robot stands on the person's line; keep-right would take the person round its left (+y),
   // where a mate walks abreast 0.7 m away. The person takes the free side (−y), the mate its
-  // own, and nobody touches anybody (docs/human-model.md#groups-and-occupied-sides).
+  // own, and nobody touches anybody (docs/human-model.md, "Groups and occupied sides").
   const LabRun r = RunLab(BlindRobot("[8, -3.5, 0]", "[8, -3.5]") + Person("human", "[0, -3.5]", "[12.5, -3.5]") +
                           Person("mate", "[0, -2.8]", "[12.5, -2.8]"));
   ExpectAllThroughWithoutContact(r);

@@ -31,7 +31,7 @@
 //    pass_gap_m of where I would walk, and no wall within my body. When neither is free I fall
 //    into line on the side chosen as usual: behind the agent walking there if it is ahead of me,
 //    in front of it if it is behind (Moussaïd et al. 2010: walking groups turn from abreast into
-//    a line where there is no room; docs/human-model.md#groups-and-occupied-sides).
+//    a line where there is no room; docs/human-model.md, "Groups and occupied sides").
 #pragma once
 
 #include <deque>
