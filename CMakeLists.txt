@@ -199,12 +199,20 @@ add_executable(hrisim_tests ${TEST_SOURCES})
 target_link_libraries(hrisim_tests PRIVATE hrisim_core GTest::gtest)  # tests/main.cpp registers the components
 # The tests and their plugins (tests/plugins/) compile into this one target, with the library's flags.
 target_compile_options(hrisim_tests PRIVATE ${HRISIM_WARNINGS})
-target_compile_definitions(hrisim_tests PRIVATE HRISIM_BINARY="$<TARGET_FILE:hrisim>" HRISIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-set_source_files_properties(${CMAKE_SOURCE_DIR}/tests/test_external_planner.cpp ${CMAKE_SOURCE_DIR}/tests/test_conformance_components.cpp
-  ${CMAKE_SOURCE_DIR}/tests/bench/bench_external_planner.cpp
-  PROPERTIES COMPILE_DEFINITIONS "HRISIM_EXAMPLE_PLUGIN=\"$<TARGET_FILE:straight_to_goal_planner>\";HRISIM_ABI1_PLUGIN=\"$<TARGET_FILE:abi1_plugin>\";HRISIM_ABI3_PLUGIN=\"$<TARGET_FILE:abi3_plugin>\"")
-set_source_files_properties(${CMAKE_SOURCE_DIR}/tests/test_hostile.cpp
-  PROPERTIES COMPILE_DEFINITIONS HRISIM_HOSTILE_PLUGIN="$<TARGET_FILE:hostile_plugin>")
+# The checkout's, the binary's and the plugins' paths in one generated file (tests/test_paths.h),
+# so no other test object names this checkout or build and ccache shares them between checkouts.
+file(GENERATE OUTPUT ${CMAKE_BINARY_DIR}/test_paths.cpp CONTENT "#include \"test_paths.h\"
+namespace hrisim::test::paths {
+const char* const kSourceDir = \"${CMAKE_SOURCE_DIR}\";
+const char* const kBinary = \"$<TARGET_FILE:hrisim>\";
+const char* const kExamplePlugin = \"$<TARGET_FILE:straight_to_goal_planner>\";
+const char* const kAbi1Plugin = \"$<TARGET_FILE:abi1_plugin>\";
+const char* const kAbi3Plugin = \"$<TARGET_FILE:abi3_plugin>\";
+const char* const kHostilePlugin = \"$<TARGET_FILE:hostile_plugin>\";
+}  // namespace hrisim::test::paths
+")
+target_sources(hrisim_tests PRIVATE ${CMAKE_BINARY_DIR}/test_paths.cpp)
+target_include_directories(hrisim_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests)
 add_dependencies(hrisim_tests hrisim straight_to_goal_planner hostile_plugin abi1_plugin abi3_plugin)
 include(GoogleTest)
 gtest_discover_tests(hrisim_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
@@ -249,7 +257,8 @@ add_executable(hrisim_bench ${BENCH_SOURCES})
 target_link_libraries(hrisim_bench PRIVATE hrisim_core benchmark::benchmark)
 target_compile_options(hrisim_bench PRIVATE ${HRISIM_WARNINGS})
 add_dependencies(hrisim_bench straight_to_goal_planner)
-target_compile_definitions(hrisim_bench PRIVATE HRISIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+target_sources(hrisim_bench PRIVATE ${CMAKE_BINARY_DIR}/test_paths.cpp)  # tests/test_paths.h
+target_include_directories(hrisim_bench PRIVATE ${CMAKE_SOURCE_DIR}/tests)
 
 # The Python module (src/python/, docs/python.md): `hrisim` with the C++ core `hrisim._core`,
 # built wherever pybind11 is found (Debian: pybind11-dev). Importable from the build tree with

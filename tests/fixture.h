@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "common/config_error.h"
+#include "test_paths.h"
 #include "sim/scenario.h"
 #include "world/mujoco_errors.h"
 

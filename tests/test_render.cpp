@@ -14,6 +14,7 @@
 #include "render/palette.h"
 #include "render/renderer.h"
 #include "world/world.h"
+#include "test_paths.h"
 
 namespace hrisim {
 namespace {

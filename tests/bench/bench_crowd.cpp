@@ -16,6 +16,7 @@
 
 #include "agents/crowd.h"
 #include "sim/trial.h"
+#include "test_paths.h"
 
 namespace hrisim {
 namespace {

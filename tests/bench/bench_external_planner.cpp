@@ -13,6 +13,7 @@
 
 #include "sim/scenario.h"
 #include "sim/trial.h"
+#include "test_paths.h"
 
 namespace hrisim {
 namespace {

@@ -7,6 +7,7 @@
 #include <benchmark/benchmark.h>
 
 #include "analysis/human_validation.h"
+#include "test_paths.h"
 
 namespace hrisim {
 namespace {

@@ -11,6 +11,7 @@
 #include "batch/trial_drawing.h"
 #include "render/renderer.h"
 #include "sim/trial.h"
+#include "test_paths.h"
 
 namespace hrisim {
 namespace {

@@ -8,6 +8,7 @@
 
 #include "batch/runner.h"
 #include "batch/sweep.h"
+#include "test_paths.h"
 
 namespace hrisim {
 namespace {

@@ -14,6 +14,7 @@
 #include "world/contact_filter.h"
 #include "world/integrator.h"
 #include "world/sleep.h"
+#include "test_paths.h"
 
 namespace hrisim {
 namespace {
