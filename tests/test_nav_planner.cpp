@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
@@ -15,6 +16,8 @@
 #include "execution/conflict.h"
 #include "planning/cost_models/cost_model.h"
 #include "world/world.h"
+#include "common/rng.h"
+#include "planning/social_costs.h"
 #include "planning/cost_models/builtin_params.h"
 #include "planning/cost_models/registry.h"
 
@@ -248,6 +251,94 @@ TEST(NavPlanner, SafePlanningFailsWhenTheHumanStandsOnTheGoal) {
   EXPECT_NE(r.failure.find("collision disc"), std::string::npos) << r.failure;
   const PlanResult optimistic = PlanE1("optimistic", Human(kRobotGoal + Vec2(0.1, 0.0), Vec2::Zero()));
   EXPECT_TRUE(optimistic.found()) << "optimistic planning goes to the goal and waits there (§3.2.4.1)";
+}
+
+// A 24 m room with a 1.5 m inner wall (occluding) and a crowd in it: some people beside the
+// wall (hidden zones), most in the open. The cost models skip work for people with no occluder
+// near (the open range, no line-of-sight tests); their layers must equal the plain definition
+// (every person over the full range, every hidden-zone test) bit for bit, and so must the plans.
+constexpr const char* kWalledRoomXml = R"(<mujoco><worldbody>
+    <geom type="plane" size="13 13 0.1"/>
+    <geom type="box" pos="0 -12 0.75" size="12 0.05 0.75"/>
+    <geom type="box" pos="0 12 0.75" size="12 0.05 0.75"/>
+    <geom type="box" pos="-12 0 0.75" size="0.05 12 0.75"/>
+    <geom type="box" pos="12 0 0.75" size="0.05 12 0.75"/>
+    <geom type="box" pos="1 1 0.75" size="0.05 3 0.75"/>
+  </worldbody></mujoco>)";
+
+std::vector<HumanEstimate> RoomCrowd(int n) {
+  Rng rng(7);
+  std::vector<HumanEstimate> out;
+  for (int k = 0; k < n; ++k) {
+    const Vec2 p(rng.Uniform(-11.5, 11.5), rng.Uniform(-11.5, 11.5));
+    const Vec2 v = k % 4 == 0 ? Vec2::Zero() : Vec2(rng.Uniform(-1.2, 1.2), rng.Uniform(-1.2, 1.2));
+    HumanEstimate h = Human(p, v);
+    if (k % 4 == 0) h.yaw_rad = rng.Uniform(-kPi, kPi);
+    out.push_back(h);
+  }
+  return out;
+}
+
+// The layer by the definition: every free cell against every person within the full range.
+CostLayer ReferenceLayer(const std::string& model, const OccupancyGrid& grid,
+                         const std::vector<HumanEstimate>& humans) {
+  const CostModelParams params;
+  CostLayer out;
+  const bool context = model == "context";
+  out.Reset(grid, context, static_cast<float>(params.social_scale));
+  const double range_m = StaticCostRange(params.static_costs);
+  for (const HumanEstimate& h : humans) {
+    for (int i = 0; i < grid.num_cells(); ++i) {
+      if (grid.occupied[i]) continue;
+      const Vec2 p = CellCenter(grid, grid.CellOf(i));
+      const double d2 = (p - h.position_m).squaredNorm();
+      if (d2 > range_m * range_m) continue;
+      if (!context) {
+        out.social[i] = std::max(
+            out.social[i], static_cast<float>(params.social_scale * StaticSocialCost(h, p, grid, params.static_costs)));
+        continue;
+      }
+      const double s = h.moving() ? ContextDistanceFactor(h, p, params.context) : 1.0;
+      if (s <= 0.0) continue;
+      const float zeta =
+          static_cast<float>(s * params.social_scale * StaticSocialCost(h, p, grid, params.static_costs));
+      for (int d = 0; d < kNumDirections; ++d) {
+        const float a =
+            h.moving() ? static_cast<float>(ContextAngleFactor(h, DirectionVector(d), params.context)) : 1.0f;
+        float& v = out.social[i * kNumDirections + d];
+        v = std::max(v, zeta * a);
+      }
+    }
+  }
+  return out;
+}
+
+TEST(NavPlanner, CheapCostLayersEqualTheirDefinitionAndPlanTheSame) {
+  const OccupancyGrid grid = RasterizeStatic(LoadMjcfString(kWalledRoomXml, "walled room").get(), GridConfig{});
+  const std::vector<HumanEstimate> humans = RoomCrowd(120);
+  const double hidden_m = StaticCostParams{}.hidden.range_m;
+  const auto near = std::count_if(humans.begin(), humans.end(),
+                                  [&](const HumanEstimate& h) { return OccludingNear(grid, h.position_m, hidden_m); });
+  ASSERT_GT(near, 5) << "people beside the walls: the hidden-zone path runs";
+  ASSERT_LT(near, 100) << "people in the open: the cheap path runs";
+  EXPECT_LT(UnoccludedStaticCostRange(StaticCostParams{}), StaticCostRange(StaticCostParams{}));
+  for (const std::string model : {"static", "context"}) {
+    SCOPED_TRACE(model);
+    const CostLayer reference = ReferenceLayer(model, grid, humans);
+    SocialPlanner planner(MakeCostModel(model));
+    const PlanResult plan = planner.Plan(grid, humans, {-11.3, -11.3}, {11.3, 11.3});
+    const CostLayer& layer = planner.cost_layer();
+    ASSERT_EQ(layer.social.size(), reference.social.size());
+    EXPECT_EQ(std::memcmp(layer.social.data(), reference.social.data(), layer.social.size() * sizeof(float)), 0);
+    EXPECT_GT(*std::max_element(layer.social.begin(), layer.social.end()), 0.0f);
+    // The plan on the definition's layer: the same cells, the same cost.
+    auto search = MakeAstar(MakeCostModel(model)->neighborhood());
+    const PlanResult want = search->Plan(grid, reference, {-11.3, -11.3}, {11.3, 11.3});
+    ASSERT_TRUE(want.found());
+    ASSERT_TRUE(plan.found());
+    EXPECT_EQ(plan.cost, want.cost);
+    EXPECT_TRUE(plan.cells == want.cells);
+  }
 }
 
 }  // namespace

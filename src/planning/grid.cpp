@@ -46,6 +46,22 @@ bool LineOfSight(const OccupancyGrid& grid, Vec2 from_m, Vec2 to_m) {
                          [&](Cell c) { return !(grid.Contains(c) && grid.occluding[grid.Index(c)]); });
 }
 
+bool OccludingNear(const OccupancyGrid& grid, Vec2 c_m, double range_m) {
+  const double eps = grid.cell_size_m;
+  const auto lo = [&](double v, double o) { return static_cast<int>(std::floor((v - range_m - o) / eps)) - 2; };
+  const auto hi = [&](double v, double o) { return static_cast<int>(std::floor((v + range_m - o) / eps)) + 2; };
+  const int x0 = std::max(0, lo(c_m.x(), grid.origin_m.x())),
+            x1 = std::min(grid.width - 1, hi(c_m.x(), grid.origin_m.x()));
+  const int y0 = std::max(0, lo(c_m.y(), grid.origin_m.y())),
+            y1 = std::min(grid.height - 1, hi(c_m.y(), grid.origin_m.y()));
+  if (x0 > x1) return false;
+  for (int y = y0; y <= y1; ++y) {
+    const uint8_t* row = grid.occluding.data() + grid.Index({x0, y});
+    if (std::any_of(row, row + (x1 - x0 + 1), [](uint8_t v) { return v != 0; })) return true;
+  }
+  return false;
+}
+
 Vec2 DirectionVector(int direction) {
   const auto& o = kNeighborOffsets[direction];
   return Vec2(o[0], o[1]).normalized();

@@ -85,6 +85,10 @@ bool TraverseSegment(const OccupancyGrid& grid, Vec2 from_m, Vec2 to_m, Visit&& 
 // True unless an `occluding` cell lies strictly between the cells of from_m and to_m. Cells off
 // the map do not occlude.
 bool LineOfSight(const OccupancyGrid& grid, Vec2 from_m, Vec2 to_m);
+// Whether an `occluding` cell lies within range_m of c (by cell box, padded by two cells): when
+// not, every LineOfSight from c to a point within range_m is clear (the traversal stays in the
+// box of its end cells).
+bool OccludingNear(const OccupancyGrid& grid, Vec2 c_m, double range_m);
 
 // An empty (all free) grid covering [min_m, max_m]; for tests and synthetic worlds.
 OccupancyGrid MakeEmptyGrid(Vec2 min_m, Vec2 max_m, double cell_size_m);

@@ -63,9 +63,12 @@ double PredictiveCost(const HumanEstimate& h, Vec2 p_m, const PredictiveParams& 
 }
 
 double ProjectedPathDistance(const HumanEstimate& h, Vec2 p_m) {
+  return ProjectedPathDistance(h, MovingDirection(h), p_m);
+}
+
+double ProjectedPathDistance(const HumanEstimate& h, Vec2 u, Vec2 p_m) {
   const Vec2 rel = p_m - h.position_m;
   if (!h.moving()) return rel.norm();
-  const Vec2 u = h.velocity_mps.normalized();
   const double t = std::max(0.0, rel.dot(u));  // a ray: points behind the human project onto it
   return (rel - t * u).norm();
 }
@@ -85,7 +88,11 @@ double ContextFactor(const HumanEstimate& h, Vec2 p_m, Vec2 robot_heading, const
 }
 
 double ContextDistanceFactor(const HumanEstimate& h, Vec2 p_m, const ContextParams& params) {
-  const double d_p = ProjectedPathDistance(h, p_m);
+  return ContextDistanceFactor(h, MovingDirection(h), p_m, params);
+}
+
+double ContextDistanceFactor(const HumanEstimate& h, Vec2 direction, Vec2 p_m, const ContextParams& params) {
+  const double d_p = ProjectedPathDistance(h, direction, p_m);
   if (d_p >= params.d_high_m) return 0.0;
   return d_p <= params.d_low_m ? 1.0 : (params.d_high_m - d_p) / (params.d_high_m - params.d_low_m);
 }
@@ -96,18 +103,51 @@ double ContextAngleFactor(const HumanEstimate& h, Vec2 robot_heading, const Cont
 }
 
 double StaticSocialCost(const HumanEstimate& h, Vec2 p_m, const OccupancyGrid& grid, const StaticCostParams& params) {
+  return StaticSocialCost(h, p_m, grid, params, true);
+}
+
+double StaticSocialCost(const HumanEstimate& h, Vec2 p_m, const OccupancyGrid& grid, const StaticCostParams& params,
+                        bool occluders_near) {
   // Eq. 2.1; hidden zones last because line of sight is the expensive one, and it cannot raise
-  // the max once another function has reached its bound.
+  // the max once another function has reached its bound. Without an occluder near, every line of
+  // sight is clear and HiddenZoneCost is 0: max(c, weight · 0) is c (c ≥ 0).
   double c =
       std::max(SafetyCost(h, p_m, params.safety), params.visibility_weight * VisibilityCost(h, p_m, params.visibility));
-  const double d = (p_m - h.position_m).norm();
-  if (c < params.hidden_weight * (1.0 - d / params.hidden.range_m))
-    c = std::max(c, params.hidden_weight * HiddenZoneCost(h, p_m, grid, params.hidden));
+  if (occluders_near) {
+    const double d = (p_m - h.position_m).norm();
+    if (c < params.hidden_weight * (1.0 - d / params.hidden.range_m))
+      c = std::max(c, params.hidden_weight * HiddenZoneCost(h, p_m, grid, params.hidden));
+  }
   return c < params.zero_below ? 0.0 : c;
 }
 
 double StaticCostRange(const StaticCostParams& params) {
   return std::max({params.safety.cutoff_m, params.visibility.cutoff_m, params.hidden.range_m});
+}
+
+double UnoccludedStaticCostRange(const StaticCostParams& params) {
+  const double cutoff_m = std::max(params.safety.cutoff_m, params.visibility.cutoff_m);
+  if (!(params.zero_below > 0.0)) return cutoff_m;
+  // Upper bounds of the two terms at distance d, each non-increasing in d: safety itself, and
+  // visibility with its angular factor at its maximum 1 (VisibilityCost is min(1, ·) · c · c,
+  // and (m · c) · c ≤ c · c in floating point for m ≤ 1).
+  const HumanEstimate at_origin;
+  const auto bound = [&](double d) {
+    const double safety = SafetyCost(at_origin, Vec2(d, 0.0), params.safety);
+    double visibility = 0.0;
+    if (d < params.visibility.cutoff_m) {
+      const double c = std::cos(0.5 * kPi * d / params.visibility.cutoff_m);
+      if (c > 1e-9) visibility = std::max(0.0, params.visibility_weight) * (c * c);
+    }
+    return std::max(safety, visibility);
+  };
+  if (bound(0.0) < params.zero_below) return 0.01;
+  double lo = 0.0, hi = cutoff_m;  // bound(lo) ≥ zero_below; beyond hi both terms are 0
+  for (int k = 0; k < 60; ++k) {
+    const double mid = 0.5 * (lo + hi);
+    (bound(mid) >= params.zero_below ? lo : hi) = mid;
+  }
+  return std::min(cutoff_m, hi + 0.01);
 }
 
 double PredictiveCostRange(const HumanEstimate& h, const PredictiveParams& params) {

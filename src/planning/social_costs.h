@@ -73,12 +73,16 @@ struct ContextParams {
 };
 // d_p: distance from p to the human's projected path, the ray from its position along its velocity.
 double ProjectedPathDistance(const HumanEstimate& h, Vec2 p_m);
+// The same with the velocity's unit vector computed once per human (MovingDirection).
+double ProjectedPathDistance(const HumanEstimate& h, Vec2 direction, Vec2 p_m);
+inline Vec2 MovingDirection(const HumanEstimate& h) { return h.moving() ? h.velocity_mps.normalized() : Vec2::Zero(); }
 // α (Eq. 3.4): angle between the robot heading and the human's inverted heading; 0 = head-on.
 double ContextAngle(const HumanEstimate& h, Vec2 robot_heading);
 // φ = s(d_p) · a(α) for a moving human, 1 for a standing one. The factors are separate so a
 // cost layer computes s once per cell and a once per direction.
 double ContextFactor(const HumanEstimate& h, Vec2 p_m, Vec2 robot_heading, const ContextParams& params = {});
-double ContextDistanceFactor(const HumanEstimate& h, Vec2 p_m, const ContextParams& params = {});         // s
+double ContextDistanceFactor(const HumanEstimate& h, Vec2 p_m, const ContextParams& params = {});  // s
+double ContextDistanceFactor(const HumanEstimate& h, Vec2 direction, Vec2 p_m, const ContextParams& params);
 double ContextAngleFactor(const HumanEstimate& h, Vec2 robot_heading, const ContextParams& params = {});  // a
 
 // ζ_Static (Eq. 2.1): max over safety, visibility and hidden zones, each times its weight, 0 below
@@ -96,8 +100,16 @@ struct StaticCostParams {
 };
 double StaticSocialCost(const HumanEstimate& h, Vec2 p_m, const OccupancyGrid& grid,
                         const StaticCostParams& params = {});
+// The same value for a human with no occluding cell near (OccludingNear over hidden.range_m is
+// false): every line of sight is clear, so the hidden-zone term is 0 and its tests are skipped.
+double StaticSocialCost(const HumanEstimate& h, Vec2 p_m, const OccupancyGrid& grid, const StaticCostParams& params,
+                        bool occluders_near);
 // Distance from the human beyond which StaticSocialCost is 0.
 double StaticCostRange(const StaticCostParams& params);
+// The same for a human with no occluder near: where the bounds of safety and of weighted
+// visibility (cos² of its distance term) fall below zero_below, plus a margin of 1 cm; at most
+// the larger of their cutoffs (docs/performance.md#crowds-at-scale-third-round).
+double UnoccludedStaticCostRange(const StaticCostParams& params);
 // Distance from the human beyond which PredictiveCost is 0 for this human.
 double PredictiveCostRange(const HumanEstimate& h, const PredictiveParams& params);
 

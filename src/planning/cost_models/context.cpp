@@ -21,6 +21,8 @@ class ContextModel final : public CostModel {
   bool directional() const override { return true; }
   void Evaluate(const OccupancyGrid& grid, std::span<const HumanEstimate> humans, CostLayer* out) const override {
     out->Reset(grid, true, params_.social_scale);
+    const double full_range_m = StaticCostRange(params_.static_costs);
+    const double open_range_m = UnoccludedStaticCostRange(params_.static_costs);
     for (const HumanEstimate& h : humans) {
       // φ = s(d_p) · a(α); α depends only on the entering direction, not on the cell.
       std::array<float, kNumDirections> angle_factor;
@@ -28,11 +30,15 @@ class ContextModel final : public CostModel {
         angle_factor[d] =
             h.moving() ? static_cast<float>(ContextAngleFactor(h, DirectionVector(d), params_.context)) : 1.0f;
       }
-      ForFreeCellsNear(grid, h.position_m, StaticCostRange(params_.static_costs), [&](int i, Vec2 p) {
-        const double s = h.moving() ? ContextDistanceFactor(h, p, params_.context) : 1.0;
+      // Without an occluder near, ζ_Static is 0 beyond the smaller open range: those cells
+      // would write nothing (docs/performance.md#crowds-at-scale-third-round).
+      const bool occluders = OccludingNear(grid, h.position_m, params_.static_costs.hidden.range_m);
+      const Vec2 direction = MovingDirection(h);
+      ForFreeCellsNear(grid, h.position_m, occluders ? full_range_m : open_range_m, [&](int i, Vec2 p) {
+        const double s = h.moving() ? ContextDistanceFactor(h, direction, p, params_.context) : 1.0;
         if (s <= 0.0) return;
-        const float zeta =
-            static_cast<float>(s * params_.social_scale * StaticSocialCost(h, p, grid, params_.static_costs));
+        const float zeta = static_cast<float>(s * params_.social_scale *
+                                              StaticSocialCost(h, p, grid, params_.static_costs, occluders));
         if (zeta <= 0.0f) return;
         float* v = &out->social[i * kNumDirections];
         for (int d = 0; d < kNumDirections; ++d) v[d] = std::max(v[d], zeta * angle_factor[d]);

@@ -20,9 +20,12 @@ class StaticModel final : public CostModel {
     if (!optimistic_) BlockCollisionDiscs(grid, humans, params_, out);
     AccumulateSocial(
         grid, humans, params_, optimistic_,
-        [&](const HumanEstimate& h) {
-          auto zeta = [&](Vec2 p) { return StaticSocialCost(h, p, grid, params_.static_costs); };
-          return std::pair{zeta, StaticCostRange(params_.static_costs)};
+        [&, full_range_m = StaticCostRange(params_.static_costs),
+         open_range_m = UnoccludedStaticCostRange(params_.static_costs)](const HumanEstimate& h) {
+          // Without an occluder near, ζ_Static is 0 beyond the open range (as in context.cpp).
+          const bool occluders = OccludingNear(grid, h.position_m, params_.static_costs.hidden.range_m);
+          auto zeta = [&, occluders](Vec2 p) { return StaticSocialCost(h, p, grid, params_.static_costs, occluders); };
+          return std::pair{zeta, occluders ? full_range_m : open_range_m};
         },
         out);
   }
