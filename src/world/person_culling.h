@@ -30,10 +30,18 @@ class PersonCulling {
     std::vector<int> geoms;  // collidable
     bool off = false;
   };
+  // A body with degrees of freedom and its collidable geoms, bounded by a sphere around its
+  // origin: a person outside the sphere's reach is outside every geom's, so one test stands for
+  // all of them (the geoms are tested one by one only when it fails).
+  struct Mover {
+    int body = -1;
+    double radius_m = 0;     // max over geoms of |geom_pos| + rbound + margin
+    std::vector<int> geoms;  // collidable
+  };
   const World& world_;
   mjModel* model_;
   std::vector<Person> people_;
-  std::vector<int> movers_;  // collidable geoms of bodies with degrees of freedom
+  std::vector<Mover> movers_;
   int culled_ = 0;
 };
 
