@@ -37,6 +37,11 @@ bool IsCrowd(const Scenario& s) {
 bool Culls(const Scenario& s) { return s.timing.cull_distant_people && IsCrowd(s); }
 
 // √d2 < the sum of radii, decided without the root when d2 is clearly larger.
+// The Verlet list's skin (Trial::UpdateNearPairs): wider lists fewer rebuilds, each step tests
+// more pairs; 0.5 m is ≈ 0.2 s of walking between rebuilds at 0.5 people per m² (performance
+// only: every overlap is found whatever its value).
+constexpr double kOverlapSkin_m = 0.5;
+
 bool Overlap(double d2, double together_m) {
   return d2 <= 1.0000001 * together_m * together_m && std::sqrt(d2) < together_m;
 }
@@ -320,23 +325,37 @@ void Trial::UpdateNearPairs() {
   }
   // Overlaps of every pair, as UpdateAllPairs counts them: an onset where a pair of present
   // agents overlaps now and did not after the last step; a pair with an absent agent keeps its
-  // state until both are back.
-  grid_points_.clear();
-  grid_agent_.clear();
-  for (std::size_t i = 0; i < n; ++i)
-    if (present_[i]) grid_points_.push_back(poses_[i].position()), grid_agent_.push_back(i);
-  overlap_grid_.Rebuild(grid_points_, overlap_reach_m_);
-  overlap_now_.clear();
-  for (std::size_t a = 0; a < grid_points_.size(); ++a) {
-    overlap_grid_.Query(grid_points_[a], overlap_reach_m_, &near_);
-    const std::size_t i = grid_agent_[a];
-    for (const int b : near_) {
-      const std::size_t j = grid_agent_[b];
-      if (j <= i) continue;
-      const double d2 = (poses_[i].position() - poses_[j].position()).squaredNorm();
-      if (Overlap(d2, perception_.agents[i].radius_m + perception_.agents[j].radius_m))
-        overlap_now_.push_back(i * n + j);
+  // state until both are back. A pair overlapping now is closer than overlap_reach_m_, so while
+  // no agent has moved half the skin since the candidates were listed, it is among them.
+  bool rebuild = !candidates_valid_ || candidates_present_ != present_;
+  const double half_skin2 = 0.25 * kOverlapSkin_m * kOverlapSkin_m;
+  for (std::size_t i = 0; i < n && !rebuild; ++i)
+    rebuild = present_[i] && (poses_[i].position() - candidates_at_[i]).squaredNorm() > half_skin2;
+  if (rebuild) {
+    grid_points_.clear();
+    grid_agent_.clear();
+    candidates_at_.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      candidates_at_[i] = poses_[i].position();
+      if (present_[i]) grid_points_.push_back(poses_[i].position()), grid_agent_.push_back(i);
     }
+    candidates_present_ = present_;
+    candidates_valid_ = true;
+    const double listed_m = overlap_reach_m_ + kOverlapSkin_m;
+    overlap_grid_.Rebuild(grid_points_, listed_m);
+    overlap_candidates_.clear();
+    for (std::size_t a = 0; a < grid_points_.size(); ++a) {
+      overlap_grid_.Query(grid_points_[a], listed_m, &near_);
+      const std::size_t i = grid_agent_[a];
+      for (const int b : near_)
+        if (grid_agent_[b] > i) overlap_candidates_.push_back(i * n + grid_agent_[b]);
+    }
+  }
+  overlap_now_.clear();
+  for (const std::size_t k : overlap_candidates_) {
+    const std::size_t i = k / n, j = k % n;
+    const double d2 = (poses_[i].position() - poses_[j].position()).squaredNorm();
+    if (Overlap(d2, perception_.agents[i].radius_m + perception_.agents[j].radius_m)) overlap_now_.push_back(k);
   }
   for (const std::size_t k : overlap_pairs_)
     if (!present_[k / n] || !present_[k % n]) overlap_now_.push_back(k);

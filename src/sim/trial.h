@@ -177,13 +177,19 @@ class Trial {
   bool all_pair_distances_ = true;   // TimingConfig::pair_distances resolved
   std::vector<std::size_t> robots_;  // the agents that are not people (kRobots: their rows)
   // kRobots' radius overlaps: the pairs overlapping after the last step as sorted i·n + j (i < j),
-  // found through a grid over the present agents with cells of twice the largest radius.
+  // tested among candidate pairs (a Verlet list): the pairs of present agents within
+  // overlap_reach_m_ + kOverlapSkin_m of each other when the list was built, found through a
+  // grid; rebuilt once an agent has moved half the skin since then, or the present set changed.
   std::vector<std::size_t> overlap_pairs_, overlap_now_;
   SpatialGrid overlap_grid_;
   std::vector<Vec2> grid_points_;
   std::vector<std::size_t> grid_agent_;
   std::vector<int> near_;
   double overlap_reach_m_ = 0.0;
+  std::vector<std::size_t> overlap_candidates_;  // i·n + j, i < j
+  std::vector<Vec2> candidates_at_;              // each agent's position when they were listed
+  std::vector<uint8_t> candidates_present_;      // present_ then
+  bool candidates_valid_ = false;
   std::vector<TrajectorySample> trajectory_;
   std::vector<int> recorded_plan_id_;    // per agent, the plan id of its last recorded plan
   std::vector<int> recorded_intent_id_;  // ... and the intent id of its last recorded intent
