@@ -14,6 +14,7 @@
 #include <mujoco/mujoco.h>
 
 #include "common/config.h"
+#include "common/periodic.h"
 #include "common/rng.h"
 #include "common/shared_objects.h"
 #include "common/types.h"
@@ -136,6 +137,8 @@ struct AgentContext {
   double max_turn_accel_radps2 = 2.0;
   // Turns a scenario point ([x, y] or a site name) into world coordinates.
   std::function<Vec2(const ConfigNode&)> resolve_point;
+  // The scenario's periodic band (crowd members wrap round in it), off by default.
+  PeriodicBand periodic;
   // Read-only data the factories of one configuration share (built once, e.g. wall segments);
   // may be null.
   SharedObjects* prepared = nullptr;

@@ -53,6 +53,13 @@ ReactionParams ReactionDefaults(Reaction kind) {
   return r;
 }
 
+double CrowdReach(const CrowdMemberConfig& c) {
+  double range_m = c.interaction_range_m;  // the social force's neighbours and robots
+  if (c.model == CrowdModel::kOrca) range_m = c.orca.neighbor_dist_m;
+  if (c.model == CrowdModel::kPowerLaw) range_m = c.power_law.neighbor_dist_m;
+  return std::max(range_m, 2.0 * c.radius_m + 0.5);  // CountCollisions' query
+}
+
 int Crowd::Join(const CrowdMemberConfig& config) {
   Member m;
   m.c = config;
@@ -69,6 +76,8 @@ int Crowd::Join(const CrowdMemberConfig& config) {
     groups_[m.group].push_back(static_cast<int>(members_.size()));
   }
   members_.push_back(m);
+  band_ = config.periodic;
+  reach_m_ = std::max(reach_m_, CrowdReach(config));
   h_ = members_.size() == 1 ? config.step_s : std::min(h_, config.step_s);
   range_m_ = members_.size() == 1 ? config.interaction_range_m : std::max(range_m_, config.interaction_range_m);
   (config.model == CrowdModel::kOrca ? has_orca_ : has_forces_) = true;
@@ -132,7 +141,7 @@ Pose2 Crowd::PoseAt(int i, double t_s) {
     }
     if (t_s <= t_k_ + h_ + 1e-12) break;
     for (Member& m : members_) {
-      m.p += m.v * h_;
+      m.p = band_.Wrap(m.p + m.v * h_);  // leaving the band re-enters at its other end
       if (m.phase == Phase::kWalking) {
         m.walked_m += m.v.norm() * h_;
         m.walking_s += h_;
@@ -142,7 +151,7 @@ Pose2 Crowd::PoseAt(int i, double t_s) {
     computed_ = false;
   }
   const Member& m = members_[i];
-  const Vec2 p = m.p + m.v * (computed_ ? t_s - t_k_ : 0.0);
+  const Vec2 p = band_.Wrap(m.p + m.v * (computed_ ? t_s - t_k_ : 0.0));
   return {p.x(), p.y(), m.yaw};
 }
 
@@ -454,23 +463,25 @@ Vec2 Crowd::GroupForces(int i, Vec2 e, const std::vector<Other>& others) const {
   const std::vector<int>& g = groups_[m.group];
   const int id = group_ids_[m.group];
   auto mate = [id](const Other& o) { return id >= 0 && o.group == id; };
+  // A mate across a periodic band's seam at its nearest image (the same point without a band).
+  auto at = [&](Vec2 q) { return band_.on() ? Vec2(m.p + band_.MinImage(q - m.p)) : q; };
   const std::size_t n = g.size() + static_cast<std::size_t>(std::count_if(others.begin(), others.end(), mate));
   if (n < 2) return Vec2::Zero();
   Vec2 centre = Vec2::Zero(), others_centre = Vec2::Zero();
   for (int k : g) {
-    centre += members_[k].p;
-    if (k != i) others_centre += members_[k].p;
+    centre += at(members_[k].p);
+    if (k != i) others_centre += at(members_[k].p);
   }
   for (const Other& o : others)
-    if (mate(o)) centre += o.p, others_centre += o.p;
+    if (mate(o)) centre += at(o.p), others_centre += at(o.p);
   centre /= static_cast<double>(n);
   others_centre /= static_cast<double>(n - 1);
   Vec2 f = GroupGaze(m.v, e, others_centre - m.p, m.c.group_forces) +
            GroupCoherence(centre - m.p, static_cast<int>(n), m.c.group_forces);
   for (int k : g)
-    if (k != i) f += GroupRepulsion(m.p - members_[k].p, m.c.radius_m + members_[k].c.radius_m, m.c.group_forces);
+    if (k != i) f += GroupRepulsion(m.p - at(members_[k].p), m.c.radius_m + members_[k].c.radius_m, m.c.group_forces);
   for (const Other& o : others)
-    if (mate(o)) f += GroupRepulsion(m.p - o.p, m.c.radius_m + o.radius_m, m.c.group_forces);
+    if (mate(o)) f += GroupRepulsion(m.p - at(o.p), m.c.radius_m + o.radius_m, m.c.group_forces);
   return f;
 }
 
@@ -479,9 +490,11 @@ void Crowd::CountCollisions() {
   for (std::size_t i = 0; i < members_.size(); ++i) {
     const Member& m = members_[i];
     (has_forces_ ? grid_ : orca_grid_).Query(m.p, 2.0 * m.c.radius_m + 0.5, &near_);
-    for (int j : near_)
-      if (j > static_cast<int>(i) && (members_[j].p - m.p).norm() < m.c.radius_m + members_[j].c.radius_m)
-        touching_next_.emplace_back(static_cast<int>(i), j);
+    for (int j : near_) {
+      const int k = MemberOf(j);  // bodies_[j].p: the member's position or its image's
+      if (k > static_cast<int>(i) && (bodies_[j].p - m.p).norm() < m.c.radius_m + members_[k].c.radius_m)
+        touching_next_.emplace_back(static_cast<int>(i), k);
+    }
   }
   std::sort(touching_next_.begin(), touching_next_.end());
   for (const auto& pr : touching_next_)
@@ -490,6 +503,38 @@ void Crowd::CountCollisions() {
       ++members_[pr.second].collisions;
     }
   touching_.swap(touching_next_);
+}
+
+void Crowd::AddImages() {
+  const int axis = band_.axis;
+  const double length_m = band_.length_m();
+  // The shift that brings a point within reach of one end next to the other (0: none).
+  auto shift = [&](Vec2 p) {
+    const double c = p[axis];
+    if (c < band_.from_m || c >= band_.to_m) return 0.0;  // outside the band: no image (robots do not wrap)
+    if (c - band_.from_m < reach_m_) return length_m;
+    if (band_.to_m - c <= reach_m_) return -length_m;
+    return 0.0;
+  };
+  image_of_.clear();
+  const std::size_t n = members_.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const double d = shift(positions_[i]);
+    if (d == 0.0) continue;
+    Body b = bodies_[i];
+    b.p[axis] += d;
+    bodies_.push_back(b);
+    positions_.push_back(b.p);
+    image_of_.push_back(static_cast<int>(i));
+  }
+  const std::size_t seen = others_.size();
+  for (std::size_t k = 0; k < seen; ++k) {
+    const double d = shift(others_[k].p);
+    if (d == 0.0) continue;
+    Other o = others_[k];
+    o.p[axis] += d;
+    others_.push_back(o);
+  }
 }
 
 void Crowd::Step() {
@@ -501,6 +546,10 @@ void Crowd::Step() {
     positions_[i] = m.p;
     bodies_[i] = {m.p, m.v, m.c.radius_m, m.c.model == CrowdModel::kOrca};
   }
+  // The others where they are now (constant velocity since they were seen).
+  others_ = seen_;
+  for (Other& o : others_) o.p += o.v * std::max(0.0, t_k_ - seen_t_s_);
+  if (band_.on()) AddImages();
   if (has_forces_) grid_.Rebuild(positions_, range_m_);
   if (has_orca_) {
     // ORCA's k nearest: cells holding about kOrcaPointsPerCell members at the crowd's mean
@@ -513,9 +562,6 @@ void Crowd::Step() {
     orca_grid_.Rebuild(positions_, std::clamp(std::sqrt(kOrcaPointsPerCell * area_m2 / positions_.size()), 0.5, 10.0));
   }
   CountCollisions();
-  // The others where they are now (constant velocity since they were seen).
-  others_ = seen_;
-  for (Other& o : others_) o.p += o.v * std::max(0.0, t_k_ - seen_t_s_);
   const std::vector<Other>& others = others_;
   const Other* robot = nullptr;  // the nearest robot, per member
   std::vector<Vec2>& next = next_v_;

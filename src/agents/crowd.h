@@ -123,7 +123,12 @@ struct CrowdMemberConfig {
   double radius_m = 0.25;
   std::shared_ptr<const ObstacleSegments> walls;   // social force: the wall term's segments
   std::shared_ptr<const OrcaObstacles> obstacles;  // ORCA: the static geometry as polygons
+  PeriodicBand periodic;                           // the scenario's (the same for every member)
 };
+
+// The farthest a member of this configuration looks for others (its model's neighbour range,
+// and the collision count's reach): a periodic band must be at least twice as long.
+double CrowdReach(const CrowdMemberConfig& c);
 
 class Crowd {
  public:
@@ -180,6 +185,13 @@ class Crowd {
   Vec2 PowerLawVelocity(int i, Vec2 desired, const std::vector<Other>& others);
   Vec2 GroupForces(int i, Vec2 walking_dir, const std::vector<Other>& others) const;
   void CountCollisions();
+  // The periodic band's images (docs/crowds.md#periodic-corridor): ghosts of the members and
+  // others within reach_m_ of an end, shifted by the band's length, appended to bodies_ and
+  // others_ so every query finds each neighbour at its nearest image; a body's member.
+  void AddImages();
+  int MemberOf(int body) const {
+    return body < static_cast<int>(members_.size()) ? body : image_of_[body - members_.size()];
+  }
 
   std::vector<Member> members_;
   std::vector<std::vector<int>> groups_;
@@ -189,6 +201,9 @@ class Crowd {
   double seen_t_s_ = -1;
   std::vector<int> member_of_agent_;
   double t_k_ = 0, h_ = 0.02, range_m_ = 3.0;
+  PeriodicBand band_;
+  double reach_m_ = 0;         // the members' largest CrowdReach
+  std::vector<int> image_of_;  // per ghost body (bodies_[members_.size() + k]): its member
   bool computed_ = false;
   bool has_orca_ = false, has_forces_ = false;  // members of ORCA, of the social force or power law
   SpatialGrid grid_;                            // cells of range_m_: the social force's and power law's range queries

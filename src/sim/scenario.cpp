@@ -108,8 +108,24 @@ TimingConfig ParseTiming(const ConfigNode& n) {
   return t;
 }
 
+// `periodic: {axis: x|y, from_m: A, to_m: B}`: the crowd's periodic band (docs/crowds.md#periodic-corridor).
+PeriodicBand ParsePeriodic(const ConfigNode& n) {
+  if (!n.IsMap()) n.Fail("expected a map {axis: x|y, from_m: A, to_m: B}");
+  n.CheckKeys({"axis", "from_m", "to_m"});
+  PeriodicBand b;
+  const std::string axis = n["axis"].AsString();
+  if (axis != "x" && axis != "y") n["axis"].Fail(fmt::format("unknown axis '{}'; expected x or y", axis));
+  b.axis = axis == "x" ? 0 : 1;
+  b.from_m = n["from_m"].AsDouble();
+  b.to_m = n["to_m"].AsDouble();
+  if (!std::isfinite(b.from_m)) n["from_m"].Fail("from_m must be a finite number");
+  if (!std::isfinite(b.to_m) || b.to_m <= b.from_m) n["to_m"].Fail("to_m must be a finite number above from_m");
+  return b;
+}
+
 AgentContext MakeContext(const Scenario& s, std::size_t i, SharedObjects* prepared) {
   AgentContext c;
+  c.periodic = s.periodic;
   c.world = s.world.get();
   c.index = static_cast<int>(i);
   c.start = s.world->config().agents[i].start;
@@ -559,8 +575,8 @@ bool Scenario::Removed(const std::string& agent) const {
 }
 
 Scenario ParseScenario(const ConfigNode& given, const std::string& base_dir, WorldCache* cache) {
-  given.CheckKeys(
-      {"name", "world", "models_dir", "seed", "timing", "agents", "crowds", "items", "counterfactual", "crowd_model"});
+  given.CheckKeys({"name", "world", "models_dir", "seed", "timing", "agents", "crowds", "items", "counterfactual",
+                   "crowd_model", "periodic"});
   Scenario s;
   s.file = *given.file;
   // The name is the results directory's (results/<name>) and every trials.csv row's: held to
@@ -583,6 +599,7 @@ Scenario ParseScenario(const ConfigNode& given, const std::string& base_dir, Wor
       root["crowd_model"].Fail(
           fmt::format("unknown crowd model '{}'; expected social_force, orca or power_law", s.crowd_model));
   }
+  if (root.Has("periodic")) s.periodic = ParsePeriodic(root["periodic"]);
   WorldConfig wc = ParseWorldFiles(root, base_dir, s.timing);
 
   // First pass: placements (sites from the bare world), then the full compile.

@@ -11,6 +11,7 @@
 
 #include "agents/agent.h"
 #include "common/config.h"
+#include "common/periodic.h"
 #include "sim/reference_path.h"
 #include "world/integrator.h"
 #include "world/world.h"
@@ -94,6 +95,9 @@ struct Scenario {
   // model (kCrowdModelBehaviours) walks by this one instead, with the keys as written; "" keeps each
   // person's own.
   std::string crowd_model;
+  // `periodic:` (docs/scenario-format.md#periodic): the band in which crowd members wrap round
+  // and see each other across the seam; off when absent.
+  PeriodicBand periodic;
   bool Removed(const std::string& agent) const;
 };
 

@@ -260,7 +260,10 @@ bool Trial::Step() {
     // Appearing or leaving is no motion: an absent agent's body is parked out of the world
     // (docs/recordings.md#absent-people), so it has no velocity and walks no path.
     const bool present = status_[i].present;
-    const Vec2 delta = present && present_[i] ? Vec2(p.position() - poses_[i].position()) : Vec2::Zero();
+    // A crowd member wrapping round a periodic band moved by the nearest image of its jump
+    // (docs/crowds.md#periodic-corridor); without a band, and inside it, the plain difference.
+    const Vec2 delta =
+        present && present_[i] ? scenario_.periodic.MinImage(p.position() - poses_[i].position()) : Vec2::Zero();
     present_[i] = present;
     velocities_[i] = delta / dt;
     results_[i].path_length_m += delta.norm();

@@ -194,6 +194,21 @@ HumanBehaviourMaker PrepareCrowdHuman(const ParamTable<CrowdMemberConfig>& table
   c.agent_index = context.index;
   c.start = context.start;
   c.radius_m = context.radius_m;
+  c.periodic = context.periodic;
+  if (c.periodic.on()) {
+    // Each pair must meet through one image only: every range within half the band.
+    const char axis = c.periodic.axis == 0 ? 'x' : 'y';
+    const double reach = CrowdReach(c);
+    if (reach > 0.5 * c.periodic.length_m())
+      params.Fail(
+          fmt::format("the periodic band ({} in [{}, {}] m, {} m long) is shorter than twice this person's "
+                      "neighbour range ({} m): lengthen the band or shorten the range",
+                      axis, c.periodic.from_m, c.periodic.to_m, c.periodic.length_m(), reach));
+    const double s = c.start.position()[c.periodic.axis];
+    if (s < c.periodic.from_m || s >= c.periodic.to_m)
+      params.Fail(fmt::format("this person starts at {} = {} m, outside the periodic band [{}, {}) m", axis, s,
+                              c.periodic.from_m, c.periodic.to_m));
+  }
   // The walls, built once per configuration and shared read-only by every pedestrian's trials.
   if (context.world) {
     const mjModel* m = context.world->model();
