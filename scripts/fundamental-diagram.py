@@ -3,24 +3,32 @@
 "Fundamental diagram and lanes"), measured from hrisim trials (MuJoCo, the trial loop, the
 crowd as in any scenario).
 
-One-way flow: the corridor of models/worlds/fd_corridor.xml (4 m wide, 60 m long) is filled over
-x in [2, 34] m with people on a jittered lattice at density rho, all walking east to beyond the
-open end. The measurement area is x in [22, 26] m, the full width (16 m^2), between t = 4 s and
-12 s: far enough behind the front and ahead of the tail that neither end's disturbance has
-reached it (docs/human-validation.md says why). Every 0.1 s the people inside are counted
-(density N/A) and their speeds averaged (space-mean speed; Zhang et al. 2011's method B); the
-table gives the means over the window, next to Weidmann (1993)'s
-v(rho) = 1.34 (1 - exp(-1.913 (1/rho - 1/5.4))) m/s at the measured density.
+Periodic protocol (the default, --protocol periodic): the band x in [15, 45] m of
+models/worlds/fd_corridor.xml's corridor (4 m wide; its walls run along x in [0, 60] m, so the
+band has the long walls only) is closed on itself with the scenario key `periodic:`
+(docs/crowds.md#periodic-corridor): a person leaving it at x = 45 re-enters at x = 15 with its
+lateral position and velocity, and every crowd model sees its neighbours across the seam. The
+band is filled with people on a jittered lattice (whole columns, so the spacing is the same
+across the seam) at density rho, all walking east (goals far beyond the band at their own y).
+The density is the band's exact N / A; after a warm-up (10 s) the speed is measured every 0.1 s
+until 30 s over the whole band: the mean longitudinal speed (each person's displacement along the
+corridor between rows, by its nearest image across the seam) and the mean walking speed (path
+over time); Zhang et al. (2011)'s method B with the band as the measurement area. Weidmann
+(1993): v(rho) = 1.34 (1 - exp(-1.913 (1/rho - 1/5.4))) m/s at that density.
+
+Open protocol (--protocol open, the earlier rounds'): the corridor is filled over x in [2, 34] m
+and open at both ends; the measurement area is x in [22, 26] m between t = 4 s and 12 s.
 
 Two-way flow: the same filling with each person walking east or west (half each, shuffled),
-and Rex & Loewen (2007)'s lane order parameter in the same area and window:
-phi_j = ((n_same - n_opp) / (n_same + n_opp))^2 over the people whose lateral distance to j is
-below one body diameter (0.5 m) and whose longitudinal distance is at most 2 m, Phi the mean of
-phi_j over the people in the area with at least one such neighbour; 1 for pure lanes. Phi at
-t = 0 (the shuffled start) is the mixed reference.
+and Rex & Loewen (2007)'s lane order parameter: phi_j = ((n_same - n_opp) / (n_same + n_opp))^2
+over the people whose lateral distance to j is below one body diameter (0.5 m) and whose
+longitudinal distance is at most 2 m, Phi the mean of phi_j over the people with at least one such
+neighbour; 1 for pure lanes. In the periodic band it is measured over the whole band for a longer
+window (to 60 s), also with the longitudinal window the whole band (Rex & Loewen's own count
+along the periodic box). Phi at t = 0 (the shuffled start) is the mixed reference.
 
 Usage: scripts/fundamental-diagram.py [--hrisim BIN] [--out DIR] [--densities 0.5,1,...]
-       [--models power_law,...] [--jobs J] [--self-test]
+       [--models power_law,...] [--protocol periodic|open] [--jobs J] [--self-test]
 Writes DIR/fundamental_diagram.csv, DIR/lanes.csv, DIR/fundamental_diagram.svg and prints
 Markdown tables. --self-test: one power-law free flow at 0.25 /m^2 (speed_sd 0), writing
 DIR/self_test.txt with the measured density and speed (tests/test_power_law.cpp).
@@ -38,11 +46,39 @@ ROOT = pathlib.Path(__file__).resolve().parent.parent
 WORLD = ROOT / "models" / "worlds" / "fd_corridor.xml"
 
 WIDTH_M = 4.0
-FILL_X_M = (2.0, 34.0)
-AREA_X_M = (22.0, 26.0)
-WINDOW_S = (4.0, 12.0)
 RADIUS_M = 0.25
 SEED = 2014
+
+
+class Open:
+    """The open corridor: a column filled over FILL_X_M, measured in AREA_X_M during WINDOW_S."""
+    name = "open"
+    FILL_X_M = (2.0, 34.0)
+    AREA_X_M = (22.0, 26.0)
+    WINDOW_S = (4.0, 12.0)
+    LANE_WINDOW_S = WINDOW_S
+    GOAL_X_M = (66.0, -6.0)  # east, west: beyond the open ends
+    periodic = None
+
+
+class Periodic:
+    """The periodic band: filled over the whole band, measured over the whole band after a warm-up."""
+    name = "periodic"
+    FILL_X_M = (15.0, 45.0)
+    AREA_X_M = FILL_X_M
+    WINDOW_S = (10.0, 20.0)
+    LANE_WINDOW_S = (10.0, 60.0)
+    # Far beyond the band, so the pull towards a person's own y is at most 1/955 rad per metre
+    # of lateral offset (the models walk to a goal; the band has no "direction" of its own). The
+    # goal is a cycle's (`goals: [G], cycle: true`), never reached: a person without a final
+    # destination gets no reference path, which for a goal 1 km away would be searched on a
+    # 1 km grid per person at load.
+    GOAL_X_M = (1000.0, -1000.0)
+    periodic = (15.0, 45.0)
+
+
+PROTOCOLS = {"open": Open, "periodic": Periodic}
+P = Periodic  # the protocol in use (main sets it)
 
 # Each model as a behaviour (the social force in both of its repulsion variants, docs/crowds.md).
 MODELS = {
@@ -59,13 +95,18 @@ def weidmann(rho):
 
 def lattice(rho, rng):
     """Start points filling FILL_X_M x the width at density rho: rows across the width, columns
-    spaced to give rho, each point jittered by up to 2 cm (no two bodies overlap by more)."""
+    spaced to give rho, each point jittered by up to 2 cm (no two bodies overlap by more). In the
+    periodic band, a whole number of columns fills it, so the spacing across the seam is the same
+    (the density is then rows x columns / area, within a column of rho)."""
     rows = max(1, min(int(WIDTH_M / (2 * RADIUS_M)), round(WIDTH_M * math.sqrt(rho))))
     dy = WIDTH_M / rows
     dx = 1.0 / (rho * dy)
+    length = P.FILL_X_M[1] - P.FILL_X_M[0]
+    if P.periodic:
+        dx = length / max(1, round(length / dx))
     pts = []
-    x = FILL_X_M[0] + 0.5 * dx
-    while x < FILL_X_M[1]:
+    x = P.FILL_X_M[0] + 0.5 * dx
+    while x < P.FILL_X_M[1] - 1e-9:
         for k in range(rows):
             y = -0.5 * WIDTH_M + dy * (k + 0.5)
             pts.append((x + rng.uniform(-0.02, 0.02), y + rng.uniform(-0.02, 0.02)))
@@ -79,20 +120,23 @@ def scenario(model, rho, two_way, rng, extra="", seed=SEED):
     if two_way:
         east = [k % 2 == 0 for k in range(len(pts))]
         rng.shuffle(east)
-    timeout = WINDOW_S[1] + 0.05
+    timeout = (P.LANE_WINDOW_S if two_way else P.WINDOW_S)[1] + 0.05
     lines = [
         f"name: fd-{model}-{str(rho).replace('.', 'p')}{'-two-way' if two_way else ''}",
         f"world: {WORLD}",
         f"seed: {seed}",
         "trials: 1",
         f"timing: {{timeout_s: {timeout}, record_period_s: 0.1}}",
-        "agents:",
     ]
+    if P.periodic:
+        lines.append(f"periodic: {{axis: x, from_m: {P.periodic[0]}, to_m: {P.periodic[1]}}}")
+    lines.append("agents:")
     for k, ((x, y), e) in enumerate(zip(pts, east)):
-        gx = 66.0 if e else -6.0
+        gx = P.GOAL_X_M[0] if e else P.GOAL_X_M[1]
+        goal = f"goals: [[{gx}, {y:.3f}]], cycle: true" if P.periodic else f"goal: [{gx}, {y:.3f}]"
         lines.append(
             f"  - {{name: p{k:04d}, kind: human, start: [{x:.3f}, {y:.3f}, {0 if e else 180}], "
-            f"behaviour: {{{MODELS[model]}, goal: [{gx}, {y:.3f}]{extra}}}}}"
+            f"behaviour: {{{MODELS[model]}, {goal}{extra}}}}}"
         )
     return "\n".join(lines) + "\n", east
 
@@ -124,16 +168,38 @@ def run(hrisim, yaml_text, out_dir, jobs):
 
 
 def in_area(x):
-    return AREA_X_M[0] <= x <= AREA_X_M[1]
+    return P.AREA_X_M[0] <= x <= P.AREA_X_M[1]
 
 
-def measure_speed(samples):
-    area_m2 = (AREA_X_M[1] - AREA_X_M[0]) * WIDTH_M
+def dx_image(dx):
+    """A longitudinal difference at its nearest image across the periodic band's seam."""
+    if P.periodic:
+        length = P.periodic[1] - P.periodic[0]
+        dx -= length * round(dx / length)
+    return dx
+
+
+def measure_speed(samples, longitudinal=False):
+    """Density N/A and space-mean speed over the area and window (Zhang et al. 2011, method B):
+    the walking speed (path over time since the last row), or with longitudinal=True the speed
+    along the corridor (the displacement in x since the last row, by its nearest image)."""
+    area_m2 = (P.AREA_X_M[1] - P.AREA_X_M[0]) * WIDTH_M
     dens, speeds = [], []
+    previous = None
     for t, people in samples:
-        if not (WINDOW_S[0] <= t <= WINDOW_S[1] + 1e-9):
+        along = None
+        if longitudinal and previous is not None:
+            t0, people0 = previous
+            along = [dx_image(x - x0) / (t - t0) for (x, _, _), (x0, _, _) in zip(people, people0)]
+        previous = (t, people)
+        if not (P.WINDOW_S[0] <= t <= P.WINDOW_S[1] + 1e-9):
             continue
-        inside = [s for x, _, s in people if in_area(x)]
+        if longitudinal:
+            if along is None:
+                continue
+            inside = [a for (x, _, _), a in zip(people, along) if in_area(x)]
+        else:
+            inside = [s for x, _, s in people if in_area(x)]
         dens.append(len(inside) / area_m2)
         if inside:
             speeds.append(sum(inside) / len(inside))
@@ -147,7 +213,7 @@ def lane_order(people, east, lateral_m=2 * RADIUS_M, longitudinal_m=2.0):
             continue
         same = opp = 0
         for k, (xk, yk, _) in enumerate(people):
-            if k == j or abs(yk - yj) >= lateral_m or abs(xk - xj) > longitudinal_m:
+            if k == j or abs(yk - yj) >= lateral_m or abs(dx_image(xk - xj)) > longitudinal_m:
                 continue
             if east[k] == east[j]:
                 same += 1
@@ -166,12 +232,12 @@ def mixed(people, east, min_share=0.3):
     return bool(dirs) and min(sum(dirs), len(dirs) - sum(dirs)) >= min_share * len(dirs)
 
 
-def measure_lanes(samples, east):
+def measure_lanes(samples, east, longitudinal_m=2.0):
     """Phi at the start, its mean over the window's mixed samples, the last mixed sample's Phi and
-    the time of that sample."""
-    start = lane_order(samples[0][1], east)
-    window = [(t, lane_order(p, east)) for t, p in samples
-              if WINDOW_S[0] <= t <= WINDOW_S[1] + 1e-9 and mixed(p, east)]
+    the time of that sample (every sample of the periodic band is mixed: nobody leaves it)."""
+    start = lane_order(samples[0][1], east, longitudinal_m=longitudinal_m)
+    window = [(t, lane_order(p, east, longitudinal_m=longitudinal_m)) for t, p in samples
+              if P.LANE_WINDOW_S[0] <= t <= P.LANE_WINDOW_S[1] + 1e-9 and mixed(p, east)]
     window = [(t, w) for t, w in window if not math.isnan(w)]
     if not window:
         return start, float("nan"), float("nan"), float("nan")
@@ -211,23 +277,59 @@ def svg_plot(path, results, densities):
     pathlib.Path(path).write_text("\n".join(out) + "\n")
 
 
+def merge(dirs, out):
+    """One csv and one plot from the runs of several folders (e.g. models run side by side)."""
+    out.mkdir(parents=True, exist_ok=True)
+    rows = []
+    for d in dirs:
+        with open(pathlib.Path(d) / "fundamental_diagram.csv", newline="") as f:
+            rd = csv.reader(f)
+            header = next(rd)
+            rows += list(rd)
+    with open(out / "fundamental_diagram.csv", "w", newline="") as f:
+        wr = csv.writer(f)
+        wr.writerow(header)
+        wr.writerows(rows)
+    col = {h: i for i, h in enumerate(header)}
+    cells = {}
+    for r in rows:
+        cells.setdefault(r[col["model"]], {}).setdefault(float(r[col["nominal_density_pm2"]]), []).append(
+            (float(r[col["density_pm2"]]), float(r[col["speed_mps"]])))
+    results = {m: [(sum(d for d, _ in v) / len(v), sum(s for _, s in v) / len(v)) for _, v in sorted(c.items())]
+               for m, c in cells.items()}
+    svg_plot(out / "fundamental_diagram.svg", results, None)
+    return 0
+
+
 def main():
+    global P
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--hrisim", default=str(ROOT / "build" / "hrisim"))
     ap.add_argument("--out", default=str(ROOT / "results" / "fundamental-diagram"))
+    ap.add_argument("--protocol", choices=sorted(PROTOCOLS), default="periodic",
+                    help="periodic: the closed band (default); open: the open corridor of the earlier rounds")
     ap.add_argument("--densities", default="0.5,1,1.5,2,3,4")
-    ap.add_argument("--lane-densities", default="0.5,1,2")
+    ap.add_argument("--lane-densities", default="1")
     ap.add_argument("--models", default=",".join(MODELS))
     ap.add_argument("--jobs", type=int, default=1)
     ap.add_argument("--seeds", default=str(SEED),
                     help="comma-separated; each seed draws its own lattice jitter, shuffle and preferred speeds")
     ap.add_argument("--self-test", action="store_true")
+    ap.add_argument("--merge", default="",
+                    help="comma-separated output folders of earlier runs: their fundamental_diagram.csv files "
+                         "joined into --out's csv and plot, nothing run")
     a = ap.parse_args()
+    P = PROTOCOLS[a.protocol]
+    if a.merge:
+        return merge(a.merge.split(","), pathlib.Path(a.out))
+    # The speed of the table: along the corridor in the periodic band (its whole band, by the
+    # nearest image across the seam); the walking speed in the open corridor (the earlier rounds').
+    along = P.periodic is not None
     out = pathlib.Path(a.out)
     out.mkdir(parents=True, exist_ok=True)
     if a.self_test:
         text, _ = scenario("power_law", 0.25, False, random.Random(SEED), extra=", speed_sd_mps: 0")
-        rho, v = measure_speed(run(a.hrisim, text, out / "self_test", a.jobs))
+        rho, v = measure_speed(run(a.hrisim, text, out / "self_test", a.jobs), longitudinal=along)
         (out / "self_test.txt").write_text(f"{rho:.4f} {v:.4f}\n")
         print(f"free flow: density {rho:.3f} /m^2, speed {v:.3f} m/s")
         return 0
@@ -237,49 +339,56 @@ def main():
     results = {m: [] for m in models}
     with open(out / "fundamental_diagram.csv", "w", newline="") as f:
         wr = csv.writer(f)
-        wr.writerow(["model", "nominal_density_pm2", "seed", "density_pm2", "speed_mps", "weidmann_mps",
-                     "difference_mps"])
+        wr.writerow(["protocol", "model", "nominal_density_pm2", "seed", "density_pm2", "speed_mps",
+                     "walking_speed_mps", "weidmann_mps", "difference_mps"])
         for model in models:
             for rho in densities:
                 per_seed = []
                 for seed in seeds:
                     text, _ = scenario(model, rho, False, random.Random(seed), seed=seed)
                     tag = f"{model}_{rho}" + (f"_s{seed}" if seed != SEED else "")
-                    d, v = measure_speed(run(a.hrisim, text, out / tag, a.jobs))
+                    samples = run(a.hrisim, text, out / tag, a.jobs)
+                    d, walking = measure_speed(samples)
+                    v = measure_speed(samples, longitudinal=True)[1] if along else walking
                     per_seed.append((d, v))
-                    wr.writerow([model, rho, seed, f"{d:.3f}", f"{v:.3f}", f"{weidmann(d):.3f}",
-                                 f"{v - weidmann(d):+.3f}"])
+                    wr.writerow([P.name, model, rho, seed, f"{d:.3f}", f"{v:.3f}", f"{walking:.3f}",
+                                 f"{weidmann(d):.3f}", f"{v - weidmann(d):+.3f}"])
                     f.flush()
-                    print(f"{model} rho {rho} seed {seed}: measured {d:.2f} /m^2, {v:.3f} m/s "
-                          f"(Weidmann {weidmann(d):.3f})", flush=True)
+                    print(f"{model} rho {rho} seed {seed}: measured {d:.2f} /m^2, {v:.3f} m/s (walking {walking:.3f}; "
+                          f"Weidmann {weidmann(d):.3f})", flush=True)
                 # The cell: the means over the seeds (each seed's own Weidmann difference kept in the csv).
                 results[model].append((sum(d for d, _ in per_seed) / len(per_seed),
                                        sum(v for _, v in per_seed) / len(per_seed),
                                        max(v for _, v in per_seed) - min(v for _, v in per_seed)))
     svg_plot(out / "fundamental_diagram.svg", {m: [(d, v) for d, v, _ in r] for m, r in results.items()}, densities)
     lane_rows = []
+    # Rex & Loewen count along the whole periodic box; the 2 m window is the open corridor's.
+    windows = [2.0] + ([0.5 * (P.periodic[1] - P.periodic[0])] if P.periodic else [])
     with open(out / "lanes.csv", "w", newline="") as f:
         wr = csv.writer(f)
-        wr.writerow(["model", "nominal_density_pm2", "phi_start", "phi_window_mean", "phi_last", "last_mixed_s"])
+        wr.writerow(["protocol", "model", "nominal_density_pm2", "longitudinal_m", "phi_start", "phi_window_mean",
+                     "phi_last", "last_mixed_s"])
         for model in models:
             for rho in [float(d) for d in a.lane_densities.split(",") if d]:
                 text, east = scenario(model, rho, True, random.Random(SEED))
-                s, mean, end, t_end = measure_lanes(run(a.hrisim, text, out / f"{model}_{rho}_two_way", a.jobs), east)
-                wr.writerow([model, rho, f"{s:.3f}", f"{mean:.3f}", f"{end:.3f}", f"{t_end:.1f}"])
-                f.flush()
-                lane_rows.append((model, rho, s, mean, end, t_end))
-                print(f"{model} two-way rho {rho}: Phi start {s:.3f}, mixed-window mean {mean:.3f}, "
-                      f"last mixed {end:.3f} at {t_end:.1f} s", flush=True)
-    print(f"\n{len(seeds)} seed(s) per cell: means, and the range of the speeds over the seeds")
+                samples = run(a.hrisim, text, out / f"{model}_{rho}_two_way", a.jobs)
+                for window in windows:
+                    s, mean, end, t_end = measure_lanes(samples, east, longitudinal_m=window)
+                    wr.writerow([P.name, model, rho, window, f"{s:.3f}", f"{mean:.3f}", f"{end:.3f}", f"{t_end:.1f}"])
+                    f.flush()
+                    lane_rows.append((model, rho, window, s, mean, end, t_end))
+                    print(f"{model} two-way rho {rho} (|dx| <= {window} m): Phi start {s:.3f}, window mean {mean:.3f}, "
+                          f"last {end:.3f} at {t_end:.1f} s", flush=True)
+    print(f"\n{P.name} protocol, {len(seeds)} seed(s) per cell: means, and the range of the speeds over the seeds")
     print("| model | nominal ρ (/m²) | measured ρ (/m²) | speed (m/s) | speed range | Weidmann (m/s) | difference |")
     print("|---|---|---|---|---|---|---|")
     for model in models:
         for rho, (d, v, spread) in zip(densities, results[model]):
             print(f"| {model} | {rho} | {d:.2f} | {v:.3f} | {spread:.3f} | {weidmann(d):.3f} | {v - weidmann(d):+.3f} |")
-    print("\n| model | ρ (/m²) | Φ at start | Φ mean (mixed samples) | Φ last mixed | at (s) |")
-    print("|---|---|---|---|---|---|")
-    for model, rho, s, mean, end, t_end in lane_rows:
-        print(f"| {model} | {rho} | {s:.3f} | {mean:.3f} | {end:.3f} | {t_end:.1f} |")
+    print("\n| model | ρ (/m²) | longitudinal window (m) | Φ at start | Φ mean (window) | Φ last | at (s) |")
+    print("|---|---|---|---|---|---|---|")
+    for model, rho, window, s, mean, end, t_end in lane_rows:
+        print(f"| {model} | {rho} | {window:g} | {s:.3f} | {mean:.3f} | {end:.3f} | {t_end:.1f} |")
     return 0
 
 
