@@ -104,12 +104,15 @@ def lattice(rho, rng):
     length = P.FILL_X_M[1] - P.FILL_X_M[0]
     if P.periodic:
         dx = length / max(1, round(length / dx))
+    # The jitter never takes two bodies closer than touching nor a body into a wall: at 4 /m^2
+    # (0.5 m spacing, the outer rows 0.25 m from the walls) there is no room, and none is drawn.
+    jitter = max(0.0, min(0.02, 0.5 * (min(dx, dy) - 2 * RADIUS_M) - 1e-6))
     pts = []
     x = P.FILL_X_M[0] + 0.5 * dx
     while x < P.FILL_X_M[1] - 1e-9:
         for k in range(rows):
             y = -0.5 * WIDTH_M + dy * (k + 0.5)
-            pts.append((x + rng.uniform(-0.02, 0.02), y + rng.uniform(-0.02, 0.02)))
+            pts.append((x + rng.uniform(-jitter, jitter), y + rng.uniform(-jitter, jitter)))
         x += dx
     return pts
 
