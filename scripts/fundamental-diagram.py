@@ -104,8 +104,10 @@ def lattice(rho, rng):
     length = P.FILL_X_M[1] - P.FILL_X_M[0]
     if P.periodic:
         dx = length / max(1, round(length / dx))
-    # The jitter never takes two bodies closer than touching nor a body into a wall: at 4 /m^2
-    # (0.5 m spacing, the outer rows 0.25 m from the walls) there is no room, and none is drawn.
+    # The jitter never takes two bodies closer than touching nor a body into a wall. At 4 /m^2 the
+    # square lattice (8 rows 0.5 m apart, the outer rows 0.25 m from the walls) has no room at
+    # all: its outer starts are refused at load (0.2499... m from a wall); that density needs a
+    # hexagonal filling (9 rows 0.433 m apart), not written yet.
     jitter = max(0.0, min(0.02, 0.5 * (min(dx, dy) - 2 * RADIUS_M) - 1e-6))
     pts = []
     x = P.FILL_X_M[0] + 0.5 * dx

@@ -4,12 +4,14 @@
 // models/worlds/fd_corridor.xml, whose walls run along x in [0, 60] m.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
 #include <fmt/core.h>
 
 #include "common/periodic.h"
+#include "crowd/social_force.h"
 #include "fixture.h"
 #include "sim/trial.h"
 
@@ -57,10 +59,11 @@ TEST(PeriodicCorridor, PersonWalkingThroughTheSeamKeepsItsSpeedAndLateralPositio
   // Off the centre line (the walls pull it sideways a little): through the seam it walks exactly
   // as the same person does over a stretch of the corridor without a band.
   auto walker = [](const std::string& model, double x_m, bool periodic) {
-    return RunBand(Header(periodic, 8.0) +
-                   fmt::format("  - {{name: p, kind: human, start: [{}, 0.7, 0], behaviour: {{type: {}, goal: [300, 0.7], "
-                               "speed_sd_mps: 0, initial_velocity_mps: [1.34, 0]}}}}\n",
-                               x_m, model));
+    return RunBand(
+        Header(periodic, 8.0) +
+        fmt::format("  - {{name: p, kind: human, start: [{}, 0.7, 0], behaviour: {{type: {}, goal: [300, 0.7], "
+                    "speed_sd_mps: 0, initial_velocity_mps: [1.34, 0]}}}}\n",
+                    x_m, model));
   };
   const PeriodicBand band{0, kFrom, kTo};
   for (const char* model : {"social_force", "orca", "power_law"}) {
@@ -100,11 +103,12 @@ TEST(PeriodicCorridor, PersonWalkingThroughTheSeamKeepsItsSpeedAndLateralPositio
 // seam, the goal's 30 m farther pull in that time alone moved the pair by up to 24 µm.)
 std::string Pair(const std::string& model, double ax, double bx, bool periodic, double goal_x) {
   return Header(periodic, 4.0) +
-         fmt::format("  - {{name: a, kind: human, start: [{0}, 0, 0], behaviour: {{type: {2}, goal: [{3}, 0], "
-                     "preferred_speed_mps: 1.4, speed_sd_mps: 0, initial_velocity_mps: [1.4, 0]}}}}\n"
-                     "  - {{name: b, kind: human, start: [{1}, 0.15, 0], behaviour: {{type: {2}, goal: [{3}, 0.15], "
-                     "preferred_speed_mps: 0.8, speed_sd_mps: 0, initial_velocity_mps: [0.8, 0]}}}}\n",
-                     ax, bx, model, goal_x);
+         fmt::format(
+             "  - {{name: a, kind: human, start: [{0}, 0, 0], behaviour: {{type: {2}, goal: [{3}, 0], "
+             "preferred_speed_mps: 1.4, speed_sd_mps: 0, initial_velocity_mps: [1.4, 0]}}}}\n"
+             "  - {{name: b, kind: human, start: [{1}, 0.15, 0], behaviour: {{type: {2}, goal: [{3}, 0.15], "
+             "preferred_speed_mps: 0.8, speed_sd_mps: 0, initial_velocity_mps: [0.8, 0]}}}}\n",
+             ax, bx, model, goal_x);
 }
 
 TEST(PeriodicCorridor, PeopleAcrossTheSeamInteractAsIfAdjacent) {
@@ -127,8 +131,8 @@ TEST(PeriodicCorridor, PeopleAcrossTheSeamInteractAsIfAdjacent) {
         EXPECT_NEAR(s.speeds_mps[i], m.speeds_mps[i], 1e-6) << "agent " << i << " t " << s.t_s;
       }
       // Without the band they do not meet: the interaction is what differs.
-      largest_effect_m = std::max(largest_effect_m, std::abs(s.poses[0].y_m - f.poses[0].y_m) +
-                                                        std::abs(s.speeds_mps[0] - f.speeds_mps[0]));
+      largest_effect_m = std::max(
+          largest_effect_m, std::abs(s.poses[0].y_m - f.poses[0].y_m) + std::abs(s.speeds_mps[0] - f.speeds_mps[0]));
     }
     EXPECT_GT(largest_effect_m, 0.05) << "the pair does not interact: the test could not fail";
   }
@@ -159,6 +163,47 @@ TEST(PeriodicCorridor, BadKeysNameTheirPlace) {
   EXPECT_NE(shorter.find("shorter than twice this person's neighbour range (3 m)"), std::string::npos) << shorter;
   const std::string outside = error("{axis: x, from_m: 15, to_m: 45}", "start: [50, 0, 0]");
   EXPECT_NE(outside.find("outside the periodic band [15, 45) m"), std::string::npos) << outside;
+}
+
+}  // namespace
+}  // namespace hrisim
+
+namespace hrisim {
+namespace {
+
+// The fundamental diagram's causes (docs/human-validation.md, "Why the models miss in the
+// periodic band"): the net force on one walker of the periodic band's co-moving lattice (every
+// neighbour within the 3 m range at one velocity), from hrisim's own force functions.
+Vec2 LatticeForce(double rho, bool helbing2000) {
+  const int rows = std::max(1, std::min(8, static_cast<int>(std::lround(4.0 * std::sqrt(rho)))));
+  const double dy = 4.0 / rows;
+  const double dx = 30.0 / std::max(1L, std::lround(30.0 / (1.0 / (rho * dy))));
+  const Vec2 v(1.34, 0);
+  const SocialForceParams p;
+  const double cos_fov = std::cos(0.5 * p.fov_deg * kPi / 180.0);
+  Vec2 f = Vec2::Zero();  // the mean over one walker of each row
+  for (int mine = 0; mine < rows; ++mine)
+    for (int row = 0; row < rows; ++row)
+      for (int col = -20; col <= 20; ++col) {
+        const Vec2 r = Vec2(0, dy * (mine - row)) - Vec2(col * dx, 0);  // from the neighbour to me
+        if (r.norm() < 1e-9 || r.norm() > 3.0) continue;
+        f += helbing2000 ? BodyForce(r, v, v, 0.5, p.body)
+                         : ViewWeight(Vec2::UnitX(), -r, cos_fov, p.out_of_view_weight) *
+                               PedestrianRepulsion(r, v, p.step_s, p.ped_strength_m2ps2, p.ped_range_m);
+      }
+  return f / rows;
+}
+
+TEST(FundamentalDiagramCause, LatticeForcesCancelForHelbing2000AndPushForwardForHelbingMolnar) {
+  for (double rho : {0.5, 1.0, 1.5, 2.0}) {
+    SCOPED_TRACE(rho);
+    // Isotropic and velocity-free: the neighbour ahead and its twin behind cancel exactly.
+    EXPECT_NEAR(LatticeForce(rho, true).x(), 0.0, 1e-9);
+    // β's ellipse reaches forward onto whoever walks ahead of β: the net force is forwards.
+    EXPECT_GT(LatticeForce(rho, false).x(), 0.0);
+  }
+  EXPECT_NEAR(LatticeForce(1.0, false).x(), 0.21, 0.01);  // the figures the doc gives
+  EXPECT_NEAR(LatticeForce(2.0, false).x(), 0.56, 0.01);
 }
 
 }  // namespace
