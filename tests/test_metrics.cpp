@@ -209,6 +209,24 @@ TEST(ReferencePath, OneKnownDetourAroundAWall) {
   EXPECT_TRUE(std::isnan(ShortestPath(g, {0, 0, 0}, {{4, 0}}).length_m));
 }
 
+TEST(ReferencePath, AgentsWithTheSameMapShareOneGridAndAFarGoalGetsItsOwn) {
+  // Two robots of one radius with their points on the lab's map search one raster; a third
+  // whose goal lies 20 m beyond the walls needs a larger one (the grid covers every point).
+  const Scenario s = test::ScenarioFromYaml(R"(
+world: $WORLDS/lab.xml
+agents:
+  - {name: a, kind: robot, start: [2, -3, 0], goal: [9, -3], controller: {type: go_to_goal}}
+  - {name: b, kind: robot, start: [2, -5, 0], goal: [9, -5], controller: {type: go_to_goal}}
+  - {name: c, kind: robot, start: [2, -7, 0], goal: [40, -7], controller: {type: go_to_goal}}
+)");
+  ASSERT_TRUE(s.agents[0].path_grid && s.agents[2].path_grid);
+  EXPECT_EQ(s.agents[0].path_grid.get(), s.agents[1].path_grid.get());
+  EXPECT_NE(s.agents[0].path_grid.get(), s.agents[2].path_grid.get());
+  EXPECT_GT(s.agents[2].path_grid->width, s.agents[0].path_grid->width);
+  EXPECT_NEAR(s.agents[0].reference.length_m, 7.0, 1e-9);
+  EXPECT_NEAR(s.agents[1].reference.length_m, 7.0, 1e-9);
+}
+
 std::map<std::string, double> Numbers(const Scenario& s, const TrialResult& r) {
   std::map<std::string, double> out;
   for (const MetricValue& m : FlattenMetrics(s, r))

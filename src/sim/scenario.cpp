@@ -7,7 +7,9 @@
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
+#include <tuple>
 #include <unordered_set>
 
 #include <fmt/core.h>
@@ -234,21 +236,37 @@ OccupancyGrid ReachabilityGrid(const World& world, double radius_m) {
 // than searched for a minute in gigabytes.
 constexpr double kMaxPathGridCells = 4e6;
 
+// The reference paths' grids, shared by the agents that get the same one: a crowd's people have
+// one radius and points on the map, so one raster serves them all (rasterizing per person was
+// most of a large crowd's loading time).
+struct PathGridCache {
+  // The static geometry's raster extent per inflation radius; nullopt without static geometry.
+  std::map<double, std::optional<Bounds2>> static_extent;
+  std::map<std::tuple<double, double, double, double, double>, std::shared_ptr<const OccupancyGrid>> grids;
+};
+
 // The reference paths' grid: the reachability grid's cells and inflation, over the static
 // geometry and every point of the paths with 1 m around them (the floor beyond the walls).
 // `refuse` is called (and throws) with the reason when that grid would exceed kMaxPathGridCells.
-OccupancyGrid PathGrid(const World& world, double radius_m, const std::vector<Vec2>& points,
-                       const std::function<void(const std::string&)>& refuse) {
+std::shared_ptr<const OccupancyGrid> PathGrid(const World& world, double radius_m, const std::vector<Vec2>& points,
+                                              const std::function<void(const std::string&)>& refuse,
+                                              PathGridCache* cache) {
   GridConfig cfg;
   cfg.cell_size_m = kReachCell_m;
   cfg.inflation_m = std::max(0.0, radius_m - 0.5 * std::sqrt(2.0) * kReachCell_m);
+  auto [extent, fresh] = cache->static_extent.try_emplace(cfg.inflation_m);
+  if (fresh) {
+    try {
+      const OccupancyGrid g = RasterizeStatic(world.model(), cfg);
+      extent->second = Bounds2{g.origin_m, g.origin_m + Vec2(g.width, g.height) * g.cell_size_m};
+    } catch (const std::invalid_argument&) {
+      // no static geometry: open floor
+    }
+  }
   Bounds2 b{points.front(), points.front()};
-  try {
-    const OccupancyGrid g = RasterizeStatic(world.model(), cfg);
-    b.min_m = b.min_m.cwiseMin(g.origin_m);
-    b.max_m = b.max_m.cwiseMax(g.origin_m + Vec2(g.width, g.height) * g.cell_size_m);
-  } catch (const std::invalid_argument&) {
-    // no static geometry: open floor
+  if (extent->second) {
+    b.min_m = b.min_m.cwiseMin(extent->second->min_m);
+    b.max_m = b.max_m.cwiseMax(extent->second->max_m);
   }
   for (const Vec2& p : points) b.min_m = b.min_m.cwiseMin(p), b.max_m = b.max_m.cwiseMax(p);
   b.min_m -= Vec2(1.0, 1.0);
@@ -260,12 +278,16 @@ OccupancyGrid PathGrid(const World& world, double radius_m, const std::vector<Ve
                     "in {:.0f} cells of {} m (e.g. {:.0f} m x {:.0f} m): a point that far off the map is refused",
                     extent_m.x(), extent_m.y(), kMaxPathGridCells, kReachCell_m,
                     std::sqrt(kMaxPathGridCells) * kReachCell_m, std::sqrt(kMaxPathGridCells) * kReachCell_m));
-  cfg.bounds = b;
-  try {
-    return RasterizeStatic(world.model(), cfg);
-  } catch (const std::invalid_argument&) {
-    return MakeEmptyGrid(b.min_m, b.max_m, kReachCell_m);
+  auto& grid = cache->grids[{cfg.inflation_m, b.min_m.x(), b.min_m.y(), b.max_m.x(), b.max_m.y()}];
+  if (!grid) {
+    cfg.bounds = b;
+    try {
+      grid = std::make_shared<const OccupancyGrid>(RasterizeStatic(world.model(), cfg));
+    } catch (const std::invalid_argument&) {
+      grid = std::make_shared<const OccupancyGrid>(MakeEmptyGrid(b.min_m, b.max_m, kReachCell_m));
+    }
   }
+  return grid;
 }
 
 // The cells reachable from `start` (which may itself be in the inflated zone: a robot parked
@@ -549,6 +571,7 @@ void CheckPersonStarts(const WorldConfig& wc, Scenario* s) {
 
 // Each agent's shortest path through its goals (or its behaviour's destination) in the static map.
 void ComputeReferencePaths(const WorldConfig& wc, Scenario* s) {
+  PathGridCache cache;
   for (std::size_t i = 0; i < s->agents.size(); ++i) {
     AgentConfig& ac = s->agents[i];
     std::vector<Vec2> goals;
@@ -564,8 +587,8 @@ void ComputeReferencePaths(const WorldConfig& wc, Scenario* s) {
           .Fail(fmt::format("{} '{}' starts at ({:.2f}, {:.2f}): {}", ac.kind == AgentKind::kRobot ? "robot" : "person",
                             ac.name, start.x_m, start.y_m, why));
     };
-    auto grid =
-        std::make_shared<const OccupancyGrid>(PathGrid(*s->world, s->world->agents()[i].radius_m, points, refuse));
+    std::shared_ptr<const OccupancyGrid> grid =
+        PathGrid(*s->world, s->world->agents()[i].radius_m, points, refuse, &cache);
     ac.reference = ShortestPath(*grid, start, goals);
     if (ac.kind == AgentKind::kRobot && !ac.goals.empty()) ac.path_grid = std::move(grid);
   }
