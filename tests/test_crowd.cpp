@@ -83,6 +83,23 @@ TEST(SocialForce, BodyForcesAreHelbingFarkasVicseksEquations) {
   EXPECT_NEAR(w.y(), -2.4e5 * 0.05 / 80, 1e-9);
 }
 
+TEST(SocialForce, FieldOfViewWeighsTheForcesDirectionAsHelbingMolnarEq7) {
+  // α at the origin facing east; β 1 m ahead on its left at (0.3, 1.0), seen (73° off e, within
+  // the 100° half field of view), walking west at 1.5 m/s: β's ellipse reaches out ahead of β,
+  // so its push on α comes from behind α's left, −f 117° off e. Eq. 7 weighs it w(e, −f) = c.
+  const SocialForceParams p;
+  const double cos_fov = std::cos(0.5 * p.fov_deg * kPi / 180.0);
+  const Vec2 e = Vec2::UnitX(), r = Vec2(0, 0) - Vec2(0.3, 1.0);
+  const Vec2 f = PedestrianRepulsion(r, Vec2(-1.5, 0), 2.0, p.ped_strength_m2ps2, p.ped_range_m);
+  EXPECT_GT(e.dot(-r), r.norm() * cos_fov);  // the source is in view
+  EXPECT_LT(e.dot(-f), f.norm() * cos_fov);  // its force's direction is not
+  EXPECT_EQ(ViewWeight(e, -f, cos_fov, p.out_of_view_weight), p.out_of_view_weight);
+  // A standing source: −f points at it, so both readings agree.
+  const Vec2 still = PedestrianRepulsion(r, Vec2::Zero(), 2.0, p.ped_strength_m2ps2, p.ped_range_m);
+  EXPECT_NEAR((-still).normalized().dot((-r).normalized()), 1.0, 1e-12);
+  EXPECT_EQ(ViewWeight(e, -still, cos_fov, p.out_of_view_weight), 1.0);
+}
+
 TEST(SocialForce, TwoPedestriansHeadOnPassWithoutCollision) {
   // 10 cm apart laterally: exactly on one line the model's forces have no sideways component
   // (an unstable equilibrium that its fluctuation term, left out here, would break). The

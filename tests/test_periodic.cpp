@@ -187,9 +187,12 @@ Vec2 LatticeForce(double rho, bool helbing2000) {
       for (int col = -20; col <= 20; ++col) {
         const Vec2 r = Vec2(0, dy * (mine - row)) - Vec2(col * dx, 0);  // from the neighbour to me
         if (r.norm() < 1e-9 || r.norm() > 3.0) continue;
-        f += helbing2000 ? BodyForce(r, v, v, 0.5, p.body)
-                         : ViewWeight(Vec2::UnitX(), -r, cos_fov, p.out_of_view_weight) *
-                               PedestrianRepulsion(r, v, p.step_s, p.ped_strength_m2ps2, p.ped_range_m);
+        if (helbing2000) {
+          f += BodyForce(r, v, v, 0.5, p.body);
+          continue;
+        }
+        const Vec2 f_ab = PedestrianRepulsion(r, v, p.step_s, p.ped_strength_m2ps2, p.ped_range_m);
+        f += ViewWeight(Vec2::UnitX(), -f_ab, cos_fov, p.out_of_view_weight) * f_ab;
       }
   return f / rows;
 }

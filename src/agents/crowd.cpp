@@ -314,7 +314,8 @@ Vec2 Crowd::BodyForces(int i, const std::vector<Other>& others) {
 }
 
 // Helbing & Molnár (1995): the elliptical potential of every person and robot in range, weighed
-// by the field of view around the desired direction e, and the walls' potential.
+// by the field of view around the desired direction e as Eq. 7 weighs it, w(e, −f) (the force's
+// direction reversed: for a standing source, the direction to it), and the walls' potential.
 Vec2 Crowd::MolnarForces(int i, Vec2 e, const std::vector<Other>& others) {
   const Member& m = members_[i];
   const SocialForceParams& s = m.c.sf;
@@ -327,8 +328,9 @@ Vec2 Crowd::MolnarForces(int i, Vec2 e, const std::vector<Other>& others) {
   for (int j : near_) {
     if (j == i) continue;
     const Vec2 r = m.p - bodies_[j].p;
-    f += ViewWeight(e, -r, cos_fov, s.out_of_view_weight) *
-         PedestrianRepulsion(gap(r, bodies_[j].radius_m), bodies_[j].v, s.step_s, s.ped_strength_m2ps2, s.ped_range_m);
+    const Vec2 f_ab =
+        PedestrianRepulsion(gap(r, bodies_[j].radius_m), bodies_[j].v, s.step_s, s.ped_strength_m2ps2, s.ped_range_m);
+    f += ViewWeight(e, -f_ab, cos_fov, s.out_of_view_weight) * f_ab;
   }
   for (const Other& o : others) {
     const Vec2 r = m.p - o.p;
@@ -341,9 +343,9 @@ Vec2 Crowd::MolnarForces(int i, Vec2 e, const std::vector<Other>& others) {
       if (d > 1e-9) f += WallRepulsion(r / d * std::max(0.01, d - o.radius_m), s.wall_strength_m2ps2, s.wall_range_m);
       continue;
     }
-    f += ViewWeight(e, -r, cos_fov, s.out_of_view_weight) *
-         PedestrianRepulsion(gap(r, o.radius_m), o.v, s.step_s, robot ? m.c.robot_strength_m2ps2 : s.ped_strength_m2ps2,
-                             s.ped_range_m);
+    const Vec2 f_ab = PedestrianRepulsion(gap(r, o.radius_m), o.v, s.step_s,
+                                          robot ? m.c.robot_strength_m2ps2 : s.ped_strength_m2ps2, s.ped_range_m);
+    f += ViewWeight(e, -f_ab, cos_fov, s.out_of_view_weight) * f_ab;
   }
   if (m.c.walls) {
     m.c.walls->Near(m.p, m.c.interaction_range_m, &wall_points_);

@@ -53,10 +53,10 @@ Vec2 WallRepulsion(Vec2 r, double strength, double range) {
   return (strength / range) * std::exp(-d / range) * (r / d);
 }
 
-double ViewWeight(Vec2 e, Vec2 to_source, double cos_half_fov, double c) {
-  const double n = to_source.norm();
+double ViewWeight(Vec2 e, Vec2 f, double cos_half_fov, double c) {
+  const double n = f.norm();
   if (n < 1e-12) return 1.0;
-  return e.dot(to_source) >= n * cos_half_fov ? 1.0 : c;
+  return e.dot(f) >= n * cos_half_fov ? 1.0 : c;
 }
 
 Vec2 GroupGaze(Vec2 v, Vec2 walking_dir, Vec2 to_centre, const GroupForceParams& p) {

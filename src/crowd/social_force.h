@@ -66,9 +66,10 @@ Vec2 BodyWallForce(Vec2 r_iW_m, Vec2 v_i_mps, double radius_m, const BodyForcePa
 // −∇ U(‖r‖), U = U⁰ e^{−‖r‖/R}, r from the nearest wall point to α.
 Vec2 WallRepulsion(Vec2 r_aB_m, double strength_m2ps2, double range_m);
 
-// w(e, f) of Eq. (7): 1 when the source lies within the field of view around the desired
-// direction e (it is seen), c otherwise. `to_source` points from α to the source.
-double ViewWeight(Vec2 desired_dir, Vec2 to_source, double cos_half_fov, double out_of_view_weight);
+// w(e, f) of Eq. (7): 1 when f lies within the field of view around the desired direction e,
+// c otherwise. Helbing & Molnár weigh a repulsion f_αβ by w(e, −f_αβ): −f points at a standing
+// source, and for a moving one at the ellipse's side that pushes.
+double ViewWeight(Vec2 desired_dir, Vec2 f, double cos_half_fov, double out_of_view_weight);
 
 struct GroupForceParams {
   // Moussaïd et al. 2010: β1 = 4 (gaze), β2 = 3 (coherence), β3 = 1 (repulsion); the gaze
