@@ -24,4 +24,12 @@ class SharedObjects {
   std::map<std::string, std::shared_ptr<void>> objects_;
 };
 
+// The object `store` holds under `key` (made by make() on first use), or without a store a fresh
+// make(): what a component's factory shares with the configuration's others when it has one.
+// make() returns a new T.
+template <typename T, typename Make>
+std::shared_ptr<const T> SharedOrMade(SharedObjects* store, const std::string& key, Make&& make) {
+  return store ? std::shared_ptr<const T>(store->GetOrMake<T>(key, make)) : std::shared_ptr<const T>(make());
+}
+
 }  // namespace hrisim

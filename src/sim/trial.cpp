@@ -36,12 +36,12 @@ bool IsCrowd(const Scenario& s) {
 
 bool Culls(const Scenario& s) { return s.timing.cull_distant_people && IsCrowd(s); }
 
-// √d2 < the sum of radii, decided without the root when d2 is clearly larger.
 // The Verlet list's skin (Trial::UpdateNearPairs): wider lists fewer rebuilds, each step tests
 // more pairs; 0.5 m is ≈ 0.2 s of walking between rebuilds at 0.5 people per m² (performance
 // only: every overlap is found whatever its value).
 constexpr double kOverlapSkin_m = 0.5;
 
+// √d2 < the sum of radii, decided without the root when d2 is clearly larger.
 bool Overlap(double d2, double together_m) {
   return d2 <= 1.0000001 * together_m * together_m && std::sqrt(d2) < together_m;
 }

@@ -218,14 +218,10 @@ HumanBehaviourMaker PrepareCrowdHuman(const ParamTable<CrowdMemberConfig>& table
     auto build = [m, range] {
       return new ObstacleSegments(ObstacleSegments::FromWorld(m, 0.05, std::min(range, 6.0)));
     };
-    c.walls = context.prepared ? std::shared_ptr<const ObstacleSegments>(
-                                     context.prepared->GetOrMake<ObstacleSegments>("crowd/walls", build))
-                               : std::shared_ptr<const ObstacleSegments>(build());
+    c.walls = SharedOrMade<ObstacleSegments>(context.prepared, "crowd/walls", build);
     if (model == CrowdModel::kOrca) {
       auto polygons = [m] { return new OrcaObstacles(StaticObstaclePolygons(m)); };
-      c.obstacles = context.prepared ? std::shared_ptr<const OrcaObstacles>(
-                                           context.prepared->GetOrMake<OrcaObstacles>("crowd/orca_obstacles", polygons))
-                                     : std::shared_ptr<const OrcaObstacles>(polygons());
+      c.obstacles = SharedOrMade<OrcaObstacles>(context.prepared, "crowd/orca_obstacles", polygons);
     }
   }
   return [c] { return std::make_unique<CrowdHuman>(c); };

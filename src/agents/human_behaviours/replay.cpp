@@ -138,8 +138,7 @@ HumanBehaviourMaker PrepareReplayHuman(const ConfigNode& params, const AgentCont
   // Loaded once per configuration, shared read-only by every person's maker and trial.
   auto load = [&] { return new Recording(LoadRecording(dir.string())); };
   try {
-    c.loaded = context.prepared ? std::shared_ptr<const Recording>(context.prepared->GetOrMake<Recording>(key, load))
-                                : std::shared_ptr<const Recording>(load());
+    c.loaded = SharedOrMade<Recording>(context.prepared, key, load);
   } catch (const ConfigError& e) {
     params["recording"].Fail(e.what());
   }

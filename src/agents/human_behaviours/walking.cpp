@@ -655,9 +655,7 @@ std::function<std::unique_ptr<HumanBehaviour>()> PrepareWalkingHuman(const Confi
   if (context.world) {
     const mjModel* m = context.world->model();
     auto build = [m] { return new ObstacleSegments(ObstacleSegments::FromWorld(m, 0.05, 1.0)); };
-    walls = context.prepared ? std::shared_ptr<const ObstacleSegments>(
-                                   context.prepared->GetOrMake<ObstacleSegments>("walking/walls", build))
-                             : std::shared_ptr<const ObstacleSegments>(build());
+    walls = SharedOrMade<ObstacleSegments>(context.prepared, "walking/walls", build);
   }
   return [start, radius, self, c, walls] { return std::make_unique<WalkingHuman>(start, radius, self, c, walls); };
 }
